@@ -1,0 +1,48 @@
+cmake_minimum_required(VERSION 3.25)
+project(cocotte_studio VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+
+option(COCOTTE_WERROR "Treat warnings as errors" ON)
+add_compile_options(-Wall -Wextra)
+if(COCOTTE_WERROR)
+  add_compile_options(-Werror)
+endif()
+
+# System packages only (Debian 12); `.ci/deps.sh` installs them.
+find_package(Eigen3 REQUIRED NO_MODULE)
+find_package(nlohmann_json REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(GTest REQUIRED)
+find_package(Threads REQUIRED)
+
+find_path(GLPK_INCLUDE_DIR glpk.h REQUIRED)
+find_library(GLPK_LIBRARY glpk REQUIRED)
+add_library(glpk::glpk UNKNOWN IMPORTED)
+set_target_properties(glpk::glpk PROPERTIES IMPORTED_LOCATION "${GLPK_LIBRARY}"
+                      INTERFACE_INCLUDE_DIRECTORIES "${GLPK_INCLUDE_DIR}")
+
+# libopencv-ml-dev ships no CMake or pkg-config file.
+find_path(OPENCV_INCLUDE_DIR opencv2/ml.hpp PATH_SUFFIXES opencv4 REQUIRED)
+find_library(OPENCV_ML_LIBRARY opencv_ml REQUIRED)
+find_library(OPENCV_CORE_LIBRARY opencv_core REQUIRED)
+add_library(opencv::ml INTERFACE IMPORTED)
+set_target_properties(opencv::ml PROPERTIES
+                      INTERFACE_INCLUDE_DIRECTORIES "${OPENCV_INCLUDE_DIR}"
+                      INTERFACE_LINK_LIBRARIES "${OPENCV_ML_LIBRARY};${OPENCV_CORE_LIBRARY}")
+
+enable_testing()
+# Tests find ../shared relative to the repository root.
+set(COCOTTE_SHARED_DIR "${CMAKE_SOURCE_DIR}/../shared")
+
+add_subdirectory(core)
+add_subdirectory(scenes)
+add_subdirectory(app)
+add_subdirectory(headless)
+add_subdirectory(tests)

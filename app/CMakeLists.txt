@@ -1,0 +1,1 @@
+# The studio and its views arrive with the studio issue.
