@@ -1,0 +1,82 @@
+// Reading the authors' structure + CSV format and writing CSV; the only file access in core/.
+#pragma once
+
+#include <cocotte/dataset.hpp>
+
+#include <filesystem>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <variant>
+#include <vector>
+
+namespace cocotte {
+
+// Bad input: the message names the file, the line (1-based) and the field when known.
+class InputError : public std::runtime_error {
+public:
+    InputError(std::string file, std::size_t line, std::string field, const std::string& what);
+    const std::string& file() const { return file_; }
+    std::size_t line() const { return line_; }  // 0 when the error is not about one line
+    const std::string& field() const { return field_; }
+
+private:
+    std::string file_;
+    std::size_t line_;
+    std::string field_;
+};
+
+// A structure file: `name [precision]` lines, a blank line, then one line per output group.
+struct Structure {
+    struct Declaration {
+        std::string name;
+        // A constant precision, the name of a precision column, or none.
+        std::variant<std::monostate, double, std::string> precision;
+        std::size_t line = 0;
+    };
+    std::vector<Declaration> declarations;
+    std::vector<std::vector<std::string>> groups;
+    std::string file;  // for messages
+
+    std::vector<std::string> input_names() const;   // declared names in no group, in order
+    std::vector<std::string> output_names() const;  // outputs in group order
+};
+
+Structure parse_structure(const std::string& text, const std::string& file_name);
+Structure read_structure(const std::filesystem::path& path);
+
+// A CSV table of numbers: header names and rows, each row with its 1-based line number.
+struct CsvTable {
+    std::string file;
+    std::vector<std::string> header;
+    std::vector<std::vector<double>> rows;
+    std::vector<std::size_t> row_lines;
+
+    // Index of the column named `name`; throws InputError (naming `context_line`) if absent.
+    std::size_t column(const std::string& name) const;
+};
+
+// Reads at most `max_rows` data rows when given (and refuses a file with fewer).
+CsvTable parse_csv(const std::string& text, const std::string& file_name,
+                   std::optional<std::size_t> max_rows = std::nullopt);
+CsvTable read_csv(const std::filesystem::path& path,
+                  std::optional<std::size_t> max_rows = std::nullopt);
+
+// Builds a dataset from a structure and a table: inputs in declaration order, outputs in
+// group order; every output's precision from its column or constant.
+Dataset make_dataset(const Structure& structure, const CsvTable& table);
+
+// Reads the named input columns only (for prediction files without outputs).
+Eigen::MatrixXd select_columns(const CsvTable& table, const std::vector<std::string>& names);
+
+Dataset read_dataset(const std::filesystem::path& csv, const std::filesystem::path& structure,
+                     std::optional<std::size_t> max_rows = std::nullopt);
+
+// Writes `text` to `path` through a temporary file and a rename, so a failed write never
+// leaves a partial file or destroys the previous one.
+void write_file_atomically(const std::filesystem::path& path, const std::string& text);
+
+// Formats a double so that reading it back gives the same value.
+std::string format_double(double value);
+
+}  // namespace cocotte
