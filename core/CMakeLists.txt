@@ -1,0 +1,20 @@
+# The COCOTTE algorithm and its data types: no GUI, no physics, files only in io.cpp.
+add_library(cocotte_core
+  src/dataset.cpp
+  src/partition.cpp
+  src/io.cpp
+  src/polynomial.cpp
+  src/fit.cpp
+  src/complexity.cpp
+  src/linkage.cpp
+  src/merge.cpp
+  src/artifacts.cpp
+  src/classifier.cpp
+  src/learner.cpp
+  src/model.cpp
+  src/model_file.cpp
+)
+target_include_directories(cocotte_core PUBLIC include)
+target_link_libraries(cocotte_core
+  PUBLIC Eigen3::Eigen
+  PRIVATE glpk::glpk opencv::ml nlohmann_json::nlohmann_json)

@@ -1,0 +1,44 @@
+// The domain classifier: a seeded random forest from inputs to set id (OpenCV RTrees).
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+#include <cocotte/linkage.hpp>
+
+namespace cocotte {
+
+struct ForestOptions {
+    int trees = 100;
+    int max_depth = 0;  // 0: twice the number of inputs
+    int min_sample_count = 2;
+    std::uint64_t seed = 1;
+};
+
+class Classifier {
+public:
+    Classifier();  // no classes yet
+    // Trains on `inputs` rows labelled with `labels` (set ids). One distinct label needs no
+    // forest. Deterministic for a given seed, on whichever thread it runs.
+    static Classifier train(const Eigen::MatrixXd& inputs, const std::vector<SetId>& labels,
+                            const ForestOptions& options);
+    SetId predict(const double* inputs, std::size_t count) const;
+    std::vector<SetId> predict(const Eigen::MatrixXd& inputs) const;
+
+    const std::vector<SetId>& classes() const { return classes_; }
+    int trees() const;
+    // OpenCV's own serialisation of the forest (empty for a single class).
+    std::string serialized_forest() const;
+    // Throws std::invalid_argument when the text is not a forest for these classes.
+    static Classifier restore(std::vector<SetId> classes, const std::string& forest);
+
+private:
+    struct Forest;
+    std::vector<SetId> classes_;
+    std::shared_ptr<const Forest> forest_;
+};
+
+}  // namespace cocotte

@@ -1,0 +1,39 @@
+// The COCOTTE pipeline: merging, artifact elimination, then the domain classifier.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+
+#include <cocotte/dataset.hpp>
+#include <cocotte/fit.hpp>
+#include <cocotte/linkage.hpp>
+#include <cocotte/model.hpp>
+#include <cocotte/observer.hpp>
+
+namespace cocotte {
+
+struct LearnOptions {
+    DistanceOptions distance;  // default: Euclidean over inputs only (measured, see README)
+    std::uint64_t seed = 1;
+    int trees = 100;
+    bool reference_fit = false;    // every LP on all points, from scratch (the baseline)
+    bool artifact_filter = true;   // the authors' cheap pre-check before trying to dissolve
+    std::shared_ptr<LpBackend> backend;  // GLPK when empty
+};
+
+struct LearnStats {
+    double seconds = 0.0;
+    std::uint64_t lp_solves = 0;
+    std::uint64_t fits = 0;
+    std::uint64_t failed_fits = 0;
+    std::uint64_t merges_tried = 0;
+    std::uint64_t merges_accepted = 0;
+    std::uint64_t artifacts_tried = 0;
+    std::uint64_t artifacts_dissolved = 0;
+};
+
+// Throws std::invalid_argument for an invalid dataset or options.
+Model learn(const Dataset& data, const LearnOptions& options, LearnObserver* observer = nullptr,
+            LearnStats* stats = nullptr);
+
+}  // namespace cocotte

@@ -1,0 +1,44 @@
+// A learned model: per output group, the skills (sets with explicit forms) and the classifier.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+#include <cocotte/classifier.hpp>
+#include <cocotte/complexity.hpp>
+#include <cocotte/linkage.hpp>
+
+namespace cocotte {
+
+struct Skill {
+    SetId id = 0;
+    std::vector<PointIndex> points;      // training points of the set
+    std::vector<DimensionModel> models;  // one per output of the group
+};
+
+struct GroupModel {
+    std::vector<std::size_t> outputs;  // indices into Model::output_names
+    std::vector<Skill> skills;         // ordered by id
+    Classifier classifier;
+
+    const Skill& skill(SetId id) const;  // throws std::out_of_range
+    int total_complexity(std::size_t dimension) const;
+};
+
+struct Prediction {
+    Eigen::MatrixXd outputs;            // points x outputs
+    std::vector<std::vector<SetId>> skills;  // per group, per point
+};
+
+struct Model {
+    std::vector<std::string> input_names;
+    std::vector<std::string> output_names;
+    std::vector<GroupModel> groups;
+    std::size_t training_points = 0;
+    std::string options;  // how it was learned, for the record
+
+    Prediction predict(const Eigen::MatrixXd& inputs) const;
+};
+
+}  // namespace cocotte

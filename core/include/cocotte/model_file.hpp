@@ -1,0 +1,22 @@
+// The model file: JSON with a format and a version, everything needed to predict.
+#pragma once
+
+#include <filesystem>
+#include <string>
+
+#include <cocotte/model.hpp>
+
+namespace cocotte {
+
+inline constexpr const char* kModelFormat = "cocotte-model";
+inline constexpr int kModelVersion = 1;
+
+std::string model_to_json(const Model& model);
+// Throws InputError naming `file_name` for malformed JSON, another format or version,
+// missing or mistyped fields.
+Model model_from_json(const std::string& text, const std::string& file_name);
+
+void save_model(const Model& model, const std::filesystem::path& path);
+Model load_model(const std::filesystem::path& path);
+
+}  // namespace cocotte

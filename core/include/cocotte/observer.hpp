@@ -1,0 +1,63 @@
+// The learner's report of every step, with stable set ids: what the trace and studio read.
+#pragma once
+
+#include <cstddef>
+#include <string>
+#include <string_view>
+#include <utility>
+#include <vector>
+
+#include <cocotte/linkage.hpp>
+#include <cocotte/polynomial.hpp>
+
+namespace cocotte {
+
+struct MergeCandidate {
+    std::size_t group = 0;
+    SetId a = 0;
+    SetId b = 0;
+    double distance = 0.0;
+};
+
+struct MergeAttempt {
+    MergeCandidate candidate;
+    bool accepted = false;
+    SetId merged = 0;  // the union's id, when accepted
+    // Per output dimension of the group.
+    std::vector<int> complexity_a;
+    std::vector<int> complexity_b;
+    std::vector<int> complexity_union;  // 0 where no family within the budget explains it
+    std::vector<Family> families;       // the union's, when accepted
+    std::size_t failed_fits = 0;        // fits the solver could not decide
+};
+
+struct ArtifactAttempt {
+    std::size_t group = 0;
+    SetId set = 0;
+    std::size_t points = 0;
+    bool dissolved = false;
+    std::vector<std::pair<PointIndex, SetId>> moves;  // where each point went, when dissolved
+    std::string reason;                               // why it stayed, when kept
+};
+
+struct ClassifierTrained {
+    std::size_t group = 0;
+    std::vector<SetId> sets;  // the classes, in order
+    int trees = 0;
+};
+
+class LearnObserver {
+public:
+    virtual ~LearnObserver() = default;
+    virtual void merge_tried(const MergeCandidate&) {}
+    virtual void merge_accepted(const MergeAttempt&) {}
+    virtual void merge_refused(const MergeAttempt&) {}
+    virtual void artifact_tried(std::size_t /*group*/, SetId /*set*/) {}
+    virtual void artifact_dissolved(const ArtifactAttempt&) {}
+    virtual void artifact_kept(const ArtifactAttempt&) {}
+    virtual void classifier_trained(const ClassifierTrained&) {}
+    // `fraction` in [0, 1] of the phase, for progress bars.
+    virtual void progress(std::string_view /*phase*/, double /*fraction*/) {}
+};
+
+}  // namespace cocotte

@@ -1,0 +1,32 @@
+// What the merge and artifact phases share while learning one output group.
+#pragma once
+
+#include <cocotte/dataset.hpp>
+#include <cocotte/fit.hpp>
+#include <cocotte/learner.hpp>
+#include <cocotte/linkage.hpp>
+#include <cocotte/observer.hpp>
+#include <cocotte/partition.hpp>
+
+namespace cocotte {
+
+struct PhaseContext {
+    const Dataset& data;
+    std::size_t group_index;
+    const OutputGroup& group;
+    const PointDistance& distance;
+    const FitContext& fit;
+    LearnObserver* observer;  // may be null
+    LearnStats& stats;
+    SetId next_id;  // ids of new sets are handed out in creation order
+};
+
+// Step 1a: every point alone, then closest pairs first, merged when the rule holds.
+Partition initial_partition(const Dataset& data, const OutputGroup& group);
+void run_merge_phase(PhaseContext& context, Partition& partition);
+
+// Step 1b: sets whose points can all be rehomed without raising the total complexity are
+// dissolved, smallest set first (ties by id), until a full pass dissolves nothing.
+void remove_artifacts(PhaseContext& context, Partition& partition, bool use_filter);
+
+}  // namespace cocotte

@@ -1,0 +1,274 @@
+// The complexity search for a union: candidate families, binary search, deterministic choice.
+#include <cocotte/complexity.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+
+namespace cocotte {
+namespace {
+
+// Subsets of the parts' dimensions are enumerated in full only up to this many dimensions;
+// beyond it, only subsets missing at most one of them (the cost would double per dimension).
+constexpr std::size_t kFullSubsetLimit = 6;
+
+std::vector<int> sorted_union(const std::vector<int>& a, const std::vector<int>& b) {
+    std::vector<int> out;
+    std::set_union(a.begin(), a.end(), b.begin(), b.end(), std::back_inserter(out));
+    return out;
+}
+
+bool varies_on(const Dataset& data, const std::vector<PointIndex>& points, int dim) {
+    const double first = data.inputs(points.front(), dim);
+    for (PointIndex p : points) {
+        if (data.inputs(p, dim) != first) return true;
+    }
+    return false;
+}
+
+bool explains_points(const Form& form, const Dataset& data, std::size_t output,
+                     const std::vector<PointIndex>& points, double* worst) {
+    double max_error = 0.0;
+    std::vector<double> row(data.input_count());
+    for (PointIndex p : points) {
+        for (std::size_t c = 0; c < row.size(); ++c) row[c] = data.inputs(p, c);
+        const double error =
+            std::abs(form.evaluate(row.data()) - data.outputs(p, output)) / data.precisions(p, output);
+        if (error > 1.0 + kExplainTolerance) return false;
+        max_error = std::max(max_error, error);
+    }
+    if (worst) *worst = std::max(*worst, max_error);
+    return true;
+}
+
+// Candidate dimension sets: subsets of the parts' dimensions, alone or with one other input
+// dimension (the paper's heuristic), restricted to dimensions that vary on the union, ordered
+// by size then lexicographically.
+std::vector<std::vector<int>> candidate_dimension_sets(const Dataset& data,
+                                                       const std::vector<PointIndex>& points,
+                                                       const std::vector<int>& part_dims) {
+    std::vector<int> base;
+    for (int dim : part_dims) {
+        if (varies_on(data, points, dim)) base.push_back(dim);
+    }
+    std::vector<int> extras;
+    for (int dim = 0; dim < static_cast<int>(data.input_count()); ++dim) {
+        if (!std::binary_search(part_dims.begin(), part_dims.end(), dim) &&
+            varies_on(data, points, dim)) {
+            extras.push_back(dim);
+        }
+    }
+    std::vector<std::vector<int>> subsets;
+    const std::size_t b = base.size();
+    for (std::size_t mask = 0; mask < (std::size_t{1} << b); ++mask) {
+        if (b > kFullSubsetLimit && static_cast<std::size_t>(__builtin_popcountll(mask)) + 1 < b) {
+            continue;
+        }
+        std::vector<int> subset;
+        for (std::size_t i = 0; i < b; ++i) {
+            if (mask & (std::size_t{1} << i)) subset.push_back(base[i]);
+        }
+        subsets.push_back(subset);
+    }
+    std::vector<std::vector<int>> candidates = subsets;
+    for (const auto& subset : subsets) {
+        for (int extra : extras) {
+            auto with_extra = subset;
+            with_extra.insert(std::upper_bound(with_extra.begin(), with_extra.end(), extra), extra);
+            candidates.push_back(std::move(with_extra));
+        }
+    }
+    std::sort(candidates.begin(), candidates.end(), [](const auto& x, const auto& y) {
+        if (x.size() != y.size()) return x.size() < y.size();
+        return x < y;
+    });
+    candidates.erase(std::unique(candidates.begin(), candidates.end()), candidates.end());
+    return candidates;
+}
+
+// The largest degree a dimension set affords within `level`, or -1 if none.
+int degree_for_level(const std::vector<int>& dims, int level) {
+    if (dims.empty()) return level >= 1 ? 0 : -1;
+    const int degree = (level - 1) / static_cast<int>(dims.size());
+    return degree >= 1 ? degree : -1;
+}
+
+// The search on one output dimension of the union.
+class DimensionSearch {
+public:
+    DimensionSearch(const Dataset& data, std::size_t output, const std::vector<PointIndex>& points,
+                    const std::vector<PointIndex>& seed, std::vector<std::vector<int>> candidates,
+                    const FitContext& context, UnionOutcome& outcome)
+        : data_(data), output_(output), points_(points), seed_(seed),
+          candidates_(std::move(candidates)), context_(context), outcome_(outcome) {}
+
+    // Does some candidate family within `level` explain the union?
+    bool feasible(int level) {
+        for (const auto& dims : candidates_) {
+            const int degree = degree_for_level(dims, level);
+            if (degree < 0) continue;
+            if (decide(dims, degree)) return true;
+        }
+        return false;
+    }
+
+    // Among the families of complexity exactly `level` that explain the union: fewest
+    // dimensions, then the least max error (optimum fits), then the first dimension set.
+    std::optional<DimensionModel> choose(int level) {
+        std::optional<DimensionModel> best;
+        std::size_t best_size = 0;
+        for (const auto& dims : candidates_) {
+            if (best && dims.size() > best_size) break;
+            const int degree = degree_for_level(dims, level);
+            if (degree < 0) continue;
+            const Family family{degree, dims};
+            if (family.complexity() != level) continue;
+            const FitResult fit = run(family, FitGoal::optimum);
+            if (fit.status != FitResult::Status::explains) continue;
+            // Errors within 1e-9 of each other count as equal, so that solver rounding
+            // never decides between two families.
+            if (!best || fit.max_error < best->max_error - 1e-9) {
+                best = DimensionModel{fit.form, level, fit.max_error, fit.active};
+                best_size = dims.size();
+            }
+        }
+        return best;
+    }
+
+private:
+    bool decide(const std::vector<int>& dims, int degree) {
+        auto& known = known_[dims];
+        // Monotone in the degree for a fixed dimension set.
+        if (known.least_explaining >= 0 && degree >= known.least_explaining) return true;
+        if (degree <= known.most_failing) return false;
+        const FitResult fit = run(Family{degree, dims}, FitGoal::decide);
+        if (fit.status == FitResult::Status::explains) {
+            known.least_explaining = known.least_explaining < 0
+                                         ? degree
+                                         : std::min(known.least_explaining, degree);
+            return true;
+        }
+        known.most_failing = std::max(known.most_failing, degree);
+        return false;
+    }
+
+    FitResult run(const Family& family, FitGoal goal) {
+        FitResult fit = fit_family(data_, output_, points_, family, seed_, goal, context_);
+        if (fit.status == FitResult::Status::failed) {
+            if (outcome_.failed_fits++ == 0) outcome_.failure = fit.failure;
+        }
+        return fit;
+    }
+
+    struct Known {
+        int least_explaining = -1;
+        int most_failing = -1;
+    };
+    const Dataset& data_;
+    std::size_t output_;
+    const std::vector<PointIndex>& points_;
+    std::vector<PointIndex> seed_;
+    std::vector<std::vector<int>> candidates_;
+    const FitContext& context_;
+    UnionOutcome& outcome_;
+    std::map<std::vector<int>, Known> known_;
+};
+
+struct PendingDimension {
+    std::size_t index;  // position in the group
+    int low;            // no search below: comp(A u B) >= max(comp A, comp B) for true minima
+    int high;           // known feasible
+    std::unique_ptr<DimensionSearch> search;
+};
+
+}  // namespace
+
+std::vector<DimensionModel> singleton_models(const Dataset& data, const OutputGroup& group,
+                                             PointIndex p) {
+    std::vector<DimensionModel> models;
+    for (std::size_t output : group.outputs) {
+        models.push_back(DimensionModel{Form::constant(data.outputs(p, output)), 1, 0.0, {p}});
+    }
+    return models;
+}
+
+UnionOutcome search_union(const Dataset& data, const OutputGroup& group, const SetView& a,
+                          const SetView& b, const std::vector<PointIndex>& union_points,
+                          const FitContext& context) {
+    UnionOutcome outcome;
+    const std::size_t dims = group.outputs.size();
+    outcome.models.resize(dims);
+    outcome.complexities.assign(dims, 0);
+    outcome.budgets.assign(dims, 0);
+    std::vector<PendingDimension> pending;
+
+    // First pass, cheap to expensive: a part's own function may explain the whole union; else
+    // the union must be explainable within the budget at all, or the merge is refused at once.
+    for (std::size_t t = 0; t < dims; ++t) {
+        const std::size_t output = group.outputs[t];
+        const DimensionModel& ma = (*a.models)[t];
+        const DimensionModel& mb = (*b.models)[t];
+        const int budget = ma.complexity + mb.complexity;
+        const int low = std::max(ma.complexity, mb.complexity);
+        outcome.budgets[t] = budget;
+
+        // The simpler part first; on equal complexity, A.
+        const bool a_first = ma.complexity <= mb.complexity;
+        const DimensionModel* parts[2] = {a_first ? &ma : &mb, a_first ? &mb : &ma};
+        const std::vector<PointIndex>* others[2] = {a_first ? b.points : a.points,
+                                                    a_first ? a.points : b.points};
+        int high = budget;
+        std::optional<DimensionModel> part_model;
+        for (int k = 0; k < 2 && !part_model; ++k) {
+            double worst = parts[k]->max_error;
+            if (explains_points(parts[k]->form, data, output, *others[k], &worst)) {
+                part_model = *parts[k];
+                part_model->max_error = worst;
+            }
+        }
+        if (part_model && part_model->complexity <= low) {
+            // No family can do better than max(comp A, comp B): keep the part's function.
+            outcome.complexities[t] = part_model->complexity;
+            outcome.models[t] = std::move(*part_model);
+            continue;
+        }
+        std::vector<PointIndex> seed = ma.active;
+        seed.insert(seed.end(), mb.active.begin(), mb.active.end());
+        auto search = std::make_unique<DimensionSearch>(
+            data, output, union_points, seed,
+            candidate_dimension_sets(data, union_points,
+                                     sorted_union(ma.form.family.dims, mb.form.family.dims)),
+            context, outcome);
+        if (part_model) {
+            high = part_model->complexity;
+        } else if (!search->feasible(budget)) {
+            return outcome;  // refused: some dimension cannot stay within its budget
+        }
+        pending.push_back(PendingDimension{t, low, high, std::move(search)});
+    }
+
+    for (auto& dimension : pending) {
+        int low = dimension.low;
+        int high = dimension.high;
+        while (low < high) {
+            const int middle = low + (high - low) / 2;
+            if (dimension.search->feasible(middle)) {
+                high = middle;
+            } else {
+                low = middle + 1;
+            }
+        }
+        auto chosen = dimension.search->choose(high);
+        if (!chosen) {
+            // Only a solver failure can make a feasible level yield nothing.
+            outcome.complexities[dimension.index] = 0;
+            return outcome;
+        }
+        outcome.complexities[dimension.index] = high;
+        outcome.models[dimension.index] = std::move(*chosen);
+    }
+    outcome.mergeable = true;
+    return outcome;
+}
+
+}  // namespace cocotte

@@ -1,0 +1,289 @@
+// Chebyshev fits by constraint generation over GLPK linear programs.
+#include <cocotte/fit.hpp>
+
+#include <glpk.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numeric>
+
+namespace cocotte {
+namespace {
+
+// Rejections are taken from the LP's objective only past this margin, well above GLPK's
+// feasibility tolerance (1e-7), so a rejection is never an artefact of solver rounding.
+constexpr double kRejectMargin = 1e-6;
+constexpr int kIterationLimit = 200000;
+constexpr int kSimplexTimeLimitMs = 20000;
+constexpr int kExactTimeLimitMs = 120000;
+constexpr double kKktRelativeLimit = 1e-6;
+
+struct GlpProblemDeleter {
+    void operator()(glp_prob* problem) const { glp_delete_prob(problem); }
+};
+using GlpProblem = std::unique_ptr<glp_prob, GlpProblemDeleter>;
+
+class GlpkChebyshevProblem final : public ChebyshevProblem {
+public:
+    explicit GlpkChebyshevProblem(std::size_t coefficient_count)
+        : problem_(glp_create_prob()), coefficients_(static_cast<int>(coefficient_count)) {
+        glp_set_obj_dir(problem_.get(), GLP_MIN);
+        glp_add_cols(problem_.get(), coefficients_ + 1);
+        for (int j = 1; j <= coefficients_; ++j) glp_set_col_bnds(problem_.get(), j, GLP_FR, 0, 0);
+        glp_set_col_bnds(problem_.get(), error_column(), GLP_LO, 0.0, 0.0);
+        glp_set_obj_coef(problem_.get(), error_column(), 1.0);
+    }
+
+    void add_rows(const Eigen::MatrixXd& basis, const Eigen::VectorXd& targets,
+                  const Eigen::VectorXd& weights) override {
+        const int count = static_cast<int>(basis.rows());
+        if (count == 0) return;
+        const int first = glp_add_rows(problem_.get(), 2 * count);
+        std::vector<int> index(static_cast<std::size_t>(coefficients_) + 2);
+        std::vector<double> value(static_cast<std::size_t>(coefficients_) + 2);
+        for (int j = 1; j <= coefficients_ + 1; ++j) index[j] = j;
+        for (int i = 0; i < count; ++i) {
+            for (int j = 0; j < coefficients_; ++j) value[j + 1] = basis(i, j);
+            // B a - w s <= r
+            value[coefficients_ + 1] = -weights[i];
+            glp_set_mat_row(problem_.get(), first + 2 * i, coefficients_ + 1, index.data(),
+                            value.data());
+            glp_set_row_bnds(problem_.get(), first + 2 * i, GLP_UP, 0.0, targets[i]);
+            // B a + w s >= r
+            value[coefficients_ + 1] = weights[i];
+            glp_set_mat_row(problem_.get(), first + 2 * i + 1, coefficients_ + 1, index.data(),
+                            value.data());
+            glp_set_row_bnds(problem_.get(), first + 2 * i + 1, GLP_LO, targets[i], 0.0);
+        }
+    }
+
+    Solution solve() override {
+        std::string failure = run_simplex(GLP_DUALP, false);
+        if (!failure.empty()) {
+            const std::string retry = run_simplex(GLP_PRIMAL, true);
+            if (!retry.empty()) {
+                const std::string exact = run_exact();
+                if (!exact.empty()) {
+                    Solution solution;
+                    solution.failure = "dual simplex: " + failure + "; primal simplex: " + retry +
+                                       "; exact: " + exact;
+                    return solution;
+                }
+            }
+        }
+        Solution solution;
+        solution.optimal = true;
+        solution.objective = glp_get_obj_val(problem_.get());
+        solution.coefficients.resize(coefficients_);
+        for (int j = 0; j < coefficients_; ++j) {
+            solution.coefficients[j] = glp_get_col_prim(problem_.get(), j + 1);
+        }
+        return solution;
+    }
+
+private:
+    int error_column() const { return coefficients_ + 1; }
+
+    // Empty on success, else why the answer cannot be trusted.
+    std::string run_simplex(int method, bool fresh_basis) {
+        if (fresh_basis) glp_std_basis(problem_.get());
+        glp_smcp parameters;
+        glp_init_smcp(&parameters);
+        parameters.msg_lev = GLP_MSG_OFF;
+        parameters.meth = method;
+        parameters.presolve = GLP_OFF;
+        parameters.it_lim = kIterationLimit;
+        parameters.tm_lim = kSimplexTimeLimitMs;
+        const int code = glp_simplex(problem_.get(), &parameters);
+        if (code != 0) return "glp_simplex returned code " + std::to_string(code);
+        const int status = glp_get_status(problem_.get());
+        if (status != GLP_OPT) return "status " + std::to_string(status) + " (not optimal)";
+        return check_kkt(GLP_SOL);
+    }
+
+    std::string run_exact() {
+        glp_smcp parameters;
+        glp_init_smcp(&parameters);
+        parameters.msg_lev = GLP_MSG_OFF;
+        parameters.it_lim = kIterationLimit;
+        parameters.tm_lim = kExactTimeLimitMs;
+        const int code = glp_exact(problem_.get(), &parameters);
+        if (code != 0) return "glp_exact returned code " + std::to_string(code);
+        if (glp_get_status(problem_.get()) != GLP_OPT) return "not optimal";
+        return {};
+    }
+
+    std::string check_kkt(int solution) {
+        for (int condition : {GLP_KKT_PE, GLP_KKT_DE}) {
+            double absolute = 0, relative = 0;
+            int absolute_index = 0, relative_index = 0;
+            glp_check_kkt(problem_.get(), solution, condition, &absolute, &absolute_index,
+                          &relative, &relative_index);
+            if (relative > kKktRelativeLimit) {
+                return std::string(condition == GLP_KKT_PE ? "primal" : "dual") +
+                       " KKT error " + std::to_string(relative);
+            }
+        }
+        return {};
+    }
+
+    GlpProblem problem_;
+    int coefficients_;
+};
+
+class GlpkBackend final : public LpBackend {
+public:
+    GlpkBackend() { glp_term_out(GLP_OFF); }
+    std::unique_ptr<ChebyshevProblem> create(std::size_t coefficient_count) override {
+        return std::make_unique<GlpkChebyshevProblem>(coefficient_count);
+    }
+};
+
+// The form's input map: each family dimension's box over the set, centred on [-1, 1].
+Form prepare_form(const Dataset& data, const std::vector<PointIndex>& points, Family family) {
+    Form form;
+    if (family.is_constant()) family = Family{};
+    form.family = family;
+    for (int dim : family.dims) {
+        double low = std::numeric_limits<double>::infinity();
+        double high = -low;
+        for (PointIndex p : points) {
+            low = std::min(low, data.inputs(p, dim));
+            high = std::max(high, data.inputs(p, dim));
+        }
+        const double half = (high - low) / 2.0;
+        form.center.push_back((high + low) / 2.0);
+        form.half_range.push_back(half > 0.0 ? half : 1.0);
+    }
+    form.exponents = exponent_tuples(family.degree, family.dims.size());
+    return form;
+}
+
+// Positions of the initial active set: the seeds that belong to the set, plus m + 1 points
+// spread over the set so that the first LP is already determined.
+std::vector<std::size_t> initial_active(const std::vector<PointIndex>& points,
+                                        const std::vector<PointIndex>& seed, std::size_t m) {
+    std::vector<std::size_t> active;
+    for (PointIndex p : seed) {
+        auto it = std::lower_bound(points.begin(), points.end(), p);
+        if (it != points.end() && *it == p) active.push_back(static_cast<std::size_t>(it - points.begin()));
+    }
+    const std::size_t n = points.size();
+    const std::size_t spread = std::min(n, m + 1);
+    for (std::size_t k = 0; k < spread; ++k) {
+        active.push_back(spread == 1 ? 0 : k * (n - 1) / (spread - 1));
+    }
+    std::sort(active.begin(), active.end());
+    active.erase(std::unique(active.begin(), active.end()), active.end());
+    return active;
+}
+
+}  // namespace
+
+std::shared_ptr<LpBackend> make_glpk_backend() { return std::make_shared<GlpkBackend>(); }
+
+FitResult fit_family(const Dataset& data, std::size_t output, const std::vector<PointIndex>& points,
+                     const Family& family, const std::vector<PointIndex>& seed, FitGoal goal,
+                     const FitContext& context) {
+    FitResult result;
+    if (context.counters) ++context.counters->fits;
+    Form form = prepare_form(data, points, family);
+    const std::size_t n = points.size();
+    const std::size_t m = form.exponents.size();
+
+    // Outputs centred and scaled to about [-1, 1]; precisions scaled alike, so the LP's
+    // objective is still the max normalised error.
+    double low = std::numeric_limits<double>::infinity();
+    double high = -low;
+    double widest_precision = 0.0;
+    for (PointIndex p : points) {
+        low = std::min(low, data.outputs(p, output));
+        high = std::max(high, data.outputs(p, output));
+        widest_precision = std::max(widest_precision, data.precisions(p, output));
+    }
+    const double offset = (high + low) / 2.0;
+    double scale = (high - low) / 2.0;
+    if (!(scale > 0.0)) scale = widest_precision;
+    Eigen::VectorXd targets(n), weights(n);
+    for (std::size_t i = 0; i < n; ++i) {
+        targets[i] = (data.outputs(points[i], output) - offset) / scale;
+        weights[i] = data.precisions(points[i], output) / scale;
+    }
+    const Eigen::MatrixXd basis = basis_matrix(form, data.inputs, points);
+
+    auto problem = context.backend->create(m);
+    std::vector<char> in_active(n, 0);
+    std::vector<std::size_t> pending;
+    if (context.reference) {
+        pending.resize(n);
+        std::iota(pending.begin(), pending.end(), 0);
+    } else {
+        pending = initial_active(points, seed, m);
+    }
+    std::vector<std::size_t> active;
+    Eigen::VectorXd errors(n);
+    const std::size_t batch = std::max<std::size_t>(m + 1, 8);
+
+    while (true) {
+        Eigen::MatrixXd rows(static_cast<Eigen::Index>(pending.size()), static_cast<Eigen::Index>(m));
+        Eigen::VectorXd row_targets(pending.size()), row_weights(pending.size());
+        for (std::size_t k = 0; k < pending.size(); ++k) {
+            rows.row(k) = basis.row(pending[k]);
+            row_targets[k] = targets[pending[k]];
+            row_weights[k] = weights[pending[k]];
+            in_active[pending[k]] = 1;
+            active.push_back(pending[k]);
+        }
+        problem->add_rows(rows, row_targets, row_weights);
+        if (context.counters) ++context.counters->lp_solves;
+        const auto solution = problem->solve();
+        if (!solution.optimal) {
+            if (context.counters) ++context.counters->failures;
+            result.status = FitResult::Status::failed;
+            result.failure = solution.failure;
+            return result;
+        }
+        const double subset_optimum = solution.objective;
+        if (subset_optimum > 1.0 + kRejectMargin) {
+            result.status = FitResult::Status::cannot_explain;
+            result.max_error = subset_optimum;
+            for (std::size_t k : active) result.active.push_back(points[k]);
+            std::sort(result.active.begin(), result.active.end());
+            return result;
+        }
+        errors = ((basis * solution.coefficients - targets).array().abs() / weights.array()).matrix();
+        const double worst = errors.maxCoeff();
+        const bool explains = worst <= 1.0 + kExplainTolerance;
+        const double threshold =
+            (goal == FitGoal::decide ? 1.0 : subset_optimum) + kExplainTolerance;
+        pending.clear();
+        if (!(goal == FitGoal::decide && explains)) {
+            for (std::size_t i = 0; i < n; ++i) {
+                if (!in_active[i] && errors[i] > threshold) pending.push_back(i);
+            }
+        }
+        if (pending.empty()) {
+            result.status = explains ? FitResult::Status::explains : FitResult::Status::cannot_explain;
+            result.max_error = worst;
+            if (explains) {
+                form.coefficients.resize(m);
+                for (std::size_t k = 0; k < m; ++k) form.coefficients[k] = solution.coefficients[k] * scale;
+                form.coefficients[0] += offset;  // the first tuple is the constant term
+                result.form = std::move(form);
+            }
+            // The binding points: those within rounding of the worst error.
+            for (std::size_t k : active) {
+                if (errors[k] >= worst - 1e-7) result.active.push_back(points[k]);
+            }
+            std::sort(result.active.begin(), result.active.end());
+            return result;
+        }
+        // The most violated points first; ties by position keep the run deterministic.
+        std::stable_sort(pending.begin(), pending.end(),
+                         [&](std::size_t a, std::size_t b) { return errors[a] > errors[b]; });
+        if (pending.size() > batch) pending.resize(batch);
+    }
+}
+
+}  // namespace cocotte

@@ -1,0 +1,62 @@
+// Step 1a, the merging phase: closest pairs first, merged when the complexity rule holds.
+#include <cocotte/phase.hpp>
+
+namespace cocotte {
+
+Partition initial_partition(const Dataset& data, const OutputGroup& group) {
+    Partition partition;
+    for (PointIndex p = 0; p < data.size(); ++p) {
+        partition.emplace_hint(partition.end(), p,
+                               PointSet{p, {p}, singleton_models(data, group, p)});
+    }
+    return partition;
+}
+
+void run_merge_phase(PhaseContext& context, Partition& partition) {
+    LinkageQueue queue(context.distance);
+    const std::size_t dims = context.group.outputs.size();
+    const double total = static_cast<double>(std::max<std::size_t>(partition.size(), 2) - 1);
+    const std::size_t start = partition.size();
+    while (const auto candidate = queue.next()) {
+        const MergeCandidate tried{context.group_index, candidate->a, candidate->b,
+                                   candidate->distance};
+        if (context.observer) context.observer->merge_tried(tried);
+        ++context.stats.merges_tried;
+
+        const PointSet& a = partition.at(candidate->a);
+        const PointSet& b = partition.at(candidate->b);
+        const auto union_points = sorted_union(a.points, b.points);
+        UnionOutcome outcome =
+            search_union(context.data, context.group, a.view(), b.view(), union_points, context.fit);
+
+        MergeAttempt attempt;
+        attempt.candidate = tried;
+        attempt.accepted = outcome.mergeable;
+        attempt.failed_fits = outcome.failed_fits;
+        for (std::size_t t = 0; t < dims; ++t) {
+            attempt.complexity_a.push_back(a.models[t].complexity);
+            attempt.complexity_b.push_back(b.models[t].complexity);
+        }
+        attempt.complexity_union = outcome.complexities;
+        if (outcome.mergeable) {
+            const SetId id = context.next_id++;
+            for (const auto& model : outcome.models) attempt.families.push_back(model.form.family);
+            attempt.merged = id;
+            partition.erase(candidate->a);
+            partition.erase(candidate->b);
+            partition.emplace(id, PointSet{id, union_points, std::move(outcome.models)});
+            queue.merged(candidate->a, candidate->b, id);
+            ++context.stats.merges_accepted;
+            if (context.observer) context.observer->merge_accepted(attempt);
+        } else {
+            queue.refused(candidate->a, candidate->b);
+            if (context.observer) context.observer->merge_refused(attempt);
+        }
+        if (context.observer) {
+            context.observer->progress("merging",
+                                       static_cast<double>(start - partition.size()) / total);
+        }
+    }
+}
+
+}  // namespace cocotte

@@ -1,0 +1,49 @@
+// Prediction with a learned model: the classifier picks a skill, the skill's forms predict.
+#include <cocotte/model.hpp>
+
+#include <algorithm>
+#include <stdexcept>
+
+namespace cocotte {
+
+const Skill& GroupModel::skill(SetId id) const {
+    const auto it = std::lower_bound(skills.begin(), skills.end(), id,
+                                     [](const Skill& s, SetId value) { return s.id < value; });
+    if (it == skills.end() || it->id != id) {
+        throw std::out_of_range("no skill with id " + std::to_string(id));
+    }
+    return *it;
+}
+
+int GroupModel::total_complexity(std::size_t dimension) const {
+    int total = 0;
+    for (const auto& skill : skills) total += skill.models.at(dimension).complexity;
+    return total;
+}
+
+Prediction Model::predict(const Eigen::MatrixXd& inputs) const {
+    if (static_cast<std::size_t>(inputs.cols()) != input_names.size()) {
+        throw std::invalid_argument("predict: expected " + std::to_string(input_names.size()) +
+                                    " inputs, got " + std::to_string(inputs.cols()));
+    }
+    Prediction prediction;
+    prediction.outputs = Eigen::MatrixXd::Zero(inputs.rows(), static_cast<Eigen::Index>(output_names.size()));
+    std::vector<double> row(input_names.size());
+    for (const auto& group : groups) {
+        std::vector<SetId> chosen(static_cast<std::size_t>(inputs.rows()));
+        for (Eigen::Index i = 0; i < inputs.rows(); ++i) {
+            for (std::size_t c = 0; c < row.size(); ++c) row[c] = inputs(i, static_cast<Eigen::Index>(c));
+            const SetId id = group.classifier.predict(row.data(), row.size());
+            chosen[i] = id;
+            const Skill& skill = group.skill(id);
+            for (std::size_t t = 0; t < group.outputs.size(); ++t) {
+                prediction.outputs(i, static_cast<Eigen::Index>(group.outputs[t])) =
+                    skill.models[t].form.evaluate(row.data());
+            }
+        }
+        prediction.skills.push_back(std::move(chosen));
+    }
+    return prediction;
+}
+
+}  // namespace cocotte
