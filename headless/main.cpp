@@ -1,0 +1,44 @@
+// `cocotte`: learn, predict and evaluate from the command line.
+#include <cocotte/io.hpp>
+#include <iostream>
+#include <map>
+
+#include "commands.hpp"
+
+int main(int argc, char** argv) {
+    using namespace cocotte::cli;
+    CLI::App app{"cocotte: discover skills (COCOTTE, ICDL-EPIROB 2016) in experiment data"};
+    app.require_subcommand(1);
+    std::map<CLI::App*, Command> commands;
+    const auto add = [&](Command (*factory)(CLI::App&), const char* name,
+                         const char* description) {
+        CLI::App* sub = app.add_subcommand(name, description);
+        commands[sub] = factory(*sub);
+    };
+    add(add_learn_command, "learn", "learn skills from a CSV and a structure file");
+    add(add_predict_command, "predict", "predict the outputs of new inputs with a model");
+    add(add_evaluate_command, "evaluate", "measure a model's complexity and error on a test file");
+    try {
+        app.parse(argc, argv);
+    } catch (const CLI::CallForHelp& help) {
+        return app.exit(help);
+    } catch (const CLI::CallForAllHelp& help) {
+        return app.exit(help);
+    } catch (const CLI::ParseError& error) {
+        app.exit(error);
+        return kExitUsage;
+    }
+    for (auto& [sub, command] : commands) {
+        if (!sub->parsed()) continue;
+        try {
+            return command();
+        } catch (const cocotte::InputError& error) {
+            std::cerr << "cocotte " << sub->get_name() << ": error: " << error.what() << "\n";
+            return kExitFailure;
+        } catch (const std::exception& error) {
+            std::cerr << "cocotte " << sub->get_name() << ": error: " << error.what() << "\n";
+            return kExitFailure;
+        }
+    }
+    return kExitUsage;
+}

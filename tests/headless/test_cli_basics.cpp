@@ -1,0 +1,72 @@
+// The command line: help, usage errors, learn -> predict -> evaluate on the step example.
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include "cli_runner.hpp"
+
+namespace cocotte::testing {
+namespace {
+
+const std::string kStepData = asset("examples/step/data.csv");
+const std::string kStepStructure = asset("examples/step/structure.txt");
+
+TEST(CliBasics, HelpOnEveryCommandExitsZero) {
+    ScratchDir scratch("help");
+    for (const std::string command : {"", "learn ", "predict ", "evaluate "}) {
+        const auto result = run_cli(command + "--help", scratch);
+        EXPECT_EQ(result.exit_code, 0) << command;
+        EXPECT_NE(result.out.find("--"), std::string::npos) << command;
+    }
+}
+
+TEST(CliBasics, BadUsageExitsTwo) {
+    ScratchDir scratch("usage");
+    EXPECT_EQ(run_cli("", scratch).exit_code, 2);
+    EXPECT_EQ(run_cli("frobnicate", scratch).exit_code, 2);
+    EXPECT_EQ(run_cli("learn --data x.csv", scratch).exit_code, 2);  // missing options
+    EXPECT_EQ(run_cli("learn --bogus", scratch).exit_code, 2);
+}
+
+TEST(CliBasics, LearnPredictEvaluateOnTheStepFunction) {
+    ScratchDir scratch("step");
+    const std::string model = scratch / "model.json";
+    auto learned = run_cli("learn --data " + quote(kStepData) + " --structure " +
+                               quote(kStepStructure) + " -o " + quote(model) + " --stats",
+                           scratch);
+    ASSERT_EQ(learned.exit_code, 0) << learned.err;
+    EXPECT_NE(learned.out.find("2 skills"), std::string::npos) << learned.out;
+    EXPECT_NE(learned.out.find("lp_solves="), std::string::npos) << learned.out;
+
+    const std::string predicted = scratch / "predicted.csv";
+    auto prediction = run_cli("predict --model " + quote(model) + " --data " + quote(kStepData) +
+                                  " -o " + quote(predicted),
+                              scratch);
+    ASSERT_EQ(prediction.exit_code, 0) << prediction.err;
+    const std::string csv = read_text(predicted);
+    EXPECT_EQ(csv.substr(0, csv.find('\n')), "x, y, model_y");
+
+    auto evaluated = run_cli("evaluate --json --model " + quote(model) + " --data " +
+                                 quote(kStepData) + " --structure " + quote(kStepStructure),
+                             scratch);
+    ASSERT_EQ(evaluated.exit_code, 0) << evaluated.err;
+    const auto document = nlohmann::json::parse(evaluated.out);
+    const auto& group = document.at("groups").at(0);
+    EXPECT_EQ(group.at("outputs"), nlohmann::json({"y"}));
+    EXPECT_EQ(group.at("models"), 2);
+    const auto& dimension = group.at("dimensions").at(0);
+    EXPECT_EQ(dimension.at("name"), "y");
+    EXPECT_EQ(dimension.at("total_complexity"), 2);
+    EXPECT_EQ(dimension.at("errors"), 0);
+    EXPECT_EQ(dimension.at("points"), 40);
+    EXPECT_EQ(dimension.at("error_rate"), 0.0);
+    // Key order is part of the documented format.
+    EXPECT_EQ(evaluated.out.rfind("{\"groups\":[{\"outputs\":[\"y\"],\"models\":2,\"dimensions\":"
+                                  "[{\"name\":\"y\",\"total_complexity\":2,",
+                                  0),
+              0u)
+        << evaluated.out;
+}
+
+}  // namespace
+}  // namespace cocotte::testing
