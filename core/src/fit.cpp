@@ -3,6 +3,8 @@
 
 #include <glpk.h>
 
+#include <Eigen/QR>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -16,8 +18,15 @@ namespace {
 constexpr double kRejectMargin = 1e-6;
 constexpr int kIterationLimit = 200000;
 constexpr int kSimplexTimeLimitMs = 20000;
-constexpr int kExactTimeLimitMs = 120000;
+// Exact arithmetic took 8-40 s on a 600-row LP here: a last resort with a short leash.
+constexpr int kExactTimeLimitMs = 10000;
 constexpr double kKktRelativeLimit = 1e-6;
+// Basis columns whose part independent of the others is below this share of the largest are
+// left out of the LP. Such a column (near-collinear inputs, e.g. joints that move together, or
+// values rounded to 6 digits) could only matter through coefficients 1e7 times the others,
+// i.e. by fitting rounding noise, and it makes the simplex report nonsense such as
+// "unbounded" for an LP whose objective is bounded by 0.
+constexpr double kIndependenceThreshold = 1e-7;
 
 struct GlpProblemDeleter {
     void operator()(glp_prob* problem) const { glp_delete_prob(problem); }
@@ -59,19 +68,39 @@ public:
     }
 
     Solution solve() override {
-        std::string failure = run_simplex(GLP_DUALP, false);
-        if (!failure.empty()) {
-            const std::string retry = run_simplex(GLP_PRIMAL, true);
-            if (!retry.empty()) {
-                const std::string exact = run_exact();
-                if (!exact.empty()) {
-                    Solution solution;
-                    solution.failure = "dual simplex: " + failure + "; primal simplex: " + retry +
-                                       "; exact: " + exact;
-                    return solution;
-                }
-            }
+        // Each attempt starts where the previous one gave up; the first that passes the KKT
+        // check wins. GLPK's own scaling is only a retry: as a first choice it returned
+        // "optimal" answers that violated constraints.
+        struct Attempt {
+            const char* name;
+            int method;
+            bool fresh_basis;
+            bool scaled;
+        };
+        static constexpr Attempt kAttempts[] = {
+            {"dual simplex", GLP_DUALP, false, false},
+            {"dual simplex from a fresh basis", GLP_DUALP, true, false},
+            {"primal simplex from a fresh basis", GLP_PRIMAL, true, false},
+            {"dual simplex on GLPK-scaled rows", GLP_DUALP, true, true},
+        };
+        std::string failures;
+        for (const Attempt& attempt : kAttempts) {
+            const std::string failure =
+                run_simplex(attempt.method, attempt.fresh_basis, attempt.scaled);
+            if (failure.empty()) return optimal_solution();
+            failures += std::string(failures.empty() ? "" : "; ") + attempt.name + ": " + failure;
         }
+        const std::string exact = run_exact();
+        if (exact.empty()) return optimal_solution();
+        Solution solution;
+        solution.failure = failures + "; exact arithmetic: " + exact;
+        return solution;
+    }
+
+private:
+    int error_column() const { return coefficients_ + 1; }
+
+    Solution optimal_solution() const {
         Solution solution;
         solution.optimal = true;
         solution.objective = glp_get_obj_val(problem_.get());
@@ -82,11 +111,13 @@ public:
         return solution;
     }
 
-private:
-    int error_column() const { return coefficients_ + 1; }
-
     // Empty on success, else why the answer cannot be trusted.
-    std::string run_simplex(int method, bool fresh_basis) {
+    std::string run_simplex(int method, bool fresh_basis, bool scaled) {
+        if (scaled) {
+            glp_scale_prob(problem_.get(), GLP_SF_GM | GLP_SF_EQ);
+        } else {
+            glp_unscale_prob(problem_.get());
+        }
         if (fresh_basis) glp_std_basis(problem_.get());
         glp_smcp parameters;
         glp_init_smcp(&parameters);
@@ -98,8 +129,19 @@ private:
         const int code = glp_simplex(problem_.get(), &parameters);
         if (code != 0) return "glp_simplex returned code " + std::to_string(code);
         const int status = glp_get_status(problem_.get());
-        if (status != GLP_OPT) return "status " + std::to_string(status) + " (not optimal)";
+        if (status != GLP_OPT) return "status " + status_name(status);
         return check_kkt(GLP_SOL);
+    }
+
+    static std::string status_name(int status) {
+        switch (status) {
+            case GLP_UNDEF: return "undefined";
+            case GLP_FEAS: return "feasible, not optimal";
+            case GLP_INFEAS: return "infeasible basis";
+            case GLP_NOFEAS: return "no feasible solution";
+            case GLP_UNBND: return "unbounded (numerical trouble: s >= 0 bounds it)";
+            default: return std::to_string(status);
+        }
     }
 
     std::string run_exact() {
@@ -179,6 +221,21 @@ std::vector<std::size_t> initial_active(const std::vector<PointIndex>& points,
     return active;
 }
 
+// The columns of `basis` that are numerically independent (pivoted QR), in increasing order.
+std::vector<Eigen::Index> independent_columns(const Eigen::MatrixXd& basis) {
+    std::vector<Eigen::Index> columns;
+    if (basis.cols() <= 1) {
+        for (Eigen::Index j = 0; j < basis.cols(); ++j) columns.push_back(j);
+        return columns;
+    }
+    Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(basis);
+    qr.setThreshold(kIndependenceThreshold);
+    const Eigen::Index rank = qr.rank();
+    for (Eigen::Index k = 0; k < rank; ++k) columns.push_back(qr.colsPermutation().indices()[k]);
+    std::sort(columns.begin(), columns.end());
+    return columns;
+}
+
 }  // namespace
 
 std::shared_ptr<LpBackend> make_glpk_backend() { return std::make_shared<GlpkBackend>(); }
@@ -210,23 +267,27 @@ FitResult fit_family(const Dataset& data, std::size_t output, const std::vector<
         targets[i] = (data.outputs(points[i], output) - offset) / scale;
         weights[i] = data.precisions(points[i], output) / scale;
     }
-    const Eigen::MatrixXd basis = basis_matrix(form, data.inputs, points);
+    const Eigen::MatrixXd full_basis = basis_matrix(form, data.inputs, points);
+    const std::vector<Eigen::Index> columns = independent_columns(full_basis);
+    const Eigen::MatrixXd basis = full_basis(Eigen::all, columns);
+    const std::size_t lp_columns = columns.size();
 
-    auto problem = context.backend->create(m);
+    auto problem = context.backend->create(lp_columns);
     std::vector<char> in_active(n, 0);
     std::vector<std::size_t> pending;
     if (context.reference) {
         pending.resize(n);
         std::iota(pending.begin(), pending.end(), 0);
     } else {
-        pending = initial_active(points, seed, m);
+        pending = initial_active(points, seed, lp_columns);
     }
     std::vector<std::size_t> active;
     Eigen::VectorXd errors(n);
-    const std::size_t batch = std::max<std::size_t>(m + 1, 8);
+    const std::size_t batch = std::max<std::size_t>(lp_columns + 1, 8);
 
     while (true) {
-        Eigen::MatrixXd rows(static_cast<Eigen::Index>(pending.size()), static_cast<Eigen::Index>(m));
+        Eigen::MatrixXd rows(static_cast<Eigen::Index>(pending.size()),
+                             static_cast<Eigen::Index>(lp_columns));
         Eigen::VectorXd row_targets(pending.size()), row_weights(pending.size());
         for (std::size_t k = 0; k < pending.size(); ++k) {
             rows.row(k) = basis.row(pending[k]);
@@ -267,8 +328,10 @@ FitResult fit_family(const Dataset& data, std::size_t output, const std::vector<
             result.status = explains ? FitResult::Status::explains : FitResult::Status::cannot_explain;
             result.max_error = worst;
             if (explains) {
-                form.coefficients.resize(m);
-                for (std::size_t k = 0; k < m; ++k) form.coefficients[k] = solution.coefficients[k] * scale;
+                form.coefficients.assign(m, 0.0);
+                for (std::size_t k = 0; k < lp_columns; ++k) {
+                    form.coefficients[columns[k]] = solution.coefficients[k] * scale;
+                }
                 form.coefficients[0] += offset;  // the first tuple is the constant term
                 result.form = std::move(form);
             }
