@@ -18,8 +18,8 @@ struct LearnArguments {
     long long points = 0;  // 0: all
     unsigned long long seed = 1;
     long long trees = 100;
-    std::string metric = "euclidean";
-    bool distance_outputs = false;
+    std::string metric = to_string(DistanceOptions{}.metric);
+    bool distance_outputs = DistanceOptions{}.use_outputs;
     bool reference_fit = false;
     bool no_artifact_filter = false;
     std::string output;
@@ -103,8 +103,8 @@ Command add_learn_command(CLI::App& app) {
     app.add_option("--trees", arguments->trees, "trees in the random forest")->capture_default_str();
     app.add_option("--metric", arguments->metric, "set distance: euclidean or manhattan")
         ->capture_default_str();
-    app.add_flag("--distance-outputs", arguments->distance_outputs,
-                 "count the group's outputs in the distance too");
+    app.add_flag("--distance-outputs,!--inputs-only-distance", arguments->distance_outputs,
+                 "count the group's outputs in the set distance (default) or only the inputs");
     app.add_flag("--reference-fit", arguments->reference_fit,
                  "solve every LP on all points (slow baseline)");
     app.add_flag("--no-artifact-filter", arguments->no_artifact_filter,

@@ -13,7 +13,7 @@
 namespace cocotte {
 
 struct LearnOptions {
-    DistanceOptions distance;  // default: Euclidean over inputs only (measured, see README)
+    DistanceOptions distance;
     std::uint64_t seed = 1;
     int trees = 100;
     bool reference_fit = false;    // every LP on all points, from scratch (the baseline)

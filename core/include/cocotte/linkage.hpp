@@ -16,9 +16,11 @@ using SetId = std::uint32_t;
 
 enum class Metric { euclidean, manhattan };
 
+// The default, L1 over the inputs and the group's outputs (the authors' choice), gave the
+// paper's four models on arm-2016 where the other settings left artifacts (README, "Distance").
 struct DistanceOptions {
-    Metric metric = Metric::euclidean;
-    bool use_outputs = false;  // also count the group's output values
+    Metric metric = Metric::manhattan;
+    bool use_outputs = true;  // also count the group's output values
 };
 
 std::string to_string(Metric metric);
