@@ -3,7 +3,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
@@ -280,11 +279,7 @@ void save_model(const Model& model, const std::filesystem::path& path) {
 }
 
 Model load_model(const std::filesystem::path& path) {
-    std::ifstream in(path, std::ios::binary);
-    if (!in) throw InputError(path.string(), 0, "", "cannot open file");
-    std::ostringstream buffer;
-    buffer << in.rdbuf();
-    return model_from_json(buffer.str(), path.string());
+    return model_from_json(read_text_file(path), path.string());
 }
 
 }  // namespace cocotte

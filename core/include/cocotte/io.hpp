@@ -72,6 +72,9 @@ Eigen::MatrixXd select_columns(const CsvTable& table, const std::vector<std::str
 Dataset read_dataset(const std::filesystem::path& csv, const std::filesystem::path& structure,
                      std::optional<std::size_t> max_rows = std::nullopt);
 
+// The whole file; throws InputError naming it when it cannot be read or exceeds 2 GiB.
+std::string read_text_file(const std::filesystem::path& path);
+
 // Writes `text` to `path` through a temporary file and a rename, so a failed write never
 // leaves a partial file or destroys the previous one.
 void write_file_atomically(const std::filesystem::path& path, const std::string& text);
