@@ -2,6 +2,7 @@
 #include <cocotte/classifier.hpp>
 
 #include <algorithm>
+#include <cmath>
 #include <mutex>
 #include <stdexcept>
 
@@ -19,7 +20,8 @@ namespace {
 cv::Mat to_float_rows(const Eigen::MatrixXd& inputs) {
     cv::Mat samples(static_cast<int>(inputs.rows()), static_cast<int>(inputs.cols()), CV_32F);
     for (int i = 0; i < samples.rows; ++i) {
-        for (int j = 0; j < samples.cols; ++j) samples.at<float>(i, j) = static_cast<float>(inputs(i, j));
+        for (int j = 0; j < samples.cols; ++j)
+            samples.at<float>(i, j) = static_cast<float>(inputs(i, j));
     }
     return samples;
 }
@@ -43,8 +45,8 @@ Classifier Classifier::train(const Eigen::MatrixXd& inputs, const std::vector<Se
 
     cv::Mat responses(static_cast<int>(labels.size()), 1, CV_32S);
     for (std::size_t i = 0; i < labels.size(); ++i) {
-        const auto position = std::lower_bound(classifier.classes_.begin(),
-                                               classifier.classes_.end(), labels[i]);
+        const auto position =
+            std::lower_bound(classifier.classes_.begin(), classifier.classes_.end(), labels[i]);
         responses.at<int>(static_cast<int>(i)) =
             static_cast<int>(position - classifier.classes_.begin());
     }
@@ -60,7 +62,8 @@ Classifier Classifier::train(const Eigen::MatrixXd& inputs, const std::vector<Se
     auto data = cv::ml::TrainData::create(to_float_rows(inputs), cv::ml::ROW_SAMPLE, responses);
     // OpenCV's generator is per thread; seeding it here makes the forest the same on any thread.
     cv::theRNG().state = options.seed == 0 ? 0x9e3779b97f4a7c15ULL : options.seed;
-    if (!trees->train(data)) throw std::runtime_error("classifier: the random forest did not train");
+    if (!trees->train(data))
+        throw std::runtime_error("classifier: the random forest did not train");
     classifier.forest_ = std::make_shared<const Forest>(Forest{trees});
     return classifier;
 }
@@ -69,10 +72,14 @@ SetId Classifier::predict(const double* inputs, std::size_t count) const {
     if (classes_.empty()) throw std::logic_error("classifier: not trained");
     if (!forest_) return classes_.front();
     cv::Mat sample(1, static_cast<int>(count), CV_32F);
-    for (std::size_t j = 0; j < count; ++j) sample.at<float>(0, static_cast<int>(j)) = static_cast<float>(inputs[j]);
+    for (std::size_t j = 0; j < count; ++j)
+        sample.at<float>(0, static_cast<int>(j)) = static_cast<float>(inputs[j]);
     const float label = forest_->trees->predict(sample);
-    const auto index = static_cast<std::size_t>(std::lround(label));
-    return classes_.at(std::min(index, classes_.size() - 1));
+    const long index = std::lround(label);
+    if (index < 0 || static_cast<std::size_t>(index) >= classes_.size()) {
+        throw std::logic_error("classifier: the forest predicted an unknown class");
+    }
+    return classes_[static_cast<std::size_t>(index)];
 }
 
 std::vector<SetId> Classifier::predict(const Eigen::MatrixXd& inputs) const {
@@ -92,8 +99,8 @@ int Classifier::trees() const {
 
 std::string Classifier::serialized_forest() const {
     if (!forest_) return {};
-    cv::FileStorage storage(".json", cv::FileStorage::WRITE | cv::FileStorage::MEMORY |
-                                         cv::FileStorage::FORMAT_JSON);
+    cv::FileStorage storage(
+        ".json", cv::FileStorage::WRITE | cv::FileStorage::MEMORY | cv::FileStorage::FORMAT_JSON);
     forest_->trees->write(storage);
     return storage.releaseAndGetString();
 }
@@ -110,16 +117,28 @@ Classifier Classifier::restore(std::vector<SetId> classes, const std::string& fo
         return classifier;
     }
     try {
-        cv::FileStorage storage(forest, cv::FileStorage::READ | cv::FileStorage::MEMORY |
-                                            cv::FileStorage::FORMAT_JSON);
+        cv::FileStorage storage(
+            forest, cv::FileStorage::READ | cv::FileStorage::MEMORY | cv::FileStorage::FORMAT_JSON);
         auto trees = cv::ml::RTrees::create();
         trees->read(storage.root());
         if (!trees->isTrained() || trees->getRoots().empty()) {
             throw std::invalid_argument("classifier: the forest is empty or damaged");
         }
+        // Every node must name one of the given classes (labels are class positions).
+        const double class_count = static_cast<double>(classifier.classes_.size());
+        for (const auto& node : trees->getNodes()) {
+            if (!(node.value >= 0.0 && node.value < class_count) ||
+                node.value != std::floor(node.value)) {
+                throw std::invalid_argument("classifier: the forest predicts a class label (" +
+                                            std::to_string(node.value) + ") outside the " +
+                                            std::to_string(classifier.classes_.size()) +
+                                            " classes of the model");
+            }
+        }
         classifier.forest_ = std::make_shared<const Forest>(Forest{trees});
     } catch (const cv::Exception& error) {
-        throw std::invalid_argument(std::string("classifier: cannot read the forest: ") + error.what());
+        throw std::invalid_argument(std::string("classifier: cannot read the forest: ") +
+                                    error.what());
     }
     return classifier;
 }

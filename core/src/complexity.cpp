@@ -32,8 +32,8 @@ bool explains_points(const Form& form, const Dataset& data, std::size_t output,
     std::vector<double> row(data.input_count());
     for (PointIndex p : points) {
         for (std::size_t c = 0; c < row.size(); ++c) row[c] = data.inputs(p, c);
-        const double error =
-            std::abs(form.evaluate(row.data()) - data.outputs(p, output)) / data.precisions(p, output);
+        const double error = std::abs(form.evaluate(row.data()) - data.outputs(p, output)) /
+                             data.precisions(p, output);
         if (error > 1.0 + kExplainTolerance) return false;
         max_error = std::max(max_error, error);
     }
@@ -95,12 +95,17 @@ int degree_for_level(const std::vector<int>& dims, int level) {
 
 // The search on one output dimension of the union.
 class DimensionSearch {
-public:
+  public:
     DimensionSearch(const Dataset& data, std::size_t output, const std::vector<PointIndex>& points,
                     const std::vector<PointIndex>& seed, std::vector<std::vector<int>> candidates,
                     const FitContext& context, UnionOutcome& outcome)
-        : data_(data), output_(output), points_(points), seed_(seed),
-          candidates_(std::move(candidates)), context_(context), outcome_(outcome) {}
+        : data_(data),
+          output_(output),
+          points_(points),
+          seed_(seed),
+          candidates_(std::move(candidates)),
+          context_(context),
+          outcome_(outcome) {}
 
     // Does some candidate family within `level` explain the union?
     bool feasible(int level) {
@@ -112,30 +117,43 @@ public:
         return false;
     }
 
-    // Among the families of complexity exactly `level` that explain the union: fewest
-    // dimensions, then the least max error (optimum fits), then the first dimension set.
+    // Among the families within `level` that explain the union: the least complexity (it can
+    // be below the search's lower bound when a part's own complexity was not minimal), then the
+    // fewest dimensions, then the least max error (optimum fits), then the first dimension set.
     std::optional<DimensionModel> choose(int level) {
+        struct Option {
+            int complexity;
+            std::size_t index;  // into candidates_, which are sorted by size then dims
+        };
+        std::vector<Option> options;
+        for (std::size_t i = 0; i < candidates_.size(); ++i) {
+            const int degree = degree_for_level(candidates_[i], level);
+            if (degree >= 0) options.push_back({Family{degree, candidates_[i]}.complexity(), i});
+        }
+        std::stable_sort(options.begin(), options.end(), [&](const Option& x, const Option& y) {
+            if (x.complexity != y.complexity) return x.complexity < y.complexity;
+            return candidates_[x.index].size() < candidates_[y.index].size();
+        });
         std::optional<DimensionModel> best;
-        std::size_t best_size = 0;
-        for (const auto& dims : candidates_) {
-            if (best && dims.size() > best_size) break;
-            const int degree = degree_for_level(dims, level);
-            if (degree < 0) continue;
-            const Family family{degree, dims};
-            if (family.complexity() != level) continue;
-            const FitResult fit = run(family, FitGoal::optimum);
+        std::pair<int, std::size_t> best_key;
+        for (const Option& option : options) {
+            const auto& dims = candidates_[option.index];
+            const std::pair<int, std::size_t> key{option.complexity, dims.size()};
+            if (best && key != best_key) break;
+            const FitResult fit =
+                run(Family{degree_for_level(dims, level), dims}, FitGoal::optimum);
             if (fit.status != FitResult::Status::explains) continue;
             // Errors within 1e-9 of each other count as equal, so that solver rounding
             // never decides between two families.
             if (!best || fit.max_error < best->max_error - 1e-9) {
-                best = DimensionModel{fit.form, level, fit.max_error, fit.active};
-                best_size = dims.size();
+                best = DimensionModel{fit.form, option.complexity, fit.max_error, fit.active};
+                best_key = key;
             }
         }
         return best;
     }
 
-private:
+  private:
     bool decide(const std::vector<int>& dims, int degree) {
         auto& known = known_[dims];
         // Monotone in the degree for a fixed dimension set.
@@ -143,9 +161,8 @@ private:
         if (degree <= known.most_failing) return false;
         const FitResult fit = run(Family{degree, dims}, FitGoal::decide);
         if (fit.status == FitResult::Status::explains) {
-            known.least_explaining = known.least_explaining < 0
-                                         ? degree
-                                         : std::min(known.least_explaining, degree);
+            known.least_explaining =
+                known.least_explaining < 0 ? degree : std::min(known.least_explaining, degree);
             return true;
         }
         known.most_failing = std::max(known.most_failing, degree);
@@ -198,9 +215,12 @@ UnionOutcome search_union(const Dataset& data, const OutputGroup& group, const S
     UnionOutcome outcome;
     const std::size_t dims = group.outputs.size();
     outcome.models.resize(dims);
-    outcome.complexities.assign(dims, 0);
+    outcome.complexities.assign(dims, kNotSearched);
     outcome.budgets.assign(dims, 0);
     std::vector<PendingDimension> pending;
+    for (std::size_t t = 0; t < dims; ++t) {
+        outcome.budgets[t] = (*a.models)[t].complexity + (*b.models)[t].complexity;
+    }
 
     // First pass, cheap to expensive: a part's own function may explain the whole union; else
     // the union must be explainable within the budget at all, or the merge is refused at once.
@@ -208,9 +228,8 @@ UnionOutcome search_union(const Dataset& data, const OutputGroup& group, const S
         const std::size_t output = group.outputs[t];
         const DimensionModel& ma = (*a.models)[t];
         const DimensionModel& mb = (*b.models)[t];
-        const int budget = ma.complexity + mb.complexity;
+        const int budget = outcome.budgets[t];
         const int low = std::max(ma.complexity, mb.complexity);
-        outcome.budgets[t] = budget;
 
         // The simpler part first; on equal complexity, A.
         const bool a_first = ma.complexity <= mb.complexity;
@@ -242,6 +261,7 @@ UnionOutcome search_union(const Dataset& data, const OutputGroup& group, const S
         if (part_model) {
             high = part_model->complexity;
         } else if (!search->feasible(budget)) {
+            outcome.complexities[t] = 0;
             return outcome;  // refused: some dimension cannot stay within its budget
         }
         pending.push_back(PendingDimension{t, low, high, std::move(search)});
@@ -264,7 +284,7 @@ UnionOutcome search_union(const Dataset& data, const OutputGroup& group, const S
             outcome.complexities[dimension.index] = 0;
             return outcome;
         }
-        outcome.complexities[dimension.index] = high;
+        outcome.complexities[dimension.index] = chosen->complexity;
         outcome.models[dimension.index] = std::move(*chosen);
     }
     outcome.mergeable = true;

@@ -34,7 +34,7 @@ struct GlpProblemDeleter {
 using GlpProblem = std::unique_ptr<glp_prob, GlpProblemDeleter>;
 
 class GlpkChebyshevProblem final : public ChebyshevProblem {
-public:
+  public:
     explicit GlpkChebyshevProblem(std::size_t coefficient_count)
         : problem_(glp_create_prob()), coefficients_(static_cast<int>(coefficient_count)) {
         glp_set_obj_dir(problem_.get(), GLP_MIN);
@@ -97,7 +97,7 @@ public:
         return solution;
     }
 
-private:
+  private:
     int error_column() const { return coefficients_ + 1; }
 
     Solution optimal_solution() const {
@@ -135,12 +135,18 @@ private:
 
     static std::string status_name(int status) {
         switch (status) {
-            case GLP_UNDEF: return "undefined";
-            case GLP_FEAS: return "feasible, not optimal";
-            case GLP_INFEAS: return "infeasible basis";
-            case GLP_NOFEAS: return "no feasible solution";
-            case GLP_UNBND: return "unbounded (numerical trouble: s >= 0 bounds it)";
-            default: return std::to_string(status);
+            case GLP_UNDEF:
+                return "undefined";
+            case GLP_FEAS:
+                return "feasible, not optimal";
+            case GLP_INFEAS:
+                return "infeasible basis";
+            case GLP_NOFEAS:
+                return "no feasible solution";
+            case GLP_UNBND:
+                return "unbounded (numerical trouble: s >= 0 bounds it)";
+            default:
+                return std::to_string(status);
         }
     }
 
@@ -163,8 +169,8 @@ private:
             glp_check_kkt(problem_.get(), solution, condition, &absolute, &absolute_index,
                           &relative, &relative_index);
             if (relative > kKktRelativeLimit) {
-                return std::string(condition == GLP_KKT_PE ? "primal" : "dual") +
-                       " KKT error " + std::to_string(relative);
+                return std::string(condition == GLP_KKT_PE ? "primal" : "dual") + " KKT error " +
+                       std::to_string(relative);
             }
         }
         return {};
@@ -175,7 +181,7 @@ private:
 };
 
 class GlpkBackend final : public LpBackend {
-public:
+  public:
     GlpkBackend() { glp_term_out(GLP_OFF); }
     std::unique_ptr<ChebyshevProblem> create(std::size_t coefficient_count) override {
         return std::make_unique<GlpkChebyshevProblem>(coefficient_count);
@@ -209,7 +215,8 @@ std::vector<std::size_t> initial_active(const std::vector<PointIndex>& points,
     std::vector<std::size_t> active;
     for (PointIndex p : seed) {
         auto it = std::lower_bound(points.begin(), points.end(), p);
-        if (it != points.end() && *it == p) active.push_back(static_cast<std::size_t>(it - points.begin()));
+        if (it != points.end() && *it == p)
+            active.push_back(static_cast<std::size_t>(it - points.begin()));
     }
     const std::size_t n = points.size();
     const std::size_t spread = std::min(n, m + 1);
@@ -236,9 +243,31 @@ std::vector<Eigen::Index> independent_columns(const Eigen::MatrixXd& basis) {
     return columns;
 }
 
+// The points within rounding of the worst error (the LP's own rows first, then by error), at
+// most `limit` of them, in point order.
+std::vector<PointIndex> binding_points(const std::vector<PointIndex>& points,
+                                       const Eigen::VectorXd& errors, double worst,
+                                       const std::vector<char>& in_lp, std::size_t limit) {
+    std::vector<std::size_t> binding;
+    for (std::size_t i = 0; i < points.size(); ++i) {
+        if (errors[i] >= worst - 1e-7) binding.push_back(i);
+    }
+    std::stable_sort(binding.begin(), binding.end(), [&](std::size_t a, std::size_t b) {
+        if (in_lp[a] != in_lp[b]) return in_lp[a] > in_lp[b];
+        return errors[a] > errors[b];
+    });
+    if (binding.size() > limit) binding.resize(limit);
+    std::vector<PointIndex> out;
+    for (std::size_t i : binding) out.push_back(points[i]);
+    std::sort(out.begin(), out.end());
+    return out;
+}
+
 }  // namespace
 
-std::shared_ptr<LpBackend> make_glpk_backend() { return std::make_shared<GlpkBackend>(); }
+std::shared_ptr<LpBackend> make_glpk_backend() {
+    return std::make_shared<GlpkBackend>();
+}
 
 FitResult fit_family(const Dataset& data, std::size_t output, const std::vector<PointIndex>& points,
                      const Family& family, const std::vector<PointIndex>& seed, FitGoal goal,
@@ -313,7 +342,8 @@ FitResult fit_family(const Dataset& data, std::size_t output, const std::vector<
             std::sort(result.active.begin(), result.active.end());
             return result;
         }
-        errors = ((basis * solution.coefficients - targets).array().abs() / weights.array()).matrix();
+        errors =
+            ((basis * solution.coefficients - targets).array().abs() / weights.array()).matrix();
         const double worst = errors.maxCoeff();
         const bool explains = worst <= 1.0 + kExplainTolerance;
         const double threshold =
@@ -325,7 +355,8 @@ FitResult fit_family(const Dataset& data, std::size_t output, const std::vector<
             }
         }
         if (pending.empty()) {
-            result.status = explains ? FitResult::Status::explains : FitResult::Status::cannot_explain;
+            result.status =
+                explains ? FitResult::Status::explains : FitResult::Status::cannot_explain;
             result.max_error = worst;
             if (explains) {
                 form.coefficients.assign(m, 0.0);
@@ -335,11 +366,7 @@ FitResult fit_family(const Dataset& data, std::size_t output, const std::vector<
                 form.coefficients[0] += offset;  // the first tuple is the constant term
                 result.form = std::move(form);
             }
-            // The binding points: those within rounding of the worst error.
-            for (std::size_t k : active) {
-                if (errors[k] >= worst - 1e-7) result.active.push_back(points[k]);
-            }
-            std::sort(result.active.begin(), result.active.end());
+            result.active = binding_points(points, errors, worst, in_active, lp_columns + 1);
             return result;
         }
         // The most violated points first; ties by position keep the run deterministic.

@@ -200,8 +200,8 @@ Monomials expand(const Form& form) {
         Monomials term;
         term[std::vector<int>(d, 0)] = form.coefficients[k];
         for (std::size_t t = 0; t < d; ++t) {
-            const auto factor = chebyshev_in_raw_variable(form.exponents[k][t], form.center[t],
-                                                          form.half_range[t]);
+            const auto factor =
+                chebyshev_in_raw_variable(form.exponents[k][t], form.center[t], form.half_range[t]);
             Monomials next;
             for (const auto& [exps, coef] : term) {
                 for (std::size_t p = 0; p < factor.size(); ++p) {
@@ -230,19 +230,21 @@ std::string format_coefficient(double value) {
 std::string Form::formula(const std::vector<std::string>& input_names,
                           double relative_cutoff) const {
     const Monomials monomials = expand(*this);
-    // Lowest degree first, then by the order of the family's dimensions.
+    // Lowest degree first; within a degree, higher powers of the family's first dimensions
+    // first (x^2, x*y, y^2), the order in which people write polynomials.
     std::vector<std::pair<std::vector<int>, double>> ordered(monomials.begin(), monomials.end());
     std::stable_sort(ordered.begin(), ordered.end(), [](const auto& a, const auto& b) {
         int da = 0, db = 0;
         for (int e : a.first) da += e;
         for (int e : b.first) db += e;
-        return da < db;
+        if (da != db) return da < db;
+        return a.first > b.first;
     });
     double largest = 0.0;
     for (const auto& [exps, coef] : ordered) largest = std::max(largest, std::abs(coef));
     std::string text;
     for (const auto& [exps, coef] : ordered) {
-        if (std::abs(coef) <= relative_cutoff * largest && !text.empty()) continue;
+        if (std::abs(coef) <= relative_cutoff * largest) continue;
         std::string monomial;
         for (std::size_t t = 0; t < exps.size(); ++t) {
             if (exps[t] == 0) continue;

@@ -29,10 +29,14 @@ struct SetView {
 std::vector<DimensionModel> singleton_models(const Dataset& data, const OutputGroup& group,
                                              PointIndex p);
 
+inline constexpr int kNotSearched = -1;
+
 struct UnionOutcome {
     bool mergeable = false;
     std::vector<DimensionModel> models;  // the union's, when mergeable
-    // Per group dimension: the least complexity found (0 when not within budget) and budget.
+    // Per group dimension: the budget, and the least complexity found: 0 when no family
+    // within the budget explains the union, kNotSearched when an earlier dimension had already
+    // refused the merge.
     std::vector<int> complexities;
     std::vector<int> budgets;
     std::size_t failed_fits = 0;  // fits the solver could not decide (counted as "cannot")

@@ -26,9 +26,11 @@ struct MergeAttempt {
     // Per output dimension of the group.
     std::vector<int> complexity_a;
     std::vector<int> complexity_b;
-    std::vector<int> complexity_union;  // 0 where no family within the budget explains it
-    std::vector<Family> families;       // the union's, when accepted
-    std::size_t failed_fits = 0;        // fits the solver could not decide
+    // 0 where no family within the budget explains the union, -1 where the search stopped
+    // before this dimension because an earlier one refused.
+    std::vector<int> complexity_union;
+    std::vector<Family> families;  // the union's, when accepted
+    std::size_t failed_fits = 0;   // fits the solver could not decide
 };
 
 struct ArtifactAttempt {
@@ -47,7 +49,7 @@ struct ClassifierTrained {
 };
 
 class LearnObserver {
-public:
+  public:
     virtual ~LearnObserver() = default;
     virtual void merge_tried(const MergeCandidate&) {}
     virtual void merge_accepted(const MergeAttempt&) {}
