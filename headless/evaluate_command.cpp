@@ -9,6 +9,7 @@
 #include <memory>
 #include <nlohmann/json.hpp>
 
+#include "arguments.hpp"
 #include "commands.hpp"
 
 namespace cocotte::cli {
@@ -18,7 +19,7 @@ struct EvaluateArguments {
     std::string model;
     std::string data;
     std::string structure;
-    long long points = 0;
+    std::string points;  // empty: all rows
     bool json = false;
 };
 
@@ -55,8 +56,9 @@ std::vector<GroupScore> score(const Model& model, const Dataset& data,
             const auto column = static_cast<Eigen::Index>(found - data.output_names.begin());
             DimensionScore dimension{name, group.total_complexity(t), 0, data.size()};
             for (Eigen::Index i = 0; i < inputs.rows(); ++i) {
-                const double error = std::abs(prediction.outputs(i, static_cast<Eigen::Index>(model_output)) -
-                                              data.outputs(i, column));
+                const double error =
+                    std::abs(prediction.outputs(i, static_cast<Eigen::Index>(model_output)) -
+                             data.outputs(i, column));
                 if (error > data.precisions(i, column)) ++dimension.errors;
             }
             result.outputs.push_back(name);
@@ -94,8 +96,8 @@ void print_table(const std::vector<GroupScore>& groups) {
         std::string outputs;
         for (const auto& name : group.outputs) outputs += " " + name;
         std::printf("group%s: %zu models\n", outputs.c_str(), group.models);
-        std::printf("  %-12s %16s %8s %8s %10s\n", "output", "total complexity", "errors",
-                    "points", "error rate");
+        std::printf("  %-12s %16s %8s %8s %10s\n", "output", "total complexity", "errors", "points",
+                    "error rate");
         for (const auto& d : group.dimensions) {
             std::printf("  %-12s %16d %8zu %8zu %9.2f%%\n", d.name.c_str(), d.total_complexity,
                         d.errors, d.points, 100.0 * d.error_rate());
@@ -104,14 +106,9 @@ void print_table(const std::vector<GroupScore>& groups) {
 }
 
 int run_evaluate(const EvaluateArguments& arguments) {
-    if (arguments.points < 0) {
-        throw std::invalid_argument("--points must be positive, got " +
-                                    std::to_string(arguments.points));
-    }
     const Model model = load_model(arguments.model);
     const Structure structure = read_structure(arguments.structure);
-    std::optional<std::size_t> rows;
-    if (arguments.points > 0) rows = static_cast<std::size_t>(arguments.points);
+    const std::optional<std::size_t> rows = parse_row_count(arguments.points);
     const CsvTable table = read_csv(arguments.data, rows);
     const Dataset data = make_dataset(structure, table);
     const Eigen::MatrixXd inputs = select_columns(table, model.input_names);
@@ -128,7 +125,8 @@ int run_evaluate(const EvaluateArguments& arguments) {
 
 Command add_evaluate_command(CLI::App& app) {
     auto arguments = std::make_shared<EvaluateArguments>();
-    app.add_option("--model", arguments->model, "model file written by `cocotte learn`")->required();
+    app.add_option("--model", arguments->model, "model file written by `cocotte learn`")
+        ->required();
     app.add_option("--data", arguments->data, "test CSV with inputs and outputs")->required();
     app.add_option("--structure", arguments->structure,
                    "structure file of the test CSV (precisions as columns or constants)")

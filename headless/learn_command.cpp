@@ -3,9 +3,11 @@
 #include <cocotte/learner.hpp>
 #include <cocotte/model_file.hpp>
 #include <iostream>
+#include <limits>
 #include <memory>
 #include <stdexcept>
 
+#include "arguments.hpp"
 #include "commands.hpp"
 #include "progress.hpp"
 
@@ -15,9 +17,9 @@ namespace {
 struct LearnArguments {
     std::string data;
     std::string structure;
-    long long points = 0;  // 0: all
-    unsigned long long seed = 1;
-    long long trees = 100;
+    std::string points;  // empty: all rows
+    std::string seed = "1";
+    std::string trees = "100";
     std::string metric = to_string(DistanceOptions{}.metric);
     bool distance_outputs = DistanceOptions{}.use_outputs;
     bool reference_fit = false;
@@ -50,15 +52,11 @@ void print_skills(const Model& model, std::ostream& out) {
 }
 
 int run_learn(const LearnArguments& arguments) {
-    if (arguments.points < 0) {
-        throw std::invalid_argument("--points must be positive, got " +
-                                    std::to_string(arguments.points));
-    }
-    if (arguments.trees < 1 || arguments.trees > 100000) {
-        throw std::invalid_argument("--trees must be between 1 and 100000, got " +
-                                    std::to_string(arguments.trees));
-    }
     LearnOptions options;
+    options.seed = static_cast<std::uint64_t>(
+        parse_integer("--seed", arguments.seed, 0, std::numeric_limits<std::int64_t>::max()));
+    options.trees = static_cast<int>(parse_integer("--trees", arguments.trees, 1, 100000));
+    const std::optional<std::size_t> rows = parse_row_count(arguments.points);
     const auto metric = parse_metric(arguments.metric);
     if (!metric) {
         throw std::invalid_argument("--metric must be euclidean or manhattan, got '" +
@@ -66,13 +64,9 @@ int run_learn(const LearnArguments& arguments) {
     }
     options.distance.metric = *metric;
     options.distance.use_outputs = arguments.distance_outputs;
-    options.seed = arguments.seed;
-    options.trees = static_cast<int>(arguments.trees);
     options.reference_fit = arguments.reference_fit;
     options.artifact_filter = !arguments.no_artifact_filter;
 
-    std::optional<std::size_t> rows;
-    if (arguments.points > 0) rows = static_cast<std::size_t>(arguments.points);
     const Dataset data = read_dataset(arguments.data, arguments.structure, rows);
     StderrProgress progress;
     LearnStats stats;
@@ -99,8 +93,10 @@ Command add_learn_command(CLI::App& app) {
     app.add_option("--structure", arguments->structure, "structure file: inputs, outputs, groups")
         ->required();
     app.add_option("--points", arguments->points, "use the first N data rows");
-    app.add_option("--seed", arguments->seed, "random seed of the classifier")->capture_default_str();
-    app.add_option("--trees", arguments->trees, "trees in the random forest")->capture_default_str();
+    app.add_option("--seed", arguments->seed, "random seed of the classifier")
+        ->capture_default_str();
+    app.add_option("--trees", arguments->trees, "trees in the random forest")
+        ->capture_default_str();
     app.add_option("--metric", arguments->metric, "set distance: euclidean or manhattan")
         ->capture_default_str();
     app.add_flag("--distance-outputs,!--inputs-only-distance", arguments->distance_outputs,

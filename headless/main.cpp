@@ -10,8 +10,7 @@ int main(int argc, char** argv) {
     CLI::App app{"cocotte: discover skills (COCOTTE, ICDL-EPIROB 2016) in experiment data"};
     app.require_subcommand(1);
     std::map<CLI::App*, Command> commands;
-    const auto add = [&](Command (*factory)(CLI::App&), const char* name,
-                         const char* description) {
+    const auto add = [&](Command (*factory)(CLI::App&), const char* name, const char* description) {
         CLI::App* sub = app.add_subcommand(name, description);
         commands[sub] = factory(*sub);
     };

@@ -67,7 +67,8 @@ int run_predict(const PredictArguments& arguments) {
 
 Command add_predict_command(CLI::App& app) {
     auto arguments = std::make_shared<PredictArguments>();
-    app.add_option("--model", arguments->model, "model file written by `cocotte learn`")->required();
+    app.add_option("--model", arguments->model, "model file written by `cocotte learn`")
+        ->required();
     app.add_option("--data", arguments->data, "CSV with the model's input columns")->required();
     app.add_option("--structure", arguments->structure,
                    "structure file; when given, its inputs must be the model's");

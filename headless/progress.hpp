@@ -8,10 +8,10 @@
 namespace cocotte::cli {
 
 class StderrProgress final : public LearnObserver {
-public:
+  public:
     void progress(std::string_view phase, double fraction) override;
 
-private:
+  private:
     using Clock = std::chrono::steady_clock;
     Clock::time_point start_ = Clock::now();
     Clock::time_point last_ = start_;
