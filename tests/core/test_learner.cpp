@@ -21,7 +21,9 @@ Dataset step_data() {
                         kAssets + "/examples/step/structure.txt");
 }
 
-bool arm_present() { return std::filesystem::exists(kArm + "training.csv"); }
+bool arm_present() {
+    return std::filesystem::exists(kArm + "training.csv");
+}
 
 Dataset arm_data(std::optional<std::size_t> rows = std::nullopt) {
     return read_dataset(kArm + "training.csv", kArm + "structure.txt", rows);
@@ -65,7 +67,8 @@ TEST(Learner, ArmDataGivesThePapersModelsOnY) {
         y_degrees.push_back(y.degree);
         ASSERT_EQ(y.dims.size(), 1u);
         // The action's joints (q1_*), never the start configuration.
-        EXPECT_EQ(data.input_names.at(y.dims[0]).rfind("q1_", 0), 0u) << data.input_names[y.dims[0]];
+        EXPECT_EQ(data.input_names.at(y.dims[0]).rfind("q1_", 0), 0u)
+            << data.input_names[y.dims[0]];
     }
     std::sort(y_degrees.begin(), y_degrees.end());
     EXPECT_EQ(y_degrees, (std::vector<int>{0, 0, 2, 3}));
@@ -84,7 +87,8 @@ TEST(Learner, ArmDataHeldOutErrorRate) {
     const Prediction prediction = model.predict(held_out.inputs);
     std::size_t errors = 0;
     for (Eigen::Index i = 0; i < held_out.inputs.rows(); ++i) {
-        if (std::abs(prediction.outputs(i, 1) - held_out.outputs(i, 1)) > held_out.precisions(i, 1)) {
+        if (std::abs(prediction.outputs(i, 1) - held_out.outputs(i, 1)) >
+            held_out.precisions(i, 1)) {
             ++errors;
         }
     }
@@ -94,18 +98,20 @@ TEST(Learner, ArmDataHeldOutErrorRate) {
 
 // Records every event as a line, so order and content can be checked together.
 class Recorder final : public LearnObserver {
-public:
+  public:
     std::vector<std::string> events;
     std::vector<MergeAttempt> merges;
     void merge_tried(const MergeCandidate& c) override {
         events.push_back("tried " + std::to_string(c.a) + " " + std::to_string(c.b));
     }
     void merge_accepted(const MergeAttempt& a) override {
-        events.push_back("accepted " + std::to_string(a.candidate.a) + " " + std::to_string(a.candidate.b));
+        events.push_back("accepted " + std::to_string(a.candidate.a) + " " +
+                         std::to_string(a.candidate.b));
         merges.push_back(a);
     }
     void merge_refused(const MergeAttempt& a) override {
-        events.push_back("refused " + std::to_string(a.candidate.a) + " " + std::to_string(a.candidate.b));
+        events.push_back("refused " + std::to_string(a.candidate.a) + " " +
+                         std::to_string(a.candidate.b));
     }
     void artifact_tried(std::size_t, SetId set) override {
         events.push_back("artifact " + std::to_string(set));
@@ -162,7 +168,8 @@ TEST(Learner, ObserverSeesEveryStepInOrder) {
     SetId expected = static_cast<SetId>(data.size());
     for (const auto& merge : recorder.merges) EXPECT_EQ(merge.merged, expected++);
     EXPECT_EQ(recorder.merges.size(), stats.merges_accepted);
-    EXPECT_EQ(data.size() - stats.merges_accepted, model.groups[0].skills.size() + stats.artifacts_dissolved);
+    EXPECT_EQ(data.size() - stats.merges_accepted,
+              model.groups[0].skills.size() + stats.artifacts_dissolved);
 }
 
 TEST(Learner, SameInputsGiveTheSameModelOnAnyThread) {

@@ -37,7 +37,7 @@ inline std::string quote(const std::string& text) {
 
 // A fresh folder per test, removed afterwards.
 class ScratchDir {
-public:
+  public:
     explicit ScratchDir(const std::string& name)
         : path_(std::filesystem::temp_directory_path() /
                 ("cocotte-test-" + name + "-" + std::to_string(::getpid()))) {
@@ -48,14 +48,15 @@ public:
     const std::filesystem::path& path() const { return path_; }
     std::string operator/(const std::string& name) const { return (path_ / name).string(); }
 
-private:
+  private:
     std::filesystem::path path_;
 };
 
 inline CliResult run_cli(const std::string& arguments, const ScratchDir& scratch) {
     const std::string out = scratch / "stdout.txt";
     const std::string err = scratch / "stderr.txt";
-    const std::string command = quote(COCOTTE_CLI) + " " + arguments + " >" + quote(out) + " 2>" + quote(err);
+    const std::string command =
+        quote(COCOTTE_CLI) + " " + arguments + " >" + quote(out) + " 2>" + quote(err);
     const int status = std::system(command.c_str());
     CliResult result;
     result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
@@ -72,6 +73,8 @@ inline std::string arm_file(const std::string& name) {
     return std::string(COCOTTE_SHARED_DIR) + "/datasets/arm-2016/" + name;
 }
 
-inline bool arm_data_present() { return std::filesystem::exists(arm_file("training.csv")); }
+inline bool arm_data_present() {
+    return std::filesystem::exists(arm_file("training.csv"));
+}
 
 }  // namespace cocotte::testing

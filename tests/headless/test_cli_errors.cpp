@@ -265,7 +265,7 @@ TEST(CliErrors, LearnNegativePoints) {
 
 TEST(CliErrors, LearnZeroTrees) {
     Case c("err-trees-zero");
-    expect_error(c.learn(kStepData, "--trees 0"), {"--trees", "got 0"});
+    expect_error(c.learn(kStepData, "--trees 0"), {"--trees", "got '0'"});
     c.expect_no_output();
 }
 

@@ -1,0 +1,230 @@
+// Tests of the domain classifier: training, determinism, serialisation and restore.
+#include <cocotte/classifier.hpp>
+
+#include <gtest/gtest.h>
+
+#include <random>
+#include <stdexcept>
+#include <string>
+#include <thread>
+#include <vector>
+
+namespace cocotte {
+namespace {
+
+// Points in [0, 1]^2 labelled 3 below the diagonal x + y < 1, 9 above, and 5 in a corner
+// (x > 0.8, y > 0.8) when `three_classes`.
+struct Problem {
+    Eigen::MatrixXd inputs;
+    std::vector<SetId> labels;
+};
+
+SetId label_of(double x, double y, bool three_classes) {
+    if (three_classes && x > 0.8 && y > 0.8) return 5;
+    return x + y < 1.0 ? 3 : 9;
+}
+
+Problem diagonal_problem(int count, bool three_classes, unsigned seed = 4) {
+    std::mt19937 random(seed);
+    std::uniform_real_distribution<double> unit(0.0, 1.0);
+    Problem problem;
+    problem.inputs.resize(count, 2);
+    for (int i = 0; i < count; ++i) {
+        const double x = unit(random), y = unit(random);
+        problem.inputs(i, 0) = x;
+        problem.inputs(i, 1) = y;
+        problem.labels.push_back(label_of(x, y, three_classes));
+    }
+    return problem;
+}
+
+Eigen::MatrixXd grid(int steps) {
+    Eigen::MatrixXd points(steps * steps, 2);
+    for (int i = 0; i < steps; ++i) {
+        for (int j = 0; j < steps; ++j) {
+            points(i * steps + j, 0) = -0.1 + 1.2 * i / (steps - 1);
+            points(i * steps + j, 1) = -0.1 + 1.2 * j / (steps - 1);
+        }
+    }
+    return points;
+}
+
+ForestOptions options(int trees, std::uint64_t seed = 1) {
+    ForestOptions forest;
+    forest.trees = trees;
+    forest.seed = seed;
+    return forest;
+}
+
+TEST(ClassifierTest, SingleClassNeedsNoForest) {
+    Eigen::MatrixXd inputs(5, 2);
+    inputs << 0, 0, 1, 1, 2, 2, 3, 3, 4, 4;
+    const Classifier classifier = Classifier::train(inputs, {7, 7, 7, 7, 7}, options(10));
+    EXPECT_EQ(classifier.classes(), (std::vector<SetId>{7}));
+    EXPECT_EQ(classifier.trees(), 0);
+    EXPECT_TRUE(classifier.serialized_forest().empty());
+    const double far[] = {-100.0, 100.0};
+    EXPECT_EQ(classifier.predict(far, 2), 7u);
+    EXPECT_EQ(classifier.predict(grid(3)), std::vector<SetId>(9, 7));
+}
+
+TEST(ClassifierTest, UntrainedClassifierRefusesToPredict) {
+    const Classifier classifier;
+    EXPECT_TRUE(classifier.classes().empty());
+    EXPECT_EQ(classifier.trees(), 0);
+    const double x[] = {0.0, 0.0};
+    EXPECT_THROW(classifier.predict(x, 2), std::logic_error);
+}
+
+TEST(ClassifierTest, RejectsBadTrainingInput) {
+    Eigen::MatrixXd inputs(3, 1);
+    inputs << 0, 1, 2;
+    EXPECT_THROW(Classifier::train(inputs, {1, 2}, options(5)), std::invalid_argument);
+    EXPECT_THROW(Classifier::train(Eigen::MatrixXd(0, 1), {}, options(5)), std::invalid_argument);
+    EXPECT_THROW(Classifier::train(inputs, {1, 2, 1}, options(0)), std::invalid_argument);
+}
+
+TEST(ClassifierTest, SeparableOneDimensionalProblem) {
+    Eigen::MatrixXd inputs(40, 1);
+    std::vector<SetId> labels;
+    for (int i = 0; i < 40; ++i) {
+        inputs(i, 0) = i / 39.0;
+        labels.push_back(i < 20 ? 12 : 4);
+    }
+    const Classifier classifier = Classifier::train(inputs, labels, options(25));
+    EXPECT_EQ(classifier.classes(), (std::vector<SetId>{4, 12}));
+    EXPECT_EQ(classifier.trees(), 25);
+    EXPECT_FALSE(classifier.serialized_forest().empty());
+    EXPECT_EQ(classifier.predict(inputs), labels);
+    for (double x : {-5.0, 0.0, 0.1, 0.3}) {
+        EXPECT_EQ(classifier.predict(&x, 1), 12u) << x;
+    }
+    for (double x : {0.7, 0.9, 1.0, 5.0}) {
+        EXPECT_EQ(classifier.predict(&x, 1), 4u) << x;
+    }
+}
+
+TEST(ClassifierTest, DiagonalProblemIsMostlyRight) {
+    const Problem problem = diagonal_problem(400, false);
+    const Classifier classifier = Classifier::train(problem.inputs, problem.labels, options(50));
+    EXPECT_EQ(classifier.classes(), (std::vector<SetId>{3, 9}));
+    // Far from the boundary, every answer must be right.
+    const Eigen::MatrixXd points = grid(21);
+    const auto predicted = classifier.predict(points);
+    int checked = 0;
+    for (Eigen::Index i = 0; i < points.rows(); ++i) {
+        const double x = points(i, 0), y = points(i, 1);
+        if (std::abs(x + y - 1.0) < 0.25 || x < 0 || y < 0 || x > 1 || y > 1) continue;
+        EXPECT_EQ(predicted[i], label_of(x, y, false)) << x << ", " << y;
+        ++checked;
+    }
+    EXPECT_GT(checked, 150);
+    // On the training points, a deep forest is almost always right.
+    const auto training = classifier.predict(problem.inputs);
+    int wrong = 0;
+    for (std::size_t i = 0; i < training.size(); ++i) wrong += training[i] != problem.labels[i];
+    EXPECT_LT(wrong, 20);
+}
+
+TEST(ClassifierTest, ThreeClassesAreAllPredicted) {
+    const Problem problem = diagonal_problem(600, true);
+    const Classifier classifier = Classifier::train(problem.inputs, problem.labels, options(40));
+    EXPECT_EQ(classifier.classes(), (std::vector<SetId>{3, 5, 9}));
+    const double low[] = {0.1, 0.1}, middle[] = {0.7, 0.6}, corner[] = {0.95, 0.95};
+    EXPECT_EQ(classifier.predict(low, 2), 3u);
+    EXPECT_EQ(classifier.predict(middle, 2), 9u);
+    EXPECT_EQ(classifier.predict(corner, 2), 5u);
+}
+
+TEST(ClassifierTest, SameSeedGivesTheSameForest) {
+    const Problem problem = diagonal_problem(200, true);
+    const Classifier first = Classifier::train(problem.inputs, problem.labels, options(20, 42));
+    const Classifier second = Classifier::train(problem.inputs, problem.labels, options(20, 42));
+    ASSERT_FALSE(first.serialized_forest().empty());
+    EXPECT_EQ(first.serialized_forest(), second.serialized_forest());
+    // Training with another seed in between must not disturb the next run with seed 42.
+    Classifier::train(problem.inputs, problem.labels, options(20, 7));
+    const Classifier third = Classifier::train(problem.inputs, problem.labels, options(20, 42));
+    EXPECT_EQ(first.serialized_forest(), third.serialized_forest());
+}
+
+TEST(ClassifierTest, RestoredForestPredictsTheSame) {
+    const Problem problem = diagonal_problem(300, true);
+    const Classifier original = Classifier::train(problem.inputs, problem.labels, options(30));
+    const std::string text = original.serialized_forest();
+    const Classifier restored = Classifier::restore(original.classes(), text);
+    EXPECT_EQ(restored.classes(), original.classes());
+    EXPECT_EQ(restored.trees(), original.trees());
+    const Eigen::MatrixXd points = grid(41);
+    EXPECT_EQ(restored.predict(points), original.predict(points));
+    EXPECT_EQ(restored.predict(problem.inputs), original.predict(problem.inputs));
+    // Serialising the restored forest gives the same text again.
+    EXPECT_EQ(restored.serialized_forest(), text);
+}
+
+TEST(ClassifierTest, RestoreSingleClass) {
+    const Classifier restored = Classifier::restore({11}, "");
+    EXPECT_EQ(restored.classes(), (std::vector<SetId>{11}));
+    const double x[] = {1.0, 2.0};
+    EXPECT_EQ(restored.predict(x, 2), 11u);
+}
+
+TEST(ClassifierTest, RestoreRejectsGarbage) {
+    const Problem problem = diagonal_problem(100, false);
+    const Classifier original = Classifier::train(problem.inputs, problem.labels, options(5));
+    const std::string text = original.serialized_forest();
+    EXPECT_THROW(Classifier::restore({3, 9}, "this is not a forest"), std::invalid_argument);
+    EXPECT_THROW(Classifier::restore({3, 9}, "{}"), std::invalid_argument);
+    EXPECT_THROW(Classifier::restore({3, 9}, ""), std::invalid_argument);
+    EXPECT_THROW(Classifier::restore({3, 9}, text.substr(0, text.size() / 2)),
+                 std::invalid_argument);
+    // The classes must be sorted, non-empty, and one class has no forest.
+    EXPECT_THROW(Classifier::restore({9, 3}, text), std::invalid_argument);
+    EXPECT_THROW(Classifier::restore({}, text), std::invalid_argument);
+    EXPECT_THROW(Classifier::restore({3}, text), std::invalid_argument);
+}
+
+TEST(ClassifierTest, RestoreRejectsAForestForOtherClasses) {
+    // A forest trained on three classes cannot answer for two.
+    const Problem problem = diagonal_problem(300, true);
+    const Classifier original = Classifier::train(problem.inputs, problem.labels, options(10));
+    bool threw = false;
+    try {
+        const Classifier restored = Classifier::restore({3, 9}, original.serialized_forest());
+        // If accepted, every prediction must at least be one of the given classes.
+        for (SetId id : restored.predict(grid(11))) EXPECT_TRUE(id == 3 || id == 9) << id;
+    } catch (const std::invalid_argument&) {
+        threw = true;
+    }
+    EXPECT_TRUE(threw) << "a forest for 3 classes must not restore with 2";
+}
+
+TEST(ClassifierTest, TrainingOnAnotherThreadGivesTheSameForest) {
+    const Problem problem = diagonal_problem(200, true);
+    const Classifier here = Classifier::train(problem.inputs, problem.labels, options(20, 5));
+    std::string there;
+    std::thread worker([&] {
+        there =
+            Classifier::train(problem.inputs, problem.labels, options(20, 5)).serialized_forest();
+    });
+    worker.join();
+    ASSERT_FALSE(there.empty());
+    EXPECT_EQ(there, here.serialized_forest());
+    // And two threads at once agree too.
+    std::string left, right;
+    std::thread a([&] {
+        left =
+            Classifier::train(problem.inputs, problem.labels, options(20, 5)).serialized_forest();
+    });
+    std::thread b([&] {
+        right =
+            Classifier::train(problem.inputs, problem.labels, options(20, 5)).serialized_forest();
+    });
+    a.join();
+    b.join();
+    EXPECT_EQ(left, here.serialized_forest());
+    EXPECT_EQ(right, here.serialized_forest());
+}
+
+}  // namespace
+}  // namespace cocotte

@@ -1,0 +1,511 @@
+// Tests of the weighted Chebyshev fit: decisions, optima, reference vs active set, faults.
+#include <cocotte/fit.hpp>
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <memory>
+#include <random>
+#include <string>
+#include <vector>
+
+namespace cocotte {
+namespace {
+
+// One input "x", one output "y" in one group, one precision per point.
+Dataset one_input(const std::vector<double>& x, const std::vector<double>& y,
+                  const std::vector<double>& precision) {
+    Dataset data;
+    data.input_names = {"x"};
+    data.output_names = {"y"};
+    data.groups = {OutputGroup{{0}}};
+    const auto n = static_cast<Eigen::Index>(x.size());
+    data.inputs.resize(n, 1);
+    data.outputs.resize(n, 1);
+    data.precisions.resize(n, 1);
+    for (Eigen::Index i = 0; i < n; ++i) {
+        data.inputs(i, 0) = x[i];
+        data.outputs(i, 0) = y[i];
+        data.precisions(i, 0) = precision[i];
+    }
+    data.validate();
+    return data;
+}
+
+std::vector<PointIndex> all_points(const Dataset& data) {
+    std::vector<PointIndex> points(data.size());
+    for (std::size_t i = 0; i < points.size(); ++i) points[i] = static_cast<PointIndex>(i);
+    return points;
+}
+
+FitContext glpk_context(FitCounters* counters = nullptr, bool reference = false) {
+    return FitContext{make_glpk_backend(), reference, counters};
+}
+
+// The max normalised error of `form` over `points`, recomputed here.
+double max_error_of(const Form& form, const Dataset& data, std::size_t output,
+                    const std::vector<PointIndex>& points) {
+    double worst = 0.0;
+    std::vector<double> row(data.input_count());
+    for (PointIndex p : points) {
+        for (std::size_t c = 0; c < row.size(); ++c) row[c] = data.inputs(p, c);
+        worst = std::max(worst, std::abs(form.evaluate(row.data()) - data.outputs(p, output)) /
+                                    data.precisions(p, output));
+    }
+    return worst;
+}
+
+void expect_subset(const std::vector<PointIndex>& active, const std::vector<PointIndex>& points) {
+    EXPECT_FALSE(active.empty());
+    EXPECT_TRUE(std::is_sorted(active.begin(), active.end()));
+    for (PointIndex p : active) {
+        EXPECT_TRUE(std::binary_search(points.begin(), points.end(), p)) << "point " << p;
+    }
+}
+
+// y = 2 - x + 0.5 x^2 + 1.5 x^3 on [-1, 2] with noise below half the precision.
+Dataset noisy_cubic() {
+    std::mt19937 random(2016);
+    std::uniform_real_distribution<double> noise(-0.025, 0.025);
+    std::vector<double> x, y, precision;
+    for (int i = 0; i < 30; ++i) {
+        const double v = -1.0 + 3.0 * i / 29.0;
+        x.push_back(v);
+        y.push_back(2.0 - v + 0.5 * v * v + 1.5 * v * v * v + noise(random));
+        precision.push_back(0.05);
+    }
+    return one_input(x, y, precision);
+}
+
+TEST(FitFamilyTest, CubicIsExplainedByDegreeThreeOnly) {
+    const Dataset data = noisy_cubic();
+    const auto points = all_points(data);
+    for (FitGoal goal : {FitGoal::decide, FitGoal::optimum}) {
+        const FitContext context = glpk_context();
+        for (int degree = 1; degree <= 2; ++degree) {
+            const FitResult fit =
+                fit_family(data, 0, points, Family{degree, {0}}, {}, goal, context);
+            EXPECT_EQ(fit.status, FitResult::Status::cannot_explain) << "degree " << degree;
+            EXPECT_GT(fit.max_error, 1.0) << "degree " << degree;
+            expect_subset(fit.active, points);
+        }
+        const FitResult cubic = fit_family(data, 0, points, Family{3, {0}}, {}, goal, context);
+        ASSERT_EQ(cubic.status, FitResult::Status::explains);
+        EXPECT_LE(cubic.max_error, 1.0 + kExplainTolerance);
+        EXPECT_EQ(cubic.form.family, (Family{3, {0}}));
+        EXPECT_EQ(cubic.form.coefficients.size(), 4u);
+        EXPECT_NEAR(max_error_of(cubic.form, data, 0, points), cubic.max_error, 1e-9);
+        EXPECT_LE(max_error_of(cubic.form, data, 0, points), 1.0 + kExplainTolerance);
+    }
+    // The noise is below half the precision, so the optimum is below 0.5.
+    const FitResult optimum =
+        fit_family(data, 0, points, Family{3, {0}}, {}, FitGoal::optimum, glpk_context());
+    EXPECT_LT(optimum.max_error, 0.5);
+    // Degree 4 contains degree 3: it explains too, at least as well.
+    const FitResult quartic =
+        fit_family(data, 0, points, Family{4, {0}}, {}, FitGoal::optimum, glpk_context());
+    ASSERT_EQ(quartic.status, FitResult::Status::explains);
+    EXPECT_LE(quartic.max_error, optimum.max_error + 1e-9);
+}
+
+TEST(FitFamilyTest, ConstantOnTwoValuesHasErrorOneHalf) {
+    const Dataset data = one_input({0.0, 1.0}, {0.0, 1.0}, {1.0, 1.0});
+    const FitResult fit =
+        fit_family(data, 0, {0, 1}, Family{}, {}, FitGoal::optimum, glpk_context());
+    ASSERT_EQ(fit.status, FitResult::Status::explains);
+    EXPECT_NEAR(fit.max_error, 0.5, 1e-9);
+    EXPECT_TRUE(fit.form.family.is_constant());
+    const double x[] = {123.0};
+    EXPECT_NEAR(fit.form.evaluate(x), 0.5, 1e-9);
+    EXPECT_EQ(fit.active, (std::vector<PointIndex>{0, 1}));  // both points bind
+}
+
+TEST(FitFamilyTest, ConstantWithTightPrecisionCannotExplain) {
+    // Precision 0.25: the best constant is 0.5 away from both values, error 2.
+    const Dataset data = one_input({0.0, 1.0}, {0.0, 1.0}, {0.25, 0.25});
+    const FitResult fit =
+        fit_family(data, 0, {0, 1}, Family{}, {}, FitGoal::optimum, glpk_context());
+    EXPECT_EQ(fit.status, FitResult::Status::cannot_explain);
+    EXPECT_NEAR(fit.max_error, 2.0, 1e-9);
+}
+
+TEST(FitFamilyTest, PrecisionsWeightTheErrors) {
+    // min max(|c| / 1, |1 - c| / 3): c = 0.25, error 0.25.
+    const Dataset data = one_input({0.0, 1.0}, {0.0, 1.0}, {1.0, 3.0});
+    const FitResult fit =
+        fit_family(data, 0, {0, 1}, Family{}, {}, FitGoal::optimum, glpk_context());
+    ASSERT_EQ(fit.status, FitResult::Status::explains);
+    EXPECT_NEAR(fit.max_error, 0.25, 1e-9);
+    const double x[] = {0.0};
+    EXPECT_NEAR(fit.form.evaluate(x), 0.25, 1e-9);
+}
+
+TEST(FitFamilyTest, LineThroughThreePointsEquioscillates) {
+    // Points (0, 0), (1, 0), (2, 1): the minimax line is -0.25 + 0.5 x, error 0.25 at all three.
+    const Dataset data = one_input({0.0, 1.0, 2.0}, {0.0, 0.0, 1.0}, {1.0, 1.0, 1.0});
+    const FitResult fit =
+        fit_family(data, 0, {0, 1, 2}, Family{1, {0}}, {}, FitGoal::optimum, glpk_context());
+    ASSERT_EQ(fit.status, FitResult::Status::explains);
+    EXPECT_NEAR(fit.max_error, 0.25, 1e-9);
+    for (double x : {0.0, 1.0, 2.0, 4.0, -3.0}) {
+        const double input[] = {x};
+        EXPECT_NEAR(fit.form.evaluate(input), -0.25 + 0.5 * x, 1e-9) << x;
+    }
+    EXPECT_EQ(fit.active, (std::vector<PointIndex>{0, 1, 2}));
+    // With precision 0.2 the same line misses by 1.25 precisions: no line explains the points.
+    const Dataset tight = one_input({0.0, 1.0, 2.0}, {0.0, 0.0, 1.0}, {0.2, 0.2, 0.2});
+    const FitResult refused =
+        fit_family(tight, 0, {0, 1, 2}, Family{1, {0}}, {}, FitGoal::decide, glpk_context());
+    EXPECT_EQ(refused.status, FitResult::Status::cannot_explain);
+    EXPECT_NEAR(refused.max_error, 1.25, 1e-9);
+}
+
+TEST(FitFamilyTest, FitsOnlyTheGivenPoints) {
+    // Points 0..9 on y = x, points 10..19 far off: a line explains the first half alone.
+    std::vector<double> x, y, precision;
+    for (int i = 0; i < 20; ++i) {
+        x.push_back(i);
+        y.push_back(i < 10 ? i : 100.0 + i * i);
+        precision.push_back(0.01);
+    }
+    const Dataset data = one_input(x, y, precision);
+    std::vector<PointIndex> first_half;
+    for (PointIndex p = 0; p < 10; ++p) first_half.push_back(p);
+    for (FitGoal goal : {FitGoal::decide, FitGoal::optimum}) {
+        const FitResult fit =
+            fit_family(data, 0, first_half, Family{1, {0}}, {}, goal, glpk_context());
+        ASSERT_EQ(fit.status, FitResult::Status::explains);
+        const double at[] = {15.0};
+        EXPECT_NEAR(fit.form.evaluate(at), 15.0, 1e-6);
+    }
+    EXPECT_EQ(
+        fit_family(data, 0, all_points(data), Family{1, {0}}, {}, FitGoal::decide, glpk_context())
+            .status,
+        FitResult::Status::cannot_explain);
+}
+
+TEST(FitFamilyTest, ActiveSetIsANonEmptySubsetOfThePoints) {
+    const Dataset data = noisy_cubic();
+    std::vector<PointIndex> points;
+    for (PointIndex p = 1; p < data.size(); p += 2) points.push_back(p);
+    // Seeds outside the set must be ignored.
+    const std::vector<PointIndex> seed = {0, 2, 3, 29};
+    for (FitGoal goal : {FitGoal::decide, FitGoal::optimum}) {
+        for (int degree = 0; degree <= 4; ++degree) {
+            const FitResult fit =
+                fit_family(data, 0, points, Family{degree, {0}}, seed, goal, glpk_context());
+            ASSERT_NE(fit.status, FitResult::Status::failed) << fit.failure;
+            expect_subset(fit.active, points);
+            if (goal == FitGoal::optimum && fit.status == FitResult::Status::explains) {
+                // A Chebyshev fit with m coefficients is determined by at most m + 1 points.
+                EXPECT_LE(fit.active.size(), static_cast<std::size_t>(degree) + 2);
+                EXPECT_GE(fit.active.size(), 1u);
+            }
+        }
+    }
+}
+
+TEST(FitFamilyTest, DecideReportsTheBindingPointsEvenOutsideTheLp) {
+    // Constant family: the first LP holds the two end points (both 0), which already decide
+    // "explains"; the worst point is the middle one (0.9), which the LP never saw.
+    const Dataset data = one_input({0.0, 1.0, 2.0}, {0.0, 0.9, 0.0}, {1.0, 1.0, 1.0});
+    const FitResult fit =
+        fit_family(data, 0, {0, 1, 2}, Family{}, {}, FitGoal::decide, glpk_context());
+    ASSERT_EQ(fit.status, FitResult::Status::explains);
+    EXPECT_NEAR(fit.max_error, 0.9, 1e-9);
+    ASSERT_FALSE(fit.active.empty());
+    expect_subset(fit.active, {0, 1, 2});
+}
+
+TEST(FitFamilyTest, SeedsDoNotChangeTheOptimum) {
+    const Dataset data = noisy_cubic();
+    const auto points = all_points(data);
+    const FitResult plain =
+        fit_family(data, 0, points, Family{3, {0}}, {}, FitGoal::optimum, glpk_context());
+    const FitResult seeded = fit_family(data, 0, points, Family{3, {0}}, {5, 11, 17, 23, 29},
+                                        FitGoal::optimum, glpk_context());
+    ASSERT_EQ(plain.status, FitResult::Status::explains);
+    ASSERT_EQ(seeded.status, FitResult::Status::explains);
+    EXPECT_NEAR(plain.max_error, seeded.max_error, 1e-9);
+}
+
+// Random polynomial data in two inputs: y = p(x0, x1) + noise, with a random noise level.
+Dataset random_dataset(std::mt19937& random) {
+    std::uniform_int_distribution<int> count(15, 60);
+    std::uniform_real_distribution<double> unit(-1.0, 1.0);
+    std::uniform_real_distribution<double> level(0.1, 1.2);
+    const int n = count(random);
+    double c[6];
+    for (double& value : c) value = 3.0 * unit(random);
+    const double noise = level(random);
+    Dataset data;
+    data.input_names = {"a", "b"};
+    data.output_names = {"y"};
+    data.groups = {OutputGroup{{0}}};
+    data.inputs.resize(n, 2);
+    data.outputs.resize(n, 1);
+    data.precisions.resize(n, 1);
+    for (int i = 0; i < n; ++i) {
+        const double a = 5.0 * unit(random) + 2.0;
+        const double b = 0.1 * unit(random);
+        data.inputs(i, 0) = a;
+        data.inputs(i, 1) = b;
+        data.outputs(i, 0) = c[0] + c[1] * a + c[2] * b + c[3] * a * a + c[4] * a * b +
+                             c[5] * b * b * 100.0 + noise * 0.1 * unit(random);
+        data.precisions(i, 0) = 0.1 * (1.0 + std::abs(unit(random)));
+    }
+    return data;
+}
+
+TEST(FitFamilyTest, ReferenceAndActiveSetAgree) {
+    std::mt19937 random(20160919);
+    const std::vector<Family> families = {Family{},          Family{1, {0}},    Family{2, {0}},
+                                          Family{1, {0, 1}}, Family{2, {0, 1}}, Family{3, {0, 1}},
+                                          Family{3, {1}}};
+    int explained = 0, refused = 0;
+    for (int trial = 0; trial < 12; ++trial) {
+        const Dataset data = random_dataset(random);
+        const auto points = all_points(data);
+        for (const Family& family : families) {
+            for (FitGoal goal : {FitGoal::decide, FitGoal::optimum}) {
+                FitCounters active_counters, reference_counters;
+                const FitResult active = fit_family(data, 0, points, family, {}, goal,
+                                                    glpk_context(&active_counters, false));
+                const FitResult reference = fit_family(data, 0, points, family, {}, goal,
+                                                       glpk_context(&reference_counters, true));
+                ASSERT_NE(active.status, FitResult::Status::failed) << active.failure;
+                ASSERT_NE(reference.status, FitResult::Status::failed) << reference.failure;
+                EXPECT_EQ(active.status, reference.status)
+                    << "trial " << trial << ", " << family.describe(data.input_names);
+                // The reference solves one LP on all points.
+                EXPECT_EQ(reference_counters.lp_solves.load(), 1u);
+                EXPECT_GE(active_counters.lp_solves.load(), 1u);
+                if (goal == FitGoal::optimum && active.status == FitResult::Status::explains &&
+                    reference.status == FitResult::Status::explains) {
+                    EXPECT_NEAR(active.max_error, reference.max_error, 1e-9)
+                        << "trial " << trial << ", " << family.describe(data.input_names);
+                }
+                if (goal == FitGoal::optimum) {
+                    (reference.status == FitResult::Status::explains ? explained : refused)++;
+                }
+            }
+        }
+    }
+    // The datasets must exercise both answers.
+    EXPECT_GT(explained, 10) << refused;
+    EXPECT_GT(refused, 10);
+}
+
+TEST(FitFamilyTest, CountersCountFitsAndSolves) {
+    const Dataset data = noisy_cubic();
+    FitCounters counters;
+    const FitContext context = glpk_context(&counters);
+    fit_family(data, 0, all_points(data), Family{3, {0}}, {}, FitGoal::optimum, context);
+    fit_family(data, 0, all_points(data), Family{1, {0}}, {}, FitGoal::decide, context);
+    EXPECT_EQ(counters.fits.load(), 2u);
+    EXPECT_GE(counters.lp_solves.load(), 2u);
+    EXPECT_EQ(counters.failures.load(), 0u);
+}
+
+// ---- Fault injection ----
+
+class FailingProblem final : public ChebyshevProblem {
+  public:
+    explicit FailingProblem(std::string message) : message_(std::move(message)) {}
+    void add_rows(const Eigen::MatrixXd&, const Eigen::VectorXd&, const Eigen::VectorXd&) override {
+    }
+    Solution solve() override {
+        Solution solution;
+        solution.optimal = false;
+        solution.failure = message_;
+        return solution;
+    }
+
+  private:
+    std::string message_;
+};
+
+class FailingBackend final : public LpBackend {
+  public:
+    std::unique_ptr<ChebyshevProblem> create(std::size_t) override {
+        ++created;
+        return std::make_unique<FailingProblem>("injected: solver gave up");
+    }
+    int created = 0;
+};
+
+// Delegates to GLPK, but the first `failures` solves (over all problems) fail.
+class FlakyBackend final : public LpBackend {
+  public:
+    explicit FlakyBackend(int failures) : remaining_(failures), glpk_(make_glpk_backend()) {}
+
+    std::unique_ptr<ChebyshevProblem> create(std::size_t coefficient_count) override {
+        return std::make_unique<Problem>(*this, glpk_->create(coefficient_count));
+    }
+    int solves = 0;
+
+  private:
+    class Problem final : public ChebyshevProblem {
+      public:
+        Problem(FlakyBackend& owner, std::unique_ptr<ChebyshevProblem> inner)
+            : owner_(owner), inner_(std::move(inner)) {}
+        void add_rows(const Eigen::MatrixXd& basis, const Eigen::VectorXd& targets,
+                      const Eigen::VectorXd& weights) override {
+            inner_->add_rows(basis, targets, weights);
+        }
+        Solution solve() override {
+            ++owner_.solves;
+            if (owner_.remaining_ > 0) {
+                --owner_.remaining_;
+                Solution solution;
+                solution.failure = "flaky failure " + std::to_string(owner_.solves);
+                return solution;
+            }
+            return inner_->solve();
+        }
+
+      private:
+        FlakyBackend& owner_;
+        std::unique_ptr<ChebyshevProblem> inner_;
+    };
+
+    int remaining_;
+    std::shared_ptr<LpBackend> glpk_;
+};
+
+TEST(FitFaultTest, FailedSolveIsReportedNotThrown) {
+    const Dataset data = noisy_cubic();
+    auto backend = std::make_shared<FailingBackend>();
+    FitCounters counters;
+    const FitContext context{backend, false, &counters};
+    for (FitGoal goal : {FitGoal::decide, FitGoal::optimum}) {
+        const FitResult fit =
+            fit_family(data, 0, all_points(data), Family{2, {0}}, {}, goal, context);
+        EXPECT_EQ(fit.status, FitResult::Status::failed);
+        EXPECT_EQ(fit.failure, "injected: solver gave up");
+        EXPECT_TRUE(fit.form.coefficients.empty());
+    }
+    EXPECT_EQ(backend->created, 2);
+    EXPECT_EQ(counters.fits.load(), 2u);
+    EXPECT_EQ(counters.lp_solves.load(), 2u);
+    EXPECT_EQ(counters.failures.load(), 2u);
+}
+
+TEST(FitFaultTest, FailureWithoutCountersIsStillReported) {
+    const Dataset data = one_input({0.0, 1.0}, {0.0, 1.0}, {1.0, 1.0});
+    const FitContext context{std::make_shared<FailingBackend>(), true, nullptr};
+    const FitResult fit = fit_family(data, 0, {0, 1}, Family{}, {}, FitGoal::optimum, context);
+    EXPECT_EQ(fit.status, FitResult::Status::failed);
+    EXPECT_EQ(fit.failure, "injected: solver gave up");
+}
+
+TEST(FitFaultTest, OnlyTheFirstSolvesFail) {
+    const Dataset data = noisy_cubic();
+    const auto points = all_points(data);
+    auto backend = std::make_shared<FlakyBackend>(2);
+    FitCounters counters;
+    const FitContext context{backend, false, &counters};
+    const FitResult first =
+        fit_family(data, 0, points, Family{3, {0}}, {}, FitGoal::optimum, context);
+    EXPECT_EQ(first.status, FitResult::Status::failed);
+    EXPECT_EQ(first.failure, "flaky failure 1");
+    const FitResult second =
+        fit_family(data, 0, points, Family{3, {0}}, {}, FitGoal::optimum, context);
+    EXPECT_EQ(second.status, FitResult::Status::failed);
+    EXPECT_EQ(second.failure, "flaky failure 2");
+    EXPECT_EQ(counters.failures.load(), 2u);
+    EXPECT_EQ(counters.lp_solves.load(), 2u);  // a failed solve ends its fit
+
+    const FitResult third =
+        fit_family(data, 0, points, Family{3, {0}}, {}, FitGoal::optimum, context);
+    ASSERT_EQ(third.status, FitResult::Status::explains) << third.failure;
+    EXPECT_TRUE(third.failure.empty());
+    const FitResult healthy =
+        fit_family(data, 0, points, Family{3, {0}}, {}, FitGoal::optimum, glpk_context());
+    EXPECT_NEAR(third.max_error, healthy.max_error, 1e-12);
+    EXPECT_EQ(counters.fits.load(), 3u);
+    EXPECT_EQ(counters.failures.load(), 2u);
+    EXPECT_EQ(counters.lp_solves.load(), static_cast<std::uint64_t>(backend->solves));
+    EXPECT_GT(backend->solves, 2);
+}
+
+// ---- The GLPK backend directly ----
+
+TEST(GlpkBackendTest, SolvesAConstantLpAndAddsRows) {
+    auto backend = make_glpk_backend();
+    auto problem = backend->create(1);
+    Eigen::MatrixXd basis(2, 1);
+    basis << 1, 1;
+    Eigen::VectorXd targets(2), weights(2);
+    targets << 0, 1;
+    weights << 1, 1;
+    problem->add_rows(basis, targets, weights);
+    auto solution = problem->solve();
+    ASSERT_TRUE(solution.optimal) << solution.failure;
+    EXPECT_NEAR(solution.objective, 0.5, 1e-9);
+    ASSERT_EQ(solution.coefficients.size(), 1);
+    EXPECT_NEAR(solution.coefficients[0], 0.5, 1e-9);
+
+    // One more row, target 3: the best constant is now 1.5, error 1.5.
+    Eigen::MatrixXd more(1, 1);
+    more << 1;
+    Eigen::VectorXd more_targets(1), more_weights(1);
+    more_targets << 3;
+    more_weights << 1;
+    problem->add_rows(more, more_targets, more_weights);
+    solution = problem->solve();
+    ASSERT_TRUE(solution.optimal) << solution.failure;
+    EXPECT_NEAR(solution.objective, 1.5, 1e-9);
+    EXPECT_NEAR(solution.coefficients[0], 1.5, 1e-9);
+}
+
+TEST(GlpkBackendTest, SolvesALineLp) {
+    auto problem = make_glpk_backend()->create(2);
+    Eigen::MatrixXd basis(3, 2);
+    basis << 1, 0, 1, 1, 1, 2;
+    Eigen::VectorXd targets(3), weights(3);
+    targets << 0, 0, 1;
+    weights << 1, 1, 1;
+    problem->add_rows(basis, targets, weights);
+    const auto solution = problem->solve();
+    ASSERT_TRUE(solution.optimal) << solution.failure;
+    EXPECT_TRUE(solution.failure.empty());
+    EXPECT_NEAR(solution.objective, 0.25, 1e-9);
+    ASSERT_EQ(solution.coefficients.size(), 2);
+    EXPECT_NEAR(solution.coefficients[0], -0.25, 1e-9);
+    EXPECT_NEAR(solution.coefficients[1], 0.5, 1e-9);
+}
+
+TEST(GlpkBackendTest, WeightsScaleTheObjective) {
+    // |a - 0| <= 2 s and |a - 1| <= 2 s: a = 0.5, s = 0.25.
+    auto problem = make_glpk_backend()->create(1);
+    Eigen::MatrixXd basis(2, 1);
+    basis << 1, 1;
+    Eigen::VectorXd targets(2), weights(2);
+    targets << 0, 1;
+    weights << 2, 2;
+    problem->add_rows(basis, targets, weights);
+    const auto solution = problem->solve();
+    ASSERT_TRUE(solution.optimal) << solution.failure;
+    EXPECT_NEAR(solution.objective, 0.25, 1e-9);
+    EXPECT_NEAR(solution.coefficients[0], 0.5, 1e-9);
+}
+
+TEST(GlpkBackendTest, ExactFitHasZeroObjective) {
+    auto problem = make_glpk_backend()->create(2);
+    Eigen::MatrixXd basis(4, 2);
+    basis << 1, -1, 1, 0, 1, 1, 1, 2;
+    Eigen::VectorXd targets(4), weights(4);
+    targets << -1, 1, 3, 5;  // 1 + 2 z
+    weights << 1, 1, 1, 1;
+    problem->add_rows(basis, targets, weights);
+    const auto solution = problem->solve();
+    ASSERT_TRUE(solution.optimal) << solution.failure;
+    EXPECT_NEAR(solution.objective, 0.0, 1e-9);
+    EXPECT_NEAR(solution.coefficients[0], 1.0, 1e-9);
+    EXPECT_NEAR(solution.coefficients[1], 2.0, 1e-9);
+}
+
+}  // namespace
+}  // namespace cocotte
