@@ -16,8 +16,9 @@ bool set_explains_point(const PointSet& set, const Dataset& data, const OutputGr
     inputs = row.data();
     for (std::size_t t = 0; t < group.outputs.size(); ++t) {
         const std::size_t output = group.outputs[t];
-        const double error = std::abs(set.models[t].form.evaluate(inputs) - data.outputs(p, output)) /
-                             data.precisions(p, output);
+        const double error =
+            std::abs(set.models[t].form.evaluate(inputs) - data.outputs(p, output)) /
+            data.precisions(p, output);
         if (error > 1.0 + kExplainTolerance) return false;
     }
     return true;
@@ -143,8 +144,8 @@ void remove_artifacts(PhaseContext& context, Partition& partition, bool use_filt
                 context.observer->artifact_kept(attempt);
             }
             if (context.observer) {
-                context.observer->progress("artifacts",
-                                           static_cast<double>(done) / static_cast<double>(order.size()));
+                context.observer->progress(
+                    "artifacts", static_cast<double>(done) / static_cast<double>(order.size()));
             }
         }
     }

@@ -491,7 +491,9 @@ Eigen::VectorXd precision_column(const Structure& structure, const CsvTable& tab
 
 }  // namespace
 
-std::string read_text_file(const std::filesystem::path& path) { return read_whole_file(path); }
+std::string read_text_file(const std::filesystem::path& path) {
+    return read_whole_file(path);
+}
 
 InputError::InputError(std::string file, std::size_t line, std::string field,
                        const std::string& what)

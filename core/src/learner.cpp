@@ -24,8 +24,8 @@ GroupModel learn_group(const Dataset& data, std::size_t group_index, const Learn
                        const FitContext& fit, LearnObserver* observer, LearnStats& stats) {
     const OutputGroup& group = data.groups[group_index];
     const PointDistance distance(data, group, options.distance);
-    PhaseContext context{data, group_index, group, distance, fit, observer, stats,
-                         static_cast<SetId>(data.size())};
+    PhaseContext context{data, group_index, group, distance,
+                         fit,  observer,    stats, static_cast<SetId>(data.size())};
     Partition partition = initial_partition(data, group);
     run_merge_phase(context, partition);
     remove_artifacts(context, partition, options.artifact_filter);
@@ -72,8 +72,7 @@ Model learn(const Dataset& data, const LearnOptions& options, LearnObserver* obs
     local.lp_solves = counters.lp_solves;
     local.fits = counters.fits;
     local.failed_fits = counters.failures;
-    local.seconds =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    local.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     if (stats) *stats = local;
     return model;
 }

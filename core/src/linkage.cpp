@@ -16,11 +16,11 @@ std::optional<Metric> parse_metric(const std::string& text) {
     return std::nullopt;
 }
 
-PointDistance::PointDistance(const Dataset& data, const OutputGroup& group,
-                             DistanceOptions options)
+PointDistance::PointDistance(const Dataset& data, const OutputGroup& group, DistanceOptions options)
     : metric_(options.metric) {
     const Eigen::Index n = data.inputs.rows();
-    const Eigen::Index extra = options.use_outputs ? static_cast<Eigen::Index>(group.outputs.size()) : 0;
+    const Eigen::Index extra =
+        options.use_outputs ? static_cast<Eigen::Index>(group.outputs.size()) : 0;
     // One column per point, so that a point's coordinates are contiguous.
     coordinates_.resize(data.inputs.cols() + extra, n);
     coordinates_.topRows(data.inputs.cols()) = data.inputs.transpose();

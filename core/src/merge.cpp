@@ -26,8 +26,8 @@ void run_merge_phase(PhaseContext& context, Partition& partition) {
         const PointSet& a = partition.at(candidate->a);
         const PointSet& b = partition.at(candidate->b);
         const auto union_points = sorted_union(a.points, b.points);
-        UnionOutcome outcome =
-            search_union(context.data, context.group, a.view(), b.view(), union_points, context.fit);
+        UnionOutcome outcome = search_union(context.data, context.group, a.view(), b.view(),
+                                            union_points, context.fit);
 
         MergeAttempt attempt;
         attempt.candidate = tried;

@@ -27,12 +27,14 @@ Prediction Model::predict(const Eigen::MatrixXd& inputs) const {
                                     " inputs, got " + std::to_string(inputs.cols()));
     }
     Prediction prediction;
-    prediction.outputs = Eigen::MatrixXd::Zero(inputs.rows(), static_cast<Eigen::Index>(output_names.size()));
+    prediction.outputs =
+        Eigen::MatrixXd::Zero(inputs.rows(), static_cast<Eigen::Index>(output_names.size()));
     std::vector<double> row(input_names.size());
     for (const auto& group : groups) {
         std::vector<SetId> chosen(static_cast<std::size_t>(inputs.rows()));
         for (Eigen::Index i = 0; i < inputs.rows(); ++i) {
-            for (std::size_t c = 0; c < row.size(); ++c) row[c] = inputs(i, static_cast<Eigen::Index>(c));
+            for (std::size_t c = 0; c < row.size(); ++c)
+                row[c] = inputs(i, static_cast<Eigen::Index>(c));
             const SetId id = group.classifier.predict(row.data(), row.size());
             chosen[i] = id;
             const Skill& skill = group.skill(id);

@@ -37,7 +37,7 @@ json form_to_json(const DimensionModel& model, const std::string& output,
 
 // Field access that names the field and the file in every complaint.
 class Reader {
-public:
+  public:
     explicit Reader(std::string file) : file_(std::move(file)) {}
 
     [[noreturn]] void fail(const std::string& field, const std::string& what) const {
@@ -104,30 +104,32 @@ public:
         return path.empty() ? key : path + "." + key;
     }
 
-private:
+  private:
     std::string file_;
 };
 
 DimensionModel read_form(const Reader& reader, const json& object, const std::string& path,
                          const std::vector<std::string>& input_names, std::size_t point_count) {
     DimensionModel model;
-    model.complexity = static_cast<int>(reader.integer(reader.get(object, "complexity", path),
-                                                       path + ".complexity", 1, 1 << 20));
+    model.complexity = static_cast<int>(
+        reader.integer(reader.get(object, "complexity", path), path + ".complexity", 1, 1 << 20));
     model.max_error = reader.number(reader.get(object, "max_error", path), path + ".max_error");
     Form& form = model.form;
-    form.family.degree =
-        static_cast<int>(reader.integer(reader.get(object, "degree", path), path + ".degree", 0, 1 << 16));
+    form.family.degree = static_cast<int>(
+        reader.integer(reader.get(object, "degree", path), path + ".degree", 0, 1 << 16));
     for (const std::string& name : reader.strings(object, "dims", path)) {
         const std::size_t dim = index_of(input_names, name);
         if (dim == input_names.size()) reader.fail(path + ".dims", "unknown input '" + name + "'");
         form.family.dims.push_back(static_cast<int>(dim));
     }
     if (!std::is_sorted(form.family.dims.begin(), form.family.dims.end()) ||
-        std::adjacent_find(form.family.dims.begin(), form.family.dims.end()) != form.family.dims.end()) {
+        std::adjacent_find(form.family.dims.begin(), form.family.dims.end()) !=
+            form.family.dims.end()) {
         reader.fail(path + ".dims", "inputs must be unique and in input order");
     }
     const std::size_t d = form.family.is_constant() ? 0 : form.family.dims.size();
-    if (d == 0 && !form.family.dims.empty()) reader.fail(path + ".dims", "a constant uses no inputs");
+    if (d == 0 && !form.family.dims.empty())
+        reader.fail(path + ".dims", "a constant uses no inputs");
     if (model.complexity != form.family.complexity()) {
         reader.fail(path + ".complexity", "does not match degree and dims");
     }
@@ -146,14 +148,14 @@ DimensionModel read_form(const Reader& reader, const json& object, const std::st
     }
     form.coefficients = reader.numbers(object, "coefficients", path);
     if (form.coefficients.size() != form.exponents.size()) {
-        reader.fail(path + ".coefficients", "expected " + std::to_string(form.exponents.size()) +
-                                                " coefficients");
+        reader.fail(path + ".coefficients",
+                    "expected " + std::to_string(form.exponents.size()) + " coefficients");
     }
     const json& active = reader.array(object, "active", path);
     for (std::size_t i = 0; i < active.size(); ++i) {
-        model.active.push_back(static_cast<PointIndex>(reader.integer(
-            active[i], path + ".active[" + std::to_string(i) + "]", 0,
-            static_cast<long long>(point_count) - 1)));
+        model.active.push_back(static_cast<PointIndex>(
+            reader.integer(active[i], path + ".active[" + std::to_string(i) + "]", 0,
+                           static_cast<long long>(point_count) - 1)));
     }
     return model;
 }
@@ -174,8 +176,8 @@ GroupModel read_group(const Reader& reader, const json& object, const std::strin
     for (std::size_t s = 0; s < skills.size(); ++s) {
         const std::string skill_path = path + ".skills[" + std::to_string(s) + "]";
         Skill skill;
-        skill.id = static_cast<SetId>(
-            reader.integer(reader.get(skills[s], "id", skill_path), skill_path + ".id", 0, 0xffffffffLL));
+        skill.id = static_cast<SetId>(reader.integer(reader.get(skills[s], "id", skill_path),
+                                                     skill_path + ".id", 0, 0xffffffffLL));
         if (!group.skills.empty() && skill.id <= group.skills.back().id) {
             reader.fail(skill_path + ".id", "skill ids must be increasing");
         }
@@ -218,9 +220,8 @@ std::string model_to_json(const Model& model) {
         for (const auto& skill : group.skills) {
             json models = json::array();
             for (std::size_t t = 0; t < skill.models.size(); ++t) {
-                models.push_back(form_to_json(skill.models[t],
-                                              model.output_names.at(group.outputs[t]),
-                                              model.input_names));
+                models.push_back(form_to_json(
+                    skill.models[t], model.output_names.at(group.outputs[t]), model.input_names));
             }
             skills.push_back(json{{"id", skill.id}, {"points", skill.points}, {"models", models}});
         }
@@ -244,15 +245,16 @@ Model model_from_json(const std::string& text, const std::string& file_name) {
         document = json::parse(text);
     } catch (const json::parse_error& error) {
         const std::size_t byte = std::min<std::size_t>(error.byte, text.size());
-        const std::size_t line = 1 + static_cast<std::size_t>(
-                                         std::count(text.begin(), text.begin() + byte, '\n'));
+        const std::size_t line =
+            1 + static_cast<std::size_t>(std::count(text.begin(), text.begin() + byte, '\n'));
         throw InputError(file_name, line, "", "not valid JSON (truncated or damaged file?)");
     }
     const Reader reader(file_name);
     if (!document.is_object()) reader.fail("format", "expected a JSON object");
     const std::string format = reader.string(reader.get(document, "format", ""), "format");
     if (format != kModelFormat) {
-        reader.fail("format", "expected '" + std::string(kModelFormat) + "', found '" + format + "'");
+        reader.fail("format",
+                    "expected '" + std::string(kModelFormat) + "', found '" + format + "'");
     }
     const json& version = reader.get(document, "version", "");
     if (!version.is_number_integer() || version.get<long long>() != kModelVersion) {
@@ -269,7 +271,8 @@ Model model_from_json(const std::string& text, const std::string& file_name) {
     const json& groups = reader.array(document, "groups", "");
     if (groups.empty()) reader.fail("groups", "a model needs a group");
     for (std::size_t g = 0; g < groups.size(); ++g) {
-        model.groups.push_back(read_group(reader, groups[g], "groups[" + std::to_string(g) + "]", model));
+        model.groups.push_back(
+            read_group(reader, groups[g], "groups[" + std::to_string(g) + "]", model));
     }
     return model;
 }

@@ -19,7 +19,7 @@ struct ForestOptions {
 };
 
 class Classifier {
-public:
+  public:
     Classifier();  // no classes yet
     // Trains on `inputs` rows labelled with `labels` (set ids). One distinct label needs no
     // forest. Deterministic for a given seed, on whichever thread it runs.
@@ -35,7 +35,7 @@ public:
     // Throws std::invalid_argument when the text is not a forest for these classes.
     static Classifier restore(std::vector<SetId> classes, const std::string& forest);
 
-private:
+  private:
     struct Forest;
     std::vector<SetId> classes_;
     std::shared_ptr<const Forest> forest_;

@@ -16,7 +16,7 @@ namespace cocotte {
 // One LP: minimise s >= 0 over free a subject to -w_i s <= B_i a - r_i <= w_i s.
 // Rows are only ever added, so a solver can warm-start from its last basis.
 class ChebyshevProblem {
-public:
+  public:
     struct Solution {
         bool optimal = false;
         Eigen::VectorXd coefficients;
@@ -31,7 +31,7 @@ public:
 
 // Creates problems; the seam where tests inject solver faults.
 class LpBackend {
-public:
+  public:
     virtual ~LpBackend() = default;
     virtual std::unique_ptr<ChebyshevProblem> create(std::size_t coefficient_count) = 0;
 };

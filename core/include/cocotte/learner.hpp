@@ -16,8 +16,8 @@ struct LearnOptions {
     DistanceOptions distance;
     std::uint64_t seed = 1;
     int trees = 100;
-    bool reference_fit = false;    // every LP on all points, from scratch (the baseline)
-    bool artifact_filter = true;   // the authors' cheap pre-check before trying to dissolve
+    bool reference_fit = false;          // every LP on all points, from scratch (the baseline)
+    bool artifact_filter = true;         // the authors' cheap pre-check before trying to dissolve
     std::shared_ptr<LpBackend> backend;  // GLPK when empty
 };
 

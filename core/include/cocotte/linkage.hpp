@@ -29,12 +29,12 @@ std::optional<Metric> parse_metric(const std::string& text);
 // Distance between two points over the inputs (and the group's outputs when asked), on raw
 // values.
 class PointDistance {
-public:
+  public:
     PointDistance(const Dataset& data, const OutputGroup& group, DistanceOptions options);
     double operator()(PointIndex a, PointIndex b) const;
     std::size_t size() const { return static_cast<std::size_t>(coordinates_.cols()); }
 
-private:
+  private:
     Eigen::MatrixXd coordinates_;  // coordinates x points
     Metric metric_;
 };
@@ -43,7 +43,7 @@ private:
 // point index). A refused pair is not offered again until one of its sides changes; ties are
 // broken by the smaller set id, then the larger.
 class LinkageQueue {
-public:
+  public:
     struct Candidate {
         SetId a = 0;  // a < b
         SetId b = 0;
@@ -57,7 +57,7 @@ public:
     void refused(SetId a, SetId b);
     std::size_t live_sets() const { return live_count_; }
 
-private:
+  private:
     using Slot = std::uint32_t;
     static constexpr Slot kNone = std::numeric_limits<Slot>::max();
 

@@ -27,7 +27,7 @@ struct GroupModel {
 };
 
 struct Prediction {
-    Eigen::MatrixXd outputs;            // points x outputs
+    Eigen::MatrixXd outputs;                 // points x outputs
     std::vector<std::vector<SetId>> skills;  // per group, per point
 };
 
