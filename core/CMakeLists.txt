@@ -11,8 +11,12 @@ add_library(cocotte_core
   src/artifacts.cpp
   src/classifier.cpp
   src/learner.cpp
+  src/observer.cpp
   src/model.cpp
+  src/json_io.cpp
   src/model_file.cpp
+  src/trace.cpp
+  src/timeline.cpp
 )
 target_include_directories(cocotte_core PUBLIC include)
 target_link_libraries(cocotte_core

@@ -2,6 +2,7 @@
 #include <cocotte/io.hpp>
 #include <cocotte/learner.hpp>
 #include <cocotte/model_file.hpp>
+#include <cocotte/trace.hpp>
 #include <iostream>
 #include <limits>
 #include <memory>
@@ -25,6 +26,7 @@ struct LearnArguments {
     bool reference_fit = false;
     bool no_artifact_filter = false;
     std::string output;
+    std::string trace;
     bool stats = false;
 };
 
@@ -69,9 +71,12 @@ int run_learn(const LearnArguments& arguments) {
 
     const Dataset data = read_dataset(arguments.data, arguments.structure, rows);
     StderrProgress progress;
+    TraceRecorder recorder(data);
+    ObserverFanout observers({&progress, &recorder});
     LearnStats stats;
-    const Model model = learn(data, options, &progress, &stats);
+    const Model model = learn(data, options, &observers, &stats);
     save_model(model, arguments.output);
+    if (!arguments.trace.empty()) save_trace(recorder.trace(), arguments.trace);
     print_skills(model, std::cout);
     if (arguments.stats) {
         std::cout << "stats: points=" << data.size() << " wall_seconds=" << stats.seconds
@@ -82,6 +87,10 @@ int run_learn(const LearnArguments& arguments) {
                   << " artifacts_dissolved=" << stats.artifacts_dissolved << "\n";
     }
     std::cout << "model written to " << arguments.output << "\n";
+    if (!arguments.trace.empty()) {
+        std::cout << "trace of " << recorder.trace().steps.size() << " steps written to "
+                  << arguments.trace << "\n";
+    }
     return kExitSuccess;
 }
 
@@ -106,6 +115,8 @@ Command add_learn_command(CLI::App& app) {
     app.add_flag("--no-artifact-filter", arguments->no_artifact_filter,
                  "try to dissolve every set, not only those already explained elsewhere");
     app.add_option("-o,--output", arguments->output, "model file to write (JSON)")->required();
+    app.add_option("--trace", arguments->trace,
+                   "also write every step the learner took (JSON, see README)");
     app.add_flag("--stats", arguments->stats, "print wall time, LP solves and merge counts");
     return [arguments] { return run_learn(*arguments); };
 }

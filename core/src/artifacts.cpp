@@ -117,6 +117,9 @@ ArtifactAttempt try_dissolve(PhaseContext& context, Partition& partition, SetId 
         return attempt;
     }
     attempt.dissolved = true;
+    for (const auto& [id, original] : originals) {
+        attempt.updated.emplace_back(id, partition.at(id).models);
+    }
     return attempt;
 }
 
@@ -124,7 +127,7 @@ ArtifactAttempt try_dissolve(PhaseContext& context, Partition& partition, SetId 
 
 void remove_artifacts(PhaseContext& context, Partition& partition, bool use_filter) {
     bool dissolved_any = true;
-    while (dissolved_any && partition.size() > 1) {
+    while (dissolved_any && partition.size() > 1 && !context.out_of_steps()) {
         dissolved_any = false;
         std::vector<std::pair<std::size_t, SetId>> order;
         for (const auto& [id, set] : partition) order.emplace_back(set.points.size(), id);
@@ -133,6 +136,8 @@ void remove_artifacts(PhaseContext& context, Partition& partition, bool use_filt
         for (const auto& [size, id] : order) {
             ++done;
             if (!partition.count(id) || partition.size() <= 1) continue;
+            if (context.out_of_steps()) return;
+            ++context.steps_taken;
             if (context.observer) context.observer->artifact_tried(context.group_index, id);
             ++context.stats.artifacts_tried;
             const ArtifactAttempt attempt = try_dissolve(context, partition, id, use_filter);

@@ -2,6 +2,8 @@
 #include <cocotte/learner.hpp>
 
 #include <chrono>
+#include <limits>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 
@@ -20,61 +22,95 @@ std::string describe_options(const LearnOptions& options) {
     return text.str();
 }
 
-GroupModel learn_group(const Dataset& data, std::size_t group_index, const LearnOptions& options,
-                       const FitContext& fit, LearnObserver* observer, LearnStats& stats) {
-    const OutputGroup& group = data.groups[group_index];
-    const PointDistance distance(data, group, options.distance);
-    PhaseContext context{data, group_index, group, distance,
-                         fit,  observer,    stats, static_cast<SetId>(data.size())};
-    Partition partition = initial_partition(data, group);
-    run_merge_phase(context, partition);
-    remove_artifacts(context, partition, options.artifact_filter);
+struct GroupRun {
+    Partition partition;
+    std::optional<Classifier> classifier;  // when learning got that far
+};
 
-    GroupModel model;
-    model.outputs = group.outputs;
-    std::vector<SetId> labels(data.size());
-    for (auto& [id, set] : partition) {
-        for (PointIndex p : set.points) labels[p] = id;
-        model.skills.push_back(Skill{id, std::move(set.points), std::move(set.models)});
+struct Run {
+    std::vector<GroupRun> groups;
+    bool complete = true;
+};
+
+Run run_pipeline(const Dataset& data, const LearnOptions& options, LearnObserver* observer,
+                 LearnStats& stats, std::size_t step_limit) {
+    data.validate();
+    if (data.size() == 0) throw std::invalid_argument("learn: the dataset has no points");
+    if (options.trees < 1) throw std::invalid_argument("learn: --trees must be at least 1");
+    FitCounters counters;
+    const FitContext fit{options.backend ? options.backend : make_glpk_backend(),
+                         options.reference_fit, &counters};
+    std::size_t steps_taken = 0;
+    Run run;
+    for (std::size_t g = 0; g < data.groups.size(); ++g) {
+        const OutputGroup& group = data.groups[g];
+        GroupRun result{initial_partition(data, group), std::nullopt};
+        const PointDistance distance(data, group, options.distance);
+        PhaseContext context{data,        g,         group, distance,
+                             fit,         observer,  stats, static_cast<SetId>(data.size()),
+                             steps_taken, step_limit};
+        run_merge_phase(context, result.partition);
+        remove_artifacts(context, result.partition, options.artifact_filter);
+        if (!context.out_of_steps()) {
+            ++steps_taken;
+            std::vector<SetId> labels(data.size());
+            for (const auto& [id, set] : result.partition) {
+                for (PointIndex p : set.points) labels[p] = id;
+            }
+            ForestOptions forest;
+            forest.trees = options.trees;
+            forest.seed = options.seed;
+            result.classifier = Classifier::train(data.inputs, labels, forest);
+            if (observer) {
+                observer->classifier_trained(
+                    ClassifierTrained{g, result.classifier->classes(), result.classifier->trees()});
+            }
+        } else {
+            run.complete = false;
+        }
+        run.groups.push_back(std::move(result));
     }
-    ForestOptions forest;
-    forest.trees = options.trees;
-    forest.seed = options.seed;
-    model.classifier = Classifier::train(data.inputs, labels, forest);
-    if (observer) {
-        observer->classifier_trained(
-            ClassifierTrained{group_index, model.classifier.classes(), model.classifier.trees()});
-    }
-    return model;
+    stats.lp_solves = counters.lp_solves;
+    stats.fits = counters.fits;
+    stats.failed_fits = counters.failures;
+    return run;
 }
 
 }  // namespace
 
 Model learn(const Dataset& data, const LearnOptions& options, LearnObserver* observer,
             LearnStats* stats) {
-    data.validate();
-    if (data.size() == 0) throw std::invalid_argument("learn: the dataset has no points");
-    if (options.trees < 1) throw std::invalid_argument("learn: --trees must be at least 1");
     const auto start = std::chrono::steady_clock::now();
     LearnStats local;
-    FitCounters counters;
-    FitContext fit{options.backend ? options.backend : make_glpk_backend(), options.reference_fit,
-                   &counters};
+    Run run = run_pipeline(data, options, observer, local, std::numeric_limits<std::size_t>::max());
+    if (!run.complete) throw LearnCancelled();
 
     Model model;
     model.input_names = data.input_names;
     model.output_names = data.output_names;
     model.training_points = data.size();
     model.options = describe_options(options);
-    for (std::size_t g = 0; g < data.groups.size(); ++g) {
-        model.groups.push_back(learn_group(data, g, options, fit, observer, local));
+    for (std::size_t g = 0; g < run.groups.size(); ++g) {
+        GroupModel group;
+        group.outputs = data.groups[g].outputs;
+        for (auto& [id, set] : run.groups[g].partition) {
+            group.skills.push_back(Skill{id, std::move(set.points), std::move(set.models)});
+        }
+        group.classifier = std::move(*run.groups[g].classifier);
+        model.groups.push_back(std::move(group));
     }
-    local.lp_solves = counters.lp_solves;
-    local.fits = counters.fits;
-    local.failed_fits = counters.failures;
     local.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     if (stats) *stats = local;
     return model;
+}
+
+std::vector<Partition> partitions_after(const Dataset& data, const LearnOptions& options,
+                                        std::size_t steps) {
+    LearnStats stats;
+    Run run = run_pipeline(data, options, nullptr, stats, steps);
+    std::vector<Partition> partitions;
+    for (auto& group : run.groups) partitions.push_back(std::move(group.partition));
+    return partitions;
 }
 
 }  // namespace cocotte

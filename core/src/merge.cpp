@@ -17,7 +17,10 @@ void run_merge_phase(PhaseContext& context, Partition& partition) {
     const std::size_t dims = context.group.outputs.size();
     const double total = static_cast<double>(std::max<std::size_t>(partition.size(), 2) - 1);
     const std::size_t start = partition.size();
-    while (const auto candidate = queue.next()) {
+    while (!context.out_of_steps()) {
+        const auto candidate = queue.next();
+        if (!candidate) break;
+        ++context.steps_taken;
         const MergeCandidate tried{context.group_index, candidate->a, candidate->b,
                                    candidate->distance};
         if (context.observer) context.observer->merge_tried(tried);
@@ -38,9 +41,10 @@ void run_merge_phase(PhaseContext& context, Partition& partition) {
             attempt.complexity_b.push_back(b.models[t].complexity);
         }
         attempt.complexity_union = outcome.complexities;
+        attempt.budgets = outcome.budgets;
         if (outcome.mergeable) {
             const SetId id = context.next_id++;
-            for (const auto& model : outcome.models) attempt.families.push_back(model.form.family);
+            attempt.models = outcome.models;
             attempt.merged = id;
             partition.erase(candidate->a);
             partition.erase(candidate->b);

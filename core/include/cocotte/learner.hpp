@@ -9,6 +9,9 @@
 #include <cocotte/linkage.hpp>
 #include <cocotte/model.hpp>
 #include <cocotte/observer.hpp>
+#include <cocotte/partition.hpp>
+#include <stdexcept>
+#include <vector>
 
 namespace cocotte {
 
@@ -32,8 +35,19 @@ struct LearnStats {
     std::uint64_t artifacts_dissolved = 0;
 };
 
-// Throws std::invalid_argument for an invalid dataset or options.
+class LearnCancelled : public std::runtime_error {
+  public:
+    LearnCancelled() : std::runtime_error("learning was cancelled") {}
+};
+
+// Throws std::invalid_argument for an invalid dataset or options, LearnCancelled when the
+// observer asked to stop.
 Model learn(const Dataset& data, const LearnOptions& options, LearnObserver* observer = nullptr,
             LearnStats* stats = nullptr);
+
+// The sets of every output group after the first `steps` steps (merge attempts, artifact
+// attempts, classifier trainings, in the learner's order): what a learner stopped there holds.
+std::vector<Partition> partitions_after(const Dataset& data, const LearnOptions& options,
+                                        std::size_t steps);
 
 }  // namespace cocotte

@@ -7,6 +7,7 @@
 #include <utility>
 #include <vector>
 
+#include <cocotte/complexity.hpp>
 #include <cocotte/linkage.hpp>
 #include <cocotte/polynomial.hpp>
 
@@ -29,8 +30,9 @@ struct MergeAttempt {
     // 0 where no family within the budget explains the union, -1 where the search stopped
     // before this dimension because an earlier one refused.
     std::vector<int> complexity_union;
-    std::vector<Family> families;  // the union's, when accepted
-    std::size_t failed_fits = 0;   // fits the solver could not decide
+    std::vector<int> budgets;            // comp_j(A) + comp_j(B)
+    std::vector<DimensionModel> models;  // the union's, when accepted
+    std::size_t failed_fits = 0;         // fits the solver could not decide
 };
 
 struct ArtifactAttempt {
@@ -39,7 +41,9 @@ struct ArtifactAttempt {
     std::size_t points = 0;
     bool dissolved = false;
     std::vector<std::pair<PointIndex, SetId>> moves;  // where each point went, when dissolved
-    std::string reason;                               // why it stayed, when kept
+    // The sets that received points, with their models afterwards (ordered by id).
+    std::vector<std::pair<SetId, std::vector<DimensionModel>>> updated;
+    std::string reason;  // why it stayed, when kept
 };
 
 struct ClassifierTrained {
@@ -60,6 +64,26 @@ class LearnObserver {
     virtual void classifier_trained(const ClassifierTrained&) {}
     // `fraction` in [0, 1] of the phase, for progress bars.
     virtual void progress(std::string_view /*phase*/, double /*fraction*/) {}
+    // Polled after every step; true makes learn() stop and throw LearnCancelled.
+    virtual bool cancel_requested() { return false; }
+};
+
+// Forwards every event to several observers, in order; cancels when any of them asks.
+class ObserverFanout final : public LearnObserver {
+  public:
+    explicit ObserverFanout(std::vector<LearnObserver*> observers);
+    void merge_tried(const MergeCandidate& candidate) override;
+    void merge_accepted(const MergeAttempt& attempt) override;
+    void merge_refused(const MergeAttempt& attempt) override;
+    void artifact_tried(std::size_t group, SetId set) override;
+    void artifact_dissolved(const ArtifactAttempt& attempt) override;
+    void artifact_kept(const ArtifactAttempt& attempt) override;
+    void classifier_trained(const ClassifierTrained& trained) override;
+    void progress(std::string_view phase, double fraction) override;
+    bool cancel_requested() override;
+
+  private:
+    std::vector<LearnObserver*> observers_;
 };
 
 }  // namespace cocotte

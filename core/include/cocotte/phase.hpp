@@ -19,6 +19,14 @@ struct PhaseContext {
     LearnObserver* observer;  // may be null
     LearnStats& stats;
     SetId next_id;  // ids of new sets are handed out in creation order
+    // Every merge attempt, artifact attempt and classifier training is one step; learning
+    // stops once `step_limit` steps are taken (a replay test, the studio's cancel).
+    std::size_t& steps_taken;
+    std::size_t step_limit;
+
+    bool out_of_steps() const {
+        return steps_taken >= step_limit || (observer && observer->cancel_requested());
+    }
 };
 
 // Step 1a: every point alone, then closest pairs first, merged when the rule holds.

@@ -1,0 +1,105 @@
+// The JSON form of per-dimension models, checked field by field on the way in.
+#include "json_io.hpp"
+
+#include <algorithm>
+
+namespace cocotte::json_io {
+
+std::size_t index_of(const std::vector<std::string>& names, const std::string& name) {
+    return static_cast<std::size_t>(std::find(names.begin(), names.end(), name) - names.begin());
+}
+
+json form_to_json(const DimensionModel& model, const std::string& output,
+                  const std::vector<std::string>& input_names) {
+    const Form& form = model.form;
+    json dims = json::array();
+    for (int dim : form.family.dims) dims.push_back(input_names.at(static_cast<std::size_t>(dim)));
+    return json{{"output", output},
+                {"complexity", model.complexity},
+                {"max_error", model.max_error},
+                {"degree", form.family.degree},
+                {"dims", dims},
+                {"center", form.center},
+                {"half_range", form.half_range},
+                {"exponents", form.exponents},
+                {"coefficients", form.coefficients},
+                {"active", model.active},
+                {"formula", form.formula(input_names)}};
+}
+
+DimensionModel read_form(const Reader& reader, const json& object, const std::string& path,
+                         const std::vector<std::string>& input_names, std::size_t point_count) {
+    DimensionModel model;
+    model.complexity = static_cast<int>(
+        reader.integer(reader.get(object, "complexity", path), path + ".complexity", 1, 1 << 20));
+    model.max_error = reader.number(reader.get(object, "max_error", path), path + ".max_error");
+    Form& form = model.form;
+    form.family.degree = static_cast<int>(
+        reader.integer(reader.get(object, "degree", path), path + ".degree", 0, 1 << 16));
+    for (const std::string& name : reader.strings(object, "dims", path)) {
+        const std::size_t dim = index_of(input_names, name);
+        if (dim == input_names.size()) reader.fail(path + ".dims", "unknown input '" + name + "'");
+        form.family.dims.push_back(static_cast<int>(dim));
+    }
+    if (!std::is_sorted(form.family.dims.begin(), form.family.dims.end()) ||
+        std::adjacent_find(form.family.dims.begin(), form.family.dims.end()) !=
+            form.family.dims.end()) {
+        reader.fail(path + ".dims", "inputs must be unique and in input order");
+    }
+    const std::size_t d = form.family.is_constant() ? 0 : form.family.dims.size();
+    if (d == 0 && !form.family.dims.empty())
+        reader.fail(path + ".dims", "a constant uses no inputs");
+    if (model.complexity != form.family.complexity()) {
+        reader.fail(path + ".complexity", "does not match degree and dims");
+    }
+    form.center = reader.numbers(object, "center", path);
+    form.half_range = reader.numbers(object, "half_range", path);
+    if (form.center.size() != d || form.half_range.size() != d) {
+        reader.fail(path + ".center", "expected one value per input in dims");
+    }
+    for (double h : form.half_range) {
+        if (!(h > 0.0)) reader.fail(path + ".half_range", "expected positive values");
+    }
+    form.exponents = exponent_tuples(form.family.degree, d);
+    const json& exponents = reader.array(object, "exponents", path);
+    if (exponents != json(form.exponents)) {
+        reader.fail(path + ".exponents", "not the exponent tuples of the family");
+    }
+    form.coefficients = reader.numbers(object, "coefficients", path);
+    if (form.coefficients.size() != form.exponents.size()) {
+        reader.fail(path + ".coefficients",
+                    "expected " + std::to_string(form.exponents.size()) + " coefficients");
+    }
+    const json& active = reader.array(object, "active", path);
+    for (std::size_t i = 0; i < active.size(); ++i) {
+        model.active.push_back(static_cast<PointIndex>(
+            reader.integer(active[i], path + ".active[" + std::to_string(i) + "]", 0,
+                           static_cast<long long>(point_count) - 1)));
+    }
+    return model;
+}
+
+json parse_document(const std::string& text, const std::string& file_name) {
+    try {
+        return json::parse(text);
+    } catch (const json::parse_error& error) {
+        const std::size_t byte = std::min<std::size_t>(error.byte, text.size());
+        const std::size_t line =
+            1 + static_cast<std::size_t>(std::count(text.begin(), text.begin() + byte, '\n'));
+        throw InputError(file_name, line, "", "not valid JSON (truncated or damaged file?)");
+    }
+}
+
+void check_format(const Reader& reader, const json& document, const std::string& format,
+                  int version) {
+    if (!document.is_object()) reader.fail("format", "expected a JSON object");
+    const std::string found = reader.string(reader.get(document, "format", ""), "format");
+    if (found != format) reader.fail("format", "expected '" + format + "', found '" + found + "'");
+    const json& found_version = reader.get(document, "version", "");
+    if (!found_version.is_number_integer() || found_version.get<long long>() != version) {
+        reader.fail("version", "unsupported version " + found_version.dump() +
+                                   " (this program reads " + std::to_string(version) + ")");
+    }
+}
+
+}  // namespace cocotte::json_io

@@ -1,0 +1,39 @@
+// Fan-out of learner events to several observers.
+#include <cocotte/observer.hpp>
+
+namespace cocotte {
+
+ObserverFanout::ObserverFanout(std::vector<LearnObserver*> observers)
+    : observers_(std::move(observers)) {}
+
+void ObserverFanout::merge_tried(const MergeCandidate& candidate) {
+    for (auto* o : observers_) o->merge_tried(candidate);
+}
+void ObserverFanout::merge_accepted(const MergeAttempt& attempt) {
+    for (auto* o : observers_) o->merge_accepted(attempt);
+}
+void ObserverFanout::merge_refused(const MergeAttempt& attempt) {
+    for (auto* o : observers_) o->merge_refused(attempt);
+}
+void ObserverFanout::artifact_tried(std::size_t group, SetId set) {
+    for (auto* o : observers_) o->artifact_tried(group, set);
+}
+void ObserverFanout::artifact_dissolved(const ArtifactAttempt& attempt) {
+    for (auto* o : observers_) o->artifact_dissolved(attempt);
+}
+void ObserverFanout::artifact_kept(const ArtifactAttempt& attempt) {
+    for (auto* o : observers_) o->artifact_kept(attempt);
+}
+void ObserverFanout::classifier_trained(const ClassifierTrained& trained) {
+    for (auto* o : observers_) o->classifier_trained(trained);
+}
+void ObserverFanout::progress(std::string_view phase, double fraction) {
+    for (auto* o : observers_) o->progress(phase, fraction);
+}
+bool ObserverFanout::cancel_requested() {
+    bool cancel = false;
+    for (auto* o : observers_) cancel = o->cancel_requested() || cancel;
+    return cancel;
+}
+
+}  // namespace cocotte
