@@ -31,10 +31,16 @@ PointDistance::PointDistance(const Dataset& data, const OutputGroup& group, Dist
 }
 
 double PointDistance::operator()(PointIndex a, PointIndex b) const {
-    const auto pa = coordinates_.col(a);
-    const auto pb = coordinates_.col(b);
-    if (metric_ == Metric::euclidean) return (pa - pb).norm();
-    return (pa - pb).cwiseAbs().sum();
+    const Eigen::Index dims = coordinates_.rows();
+    const double* pa = coordinates_.data() + static_cast<std::size_t>(a) * dims;
+    const double* pb = coordinates_.data() + static_cast<std::size_t>(b) * dims;
+    double sum = 0.0;
+    if (metric_ == Metric::euclidean) {
+        for (Eigen::Index k = 0; k < dims; ++k) sum += (pa[k] - pb[k]) * (pa[k] - pb[k]);
+        return std::sqrt(sum);
+    }
+    for (Eigen::Index k = 0; k < dims; ++k) sum += std::abs(pa[k] - pb[k]);
+    return sum;
 }
 
 LinkageQueue::LinkageQueue(const PointDistance& distance)
@@ -46,12 +52,33 @@ LinkageQueue::LinkageQueue(const PointDistance& distance)
     live_.assign(slots_, 1);
     nearest_.assign(slots_, kNone);
     nearest_distance_.assign(slots_, std::numeric_limits<float>::infinity());
+    nearest_ties_.assign(slots_, 0);
     for (Slot i = 0; i < slots_; ++i) {
         id_of_slot_[i] = i;
         slot_of_id_[i] = i;
-        for (Slot j = i + 1; j < slots_; ++j) at(i, j) = static_cast<float>(distance(i, j));
     }
-    for (Slot i = 0; i < slots_; ++i) find_nearest(i);
+    // One pass over the pairs fills the matrix and every point's nearest neighbour: partners
+    // come in increasing id order and only a strictly smaller distance replaces the best, so
+    // ties go to the smaller id, as find_nearest would choose.
+    float* cell = distances_.data();
+    for (Slot i = 0; i < slots_; ++i) {
+        for (Slot j = i + 1; j < slots_; ++j, ++cell) {
+            const float d = static_cast<float>(distance(i, j));
+            *cell = d;
+            update_initial_nearest(i, j, d);
+            update_initial_nearest(j, i, d);
+        }
+    }
+}
+
+void LinkageQueue::update_initial_nearest(Slot s, Slot partner, float d) {
+    if (d < nearest_distance_[s]) {
+        nearest_distance_[s] = d;
+        nearest_[s] = partner;
+        nearest_ties_[s] = 1;
+    } else if (d == nearest_distance_[s]) {
+        ++nearest_ties_[s];
+    }
 }
 
 float& LinkageQueue::at(Slot i, Slot j) {
@@ -80,19 +107,25 @@ bool LinkageQueue::better(float d1, SetId a1, SetId b1, float d2, SetId a2, SetI
 void LinkageQueue::find_nearest(Slot s) {
     Slot best = kNone;
     float best_distance = std::numeric_limits<float>::infinity();
+    std::uint32_t ties = 0;
     const SetId id = id_of_slot_[s];
     for (Slot t = 0; t < slots_; ++t) {
         if (t == s || !live_[t]) continue;
         const float d = at(s, t);
-        if (best != kNone && !better(d, id, id_of_slot_[t], best_distance, id, id_of_slot_[best])) {
-            continue;
-        }
+        if (d > best_distance) continue;
         if (is_refused(id, id_of_slot_[t])) continue;
-        best = t;
-        best_distance = d;
+        if (d < best_distance) {
+            best = t;
+            best_distance = d;
+            ties = 1;
+        } else {
+            ++ties;
+            if (better(d, id, id_of_slot_[t], best_distance, id, id_of_slot_[best])) best = t;
+        }
     }
     nearest_[s] = best;
     nearest_distance_[s] = best_distance;
+    nearest_ties_[s] = ties;
 }
 
 std::optional<LinkageQueue::Candidate> LinkageQueue::next() const {
@@ -115,27 +148,46 @@ std::optional<LinkageQueue::Candidate> LinkageQueue::next() const {
 void LinkageQueue::merged(SetId a, SetId b, SetId merged_id) {
     const Slot sa = slot_of_id_.at(a);
     const Slot sb = slot_of_id_.at(b);
-    for (Slot t = 0; t < slots_; ++t) {
-        if (!live_[t] || t == sa || t == sb) continue;
-        at(sa, t) = std::min(at(sa, t), at(sb, t));
-    }
     live_[sb] = 0;
     --live_count_;
     nearest_[sb] = kNone;
     id_of_slot_[sa] = merged_id;
     if (slot_of_id_.size() <= merged_id) slot_of_id_.resize(merged_id + 1, kNone);
     slot_of_id_[merged_id] = sa;
-    find_nearest(sa);
+    std::vector<Slot> rescan;
     for (Slot t = 0; t < slots_; ++t) {
         if (!live_[t] || t == sa) continue;
-        if (nearest_[t] == sa || nearest_[t] == sb || nearest_[t] == kNone) {
-            find_nearest(t);
-        } else if (better(at(t, sa), id_of_slot_[t], merged_id, nearest_distance_[t],
-                          id_of_slot_[t], id_of_slot_[nearest_[t]])) {
+        const float da = at(sa, t);
+        const float db = at(sb, t);
+        const float d = std::min(da, db);
+        at(sa, t) = d;
+        const Slot previous = nearest_[t];
+        if (previous == kNone || d < nearest_distance_[t]) {
             nearest_[t] = sa;
-            nearest_distance_[t] = at(t, sa);
+            nearest_distance_[t] = d;
+            nearest_ties_[t] = 1;
+            continue;
+        }
+        if (d > nearest_distance_[t]) continue;
+        // d equals t's best distance: a and b leave the tied partners, the union joins them.
+        const SetId t_id = id_of_slot_[t];
+        std::uint32_t ties = nearest_ties_[t] + 1;
+        if (da == d && !is_refused(t_id, a)) --ties;
+        if (db == d && !is_refused(t_id, b)) --ties;
+        nearest_ties_[t] = ties;
+        if (previous == sa || previous == sb) {
+            // The best partner is gone; the union replaces it unless others tie with it.
+            if (ties == 1) {
+                nearest_[t] = sa;
+            } else {
+                rescan.push_back(t);
+            }
+        } else if (better(d, t_id, merged_id, nearest_distance_[t], t_id, id_of_slot_[previous])) {
+            nearest_[t] = sa;
         }
     }
+    find_nearest(sa);
+    for (Slot t : rescan) find_nearest(t);
 }
 
 void LinkageQueue::refused(SetId a, SetId b) {

@@ -66,6 +66,7 @@ class LinkageQueue {
     bool is_refused(SetId a, SetId b) const;
     bool better(float d1, SetId a1, SetId b1, float d2, SetId a2, SetId b2) const;
     void find_nearest(Slot s);
+    void update_initial_nearest(Slot s, Slot partner, float d);
 
     std::size_t slots_;
     std::vector<float> distances_;  // condensed upper triangle over slots
@@ -74,6 +75,9 @@ class LinkageQueue {
     std::vector<char> live_;
     std::vector<Slot> nearest_;
     std::vector<float> nearest_distance_;
+    // How many untried partners share the nearest distance: a merge can then tell whether the
+    // union is the unique nearest without rescanning the row.
+    std::vector<std::uint32_t> nearest_ties_;
     std::unordered_set<std::uint64_t> refused_;
     std::size_t live_count_;
 };
