@@ -1,4 +1,6 @@
 // `cocotte learn`: learn the skills of a dataset, print them, save the model file.
+#include <sys/resource.h>
+
 #include <cocotte/io.hpp>
 #include <cocotte/learner.hpp>
 #include <cocotte/model_file.hpp>
@@ -29,6 +31,13 @@ struct LearnArguments {
     std::string trace;
     bool stats = false;
 };
+
+// The process's peak resident memory so far, in MiB (Linux reports kilobytes).
+double peak_resident_megabytes() {
+    rusage usage{};
+    getrusage(RUSAGE_SELF, &usage);
+    return static_cast<double>(usage.ru_maxrss) / 1024.0;
+}
 
 void print_skills(const Model& model, std::ostream& out) {
     for (const auto& group : model.groups) {
@@ -72,7 +81,10 @@ int run_learn(const LearnArguments& arguments) {
     const Dataset data = read_dataset(arguments.data, arguments.structure, rows);
     StderrProgress progress;
     TraceRecorder recorder(data);
-    ObserverFanout observers({&progress, &recorder});
+    // The trace holds every step's models: recorded only when asked for.
+    std::vector<LearnObserver*> listeners{&progress};
+    if (!arguments.trace.empty()) listeners.push_back(&recorder);
+    ObserverFanout observers(listeners);
     LearnStats stats;
     const Model model = learn(data, options, &observers, &stats);
     save_model(model, arguments.output);
@@ -84,7 +96,8 @@ int run_learn(const LearnArguments& arguments) {
                   << " failed_fits=" << stats.failed_fits << " merges_tried=" << stats.merges_tried
                   << " merges_accepted=" << stats.merges_accepted
                   << " artifacts_tried=" << stats.artifacts_tried
-                  << " artifacts_dissolved=" << stats.artifacts_dissolved << "\n";
+                  << " artifacts_dissolved=" << stats.artifacts_dissolved
+                  << " peak_rss_mb=" << peak_resident_megabytes() << "\n";
     }
     std::cout << "model written to " << arguments.output << "\n";
     if (!arguments.trace.empty()) {

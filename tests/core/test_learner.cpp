@@ -3,6 +3,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <random>
 #include <thread>
 #include <variant>
 
@@ -183,20 +184,53 @@ TEST(Learner, SameInputsGiveTheSameModelOnAnyThread) {
     EXPECT_EQ(first, on_thread);
 }
 
-TEST(Learner, ReferenceFitGivesTheSamePartition) {
-    const Dataset data = arm_present() ? arm_data(150) : step_data();
+// Three regions over two inputs: a constant, a quadratic and a plane, with bounded noise.
+Dataset piecewise_surface(std::size_t points, std::uint64_t seed) {
+    Dataset data;
+    data.input_names = {"u", "v"};
+    data.output_names = {"y"};
+    data.groups = {OutputGroup{{0}}};
+    data.inputs.resize(static_cast<Eigen::Index>(points), 2);
+    data.outputs.resize(static_cast<Eigen::Index>(points), 1);
+    data.precisions = Eigen::MatrixXd::Constant(static_cast<Eigen::Index>(points), 1, 0.01);
+    std::mt19937_64 random(seed);
+    const auto uniform = [&] { return static_cast<double>(random() >> 11) * 0x1.0p-53; };
+    for (Eigen::Index i = 0; i < data.inputs.rows(); ++i) {
+        const double u = uniform(), v = uniform();
+        const double y = u < 0.3 ? 0.2 : (v > 0.5 ? u * u + v : 1.0 - u);
+        data.inputs(i, 0) = u;
+        data.inputs(i, 1) = v;
+        data.outputs(i, 0) = y + (uniform() - 0.5) * 0.01;
+    }
+    return data;
+}
+
+void expect_same_partition(const Dataset& data, const std::string& name) {
     LearnOptions reference;
     reference.reference_fit = true;
     const Model fast = learn(data, LearnOptions{});
     const Model slow = learn(data, reference);
-    ASSERT_EQ(fast.groups[0].skills.size(), slow.groups[0].skills.size());
-    for (std::size_t s = 0; s < fast.groups[0].skills.size(); ++s) {
-        EXPECT_EQ(fast.groups[0].skills[s].points, slow.groups[0].skills[s].points);
-        for (std::size_t t = 0; t < fast.groups[0].outputs.size(); ++t) {
-            EXPECT_EQ(fast.groups[0].skills[s].models[t].complexity,
-                      slow.groups[0].skills[s].models[t].complexity);
+    ASSERT_EQ(fast.groups.size(), slow.groups.size()) << name;
+    for (std::size_t g = 0; g < fast.groups.size(); ++g) {
+        const auto& a = fast.groups[g].skills;
+        const auto& b = slow.groups[g].skills;
+        ASSERT_EQ(a.size(), b.size()) << name;
+        for (std::size_t s = 0; s < a.size(); ++s) {
+            EXPECT_EQ(a[s].id, b[s].id) << name;
+            EXPECT_EQ(a[s].points, b[s].points) << name;
+            for (std::size_t t = 0; t < a[s].models.size(); ++t) {
+                EXPECT_EQ(a[s].models[t].complexity, b[s].models[t].complexity) << name;
+                EXPECT_EQ(a[s].models[t].form.family, b[s].models[t].form.family) << name;
+            }
         }
     }
+}
+
+TEST(Learner, ReferenceFitGivesTheSamePartition) {
+    expect_same_partition(step_data(), "step");
+    expect_same_partition(piecewise_surface(250, 3), "piecewise surface, seed 3");
+    expect_same_partition(piecewise_surface(250, 4), "piecewise surface, seed 4");
+    if (arm_present()) expect_same_partition(arm_data(), "arm-2016");
 }
 
 TEST(Learner, PredictionsMatchAfterSavingAndLoading) {
