@@ -45,7 +45,13 @@ double PointDistance::operator()(PointIndex a, PointIndex b) const {
 
 LinkageQueue::LinkageQueue(const PointDistance& distance)
     : slots_(static_cast<std::size_t>(distance.size())), live_count_(slots_) {
-    if (slots_ > 200000) throw std::length_error("too many points for the linkage matrix");
+    if (slots_ > kMaxLinkagePoints) {
+        throw std::invalid_argument(
+            "learning takes at most " + std::to_string(kMaxLinkagePoints) + " points per run (" +
+            std::to_string(slots_) +
+            " given): the closest-pair queue keeps every pairwise "
+            "distance (n^2/2 floats, 3.2 GB at the limit); take fewer with --points");
+    }
     distances_.resize(slots_ * (slots_ - (slots_ > 0 ? 1 : 0)) / 2);
     id_of_slot_.resize(slots_);
     slot_of_id_.resize(slots_);

@@ -254,3 +254,19 @@ TEST(Learner, RejectsInvalidOptionsAndData) {
 
 }  // namespace
 }  // namespace cocotte
+
+namespace cocotte {
+namespace {
+
+TEST(Learner, TooManyPointsAreRefusedBeforeTheDistanceMatrixIsAllocated) {
+    const Dataset data = piecewise_surface(kMaxLinkagePoints + 1, 1);
+    try {
+        learn(data, LearnOptions{});
+        FAIL() << "learning " << data.size() << " points was accepted";
+    } catch (const std::invalid_argument& error) {
+        EXPECT_NE(std::string(error.what()).find("--points"), std::string::npos) << error.what();
+    }
+}
+
+}  // namespace
+}  // namespace cocotte

@@ -39,6 +39,9 @@ class PointDistance {
     Metric metric_;
 };
 
+// The pairwise distance matrix of this many points is 3.2 GB: refused beyond, before allocating.
+inline constexpr std::size_t kMaxLinkagePoints = 40000;
+
 // Candidate pairs of live sets, closest first. Starts with one set per point (set id =
 // point index). A refused pair is not offered again until one of its sides changes; ties are
 // broken by the smaller set id, then the larger.
