@@ -142,6 +142,22 @@ TEST(CliOutputs, LearnIsDeterministicOnTheArmData) {
     expect_points_partitioned(document);
 }
 
+TEST(CliOutputs, TraceFilesAreByteIdenticalAcrossRuns) {
+    ScratchDir scratch("out-deterministic-trace");
+    const bool arm = arm_data_present();
+    const std::string data = arm ? arm_file("training.csv") : kStepData;
+    const std::string structure = arm ? arm_file("structure.txt") : kStepStructure;
+    for (const char* name : {"first", "second"}) {
+        const auto run = learn(scratch, data, structure, scratch / (std::string(name) + ".json"),
+                               "--trace " + quote(scratch / (std::string(name) + ".trace.json")));
+        ASSERT_EQ(run.exit_code, 0) << run.err;
+        EXPECT_NE(run.out.find("trace of "), std::string::npos) << run.out;
+    }
+    const std::string trace = read_text(scratch / "first.trace.json");
+    EXPECT_NE(trace.find("\"format\": \"cocotte-trace\""), std::string::npos);
+    EXPECT_EQ(trace, read_text(scratch / "second.trace.json"));
+}
+
 TEST(CliOutputs, ModelFileFormatAndPointsOfTheSkills) {
     ScratchDir scratch("out-model-format");
     const std::string model = scratch / "model.json";
