@@ -82,4 +82,14 @@ void write_file_atomically(const std::filesystem::path& path, const std::string&
 // Formats a double so that reading it back gives the same value.
 std::string format_double(double value);
 
+// The dataset as CSV: inputs, then each output followed by its precision column
+// `<output>_prec`, comma + space separated, values by format_double. Throws
+// std::invalid_argument when a precision column name collides with another column.
+std::string format_csv(const Dataset& dataset);
+
+// The structure file that reads `format_csv`'s text back: `name` per input, `name name_prec`
+// per output, a blank line, one line per group. Outputs come back in group order, so a dataset
+// whose groups list its outputs in index order (as make_dataset builds them) round-trips exactly.
+std::string format_structure(const Dataset& dataset);
+
 }  // namespace cocotte

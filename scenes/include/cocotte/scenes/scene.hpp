@@ -1,0 +1,76 @@
+// A scene: a source of experiments (a simulation, a formula or an imported file) that the
+// studio can configure, generate a dataset from, and replay; plus the registry of scenes.
+#pragma once
+
+#include <array>
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <cocotte/dataset.hpp>
+
+namespace cocotte::scenes {
+
+// One setting of a scene, with the range set_parameter accepts.
+struct Parameter {
+    std::string name;
+    double value;
+    double min;
+    double max;
+    std::string help;
+    bool integer = false;
+};
+
+// One body at one instant, as a polygon in world coordinates (metres).
+struct BodyPose {
+    enum class Kind { static_body, kinematic, dynamic } kind;
+    std::string label;
+    std::vector<std::array<double, 2>> polygon;
+};
+
+struct ReplayFrame {
+    double time;
+    std::vector<BodyPose> bodies;
+};
+
+struct Replay {
+    std::vector<ReplayFrame> frames;
+    double result;  // the experiment's outcome, without added noise
+};
+
+class Scene {
+  public:
+    virtual ~Scene() = default;
+    // Current values; always includes points, seed and noise.
+    virtual std::vector<Parameter> parameters() const = 0;
+    // Throws std::invalid_argument naming the parameter and its allowed range.
+    virtual void set_parameter(const std::string& name, double value) = 0;
+    // Throws std::invalid_argument on inconsistent parameters (e.g. an empty range).
+    virtual Dataset generate() const = 0;
+    virtual bool can_replay() const { return false; }
+    // The experiment with these inputs (in the dataset's input order), frames at a fixed step.
+    // Throws std::logic_error when the scene cannot replay.
+    virtual Replay replay(const std::vector<double>& inputs) const;
+};
+
+struct SceneEntry {
+    std::string category;
+    std::string name;
+    std::string description;
+    std::function<std::unique_ptr<Scene>()> create;
+};
+
+// Adds a scene; false (and no change) when the name is already taken.
+bool register_scene(SceneEntry entry);
+// Sorted by category, then name.
+const std::vector<SceneEntry>& scene_registry();
+// nullptr when no scene has that name.
+const SceneEntry* find_scene(const std::string& name);
+
+// The CSV and structure files at these paths (the authors' format) as a scene without replay:
+// `points` takes the first N rows (0 = all); `noise` adds uniform noise of that amplitude to
+// every output (seeded by `seed`) and to its precision. Throws cocotte::InputError on bad files.
+std::unique_ptr<Scene> open_dataset_scene(const std::string& csv, const std::string& structure);
+
+}  // namespace cocotte::scenes
