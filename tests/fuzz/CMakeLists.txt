@@ -1,0 +1,66 @@
+# The libFuzzer targets, a project of their own: they need clang (-fsanitize=fuzzer) while the
+# main build uses g++. The main build drives this project (register.cmake); to work on the
+# fuzzers alone:
+#   cmake -S tests/fuzz -B build-fuzz -DCMAKE_CXX_COMPILER=clang++ && cmake --build build-fuzz
+#   build-fuzz/fuzz_csv -max_total_time=600 <scratch copy of tests/fuzz/corpus/csv>
+cmake_minimum_required(VERSION 3.25)
+project(cocotte_fuzz LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo)
+endif()
+if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+  message(FATAL_ERROR "the fuzz targets need clang++ (libFuzzer); configure with "
+                      "-DCMAKE_CXX_COMPILER=clang++")
+endif()
+
+get_filename_component(COCOTTE_SOURCE_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../.." ABSOLUTE)
+set(CORE "${COCOTTE_SOURCE_DIR}/core")
+
+# Optimised but with assertions (Eigen's index checks included): no NDEBUG here.
+set(CMAKE_CXX_FLAGS_RELWITHDEBINFO "-O1 -g")
+set(FUZZ_FLAGS -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all
+               -fno-omit-frame-pointer)
+add_compile_options(-Wall -Wextra)
+
+find_package(Eigen3 REQUIRED NO_MODULE)
+
+# The readers (io.cpp, dataset.cpp) need only Eigen. Compiled with the fuzzer's coverage
+# instrumentation (-fsanitize=fuzzer-no-link), linked into each target.
+add_library(fuzz_readers OBJECT "${CORE}/src/io.cpp" "${CORE}/src/dataset.cpp")
+target_include_directories(fuzz_readers PUBLIC "${CORE}/include")
+target_link_libraries(fuzz_readers PUBLIC Eigen3::Eigen)
+target_compile_options(fuzz_readers PRIVATE -fsanitize=fuzzer-no-link,address,undefined
+                       -fno-sanitize-recover=all -fno-omit-frame-pointer)
+
+function(cocotte_fuzz_target name)
+  add_executable(${name} ${name}.cpp ${ARGN})
+  target_link_libraries(${name} PRIVATE fuzz_readers)
+  target_compile_options(${name} PRIVATE ${FUZZ_FLAGS})
+  target_link_options(${name} PRIVATE ${FUZZ_FLAGS})
+endfunction()
+
+cocotte_fuzz_target(fuzz_csv)
+cocotte_fuzz_target(fuzz_structure)
+cocotte_fuzz_target(fuzz_dataset)
+
+# The model loader needs the JSON field readers (json_io.cpp), the forms (polynomial.cpp), the
+# classifier over OpenCV's forest and nlohmann_json; OpenCV itself is not instrumented.
+find_package(nlohmann_json REQUIRED)
+find_path(OPENCV_INCLUDE_DIR opencv2/ml.hpp PATH_SUFFIXES opencv4 REQUIRED)
+find_library(OPENCV_ML_LIBRARY opencv_ml REQUIRED)
+find_library(OPENCV_CORE_LIBRARY opencv_core REQUIRED)
+cocotte_fuzz_target(fuzz_model
+  "${CORE}/src/model_file.cpp" "${CORE}/src/json_io.cpp" "${CORE}/src/polynomial.cpp" "${CORE}/src/classifier.cpp"
+  "${CORE}/src/model.cpp")
+target_include_directories(fuzz_model PRIVATE "${OPENCV_INCLUDE_DIR}")
+target_link_libraries(fuzz_model PRIVATE nlohmann_json::nlohmann_json "${OPENCV_ML_LIBRARY}"
+                      "${OPENCV_CORE_LIBRARY}")
+
+# The trace loader: the same JSON field readers and forms, no classifier.
+cocotte_fuzz_target(fuzz_trace
+  "${CORE}/src/trace.cpp" "${CORE}/src/json_io.cpp" "${CORE}/src/polynomial.cpp")
+target_link_libraries(fuzz_trace PRIVATE nlohmann_json::nlohmann_json)

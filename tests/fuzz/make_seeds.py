@@ -1,0 +1,180 @@
+#!/usr/bin/env python3
+"""Writes the seed corpora of the fuzz targets into tests/fuzz/corpus/<target>/.
+
+Not run by CI: the seeds are committed. Rerun after a change of the file formats:
+    python3 tests/fuzz/make_seeds.py build/headless/cocotte
+Real files (the step example, the head of arm-2016, models written by `cocotte learn`) and
+hostile variants of them (every bad-input class the readers must refuse).
+"""
+import json
+import pathlib
+import subprocess
+import sys
+import tempfile
+
+HERE = pathlib.Path(__file__).resolve().parent
+ROOT = HERE.parent.parent
+STEP = ROOT / "assets" / "examples" / "step"
+ARM = ROOT.parent / "shared" / "datasets" / "arm-2016"
+
+
+def write(target, name, data):
+    folder = HERE / "corpus" / target
+    folder.mkdir(parents=True, exist_ok=True)
+    if isinstance(data, str):
+        data = data.encode()
+    (folder / name).write_bytes(data)
+
+
+def head(text, lines):
+    return "".join(text.splitlines(keepends=True)[:lines])
+
+
+def csv_seeds(step_csv, arm_csv):
+    write("csv", "step.csv", step_csv)
+    write("csv", "arm-head.csv", arm_csv)
+    small = "x, y, y_prec\n0.0125, 0.178884, 0.05\n0.0375, 0.168253, 0.05\n"
+    write("csv", "bom-crlf.csv", "\ufeff" + small.replace("\n", "\r\n"))
+    write("csv", "trailing-blank-lines.csv", small + "\n \n\n")
+    write("csv", "spaces-and-signs.csv", "  a ,b,c\n +1, -2.5e-3 ,  .5\n1E10,-0,0x1\n")
+    write("csv", "ragged.csv", small + "1, 2\n")
+    write("csv", "nan-inf.csv", "a,b\nnan,1\ninf,-inf\n1e999,2\n")
+    write("csv", "empty-field.csv", "a,b,c\n1,,3\n")
+    write("csv", "duplicate-column.csv", "a,b,a\n1,2,3\n")
+    write("csv", "empty-column-name.csv", "a,,c\n1,2,3\n")
+    write("csv", "header-only.csv", "a,b,c\n")
+    write("csv", "blank-inside.csv", "a,b\n1,2\n\n3,4\n")
+    write("csv", "blank-before-header.csv", "\na,b\n1,2\n")
+    write("csv", "binary.csv", b"a,b\n1,\x002\n\x7f\xff,3\n")
+    write("csv", "not-a-number.csv", "a,b\n1,two\n1 2,3\n")
+    write("csv", "long-number.csv", "a\n" + "9" * 400 + "." + "1" * 400 + "\n")
+    write("csv", "empty.csv", "")
+
+
+def structure_seeds(step_structure, arm_structure):
+    write("structure", "step.txt", step_structure)
+    write("structure", "arm.txt", arm_structure)
+    write("structure", "bom-crlf.txt", "\ufeff" + step_structure.replace("\n", "\r\n"))
+    write("structure", "constant-precision.txt", "x\ny 0.05\nz 1e-3\n\ny z\n")
+    write("structure", "two-groups.txt", "a\nb\nx x_prec\ny y_prec\n\nx\ny\n\n\n")
+    write("structure", "no-group.txt", "x\ny y_prec\n")
+    write("structure", "duplicate-name.txt", "x\nx\ny 1\n\ny\n")
+    write("structure", "no-precision.txt", "x\ny\n\ny\n")
+    write("structure", "bad-precision.txt", "x\ny 0\nz -1\nw nan\nv inf\nu 1e999\n\ny z w v u\n")
+    write("structure", "two-output-groups.txt", "x\ny 1\n\ny\ny\n")
+    write("structure", "undeclared-output.txt", "x\ny 1\n\nz\n")
+    write("structure", "three-words.txt", "x\ny 1 2\n\ny\n")
+    write("structure", "no-input.txt", "y 1\n\ny\n")
+    write("structure", "binary.txt", b"x\ny \x01\n\ny\n")
+    write("structure", "blank.txt", " \n\t\r\n")
+
+
+def dataset_seeds(step_structure, step_csv, arm_structure, arm_csv):
+    def pair(name, structure, csv):
+        write("dataset", name, structure.encode() + b"\0" + csv.encode())
+
+    pair("step", step_structure, step_csv)
+    pair("arm-head", arm_structure, arm_csv)
+    small = "x, y, y_prec\n0.0125, 0.178884, 0.05\n0.0375, 0.168253, 0.05\n"
+    pair("constant-precision", "x\ny 0.05\n\ny\n", "x,y\n1,2\n3,4\n")
+    pair("missing-input-column", "x\nw\ny y_prec\n\ny\n", small)
+    pair("missing-output-column", "x\nz z_prec\n\nz\n", small)
+    pair("missing-precision-column", "x\ny p\n\ny\n", small)
+    pair("zero-precision-value", "x\ny y_prec\n\ny\n", "x,y,y_prec\n1,2,0\n")
+    pair("negative-precision-value", "x\ny y_prec\n\ny\n", "x,y,y_prec\n1,2,0.1\n1,2,-1\n")
+    pair("precision-is-an-input", "x\ny x\n\ny\n", small)
+    pair("two-groups", "a\nx x_prec\ny y_prec\n\nx\ny\n", "a,x,x_prec,y,y_prec\n1,2,3,4,5\n")
+
+
+def model_seeds(cocotte):
+    with tempfile.TemporaryDirectory() as scratch:
+        scratch = pathlib.Path(scratch)
+
+        def learn(name, data, structure, *options):
+            out = scratch / name
+            subprocess.run([cocotte, "learn", "--data", data, "--structure", structure,
+                            "-o", out, *options], check=True, stdout=subprocess.DEVNULL)
+            text = out.read_text()
+            write("model", name, text)
+            return text
+
+        step = (STEP / "data.csv", STEP / "structure.txt")
+        arm = (ARM / "training.csv", ARM / "structure.txt")
+        learn("step-one-skill.json", *step, "--points", "10", "--trees", "1")
+        step_text = learn("step-1-tree.json", *step, "--trees", "1")
+        learn("step-3-trees.json", *step, "--trees", "3")
+        arm_text = learn("arm-100-points.json", *arm, "--points", "100", "--trees", "1")
+
+    write("model", "truncated.json", step_text[: len(step_text) // 2])
+    model = json.loads(step_text)
+    write("model", "version-2.json", json.dumps(dict(model, version=2)))
+    write("model", "other-format.json", json.dumps(dict(model, format="cocotte-trace")))
+    write("model", "not-an-object.json", "[1, 2, 3]\n")
+    write("model", "empty.json", "")
+    broken = json.loads(step_text)
+    broken["groups"][0]["skills"][0]["points"] = [0, 1, 40]  # beyond training_points
+    write("model", "point-out-of-range.json", json.dumps(broken))
+    broken = json.loads(step_text)
+    broken["groups"][0]["forest"] = broken["groups"][0]["forest"][:200]
+    write("model", "truncated-forest.json", json.dumps(broken))
+    # A well-formed form of degree 1 in two inputs (the learner rarely writes one).
+    model = json.loads(arm_text)
+    form = model["groups"][0]["skills"][0]["models"][0]
+    form.update(degree=1, dims=["q0_0", "q0_1"], complexity=3, center=[0.5, 0.5],
+                half_range=[0.5, 0.5], exponents=[[0, 0], [1, 0], [0, 1]],
+                coefficients=[0.1, -0.2, 0.3], formula="")
+    write("model", "degree-1-in-two-inputs.json", json.dumps(model, indent=1))
+    form.update(degree=2, complexity=5)  # exponents and coefficients no longer match
+    write("model", "wrong-exponents.json", json.dumps(model))
+
+
+def trace_seeds(cocotte):
+    with tempfile.TemporaryDirectory() as scratch:
+        scratch = pathlib.Path(scratch)
+
+        def learn(name, data, structure, *options):
+            out = scratch / name
+            subprocess.run([cocotte, "learn", "--data", data, "--structure", structure,
+                            "-o", scratch / "model.json", "--trace", out, *options],
+                           check=True, stdout=subprocess.DEVNULL)
+            text = out.read_text()
+            write("trace", name, text)
+            return text
+
+        step = (STEP / "data.csv", STEP / "structure.txt")
+        arm = (ARM / "training.csv", ARM / "structure.txt")
+        step_text = learn("step-8-points.json", *step, "--points", "8", "--trees", "1")
+        learn("step-12-points.json", *step, "--points", "12", "--trees", "1")
+        learn("arm-10-points.json", *arm, "--points", "10", "--trees", "1")
+
+    write("trace", "truncated.json", step_text[: len(step_text) // 2])
+    trace = json.loads(step_text)
+    write("trace", "version-2.json", json.dumps(dict(trace, version=2)))
+    write("trace", "model-format.json", json.dumps(dict(trace, format="cocotte-model")))
+    broken = json.loads(step_text)
+    broken["steps"][0]["kind"] = "split"
+    write("trace", "unknown-step-kind.json", json.dumps(broken))
+    broken = json.loads(step_text)
+    broken["steps"][0]["group"] = 3
+    write("trace", "group-out-of-range.json", json.dumps(broken))
+    broken = json.loads(step_text)
+    broken["groups"][0]["outputs"] = ["nope"]
+    write("trace", "unknown-output.json", json.dumps(broken))
+
+
+def main():
+    if len(sys.argv) != 2:
+        sys.exit("usage: make_seeds.py PATH/TO/cocotte")
+    step_csv = (STEP / "data.csv").read_text()
+    step_structure = (STEP / "structure.txt").read_text()
+    arm_csv = head((ARM / "training.csv").read_text(), 6)
+    arm_structure = (ARM / "structure.txt").read_text()
+    csv_seeds(step_csv, arm_csv)
+    structure_seeds(step_structure, arm_structure)
+    dataset_seeds(step_structure, step_csv, arm_structure, arm_csv)
+    model_seeds(sys.argv[1])
+    trace_seeds(sys.argv[1])
+
+
+if __name__ == "__main__":
+    main()
