@@ -1,0 +1,164 @@
+// The views of Cocotte Studio: functions that only add to an ImDrawList, shared by the studio
+// window and `cocotte render`, plus the data they need, prepared outside the draw calls.
+#pragma once
+
+#include <imgui.h>
+
+#include <cstddef>
+#include <map>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include <cocotte/dataset.hpp>
+#include <cocotte/linkage.hpp>
+#include <cocotte/model.hpp>
+#include <cocotte/scenes/scene.hpp>
+#include <cocotte/timeline.hpp>
+#include <cocotte/trace.hpp>
+
+namespace cocotte::views {
+
+// A screen rectangle in pixels (ImGui coordinates: y grows downwards).
+struct Rect {
+    ImVec2 min;
+    ImVec2 max;
+    float width() const { return max.x - min.x; }
+    float height() const { return max.y - min.y; }
+    bool contains(ImVec2 p) const {
+        return p.x >= min.x && p.x < max.x && p.y >= min.y && p.y < max.y;
+    }
+};
+
+// ---- Settings of the views ----------------------------------------------------------------
+
+enum class Projection {
+    result_vs_input,  // x: one input, y: one output of the group
+    two_inputs,       // x, y: two inputs; the output is the points' fill (light to dark)
+};
+
+struct DataViewSettings {
+    Projection projection = Projection::result_vs_input;
+    std::size_t input_x = 0;  // index into Dataset::input_names
+    std::size_t input_y = 1;  // two_inputs only
+    std::size_t output = 0;   // dimension within the group (index into OutputGroup::outputs)
+    bool show_models = true;
+    bool show_domains = true;
+    bool show_legend = true;
+};
+
+struct ViewSettings {
+    DataViewSettings data;
+    bool captions = true;  // the explanation line, in layouts that have room for it
+    // Set shown by the inspector; empty: the selected point's set, else the last union, else
+    // the largest set.
+    std::optional<SetId> inspected_set;
+};
+
+// ---- Data prepared by the caller, outside the draw functions -----------------------------
+
+// Which palette entry each set gets. A set keeps its colour for its whole life, a union takes
+// the colour of its larger parent (so the growing set stays recognisable), and singletons are
+// grey: "alone" is visible at a glance.
+struct SetColours {
+    std::map<SetId, int> index;  // palette index; sets not listed are drawn as singletons
+};
+SetColours compute_set_colours(const Trace& trace, std::size_t group);
+
+// Total complexity per output dimension of the group at every step 0..steps.
+struct ComplexityHistory {
+    std::vector<std::vector<int>> totals;  // [step][dimension]
+};
+// Seeks through the whole timeline, then back to the step it was at.
+ComplexityHistory compute_complexity_history(Timeline& timeline, std::size_t group);
+
+// The classifier's answer on a grid over the data view's axes, the other inputs held at their
+// median over the dataset. For result_vs_input the grid has one row (bands along x).
+struct DomainMap {
+    Projection projection = Projection::result_vs_input;
+    std::size_t input_x = 0;
+    std::size_t input_y = 0;
+    double x_min = 0, x_max = 1, y_min = 0, y_max = 1;
+    int columns = 0;
+    int rows = 0;
+    std::vector<SetId> cells;  // row-major, row 0 at y_min
+};
+DomainMap compute_domain_map(const Dataset& data, const Model& model, std::size_t group,
+                             const DataViewSettings& settings, int resolution = 96);
+
+// Everything a frame shows. Pointers are borrowed for the duration of the draw call; any may
+// be null except `data` and `timeline`, and the views then leave that part out.
+struct Frame {
+    const Dataset* data = nullptr;
+    const Timeline* timeline = nullptr;  // already seeked to the step to show
+    std::size_t group = 0;
+    const Model* model = nullptr;  // the final model (for the domain map's classes)
+    const DomainMap* domains = nullptr;
+    const ComplexityHistory* complexity = nullptr;
+    const SetColours* colours = nullptr;
+    std::optional<PointIndex> hovered;
+    std::optional<PointIndex> selected;  // the experiment the scene view replays
+    const scenes::Replay* replay = nullptr;
+    double replay_time = 0.0;  // seconds into the replay (wraps around)
+    bool can_replay = true;    // false: the scene view says there is nothing to replay
+    double phase = 0.0;        // seconds of animation, for flashing highlights
+    std::string title;         // e.g. the scene's name, drawn in the layout's header
+};
+
+// ---- Views: each only adds to `draw` -----------------------------------------------------
+
+void draw_scene_view(ImDrawList* draw, const Frame& frame, Rect rect);
+void draw_data_view(ImDrawList* draw, const Frame& frame, const DataViewSettings& settings,
+                    Rect rect);
+void draw_complexity_view(ImDrawList* draw, const Frame& frame, Rect rect);
+void draw_inspector(ImDrawList* draw, const Frame& frame, const ViewSettings& settings, Rect rect);
+void draw_timeline(ImDrawList* draw, const Frame& frame, Rect rect);
+void draw_explanation(ImDrawList* draw, const Frame& frame, Rect rect);
+
+// The current step in plain words, e.g. "sets 12 and 15 (distance 0.031): y needs degree 2 in
+// q1_0, complexity 3 <= 2 + 2 - merged". `step` counts applied steps: 0 is the start.
+std::string explain_step(const Trace& trace, std::size_t step);
+
+// ---- Geometry shared with callers and tests ----------------------------------------------
+
+// Maps data coordinates to pixels inside a data view's plot area.
+struct PlotMapping {
+    Rect plot;  // the area inside the axes
+    double x_min = 0, x_max = 1, y_min = 0, y_max = 1;
+    ImVec2 to_screen(double x, double y) const;
+};
+PlotMapping data_view_mapping(const Frame& frame, const DataViewSettings& settings, Rect rect);
+// Where point `p` is drawn in a data view occupying `rect`.
+ImVec2 point_position(const Frame& frame, const DataViewSettings& settings, Rect rect,
+                      PointIndex p);
+// The point nearest `mouse` within `radius` pixels, if any.
+std::optional<PointIndex> hit_test_point(const Frame& frame, const DataViewSettings& settings,
+                                         Rect rect, ImVec2 mouse, float radius = 8.0f);
+// The timeline step under a click at `x` (clamped to 0..steps), for scrubbing.
+std::size_t timeline_step_at(const Frame& frame, Rect rect, float x);
+
+// ---- Layouts: the same arrangement in the studio and in headless frames -------------------
+
+struct Layout {
+    std::optional<Rect> header;  // title and step counter
+    std::optional<Rect> scene;
+    std::optional<Rect> data;
+    std::optional<Rect> complexity;
+    std::optional<Rect> inspector;
+    std::optional<Rect> timeline;
+    std::optional<Rect> explanation;
+};
+
+// "studio" (every panel), "data" (data view + explanation), "presentation" (scene and data
+// large, timeline and explanation).
+const std::vector<std::string>& layout_names();
+bool is_layout(std::string_view name);
+// Throws std::invalid_argument for an unknown name. Without captions the explanation strip is
+// left out and the other views take its room.
+Layout compute_layout(std::string_view name, Rect window, bool captions = true);
+// Fills `window` with the background and draws every view of the layout.
+void draw_layout(ImDrawList* draw, const Frame& frame, const ViewSettings& settings,
+                 std::string_view name, Rect window);
+
+}  // namespace cocotte::views

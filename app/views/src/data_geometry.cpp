@@ -1,0 +1,78 @@
+// Where the data view puts things: its axes' mapping, a point's pixel, the point under the mouse.
+#include <cmath>
+#include <limits>
+
+#include <cocotte/views/theme.hpp>
+#include <cocotte/views/views.hpp>
+
+#include "plot.hpp"
+#include "sets.hpp"
+
+namespace cocotte::views {
+
+ImVec2 PlotMapping::to_screen(double x, double y) const {
+    const double fx = x_max > x_min ? (x - x_min) / (x_max - x_min) : 0.5;
+    const double fy = y_max > y_min ? (y - y_min) / (y_max - y_min) : 0.5;
+    return ImVec2(plot.min.x + static_cast<float>(fx) * plot.width(),
+                  plot.max.y - static_cast<float>(fy) * plot.height());
+}
+
+PlotMapping data_view_mapping(const Frame& frame, const DataViewSettings& settings, Rect rect) {
+    const Theme& t = theme();
+    // The panel's title takes the same room as draw_panel gives it.
+    Rect area{ImVec2(rect.min.x + t.padding,
+                     rect.min.y + t.padding + detail::font_size(t.title_scale) + t.padding * 0.5f),
+              ImVec2(rect.max.x - t.padding, rect.max.y - t.padding)};
+    const float legend = settings.show_legend ? detail::font_size(t.label_scale) * 9.0f : 0.0f;
+    if (frame.data == nullptr) return detail::plot_mapping(area, 0, 1, 0, 1, legend);
+    const detail::Ranges r = detail::data_ranges(*frame.data, frame.group, settings);
+    return detail::plot_mapping(area, r.x_min, r.x_max, r.y_min, r.y_max, legend);
+}
+
+namespace detail {
+
+ImVec2 point_at(const Dataset& data, const PlotMapping& m, std::size_t group,
+                const DataViewSettings& settings, PointIndex p) {
+    const auto row = static_cast<Eigen::Index>(p);
+    const auto x = static_cast<Eigen::Index>(std::min(settings.input_x, data.input_count() - 1));
+    double y_value = 0.0;
+    if (settings.projection == Projection::two_inputs) {
+        y_value = data.inputs(
+            row, static_cast<Eigen::Index>(std::min(settings.input_y, data.input_count() - 1)));
+    } else if (data.outputs.cols() > 0) {
+        y_value =
+            data.outputs(row, static_cast<Eigen::Index>(output_column(data, group, settings)));
+    }
+    return m.to_screen(data.inputs(row, x), y_value);
+}
+
+}  // namespace detail
+
+ImVec2 point_position(const Frame& frame, const DataViewSettings& settings, Rect rect,
+                      PointIndex p) {
+    const PlotMapping m = data_view_mapping(frame, settings, rect);
+    return detail::point_at(*frame.data, m, frame.group, settings, p);
+}
+
+std::optional<PointIndex> hit_test_point(const Frame& frame, const DataViewSettings& settings,
+                                         Rect rect, ImVec2 mouse, float radius) {
+    if (frame.data == nullptr || frame.data->input_count() == 0) return std::nullopt;
+    const PlotMapping m = data_view_mapping(frame, settings, rect);
+    if (!m.plot.contains(mouse)) return std::nullopt;
+    std::optional<PointIndex> best;
+    float best_distance = radius * radius;
+    for (std::size_t i = 0; i < frame.data->size(); ++i) {
+        const auto p = static_cast<PointIndex>(i);
+        const ImVec2 at = detail::point_at(*frame.data, m, frame.group, settings, p);
+        const float dx = at.x - mouse.x;
+        const float dy = at.y - mouse.y;
+        // `<=` keeps the first of coincident points, so the answer does not depend on drawing.
+        if (dx * dx + dy * dy < best_distance || (!best && dx * dx + dy * dy <= best_distance)) {
+            best_distance = dx * dx + dy * dy;
+            best = p;
+        }
+    }
+    return best;
+}
+
+}  // namespace cocotte::views

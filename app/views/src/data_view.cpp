@@ -1,0 +1,294 @@
+// The data view: points coloured by set, each set's model as a curve, the step's highlights,
+// the classifier's domains behind, and a legend of the sets.
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include <cocotte/views/theme.hpp>
+#include <cocotte/views/views.hpp>
+
+#include "plot.hpp"
+#include "sets.hpp"
+
+namespace cocotte::views {
+namespace {
+
+using detail::Align;
+
+std::size_t group_dimension(const Dataset& data, std::size_t group, const DataViewSettings& s) {
+    if (group >= data.groups.size() || data.groups[group].outputs.empty()) return 0;
+    return std::min(s.output, data.groups[group].outputs.size() - 1);
+}
+
+void draw_domains(ImDrawList* draw, const Frame& frame, const TimelineGroupState& state,
+                  const PlotMapping& m) {
+    const DomainMap& d = *frame.domains;
+    const float alpha = theme().domain_alpha;
+    for (int row = 0; row < d.rows; ++row) {
+        const double y0 = d.rows == 1 ? m.y_min : d.y_min + (d.y_max - d.y_min) * row / d.rows;
+        const double y1 =
+            d.rows == 1 ? m.y_max : d.y_min + (d.y_max - d.y_min) * (row + 1) / d.rows;
+        int start = 0;
+        // Runs of equal cells become one rectangle: fewer vertices, no seams between cells.
+        for (int column = 1; column <= d.columns; ++column) {
+            const SetId id = d.cells[static_cast<std::size_t>(row * d.columns + start)];
+            if (column < d.columns &&
+                d.cells[static_cast<std::size_t>(row * d.columns + column)] == id)
+                continue;
+            const double x0 = d.x_min + (d.x_max - d.x_min) * start / d.columns;
+            const double x1 = d.x_min + (d.x_max - d.x_min) * column / d.columns;
+            const auto it = state.sets.find(id);
+            const std::size_t size = it == state.sets.end() ? 2 : it->second.points.size();
+            const ImVec2 a = m.to_screen(x0, y1);
+            const ImVec2 b = m.to_screen(x1, y0);
+            draw->AddRectFilled(ImVec2(std::round(a.x), std::round(a.y)),
+                                ImVec2(std::round(b.x), std::round(b.y)),
+                                with_alpha(detail::set_colour(frame, id, size), alpha));
+            start = column;
+        }
+    }
+}
+
+void draw_models(ImDrawList* draw, const Frame& frame, const TimelineGroupState& state,
+                 const DataViewSettings& s, const PlotMapping& m) {
+    const Dataset& data = *frame.data;
+    const std::size_t dim = group_dimension(data, frame.group, s);
+    const auto x = static_cast<Eigen::Index>(std::min(s.input_x, data.input_count() - 1));
+    std::vector<ImVec2> curve;
+    for (const auto& [id, set] : state.sets) {
+        if (set.points.size() < 2 || !set.models || dim >= set.models->size()) continue;
+        // The other inputs at the set's median: the slice of the model through its points.
+        std::vector<double> inputs = detail::input_medians(data, set.points);
+        double low = data.inputs(set.points.front(), x);
+        double high = low;
+        for (PointIndex p : set.points) {
+            low = std::min(low, data.inputs(p, x));
+            high = std::max(high, data.inputs(p, x));
+        }
+        const Form& form = (*set.models)[dim].form;
+        curve.clear();
+        constexpr int kSamples = 64;
+        for (int i = 0; i <= kSamples; ++i) {
+            inputs[static_cast<std::size_t>(x)] = low + (high - low) * i / kSamples;
+            curve.push_back(
+                m.to_screen(inputs[static_cast<std::size_t>(x)], form.evaluate(inputs.data())));
+        }
+        const ImU32 colour = detail::set_colour(frame, set);
+        draw->AddPolyline(curve.data(), static_cast<int>(curve.size()), with_alpha(colour, 0.9f), 0,
+                          2.5f);
+    }
+}
+
+void draw_points(ImDrawList* draw, const Frame& frame, const TimelineGroupState& state,
+                 const DataViewSettings& s, const PlotMapping& m) {
+    const Dataset& data = *frame.data;
+    const float r = theme().point_radius;
+    double low = 0, high = 1;
+    const auto out = static_cast<Eigen::Index>(detail::output_column(data, frame.group, s));
+    if (s.projection == Projection::two_inputs && data.outputs.cols() > 0) {
+        low = data.outputs.col(out).minCoeff();
+        high = std::max(data.outputs.col(out).maxCoeff(), low + 1e-12);
+    }
+    for (const auto& [id, set] : state.sets) {
+        const ImU32 colour = detail::set_colour(frame, set);
+        for (PointIndex p : set.points) {
+            const ImVec2 at = detail::point_at(data, m, frame.group, s, p);
+            ImU32 fill = colour;
+            if (s.projection == Projection::two_inputs) {
+                // The result as lightness: light for low values, the set's full colour for high.
+                const double t = (data.outputs(p, out) - low) / (high - low);
+                fill = lighten(colour, static_cast<float>(0.6 * (1.0 - t)));
+            }
+            draw->AddCircleFilled(at, r, fill, 12);
+            draw->AddCircle(at, r, IM_COL32(255, 255, 255, 200), 12, 1.0f);
+        }
+    }
+}
+
+void ring_points(ImDrawList* draw, const Frame& frame, const DataViewSettings& s,
+                 const PlotMapping& m, const std::vector<PointIndex>& points, ImU32 colour,
+                 float thickness) {
+    const float r = theme().point_radius + 3.0f;
+    for (PointIndex p : points) {
+        draw->AddCircle(detail::point_at(*frame.data, m, frame.group, s, p), r, colour, 16,
+                        thickness);
+    }
+}
+
+// The step just taken: the pair tested (green when merged, flashing red when refused), or the
+// artifact's points (purple).
+struct Badge {
+    std::string text;
+    ImU32 colour = 0;
+};
+
+// Returns the badge that names the step, drawn by the caller outside the plot's clip.
+Badge draw_step_highlight(ImDrawList* draw, const Frame& frame, const TimelineGroupState& state,
+                          const DataViewSettings& s, const PlotMapping& m) {
+    const TraceStep* step = frame.timeline->last_step();
+    if (step == nullptr || step->group() != frame.group) return {};
+    const Theme& t = theme();
+    const auto points_of = [&](SetId id) {
+        const auto it = state.sets.find(id);
+        return it == state.sets.end() ? std::vector<PointIndex>{} : it->second.points;
+    };
+    std::string badge;
+    ImU32 badge_colour = t.text;
+    if (step->kind == TraceStep::Kind::merge) {
+        if (step->merge.accepted) {
+            ring_points(draw, frame, s, m, points_of(step->merge.merged), t.accepted, 2.0f);
+            badge = "merged";
+            badge_colour = t.accepted;
+        } else {
+            const double pulse = 0.5 + 0.5 * std::cos(frame.phase * 2.0 * std::numbers::pi * 1.5);
+            const ImU32 red = with_alpha(t.refused, static_cast<float>(0.35 + 0.65 * pulse));
+            ring_points(draw, frame, s, m, points_of(step->merge.candidate.a), red, 2.5f);
+            ring_points(draw, frame, s, m, points_of(step->merge.candidate.b), red, 2.5f);
+            badge = "refused";
+            badge_colour = t.refused;
+        }
+    } else if (step->kind == TraceStep::Kind::artifact) {
+        std::vector<PointIndex> points;
+        if (step->artifact.dissolved) {
+            for (const auto& [p, target] : step->artifact.moves) points.push_back(p);
+        } else {
+            points = points_of(step->artifact.set);
+        }
+        ring_points(draw, frame, s, m, points, t.artifact, 2.5f);
+        badge = step->artifact.dissolved ? "artifact dissolved" : "artifact kept";
+        badge_colour = t.artifact;
+    } else {
+        badge = "classifier trained";
+        badge_colour = t.classifier;
+    }
+    return {badge, badge_colour};
+}
+
+// In the title row, where it never hides a point.
+void draw_badge(ImDrawList* draw, const Badge& badge, Rect rect) {
+    if (badge.text.empty()) return;
+    const Theme& t = theme();
+    const ImVec2 size = detail::text_size(badge.text, t.label_scale);
+    const ImVec2 at(rect.max.x - t.padding - size.x - 6, rect.min.y + t.padding + 2);
+    draw->AddRectFilled(ImVec2(at.x - 6, at.y - 3), ImVec2(at.x + size.x + 6, at.y + size.y + 3),
+                        badge.colour, 4.0f);
+    detail::draw_text(draw, at, IM_COL32_WHITE, t.label_scale, badge.text);
+}
+
+void draw_point_marks(ImDrawList* draw, const Frame& frame, const TimelineGroupState& state,
+                      const DataViewSettings& s, const PlotMapping& m) {
+    const Theme& t = theme();
+    const Dataset& data = *frame.data;
+    if (frame.selected && *frame.selected < data.size()) {
+        ring_points(draw, frame, s, m, {*frame.selected}, t.cursor, 3.0f);
+    }
+    if (!frame.hovered || *frame.hovered >= data.size()) return;
+    const PointIndex p = *frame.hovered;
+    ring_points(draw, frame, s, m, {p}, t.cursor, 1.5f);
+    // Appending (not "#" + string) sidesteps a GCC 12 -Wrestrict false positive.
+    std::string label = "#";
+    label += std::to_string(p);
+    for (std::size_t k = 0; k < data.input_count(); ++k)
+        label += "  " + data.input_names[k] + "=" +
+                 detail::format_value(data.inputs(p, static_cast<Eigen::Index>(k)));
+    for (std::size_t o : data.groups[frame.group].outputs)
+        label += "  " + data.output_names[o] + "=" +
+                 detail::format_value(data.outputs(p, static_cast<Eigen::Index>(o)));
+    if (const TimelineSet* set = detail::set_of(state, p))
+        label += "  (set " + std::to_string(set->id) + ")";
+    const ImVec2 at = detail::point_at(data, m, frame.group, s, p);
+    const ImVec2 size = detail::text_size(label, t.tick_scale);
+    ImVec2 pos(std::min(at.x + 10, m.plot.max.x - size.x - 4), at.y - size.y - 10);
+    if (pos.y < m.plot.min.y) pos.y = at.y + 10;
+    draw->AddRectFilled(ImVec2(pos.x - 4, pos.y - 2),
+                        ImVec2(pos.x + size.x + 4, pos.y + size.y + 2), with_alpha(t.panel, 0.92f),
+                        3.0f);
+    draw->AddRect(ImVec2(pos.x - 4, pos.y - 2), ImVec2(pos.x + size.x + 4, pos.y + size.y + 2),
+                  t.panel_border, 3.0f);
+    detail::draw_text(draw, pos, t.text, t.tick_scale, label);
+}
+
+void draw_legend(ImDrawList* draw, const Frame& frame, const TimelineGroupState& state,
+                 const PlotMapping& m, Rect rect) {
+    const Theme& t = theme();
+    std::vector<const TimelineSet*> sets;
+    std::size_t alone = 0;
+    for (const auto& [id, set] : state.sets) {
+        if (set.points.size() > 1)
+            sets.push_back(&set);
+        else
+            ++alone;
+    }
+    // Largest first: the sets a viewer is watching grow; ties by id keep the order stable.
+    std::stable_sort(sets.begin(), sets.end(), [](const TimelineSet* a, const TimelineSet* b) {
+        return a->points.size() > b->points.size();
+    });
+    const float line = detail::font_size(t.label_scale) * 1.35f;
+    const float x = m.plot.max.x + 14;
+    float y = m.plot.min.y;
+    detail::draw_text(draw, ImVec2(x, y), t.text, t.label_scale,
+                      std::to_string(state.sets.size()) + " sets");
+    y += line * 1.2f;
+    const auto entry = [&](ImU32 colour, const std::string& text) {
+        draw->AddCircleFilled(ImVec2(x + 6, y + line * 0.4f), 5.5f, colour, 12);
+        detail::draw_text(draw, ImVec2(x + 16, y), t.text, t.label_scale,
+                          detail::fit_text(text, t.label_scale, rect.max.x - x - 20));
+        y += line;
+    };
+    const auto fits = [&] { return y + line * 2 < m.plot.max.y; };
+    std::size_t shown = 0;
+    for (const TimelineSet* set : sets) {
+        if (!fits()) break;
+        entry(detail::set_colour(frame, *set),
+              "set " + std::to_string(set->id) + ": " + std::to_string(set->points.size()));
+        ++shown;
+    }
+    if (shown < sets.size()) {
+        detail::draw_text(draw, ImVec2(x + 16, y), t.text_dim, t.label_scale,
+                          std::to_string(sets.size() - shown) + " more");
+        y += line;
+    }
+    if (alone > 0) entry(t.singleton, "alone: " + std::to_string(alone));
+}
+
+}  // namespace
+
+void draw_data_view(ImDrawList* draw, const Frame& frame, const DataViewSettings& settings,
+                    Rect rect) {
+    if (frame.data == nullptr || frame.data->input_count() == 0) return;
+    const Dataset& data = *frame.data;
+    const std::size_t x = std::min(settings.input_x, data.input_count() - 1);
+    const std::string y_name =
+        settings.projection == Projection::two_inputs
+            ? data.input_names[std::min(settings.input_y, data.input_count() - 1)]
+        : data.output_names.empty()
+            ? std::string("?")
+            : data.output_names[detail::output_column(data, frame.group, settings)];
+    const std::string title =
+        settings.projection == Projection::two_inputs
+            ? "Data: " + y_name + " against " + data.input_names[x] + " (shade: " +
+                  data.output_names[detail::output_column(data, frame.group, settings)] + ")"
+            : "Data: " + y_name + " against " + data.input_names[x];
+    detail::draw_panel(draw, rect, title);
+    const PlotMapping m = data_view_mapping(frame, settings, rect);
+    const TimelineGroupState* state = detail::group_state(frame);
+    const bool domains = state && state->classified && settings.show_domains && frame.domains &&
+                         frame.domains->projection == settings.projection &&
+                         frame.domains->input_x == x && !frame.domains->cells.empty();
+    draw->PushClipRect(m.plot.min, m.plot.max, true);
+    if (domains) draw_domains(draw, frame, *state, m);
+    draw->PopClipRect();
+    detail::draw_axes(draw, m, data.input_names[x], y_name);
+    if (state == nullptr) return;
+    draw->PushClipRect(m.plot.min, ImVec2(m.plot.max.x + 1, m.plot.max.y + 1), true);
+    draw_points(draw, frame, *state, settings, m);
+    if (settings.show_models && settings.projection == Projection::result_vs_input)
+        draw_models(draw, frame, *state, settings, m);
+    const Badge badge = draw_step_highlight(draw, frame, *state, settings, m);
+    draw_point_marks(draw, frame, *state, settings, m);
+    draw->PopClipRect();
+    draw_badge(draw, badge, rect);
+    if (settings.show_legend) draw_legend(draw, frame, *state, m, rect);
+}
+
+}  // namespace cocotte::views

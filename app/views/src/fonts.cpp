@@ -1,0 +1,30 @@
+// The theme's font, loaded by the caller before the first frame (the views never touch files).
+#include <cocotte/views/fonts.hpp>
+
+#include <filesystem>
+
+namespace cocotte::views {
+
+const ImWchar* glyph_ranges() {
+    // Latin-1 plus the dash, middle dot and comparison signs the explanation line uses.
+    static const ImWchar ranges[] = {0x0020, 0x00FF, 0x2013, 0x2014, 0x2022,
+                                     0x2022, 0x2264, 0x2265, 0};
+    return ranges;
+}
+
+bool add_theme_font(ImGuiIO& io, const std::string& fonts_dir) {
+    const std::filesystem::path file = std::filesystem::path(fonts_dir) / kThemeFontFile;
+    std::error_code error;
+    if (std::filesystem::exists(file, error)) {
+        ImFontConfig config;
+        // Whole-pixel glyph placement keeps frames identical across drivers.
+        config.PixelSnapH = true;
+        if (io.Fonts->AddFontFromFileTTF(file.string().c_str(), kThemeFontSize, &config,
+                                         glyph_ranges()))
+            return true;
+    }
+    io.Fonts->AddFontDefault();
+    return false;
+}
+
+}  // namespace cocotte::views

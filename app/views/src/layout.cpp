@@ -1,0 +1,96 @@
+// The named layouts: where each view goes in a window, the same for the studio and `cocotte
+// render`.
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include <cocotte/views/theme.hpp>
+#include <cocotte/views/views.hpp>
+
+#include "plot.hpp"
+
+namespace cocotte::views {
+namespace {
+
+Rect rect(float x0, float y0, float x1, float y1) {
+    return Rect{ImVec2(std::round(x0), std::round(y0)), ImVec2(std::round(x1), std::round(y1))};
+}
+
+}  // namespace
+
+const std::vector<std::string>& layout_names() {
+    static const std::vector<std::string> names = {"studio", "data", "presentation"};
+    return names;
+}
+
+bool is_layout(std::string_view name) {
+    const auto& names = layout_names();
+    return std::find(names.begin(), names.end(), name) != names.end();
+}
+
+Layout compute_layout(std::string_view name, Rect w, bool captions) {
+    if (!is_layout(name)) throw std::invalid_argument("unknown layout '" + std::string(name) + "'");
+    const float gap = theme().padding;
+    const float line = detail::font_size(theme().title_scale);
+    const float header_h = line + gap * 2;
+    const float explain_h = line + gap * 2.5f;
+    const float timeline_h = detail::font_size(theme().tick_scale) * 1.3f + gap * 2 + 28;
+    Layout l;
+    const float x0 = w.min.x + gap, x1 = w.max.x - gap;
+    float top = w.min.y + gap;
+    float bottom = w.max.y - gap;
+    if (captions) {
+        l.explanation = rect(x0, bottom - explain_h, x1, bottom);
+        bottom -= explain_h + gap;
+    }
+    if (name == "data") {
+        l.data = rect(x0, top, x1, bottom);
+        return l;
+    }
+    l.header = rect(x0, top, x1, top + header_h);
+    top += header_h + gap;
+    l.timeline = rect(x0, bottom - timeline_h, x1, bottom);
+    bottom -= timeline_h + gap;
+    if (name == "presentation") {
+        const float split = x0 + (x1 - x0) * 0.34f;
+        l.scene = rect(x0, top, split - gap * 0.5f, bottom);
+        l.data = rect(split + gap * 0.5f, top, x1, bottom);
+        return l;
+    }
+    // studio: the data view large on the left, a column of scene, complexity and inspector.
+    const float split = x0 + (x1 - x0) * 0.62f;
+    l.data = rect(x0, top, split - gap * 0.5f, bottom);
+    const float column = bottom - top;
+    const float a = top + column * 0.36f;
+    const float b = a + column * 0.30f;
+    l.scene = rect(split + gap * 0.5f, top, x1, a - gap * 0.5f);
+    l.complexity = rect(split + gap * 0.5f, a + gap * 0.5f, x1, b - gap * 0.5f);
+    l.inspector = rect(split + gap * 0.5f, b + gap * 0.5f, x1, bottom);
+    return l;
+}
+
+void draw_layout(ImDrawList* draw, const Frame& frame, const ViewSettings& settings,
+                 std::string_view name, Rect window) {
+    const Theme& t = theme();
+    draw->AddRectFilled(window.min, window.max, t.background);
+    const Layout l = compute_layout(name, window, settings.captions);
+    if (l.header) {
+        const std::string title =
+            "Cocotte Studio" + (frame.title.empty() ? std::string() : "  \u00b7  " + frame.title);
+        detail::draw_text(draw, ImVec2(l.header->min.x + 2, l.header->min.y + t.padding), t.text,
+                          t.title_scale, title);
+        if (frame.data) {
+            const std::string info = std::to_string(frame.data->size()) + " experiments";
+            detail::draw_text(draw, ImVec2(l.header->max.x - 2, l.header->min.y + t.padding),
+                              t.text_dim, t.title_scale, info, detail::Align::right);
+        }
+    }
+    if (l.data) draw_data_view(draw, frame, settings.data, *l.data);
+    if (l.scene) draw_scene_view(draw, frame, *l.scene);
+    if (l.complexity) draw_complexity_view(draw, frame, *l.complexity);
+    if (l.inspector) draw_inspector(draw, frame, settings, *l.inspector);
+    if (l.timeline) draw_timeline(draw, frame, *l.timeline);
+    if (l.explanation) draw_explanation(draw, frame, *l.explanation);
+}
+
+}  // namespace cocotte::views

@@ -1,0 +1,156 @@
+// Panels, text and axes on an ImDrawList: the small plotting kit every view draws with.
+#include "plot.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include <cocotte/views/theme.hpp>
+
+namespace cocotte::views::detail {
+
+float font_size(float scale) {
+    return ImGui::GetFontSize() * scale;
+}
+
+ImVec2 text_size(std::string_view text, float scale) {
+    return ImGui::GetFont()->CalcTextSizeA(font_size(scale), 1e9f, 0.0f, text.data(),
+                                           text.data() + text.size());
+}
+
+void draw_text(ImDrawList* draw, ImVec2 pos, ImU32 colour, float scale, std::string_view text,
+               Align align) {
+    const ImVec2 size = text_size(text, scale);
+    if (align == Align::centre) pos.x -= size.x * 0.5f;
+    if (align == Align::right) pos.x -= size.x;
+    // Whole pixels keep glyphs crisp and frames identical wherever they are drawn.
+    pos = ImVec2(std::round(pos.x), std::round(pos.y));
+    draw->AddText(ImGui::GetFont(), font_size(scale), pos, colour, text.data(),
+                  text.data() + text.size());
+}
+
+std::string fit_text(std::string_view text, float scale, float width) {
+    if (text_size(text, scale).x <= width) return std::string(text);
+    std::string shortened(text);
+    while (!shortened.empty() && text_size(shortened + "...", scale).x > width) {
+        shortened.pop_back();
+        // Never cut a UTF-8 sequence in half.
+        while (!shortened.empty() && (static_cast<unsigned char>(shortened.back()) & 0xC0) == 0x80)
+            shortened.pop_back();
+        if (!shortened.empty() && (static_cast<unsigned char>(shortened.back()) & 0xC0) == 0xC0)
+            shortened.pop_back();
+    }
+    return shortened + "...";
+}
+
+Rect draw_panel(ImDrawList* draw, Rect rect, std::string_view title) {
+    const Theme& t = theme();
+    draw->AddRectFilled(rect.min, rect.max, t.panel, 4.0f);
+    draw->AddRect(rect.min, rect.max, t.panel_border, 4.0f);
+    const float pad = t.padding;
+    Rect content{ImVec2(rect.min.x + pad, rect.min.y + pad),
+                 ImVec2(rect.max.x - pad, rect.max.y - pad)};
+    if (!title.empty()) {
+        draw_text(draw, content.min, t.text, t.title_scale, title);
+        content.min.y += font_size(t.title_scale) + pad * 0.5f;
+    }
+    return content;
+}
+
+std::vector<double> nice_ticks(double low, double high, int target) {
+    std::vector<double> ticks;
+    if (!(high > low) || target < 1) return ticks;
+    const double raw = (high - low) / target;
+    const double magnitude = std::pow(10.0, std::floor(std::log10(raw)));
+    double step = magnitude;
+    for (double factor : {1.0, 2.0, 2.5, 5.0, 10.0}) {
+        step = factor * magnitude;
+        if (step >= raw) break;
+    }
+    for (double v = std::ceil(low / step) * step; v <= high + step * 1e-9; v += step) {
+        ticks.push_back(std::abs(v) < step * 1e-9 ? 0.0 : v);
+    }
+    return ticks;
+}
+
+std::string format_tick(double value, double spacing) {
+    int decimals = 0;
+    if (spacing > 0 && spacing < 1)
+        decimals = static_cast<int>(std::ceil(-std::log10(spacing) - 1e-9));
+    if (spacing > 0 && std::abs(spacing * std::pow(10.0, decimals) -
+                                std::round(spacing * std::pow(10.0, decimals))) > 1e-6)
+        ++decimals;  // 0.25-style spacings
+    char text[32];
+    std::snprintf(text, sizeof text, "%.*f", std::min(decimals, 6), value);
+    return text;
+}
+
+std::string format_value(double value) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%.3g", value);
+    return text;
+}
+
+void pad_range(double& low, double& high, double fraction) {
+    if (!(high > low)) {
+        const double half = std::max(std::abs(low) * 0.1, 0.5);
+        low -= half;
+        high += half;
+    }
+    const double pad = (high - low) * fraction;
+    low -= pad;
+    high += pad;
+}
+
+PlotMapping plot_mapping(Rect area, double x_min, double x_max, double y_min, double y_max,
+                         float right_margin) {
+    const Theme& t = theme();
+    const float tick = font_size(t.tick_scale);
+    const float label = font_size(t.label_scale);
+    PlotMapping mapping;
+    mapping.plot =
+        Rect{ImVec2(std::round(area.min.x + tick * 3.8f), std::round(area.min.y + label * 1.5f)),
+             ImVec2(std::round(area.max.x - right_margin - tick * 0.8f),
+                    std::round(area.max.y - tick * 1.5f - label * 1.5f))};
+    mapping.x_min = x_min;
+    mapping.x_max = x_max;
+    mapping.y_min = y_min;
+    mapping.y_max = y_max;
+    return mapping;
+}
+
+void draw_axes(ImDrawList* draw, const PlotMapping& m, std::string_view x_label,
+               std::string_view y_label) {
+    const Theme& t = theme();
+    const Rect& p = m.plot;
+    const float tick_h = font_size(t.tick_scale);
+    const int x_target = std::max(2, static_cast<int>(p.width() / (tick_h * 6.0f)));
+    const int y_target = std::max(2, static_cast<int>(p.height() / (tick_h * 3.0f)));
+    const auto x_ticks = nice_ticks(m.x_min, m.x_max, x_target);
+    const auto y_ticks = nice_ticks(m.y_min, m.y_max, y_target);
+    const double x_spacing = x_ticks.size() > 1 ? x_ticks[1] - x_ticks[0] : 1.0;
+    const double y_spacing = y_ticks.size() > 1 ? y_ticks[1] - y_ticks[0] : 1.0;
+    for (double v : x_ticks) {
+        const float x = std::round(m.to_screen(v, m.y_min).x) + 0.5f;
+        draw->AddLine(ImVec2(x, p.min.y), ImVec2(x, p.max.y), t.grid);
+        draw->AddLine(ImVec2(x, p.max.y), ImVec2(x, p.max.y + 4), t.axis);
+        draw_text(draw, ImVec2(x, p.max.y + 5), t.text_dim, t.tick_scale, format_tick(v, x_spacing),
+                  Align::centre);
+    }
+    for (double v : y_ticks) {
+        const float y = std::round(m.to_screen(m.x_min, v).y) + 0.5f;
+        draw->AddLine(ImVec2(p.min.x, y), ImVec2(p.max.x, y), t.grid);
+        draw->AddLine(ImVec2(p.min.x - 4, y), ImVec2(p.min.x, y), t.axis);
+        draw_text(draw, ImVec2(p.min.x - 6, y - tick_h * 0.5f), t.text_dim, t.tick_scale,
+                  format_tick(v, y_spacing), Align::right);
+    }
+    draw->AddRect(ImVec2(p.min.x, p.min.y), ImVec2(p.max.x + 1, p.max.y + 1), t.axis);
+    const float label_h = font_size(t.label_scale);
+    draw_text(draw, ImVec2((p.min.x + p.max.x) * 0.5f, p.max.y + tick_h * 1.4f + 2), t.text,
+              t.label_scale, x_label, Align::centre);
+    // ImGui draws no rotated text: the y label sits above the axis, where it reads naturally.
+    draw_text(draw, ImVec2(p.min.x - tick_h * 2.0f, p.min.y - label_h * 1.35f), t.text,
+              t.label_scale, y_label);
+}
+
+}  // namespace cocotte::views::detail

@@ -1,0 +1,41 @@
+// Drawing helpers the views share: panels, text, axes with readable ticks (no ImPlot on Debian).
+#pragma once
+
+#include <cocotte/views/views.hpp>
+
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace cocotte::views::detail {
+
+enum class Align { left, centre, right };
+
+float font_size(float scale);
+ImVec2 text_size(std::string_view text, float scale);
+// Draws `text` with its top at pos.y, aligned horizontally around pos.x.
+void draw_text(ImDrawList* draw, ImVec2 pos, ImU32 colour, float scale, std::string_view text,
+               Align align = Align::left);
+// Shortens `text` with "..." until it fits in `width` pixels.
+std::string fit_text(std::string_view text, float scale, float width);
+
+// A white panel with a border and a title; returns the area left for the content.
+Rect draw_panel(ImDrawList* draw, Rect rect, std::string_view title);
+
+// Round tick values covering [low, high], about `target` of them.
+std::vector<double> nice_ticks(double low, double high, int target);
+// A tick value with as many decimals as the tick spacing needs ("0.25", "1200", "-3").
+std::string format_tick(double value, double spacing);
+// A value for prose: 3 significant digits ("0.031", "12.5", "1.2e+04").
+std::string format_value(double value);
+
+// Grows [low, high] by `fraction` on each side (and gives an empty range some width).
+void pad_range(double& low, double& high, double fraction);
+
+// The margins a plot leaves around its axes for ticks and labels.
+PlotMapping plot_mapping(Rect area, double x_min, double x_max, double y_min, double y_max,
+                         float right_margin);
+void draw_axes(ImDrawList* draw, const PlotMapping& mapping, std::string_view x_label,
+               std::string_view y_label);
+
+}  // namespace cocotte::views::detail

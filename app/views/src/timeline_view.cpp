@@ -1,0 +1,95 @@
+// The timeline bar: a marker per step by kind, the current step, and click-to-step for scrubbing.
+#include <algorithm>
+#include <cmath>
+
+#include <cocotte/views/theme.hpp>
+#include <cocotte/views/views.hpp>
+
+#include "plot.hpp"
+
+namespace cocotte::views {
+namespace {
+
+// The track inside the panel, shared by drawing and hit-testing so a click lands on its marker.
+Rect track(Rect rect) {
+    const Theme& t = theme();
+    const float label = detail::font_size(t.tick_scale);
+    return Rect{ImVec2(rect.min.x + t.padding * 2, rect.min.y + t.padding + label * 1.3f),
+                ImVec2(rect.max.x - t.padding * 2, rect.max.y - t.padding)};
+}
+
+float step_x(Rect bar, std::size_t step, std::size_t steps) {
+    const float f = steps == 0 ? 0.0f : static_cast<float>(step) / static_cast<float>(steps);
+    return std::round(bar.min.x + f * bar.width());
+}
+
+}  // namespace
+
+std::size_t timeline_step_at(const Frame& frame, Rect rect, float x) {
+    if (frame.timeline == nullptr || frame.timeline->steps() == 0) return 0;
+    const Rect bar = track(rect);
+    const double f = std::clamp((x - bar.min.x) / std::max(bar.width(), 1.0f), 0.0f, 1.0f);
+    return static_cast<std::size_t>(std::lround(f * static_cast<double>(frame.timeline->steps())));
+}
+
+void draw_timeline(ImDrawList* draw, const Frame& frame, Rect rect) {
+    if (frame.timeline == nullptr) return;
+    const Theme& t = theme();
+    draw->AddRectFilled(rect.min, rect.max, t.panel, 4.0f);
+    draw->AddRect(rect.min, rect.max, t.panel_border, 4.0f);
+    const Rect bar = track(rect);
+    const std::size_t steps = frame.timeline->steps();
+    const float mid = std::round((bar.min.y + bar.max.y) * 0.5f);
+    draw->AddRectFilled(ImVec2(bar.min.x, mid - 1), ImVec2(bar.max.x, mid + 1), t.grid);
+    const auto& trace = frame.timeline->trace().steps;
+    // Refusals first and short, so the rarer accepted merges and artifacts stay visible on top.
+    for (int pass = 0; pass < 2; ++pass) {
+        for (std::size_t i = 0; i < trace.size(); ++i) {
+            const TraceStep& s = trace[i];
+            const bool refused = s.kind == TraceStep::Kind::merge && !s.merge.accepted;
+            if ((pass == 0) != refused) continue;
+            const float x = step_x(bar, i + 1, steps) + 0.5f;
+            ImU32 colour = t.accepted;
+            float top = bar.min.y + bar.height() * 0.2f;
+            float bottom = mid;
+            if (refused) {
+                colour = with_alpha(t.refused, 0.55f);
+                top = mid;
+                bottom = bar.max.y - bar.height() * 0.2f;
+            } else if (s.kind == TraceStep::Kind::artifact) {
+                colour = t.artifact;
+                top = bar.min.y;
+                bottom = bar.max.y;
+            } else if (s.kind == TraceStep::Kind::classifier) {
+                colour = t.classifier;
+                top = bar.min.y - 2;
+                bottom = bar.max.y + 2;
+            }
+            draw->AddLine(ImVec2(x, top), ImVec2(x, bottom), colour,
+                          s.kind == TraceStep::Kind::classifier ? 3.0f : 1.0f);
+        }
+    }
+    const std::size_t current = frame.timeline->state().step;
+    const float cx = step_x(bar, current, steps);
+    draw->AddTriangleFilled(ImVec2(cx - 6, bar.min.y - 7), ImVec2(cx + 6, bar.min.y - 7),
+                            ImVec2(cx, bar.min.y), t.cursor);
+    draw->AddLine(ImVec2(cx, bar.min.y), ImVec2(cx, bar.max.y), t.cursor, 2.0f);
+    // The key to the markers, on the line above the track.
+    float x = rect.min.x + t.padding * 2;
+    const float y = rect.min.y + t.padding * 0.6f;
+    const float h = detail::font_size(t.tick_scale);
+    const auto key = [&](ImU32 colour, const char* text) {
+        draw->AddRectFilled(ImVec2(x, y + h * 0.2f), ImVec2(x + 4, y + h * 0.9f), colour);
+        detail::draw_text(draw, ImVec2(x + 8, y), t.text_dim, t.tick_scale, text);
+        x += detail::text_size(text, t.tick_scale).x + 22;
+    };
+    key(t.accepted, "merged");
+    key(t.refused, "refused");
+    key(t.artifact, "artifact");
+    key(t.classifier, "classifier");
+    const std::string where = "step " + std::to_string(current) + " / " + std::to_string(steps);
+    detail::draw_text(draw, ImVec2(rect.max.x - t.padding * 2, y), t.text, t.tick_scale, where,
+                      detail::Align::right);
+}
+
+}  // namespace cocotte::views

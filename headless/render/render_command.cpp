@@ -1,0 +1,162 @@
+// `cocotte render`: the studio's frames as PNG files, drawn offscreen (no display needed).
+#include <cocotte/io.hpp>
+#include <cocotte/scenes/scene.hpp>
+#include <cocotte/views/views.hpp>
+
+#include <charconv>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <limits>
+#include <memory>
+#include <stdexcept>
+
+#include "../arguments.hpp"
+#include "../commands.hpp"
+#include "render_frames.hpp"
+
+namespace cocotte::cli {
+namespace {
+
+struct RenderArguments {
+    std::string scene;
+    std::string points;
+    std::string seed = "1";
+    std::string data;
+    std::string structure;
+    std::string out;
+    std::string size = "1280x720";
+    std::string every = "1";
+    std::string layout = "studio";
+    bool captions = false;
+    std::string video;
+};
+
+void parse_size(const std::string& text, int& width, int& height) {
+    const std::size_t x = text.find('x');
+    const auto fail = [&] {
+        throw std::invalid_argument(
+            "--size must be WIDTHxHEIGHT with each from 64 to 8192, e.g. 1280x720, got '" + text +
+            "'");
+    };
+    if (x == std::string::npos) fail();
+    const auto part = [&](const std::string& digits) {
+        int value = 0;
+        const auto [stop, error] =
+            std::from_chars(digits.data(), digits.data() + digits.size(), value);
+        if (digits.empty() || error != std::errc() || stop != digits.data() + digits.size() ||
+            value < 64 || value > 8192)
+            fail();
+        return value;
+    };
+    width = part(text.substr(0, x));
+    height = part(text.substr(x + 1));
+}
+
+// Fails before the (possibly long) learning when no frame could be written.
+void prepare_output(const std::filesystem::path& out) {
+    std::error_code error;
+    std::filesystem::create_directories(out, error);
+    if (error || !std::filesystem::is_directory(out)) {
+        throw std::invalid_argument("--out: cannot create the folder " + out.string() +
+                                    (error ? ": " + error.message() : std::string()));
+    }
+    const std::filesystem::path probe = out / ".cocotte-render-probe";
+    {
+        std::ofstream file(probe);
+        if (!file) throw std::invalid_argument("--out: cannot write into " + out.string());
+    }
+    std::filesystem::remove(probe, error);
+}
+
+std::unique_ptr<scenes::Scene> make_scene(const RenderArguments& arguments) {
+    const scenes::SceneEntry* entry = scenes::find_scene(arguments.scene);
+    if (entry == nullptr) {
+        std::string known;
+        for (const auto& e : scenes::scene_registry())
+            known += (known.empty() ? "" : ", ") + e.name;
+        throw std::invalid_argument("--scene: unknown scene '" + arguments.scene +
+                                    "' (known scenes: " + known + ")");
+    }
+    std::unique_ptr<scenes::Scene> scene = entry->create();
+    const auto set = [&](const char* option, const char* name, const std::string& text) {
+        const auto value = parse_integer(option, text, 0, std::numeric_limits<std::int32_t>::max());
+        try {
+            scene->set_parameter(name, static_cast<double>(value));
+        } catch (const std::invalid_argument& error) {
+            throw std::invalid_argument(std::string(option) + ": " + error.what());
+        }
+    };
+    if (!arguments.points.empty()) set("--points", "points", arguments.points);
+    set("--seed", "seed", arguments.seed);
+    return scene;
+}
+
+int run_render(const RenderArguments& arguments) {
+    render::RenderJob job;
+    parse_size(arguments.size, job.width, job.height);
+    job.every =
+        static_cast<std::size_t>(parse_integer("--every", arguments.every, 1, 1'000'000'000));
+    job.seed = static_cast<std::uint64_t>(
+        parse_integer("--seed", arguments.seed, 0, std::numeric_limits<std::int64_t>::max()));
+    if (!views::is_layout(arguments.layout)) {
+        throw std::invalid_argument("--layout must be studio, data or presentation, got '" +
+                                    arguments.layout + "'");
+    }
+    job.layout = arguments.layout;
+    job.captions = arguments.captions;
+    job.video = arguments.video;
+    job.out = arguments.out;
+    job.fonts_dir = COCOTTE_FONTS_DIR;
+    std::unique_ptr<scenes::Scene> scene;
+    if (!arguments.scene.empty()) {
+        scene = make_scene(arguments);
+        job.data = scene->generate();
+        job.title = arguments.scene;
+        job.scene = scene.get();
+    } else if (!arguments.data.empty() && !arguments.structure.empty()) {
+        job.data =
+            read_dataset(arguments.data, arguments.structure, parse_row_count(arguments.points));
+        job.title = std::filesystem::path(arguments.data).filename().string();
+    } else {
+        throw std::invalid_argument(
+            "give --scene NAME, or --data FILE.csv with --structure FILE.txt");
+    }
+    prepare_output(job.out);
+    const render::RenderReport report = render::render_frames(job);
+    const double frames = static_cast<double>(std::max<std::size_t>(report.frames, 1));
+    std::cerr << "cocotte render: " << report.frames << " frames at " << job.width << "x"
+              << job.height << ": drawing " << report.draw_seconds * 1000 / frames << " ms, PNG "
+              << report.encode_seconds * 1000 / frames << " ms per frame, CPU "
+              << report.cpu_seconds * 1000 / frames << " ms per frame; "
+              << frames / std::max(report.wall_seconds, 1e-9) << " frames/s\n";
+    std::cout << "wrote " << report.frames << " frames to " << job.out.string() << "\n";
+    if (report.video_written) std::cout << "wrote the video " << job.video << "\n";
+    return kExitSuccess;
+}
+
+}  // namespace
+
+Command add_render_command(CLI::App& app) {
+    auto arguments = std::make_shared<RenderArguments>();
+    auto* scene =
+        app.add_option("--scene", arguments->scene, "scene to generate (see `cocotte scenes`)");
+    app.add_option("--points", arguments->points, "experiments to generate, or data rows to read");
+    app.add_option("--seed", arguments->seed, "seed of the scene and of the classifier")
+        ->capture_default_str();
+    auto* data =
+        app.add_option("--data", arguments->data, "CSV of experiments (instead of --scene)");
+    app.add_option("--structure", arguments->structure, "structure file of --data");
+    scene->excludes(data);
+    app.add_option("--out", arguments->out, "folder for frame_000000.png, ...")->required();
+    app.add_option("--size", arguments->size, "frame size WIDTHxHEIGHT")->capture_default_str();
+    app.add_option("--every", arguments->every, "draw one frame every K steps")
+        ->capture_default_str();
+    app.add_option("--layout", arguments->layout, "studio, data or presentation")
+        ->capture_default_str();
+    app.add_flag("--captions", arguments->captions, "draw the explanation line into each frame");
+    app.add_option("--video", arguments->video, "also write this MP4 (needs ffmpeg)");
+    return [arguments] { return run_render(*arguments); };
+}
+
+}  // namespace cocotte::cli

@@ -1,0 +1,41 @@
+// Learning a dataset and drawing its timeline as numbered PNG frames (and a video with ffmpeg).
+#pragma once
+
+#include <filesystem>
+#include <memory>
+#include <string>
+
+#include <cocotte/dataset.hpp>
+#include <cocotte/scenes/scene.hpp>
+
+namespace cocotte::render {
+
+struct RenderJob {
+    Dataset data;
+    const scenes::Scene* scene = nullptr;  // for replays; may be null
+    std::string title;
+    std::uint64_t seed = 1;
+    std::filesystem::path out;
+    int width = 1280;
+    int height = 720;
+    std::size_t every = 1;
+    std::string layout = "studio";
+    bool captions = false;
+    std::filesystem::path video;  // empty: none
+    std::string fonts_dir;
+};
+
+struct RenderReport {
+    std::size_t frames = 0;
+    double draw_seconds = 0.0;    // ImGui + GL + read-back
+    double encode_seconds = 0.0;  // PNG encoding and writing (on a second thread)
+    double wall_seconds = 0.0;    // the whole frame loop
+    double cpu_seconds = 0.0;     // CPU time of the frame loop, every thread
+    bool video_written = false;
+};
+
+// Learns job.data, then writes out/frame_000000.png ... Progress goes to stderr. Throws
+// std::runtime_error (or InputError) when a frame cannot be made or written.
+RenderReport render_frames(const RenderJob& job);
+
+}  // namespace cocotte::render

@@ -1,0 +1,116 @@
+// The views without GL: hit-testing, timeline scrubbing, layouts, and every view drawing for
+// both projections into a plain ImDrawList.
+#include <gtest/gtest.h>
+
+#include <cocotte/learner.hpp>
+#include <cocotte/scenes/scene.hpp>
+#include <cocotte/views/fonts.hpp>
+#include <cocotte/views/views.hpp>
+
+#include "../headless/cli_runner.hpp"
+
+namespace cocotte::views {
+namespace {
+
+class ViewsTest : public ::testing::Test {
+  protected:
+    void SetUp() override {
+        ImGui::CreateContext();
+        ImGuiIO& io = ImGui::GetIO();
+        io.IniFilename = nullptr;
+        io.DisplaySize = ImVec2(1280, 720);
+        add_theme_font(io, testing::asset("fonts"));
+        io.Fonts->Build();
+        ImGui::NewFrame();
+        // Two inputs, so both projections have something to show.
+        auto scene = scenes::find_scene("pusher-table")->create();
+        scene->set_parameter("points", 30);
+        data_ = scene->generate();
+        TraceRecorder recorder(data_);
+        model_ = learn(data_, LearnOptions{}, &recorder);
+        timeline_ = std::make_unique<Timeline>(data_, recorder.take());
+        colours_ = compute_set_colours(timeline_->trace(), 0);
+        complexity_ = compute_complexity_history(*timeline_, 0);
+        frame_.data = &data_;
+        frame_.timeline = timeline_.get();
+        frame_.model = &model_;
+        frame_.colours = &colours_;
+        frame_.complexity = &complexity_;
+    }
+    void TearDown() override {
+        ImGui::EndFrame();
+        ImGui::DestroyContext();
+    }
+
+    Dataset data_;
+    Model model_;
+    std::unique_ptr<Timeline> timeline_;
+    SetColours colours_;
+    ComplexityHistory complexity_;
+    Frame frame_;
+    const Rect window_{ImVec2(0, 0), ImVec2(1280, 720)};
+};
+
+TEST_F(ViewsTest, ComplexityHistoryCoversEveryStepAndKeepsTheSeek) {
+    timeline_->seek(3);
+    const ComplexityHistory history = compute_complexity_history(*timeline_, 0);
+    EXPECT_EQ(history.totals.size(), timeline_->steps() + 1);
+    EXPECT_EQ(timeline_->state().step, 3u);
+    EXPECT_EQ(history.totals.front().front(), static_cast<int>(data_.size()));  // singletons
+}
+
+TEST_F(ViewsTest, HitTestFindsThePointDrawnThere) {
+    const Layout layout = compute_layout("studio", window_);
+    DataViewSettings settings;
+    for (PointIndex p : {PointIndex{0}, PointIndex{7}, PointIndex{29}}) {
+        const ImVec2 at = point_position(frame_, settings, *layout.data, p);
+        const auto hit = hit_test_point(frame_, settings, *layout.data, ImVec2(at.x + 1, at.y));
+        ASSERT_TRUE(hit.has_value());
+        EXPECT_EQ(point_position(frame_, settings, *layout.data, *hit).x, at.x);
+    }
+    EXPECT_FALSE(hit_test_point(frame_, settings, *layout.data, ImVec2(2, 2)).has_value());
+}
+
+TEST_F(ViewsTest, TimelineClickMapsToSteps) {
+    const Layout layout = compute_layout("studio", window_);
+    const Rect bar = *layout.timeline;
+    EXPECT_EQ(timeline_step_at(frame_, bar, bar.min.x - 50), 0u);
+    EXPECT_EQ(timeline_step_at(frame_, bar, bar.max.x + 50), timeline_->steps());
+    const std::size_t middle = timeline_step_at(frame_, bar, (bar.min.x + bar.max.x) / 2);
+    EXPECT_NEAR(static_cast<double>(middle), timeline_->steps() / 2.0, 1.0);
+}
+
+TEST_F(ViewsTest, LayoutsPlaceTheirViewsInsideTheWindow) {
+    for (const std::string& name : layout_names()) {
+        const Layout l = compute_layout(name, window_);
+        ASSERT_TRUE(l.data.has_value()) << name;
+        EXPECT_TRUE(l.explanation.has_value()) << name;
+        EXPECT_FALSE(compute_layout(name, window_, false).explanation.has_value()) << name;
+        EXPECT_GE(l.data->min.x, 0);
+        EXPECT_LE(l.data->max.y, 720);
+    }
+    EXPECT_TRUE(compute_layout("studio", window_).inspector.has_value());
+    EXPECT_THROW(compute_layout("poster", window_), std::invalid_argument);
+}
+
+TEST_F(ViewsTest, EveryViewDrawsForBothProjections) {
+    for (Projection projection : {Projection::result_vs_input, Projection::two_inputs}) {
+        ViewSettings settings;
+        settings.data.projection = projection;
+        const DomainMap domains = compute_domain_map(data_, model_, 0, settings.data, 32);
+        EXPECT_EQ(domains.cells.size(), static_cast<std::size_t>(domains.columns * domains.rows));
+        frame_.domains = &domains;
+        frame_.hovered = 3;
+        frame_.selected = 4;
+        for (std::size_t step : {std::size_t{0}, std::size_t{5}, timeline_->steps()}) {
+            timeline_->seek(step);
+            ImDrawList* draw = ImGui::GetBackgroundDrawList();
+            const int before = draw->VtxBuffer.Size;
+            draw_layout(draw, frame_, settings, "studio", window_);
+            EXPECT_GT(draw->VtxBuffer.Size, before);
+        }
+    }
+}
+
+}  // namespace
+}  // namespace cocotte::views
