@@ -1,0 +1,38 @@
+# cocotte-studio: the GLFW window over the shared views, with ImGui's GLFW + OpenGL 2 backends
+# from libimgui-dev (the same renderer `cocotte render` uses under OSMesa).
+find_package(glfw3 REQUIRED)
+find_package(OpenGL REQUIRED)
+
+# The studio without its window: state that unit tests link (settings, playback, learning).
+add_library(cocotte_studio_state STATIC
+  settings.cpp
+  playback.cpp
+  learning_job.cpp
+  session.cpp
+)
+target_include_directories(cocotte_studio_state PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(cocotte_studio_state
+  PUBLIC cocotte_views cocotte_core Threads::Threads
+  PRIVATE nlohmann_json::nlohmann_json)
+target_include_directories(cocotte_studio_state PUBLIC
+  $<TARGET_PROPERTY:cocotte_scenes,INTERFACE_INCLUDE_DIRECTORIES>)
+
+add_executable(cocotte-studio
+  main.cpp
+  options.cpp
+  startup.cpp
+  window.cpp
+  gl2_renderer.cpp
+  screenshot.cpp
+  canvas.cpp
+  panels.cpp
+  keys.cpp
+  frame_stats.cpp
+)
+# The scene objects (and their registrations) belong to the executable that links them.
+target_link_libraries(cocotte-studio PRIVATE
+  cocotte_studio_state cocotte_scenes cocotte_views
+  glfw OpenGL::GL CLI11::CLI11 PkgConfig::IMGUI)
+target_compile_definitions(cocotte-studio PRIVATE
+  COCOTTE_STUDIO_FONTS_DIR="${CMAKE_SOURCE_DIR}/assets/fonts")
+install(TARGETS cocotte-studio)

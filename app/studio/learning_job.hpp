@@ -1,0 +1,94 @@
+// Generating a dataset and learning it on a worker thread, so the UI thread never blocks.
+#pragma once
+
+#include <atomic>
+#include <chrono>
+#include <functional>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <string>
+#include <thread>
+
+#include <cocotte/dataset.hpp>
+#include <cocotte/learner.hpp>
+#include <cocotte/model.hpp>
+#include <cocotte/scenes/scene.hpp>
+#include <cocotte/timeline.hpp>
+#include <cocotte/views/views.hpp>
+
+namespace cocotte::studio {
+
+// What the views show: a dataset, its timeline and what is derived from them for one group.
+// A preview (before learning ends) has an empty trace and no model.
+struct LearnedSession {
+    std::string title;
+    // The worker's scene, done with once generated: the UI replays experiments with it.
+    std::shared_ptr<const scenes::Scene> scene;
+    Dataset data;
+    std::optional<Model> model;
+    std::unique_ptr<Timeline> timeline;
+    LearnStats stats;
+    std::size_t group = 0;
+    views::SetColours colours;
+    views::ComplexityHistory complexity;
+    std::optional<views::DomainMap> domains;
+};
+
+// Recomputes colours, complexity history and domains for `group` and the data view settings.
+void prepare_views(LearnedSession& session, std::size_t group,
+                   const views::DataViewSettings& settings);
+
+struct LearnRequest {
+    std::string title;
+    // Makes a private scene for the worker: the UI keeps editing its own.
+    std::function<std::unique_ptr<scenes::Scene>()> make_scene;
+    std::map<std::string, double> parameters;
+    LearnOptions options;
+    views::DataViewSettings view_settings;
+};
+
+// One run; the destructor cancels it and joins the thread (RAII: no thread outlives it).
+class LearningJob {
+  public:
+    explicit LearningJob(LearnRequest request);
+    ~LearningJob();
+    LearningJob(const LearningJob&) = delete;
+    LearningJob& operator=(const LearningJob&) = delete;
+
+    // Fraction of the current phase, and its name ("generating", "merging", ...).
+    double fraction() const { return fraction_.load(std::memory_order_relaxed); }
+    std::string phase() const;
+    double seconds() const;  // since the job started
+    bool finished() const { return finished_.load(std::memory_order_acquire); }
+    void cancel() { cancel_.store(true, std::memory_order_relaxed); }
+    bool cancelling() const { return cancel_.load(std::memory_order_relaxed); }
+
+    // The generated points, all alone, once generation is done (taken once).
+    std::unique_ptr<LearnedSession> take_preview();
+    // After finished(): the learned session, or null with error() set (empty if cancelled).
+    std::unique_ptr<LearnedSession> take_result();
+    const std::string& error() const { return error_; }  // valid after finished()
+    bool was_cancelled() const { return was_cancelled_; }
+
+  private:
+    class Observer;
+    void run(const LearnRequest& request);
+    void set_phase(std::string_view phase, double fraction);
+
+    std::atomic<double> fraction_{0.0};
+    std::atomic<bool> cancel_{false};
+    std::atomic<bool> finished_{false};
+    mutable std::mutex mutex_;  // guards phase_ and preview_
+    std::string phase_ = "starting";
+    std::unique_ptr<LearnedSession> preview_;
+    // Written by the worker before finished_ is released, read by the UI after acquiring it.
+    std::unique_ptr<LearnedSession> result_;
+    std::string error_;
+    bool was_cancelled_ = false;
+    std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
+    std::jthread thread_;  // last: starts after every member above exists
+};
+
+}  // namespace cocotte::studio

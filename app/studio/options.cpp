@@ -1,0 +1,66 @@
+// CLI11 parsing of the studio's options; scene names are checked against the registry.
+#include "options.hpp"
+
+#include <CLI/CLI.hpp>
+#include <cocotte/scenes/scene.hpp>
+#include <cocotte/views/views.hpp>
+#include <iostream>
+
+namespace cocotte::studio {
+namespace {
+
+std::string scene_names() {
+    std::string names;
+    for (const auto& entry : scenes::scene_registry()) {
+        names += (names.empty() ? "" : ", ") + entry.name;
+    }
+    return names;
+}
+
+}  // namespace
+
+ParsedOptions parse_options(int argc, char** argv) {
+    ParsedOptions parsed;
+    StudioOptions& o = parsed.options;
+    CLI::App app("Cocotte Studio: watch COCOTTE discover skills, step by step", "cocotte-studio");
+    auto* scene = app.add_option("--scene", o.scene, "scene to open (" + scene_names() + ")");
+    auto* data = app.add_option("--data", o.data, "import this CSV instead of a scene");
+    auto* structure = app.add_option("--structure", o.structure, "structure file of --data");
+    scene->excludes(data);
+    data->needs(structure);
+    structure->needs(data);
+    app.add_option("--points", o.points, "experiments to generate")->check(CLI::Range(1, 1000000));
+    app.add_option("--seed", o.seed, "seed of the scene and of the learner");
+    app.add_flag("--play", o.play, "play the timeline as soon as learning ends");
+    app.add_option("--screenshot", o.screenshot, "write the window as a PNG, then quit");
+    app.add_option("--quit-after-frames", o.quit_after_frames,
+                   "quit after N frames, counted from the end of the first learning run")
+        ->check(CLI::Range(0, 100000000));
+    app.add_option("--max-frames", o.max_frames,
+                   "quit after N frames in all, even while learning (benchmarks)")
+        ->check(CLI::Range(1, 100000000));
+    app.add_flag("--frame-stats", o.frame_stats,
+                 "print frame times (while learning and after) on exit");
+    app.add_option("--layout", o.layout, "view layout: studio, data or presentation");
+    app.add_option("--width", o.width, "window width")->check(CLI::Range(320, 16384));
+    app.add_option("--height", o.height, "window height")->check(CLI::Range(240, 16384));
+    try {
+        app.parse(argc, argv);
+    } catch (const CLI::ParseError& error) {
+        parsed.exit_code = app.exit(error);
+        return parsed;
+    }
+    if (!o.scene.empty() && scenes::find_scene(o.scene) == nullptr) {
+        std::cerr << "cocotte-studio: unknown scene '" << o.scene << "' (known: " << scene_names()
+                  << ")\n";
+        parsed.exit_code = 1;
+    } else if (!o.layout.empty() && !views::is_layout(o.layout)) {
+        std::cerr << "cocotte-studio: unknown layout '" << o.layout << "'\n";
+        parsed.exit_code = 1;
+    } else if (!o.screenshot.empty() && o.quit_after_frames < 0) {
+        o.quit_after_frames = 1;  // a screenshot needs an end: the first learned frame
+    }
+    return parsed;
+}
+
+}  // namespace cocotte::studio

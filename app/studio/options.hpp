@@ -1,0 +1,32 @@
+// The studio's command line, so a test or a person can script it.
+#pragma once
+
+#include <optional>
+#include <string>
+
+namespace cocotte::studio {
+
+struct StudioOptions {
+    std::string scene;  // empty: the last session's, else the default scene
+    std::string data;   // an import instead of a scene (with `structure`)
+    std::string structure;
+    std::optional<int> points;
+    std::optional<std::uint64_t> seed;
+    bool play = false;
+    std::string screenshot;      // written after the last frame when set
+    int quit_after_frames = -1;  // frames after the first learning ends; -1: run until closed
+    int max_frames = -1;         // quit after N frames in all, learned or not; -1: no cap
+    bool frame_stats = false;
+    std::string layout;  // empty: the remembered one
+    std::optional<int> width;
+    std::optional<int> height;
+};
+
+struct ParsedOptions {
+    StudioOptions options;
+    std::optional<int> exit_code;  // set when the program should stop (help, bad arguments)
+};
+
+ParsedOptions parse_options(int argc, char** argv);
+
+}  // namespace cocotte::studio

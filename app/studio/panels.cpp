@@ -1,0 +1,249 @@
+// ImGui widgets of the side panel; every action goes through Session or the settings.
+#include "panels.hpp"
+
+#include <imgui.h>
+#include <imgui_stdlib.h>
+
+#include <algorithm>
+#include <array>
+#include <cocotte/views/views.hpp>
+#include <cstdio>
+
+#include "keys.hpp"
+
+namespace cocotte::studio {
+namespace {
+
+constexpr std::array<float, 6> kScales = {0.75f, 1.0f, 1.25f, 1.5f, 2.0f, 2.5f};
+
+void messages(Session& session) {
+    const auto show = [](std::string& text, ImVec4 colour, const char* id) {
+        if (text.empty()) return;
+        ImGui::PushStyleColor(ImGuiCol_Text, colour);
+        ImGui::TextWrapped("%s", text.c_str());
+        ImGui::PopStyleColor();
+        ImGui::PushID(id);
+        if (ImGui::SmallButton("Dismiss")) text.clear();
+        ImGui::PopID();
+        ImGui::Separator();
+    };
+    show(session.error, ImVec4(0.75f, 0.08f, 0.08f, 1.0f), "error");
+    show(session.notice, ImVec4(0.55f, 0.35f, 0.0f, 1.0f), "notice");
+}
+
+void scene_picker(Session& session) {
+    if (!ImGui::CollapsingHeader("Scene", ImGuiTreeNodeFlags_DefaultOpen)) return;
+    const auto& registry = scenes::scene_registry();
+    std::string category;
+    bool open = false;
+    for (const auto& entry : registry) {
+        if (entry.category != category) {
+            if (open) ImGui::TreePop();
+            category = entry.category;
+            open = ImGui::TreeNodeEx(category.c_str(), ImGuiTreeNodeFlags_DefaultOpen);
+        }
+        if (!open) continue;
+        const bool current = !session.imported() && session.source_name() == entry.name;
+        if (ImGui::Selectable(entry.name.c_str(), current) && !current) {
+            if (session.open_scene(entry.name)) session.learn();
+        }
+        if (ImGui::IsItemHovered() && !entry.description.empty()) {
+            ImGui::SetTooltip("%s", entry.description.c_str());
+        }
+    }
+    if (open) ImGui::TreePop();
+}
+
+void parameter_widget(Session& session, const scenes::Parameter& p) {
+    const char* label = p.name.c_str();
+    if (p.name == "seed") {
+        auto seed = static_cast<std::uint64_t>(p.value);
+        const std::uint64_t step = 1;
+        if (ImGui::InputScalar(label, ImGuiDataType_U64, &seed, &step)) {
+            session.set_parameter(p.name, static_cast<double>(seed));
+        }
+    } else if (p.integer) {
+        int value = static_cast<int>(p.value);
+        const int lo = static_cast<int>(p.min);
+        const int hi = static_cast<int>(std::min(p.max, 1e6));
+        const ImGuiSliderFlags flags =
+            (hi - lo > 1000 ? ImGuiSliderFlags_Logarithmic : 0) | ImGuiSliderFlags_AlwaysClamp;
+        if (ImGui::SliderInt(label, &value, lo, hi, "%d", flags)) {
+            session.set_parameter(p.name, value);
+        }
+    } else {
+        double value = p.value;
+        if (ImGui::SliderScalar(label, ImGuiDataType_Double, &value, &p.min, &p.max, "%.3f",
+                                ImGuiSliderFlags_AlwaysClamp)) {
+            session.set_parameter(p.name, value);
+        }
+    }
+    if (ImGui::IsItemHovered() && !p.help.empty()) ImGui::SetTooltip("%s", p.help.c_str());
+}
+
+void learning(Session& session, StudioSettings& settings) {
+    if (!ImGui::CollapsingHeader("Parameters and learning", ImGuiTreeNodeFlags_DefaultOpen)) {
+        return;
+    }
+    ImGui::PushItemWidth(-ImGui::GetFontSize() * 7.0f);
+    for (const auto& parameter : session.scene().parameters()) {
+        parameter_widget(session, parameter);
+    }
+    const std::uint64_t step = 1;
+    ImGui::InputScalar("learner seed", ImGuiDataType_U64, &settings.seed, &step);
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("seed of the classifier's random forest");
+    ImGui::PopItemWidth();
+
+    const LearningJob* job = session.job();
+    if (job == nullptr) {
+        if (ImGui::Button("Learn", ImVec2(-1.0f, 0.0f))) session.learn();
+    } else {
+        char overlay[96];
+        std::snprintf(overlay, sizeof overlay, "%s %.0f%%  (%.1f s)", job->phase().c_str(),
+                      100.0 * job->fraction(), job->seconds());
+        ImGui::ProgressBar(static_cast<float>(job->fraction()), ImVec2(-1.0f, 0.0f), overlay);
+        if (ImGui::Button(job->cancelling() ? "Cancelling..." : "Cancel", ImVec2(-1.0f, 0.0f))) {
+            session.cancel_learning();
+        }
+    }
+    if (const LearnedSession* shown = session.shown(); shown && shown->model && !job) {
+        ImGui::TextDisabled("%zu points, %zu steps, learned in %.2f s", shown->data.size(),
+                            shown->timeline->steps(), shown->stats.seconds);
+    }
+}
+
+void import_panel(Session& session, StudioSettings& settings) {
+    if (!ImGui::CollapsingHeader("Import a dataset")) return;
+    ImGui::TextWrapped("The authors' format: a CSV with a header row and a structure file.");
+    ImGui::PushItemWidth(-ImGui::GetFontSize() * 5.0f);
+    ImGui::InputText("CSV", &settings.import_csv);
+    ImGui::InputText("structure", &settings.import_structure);
+    ImGui::PopItemWidth();
+    if (ImGui::Button("Import and learn", ImVec2(-1.0f, 0.0f))) {
+        const std::string csv = settings.import_csv;
+        const std::string structure = settings.import_structure;
+        if (session.import_dataset(csv, structure)) session.learn();
+    }
+}
+
+void playback_panel(Session& session) {
+    if (!ImGui::CollapsingHeader("Playback", ImGuiTreeNodeFlags_DefaultOpen)) return;
+    Playback& playback = session.playback();
+    const float w =
+        (ImGui::GetContentRegionAvail().x - 4.0f * ImGui::GetStyle().ItemSpacing.x) / 5.0f;
+    if (ImGui::Button("|<", ImVec2(w, 0))) playback.first();
+    ImGui::SameLine();
+    if (ImGui::Button("<", ImVec2(w, 0))) playback.step_back();
+    ImGui::SameLine();
+    if (ImGui::Button(playback.playing() ? "Pause" : "Play", ImVec2(w, 0))) playback.toggle();
+    ImGui::SameLine();
+    if (ImGui::Button(">", ImVec2(w, 0))) playback.step_forward();
+    ImGui::SameLine();
+    if (ImGui::Button(">|", ImVec2(w, 0))) playback.last();
+    int step = static_cast<int>(playback.step());
+    ImGui::PushItemWidth(-ImGui::GetFontSize() * 4.0f);
+    if (ImGui::SliderInt("step", &step, 0, static_cast<int>(playback.steps()))) {
+        playback.pause();
+        playback.seek(static_cast<std::size_t>(step));
+    }
+    double speed = playback.speed();
+    if (ImGui::SliderScalar("speed", ImGuiDataType_Double, &speed, &Playback::kMinSpeed,
+                            &Playback::kMaxSpeed, "%.2f steps/s", ImGuiSliderFlags_Logarithmic)) {
+        playback.set_speed(speed);
+    }
+    ImGui::PopItemWidth();
+}
+
+void view_panel(Session& session, StudioSettings& settings) {
+    if (!ImGui::CollapsingHeader("View")) return;
+    ImGui::PushItemWidth(-ImGui::GetFontSize() * 5.0f);
+    if (ImGui::BeginCombo("layout", settings.layout.c_str())) {
+        for (const std::string& name : views::layout_names()) {
+            if (ImGui::Selectable(name.c_str(), name == settings.layout)) settings.layout = name;
+        }
+        ImGui::EndCombo();
+    }
+    views::DataViewSettings view = session.view_settings();
+    bool two = view.projection == views::Projection::two_inputs;
+    if (ImGui::Checkbox("two inputs, result as colour", &two)) {
+        view.projection = two ? views::Projection::two_inputs : views::Projection::result_vs_input;
+    }
+    if (const LearnedSession* shown = session.shown()) {
+        const auto& names = shown->data.input_names;
+        const auto input_combo = [&](const char* label, std::size_t& index) {
+            if (!ImGui::BeginCombo(label, names[index].c_str())) return;
+            for (std::size_t i = 0; i < names.size(); ++i) {
+                if (ImGui::Selectable(names[i].c_str(), i == index)) index = i;
+            }
+            ImGui::EndCombo();
+        };
+        input_combo("x axis", view.input_x);
+        if (two) input_combo("y axis", view.input_y);
+        int group = static_cast<int>(shown->group);
+        const int groups = static_cast<int>(shown->data.groups.size());
+        if (groups > 1 && ImGui::SliderInt("output group", &group, 0, groups - 1)) {
+            session.set_group(static_cast<std::size_t>(group));
+        }
+    }
+    session.set_view_settings(view);
+    char scale_text[16];
+    std::snprintf(scale_text, sizeof scale_text, "%.0f%%", settings.ui_scale * 100.0f);
+    if (ImGui::BeginCombo("UI scale", scale_text)) {
+        for (float scale : kScales) {
+            std::snprintf(scale_text, sizeof scale_text, "%.0f%%", scale * 100.0f);
+            if (ImGui::Selectable(scale_text, scale == settings.ui_scale))
+                settings.ui_scale = scale;
+        }
+        ImGui::EndCombo();
+    }
+    ImGui::PopItemWidth();
+}
+
+// While the panels are hidden a running job still shows its progress in a corner.
+void progress_overlay(const Session& session) {
+    const LearningJob* job = session.job();
+    if (job == nullptr) return;
+    ImGui::SetNextWindowPos(ImVec2(12.0f, 12.0f));
+    ImGui::SetNextWindowBgAlpha(0.85f);
+    const ImGuiWindowFlags flags = ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoMove |
+                                   ImGuiWindowFlags_AlwaysAutoResize |
+                                   ImGuiWindowFlags_NoFocusOnAppearing | ImGuiWindowFlags_NoNav;
+    if (ImGui::Begin("##progress", nullptr, flags)) {
+        ImGui::Text("Learning: %s", job->phase().c_str());
+        ImGui::ProgressBar(static_cast<float>(job->fraction()),
+                           ImVec2(ImGui::GetFontSize() * 14.0f, 0.0f));
+    }
+    ImGui::End();
+}
+
+}  // namespace
+
+float draw_panels(Session& session, StudioSettings& settings, float height) {
+    if (!settings.panels_visible) {
+        progress_overlay(session);
+        return 0.0f;
+    }
+    const float scale = settings.ui_scale;
+    ImGui::SetNextWindowPos(ImVec2(0.0f, 0.0f));
+    ImGui::SetNextWindowSize(ImVec2(settings.panel_width * scale, height), ImGuiCond_Always);
+    ImGui::SetNextWindowSizeConstraints(ImVec2(200.0f * scale, height),
+                                        ImVec2(1200.0f * scale, height));
+    float width = 0.0f;
+    const ImGuiWindowFlags flags = ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoCollapse |
+                                   ImGuiWindowFlags_NoBringToFrontOnFocus;
+    if (ImGui::Begin("Cocotte Studio", nullptr, flags)) {
+        messages(session);
+        scene_picker(session);
+        learning(session, settings);
+        import_panel(session, settings);
+        playback_panel(session);
+        view_panel(session, settings);
+        if (ImGui::CollapsingHeader("Keys")) ImGui::TextUnformatted(key_help());
+    }
+    width = ImGui::GetWindowWidth();
+    ImGui::End();
+    settings.panel_width = width / scale;
+    return width;
+}
+
+}  // namespace cocotte::studio

@@ -1,0 +1,13 @@
+// The studio's widgets: messages, scene picker, parameters, import, learning, playback, view.
+#pragma once
+
+#include "session.hpp"
+#include "settings.hpp"
+
+namespace cocotte::studio {
+
+// The side panel at the left edge, `height` tall; returns its width in pixels (0 when the
+// panels are hidden, where a small progress overlay shows a running job instead).
+float draw_panels(Session& session, StudioSettings& settings, float height);
+
+}  // namespace cocotte::studio

@@ -1,0 +1,223 @@
+// The studio's working state: opening sources, running jobs, adopting their results, selecting.
+#include "session.hpp"
+
+#include <algorithm>
+#include <exception>
+#include <filesystem>
+
+namespace cocotte::studio {
+
+Session::Session(StudioSettings& settings) : settings_(settings) {
+    playback_.set_speed(settings_.speed);
+}
+
+bool Session::open_scene(const std::string& name) {
+    const scenes::SceneEntry* entry = scenes::find_scene(name);
+    if (entry == nullptr) {
+        error = "There is no scene called '" + name + "'.";
+        return false;
+    }
+    auto scene = entry->create();
+    // Remembered values apply only to the scene they were remembered for; one that the scene
+    // no longer accepts is dropped rather than refusing to open.
+    if (!settings_.imported && settings_.scene == name) {
+        for (const auto& [parameter, value] : settings_.parameters) {
+            try {
+                scene->set_parameter(parameter, value);
+            } catch (const std::exception&) {
+            }
+        }
+    }
+    scene_ = std::move(scene);
+    source_name_ = name;
+    settings_.scene = name;
+    settings_.imported = false;
+    remember_parameters();
+    return true;
+}
+
+void Session::open_neighbour_scene(int delta) {
+    const auto& registry = scenes::scene_registry();
+    if (registry.empty()) return;
+    const auto n = static_cast<int>(registry.size());
+    int index = 0;
+    for (int i = 0; i < n; ++i) {
+        if (registry[static_cast<std::size_t>(i)].name == source_name_) index = i;
+    }
+    if (settings_.imported) delta = delta > 0 ? delta - 1 : delta;  // from an import: 1st/last
+    const int next = ((index + delta) % n + n) % n;
+    if (open_scene(registry[static_cast<std::size_t>(next)].name)) learn();
+}
+
+bool Session::import_dataset(const std::string& csv, const std::string& structure) {
+    settings_.import_csv = csv;
+    settings_.import_structure = structure;
+    try {
+        scene_ = scenes::open_dataset_scene(csv, structure);
+    } catch (const std::exception& failure) {
+        error = "Cannot import the dataset: " + std::string(failure.what());
+        return false;
+    }
+    source_name_ = std::filesystem::path(csv).filename().string();
+    settings_.imported = true;
+    remember_parameters();
+    return true;
+}
+
+void Session::set_parameter(const std::string& name, double value) {
+    try {
+        scene_->set_parameter(name, value);
+    } catch (const std::exception& failure) {
+        error = failure.what();
+    }
+    remember_parameters();
+}
+
+void Session::remember_parameters() {
+    if (settings_.imported) return;  // an import's points/noise are not the scene's
+    settings_.parameters.clear();
+    for (const auto& parameter : scene_->parameters()) {
+        settings_.parameters[parameter.name] = parameter.value;
+    }
+}
+
+LearnRequest Session::request() const {
+    LearnRequest request;
+    request.title = source_name_;
+    if (settings_.imported) {
+        request.make_scene = [csv = settings_.import_csv, structure = settings_.import_structure] {
+            return scenes::open_dataset_scene(csv, structure);
+        };
+    } else {
+        request.make_scene = scenes::find_scene(source_name_)->create;
+    }
+    for (const auto& parameter : scene_->parameters()) {
+        request.parameters[parameter.name] = parameter.value;
+    }
+    request.options.seed = settings_.seed;
+    request.view_settings = view_settings();
+    return request;
+}
+
+void Session::learn() {
+    if (job_) {
+        job_->cancel();
+        retiring_.push_back(std::move(job_));
+    }
+    job_ = std::make_unique<LearningJob>(request());
+}
+
+void Session::cancel_learning() {
+    if (job_) job_->cancel();
+}
+
+void Session::poll() {
+    std::erase_if(retiring_, [](const auto& job) { return job->finished(); });
+    if (!job_) return;
+    if (auto preview = job_->take_preview()) {
+        if (!previous_) previous_ = std::move(shown_);
+        adopt(std::move(preview), false);
+    }
+    if (!job_->finished()) return;
+    if (auto result = job_->take_result()) {
+        adopt(std::move(result), true);
+        previous_.reset();
+    } else {
+        if (!job_->was_cancelled()) error = "Learning failed: " + job_->error();
+        if (previous_) adopt(std::move(previous_), true);
+    }
+    job_.reset();
+    ++finished_runs_;
+}
+
+void Session::adopt(std::unique_ptr<LearnedSession> session, bool learned) {
+    shown_ = std::move(session);
+    const std::size_t steps = shown_->timeline->steps();
+    playback_.reset(steps, learned && autoplay_);
+    hovered.reset();
+    selected_.reset();
+    replay_.reset();
+    // Open on an experiment so the scene view is never empty.
+    if (shown_->data.size() > 0 && shown_->scene && shown_->scene->can_replay()) select(0);
+}
+
+views::Frame Session::frame(double replay_time, double phase) {
+    views::Frame frame;
+    if (!shown_) return frame;
+    shown_->timeline->seek(playback_.step());
+    frame.data = &shown_->data;
+    frame.timeline = shown_->timeline.get();
+    frame.group = shown_->group;
+    frame.model = shown_->model ? &*shown_->model : nullptr;
+    frame.domains = shown_->domains ? &*shown_->domains : nullptr;
+    frame.complexity = &shown_->complexity;
+    frame.colours = &shown_->colours;
+    frame.hovered = hovered;
+    frame.selected = selected_;
+    frame.replay = replay();
+    frame.replay_time = replay_time;
+    frame.phase = phase;
+    frame.title = shown_->title;
+    return frame;
+}
+
+views::DataViewSettings Session::view_settings() const {
+    views::DataViewSettings view;
+    view.projection =
+        settings_.two_inputs ? views::Projection::two_inputs : views::Projection::result_vs_input;
+    const std::size_t inputs = shown_ ? shown_->data.input_count() : 0;
+    const auto clamp = [&](int index) {
+        return inputs == 0 ? std::size_t{0} : std::min(static_cast<std::size_t>(index), inputs - 1);
+    };
+    view.input_x = clamp(settings_.input_x);
+    view.input_y = clamp(settings_.input_y);
+    return view;
+}
+
+void Session::set_view_settings(const views::DataViewSettings& view) {
+    const views::DataViewSettings before = view_settings();
+    settings_.two_inputs = view.projection == views::Projection::two_inputs;
+    settings_.input_x = static_cast<int>(view.input_x);
+    settings_.input_y = static_cast<int>(view.input_y);
+    const views::DataViewSettings after = view_settings();
+    const bool changed = before.projection != after.projection || before.input_x != after.input_x ||
+                         before.input_y != after.input_y;
+    if (changed && shown_ && shown_->model) {
+        shown_->domains =
+            views::compute_domain_map(shown_->data, *shown_->model, shown_->group, after);
+    }
+}
+
+void Session::set_group(std::size_t group) {
+    if (!shown_ || group == shown_->group || group >= shown_->data.groups.size()) return;
+    prepare_views(*shown_, group, view_settings());
+}
+
+void Session::select(PointIndex point) {
+    if (!shown_ || point >= shown_->data.size()) return;
+    selected_ = point;
+    replay_.reset();
+    if (!shown_->scene || !shown_->scene->can_replay()) return;
+    // A row of a column-major matrix is strided: copy it value by value.
+    std::vector<double> inputs;
+    for (Eigen::Index j = 0; j < shown_->data.inputs.cols(); ++j) {
+        inputs.push_back(shown_->data.inputs(point, j));
+    }
+    try {
+        replay_ = shown_->scene->replay(inputs);
+    } catch (const std::exception& failure) {
+        error = "Cannot replay experiment " + std::to_string(point) + ": " + failure.what();
+    }
+}
+
+std::optional<SetId> Session::set_of(PointIndex point) const {
+    if (!shown_) return std::nullopt;
+    const TimelineState& state = shown_->timeline->state();
+    if (shown_->group >= state.groups.size()) return std::nullopt;
+    for (const auto& [id, set] : state.groups[shown_->group].sets) {
+        if (std::binary_search(set.points.begin(), set.points.end(), point)) return id;
+    }
+    return std::nullopt;
+}
+
+}  // namespace cocotte::studio

@@ -1,0 +1,90 @@
+// The studio's working state: the source of experiments, the learning job, what is shown,
+// the playback and the selected experiment. The panels, keys and canvas all act on it.
+#pragma once
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <cocotte/scenes/scene.hpp>
+#include <cocotte/views/views.hpp>
+
+#include "learning_job.hpp"
+#include "playback.hpp"
+#include "settings.hpp"
+
+namespace cocotte::studio {
+
+class Session {
+  public:
+    // `settings` (owned by main) holds the remembered session and is kept up to date.
+    explicit Session(StudioSettings& settings);
+
+    // A registered scene, with the remembered parameters when it is the remembered scene.
+    // False (and a message) for an unknown name.
+    bool open_scene(const std::string& name);
+    // The scene before or after the current one in the registry's order, wrapping.
+    void open_neighbour_scene(int delta);
+    // An imported dataset; on failure shows the error and keeps the current session.
+    bool import_dataset(const std::string& csv, const std::string& structure);
+    // The UI's editable scene (the worker gets its own copy of the parameters).
+    const scenes::Scene& scene() const { return *scene_; }
+    const std::string& source_name() const { return source_name_; }
+    bool imported() const { return settings_.imported; }
+    void set_parameter(const std::string& name, double value);
+
+    void learn();  // replaces a running job
+    void cancel_learning();
+    const LearningJob* job() const { return job_.get(); }
+    // Takes the job's preview or result; call once a frame.
+    void poll();
+    std::size_t finished_runs() const { return finished_runs_; }
+    void set_autoplay(bool play) { autoplay_ = play; }
+
+    LearnedSession* shown() { return shown_.get(); }
+    const LearnedSession* shown() const { return shown_.get(); }
+    Playback& playback() { return playback_; }
+    const Playback& playback() const { return playback_; }
+    // The frame to draw; seeks the shown timeline to the playback's step.
+    views::Frame frame(double replay_time, double phase);
+
+    views::DataViewSettings view_settings() const;
+    void set_view_settings(const views::DataViewSettings& view);
+    void set_group(std::size_t group);
+
+    std::optional<PointIndex> hovered;
+    std::optional<PointIndex> selected() const { return selected_; }
+    // Replays that experiment in the scene view; a scene that cannot replay says so.
+    void select(PointIndex point);
+    const scenes::Replay* replay() const { return replay_ ? &*replay_ : nullptr; }
+
+    // The set holding `point` at the current step of the shown group.
+    std::optional<SetId> set_of(PointIndex point) const;
+
+    std::string error;   // last failure, shown until dismissed
+    std::string notice;  // e.g. the damaged settings file
+
+  private:
+    void adopt(std::unique_ptr<LearnedSession> session, bool learned);
+    void remember_parameters();
+    LearnRequest request() const;
+
+    StudioSettings& settings_;
+    std::unique_ptr<scenes::Scene> scene_;
+    std::string source_name_;
+    std::unique_ptr<LearningJob> job_;
+    // Replaced jobs, cancelled, until their threads end: joining one at once could block the
+    // UI for a whole dataset generation, which does not poll the cancel flag.
+    std::vector<std::unique_ptr<LearningJob>> retiring_;
+    std::unique_ptr<LearnedSession> shown_;
+    // The session before a job's preview replaced it: back on screen if the job fails.
+    std::unique_ptr<LearnedSession> previous_;
+    Playback playback_;
+    std::optional<PointIndex> selected_;
+    std::optional<scenes::Replay> replay_;
+    std::size_t finished_runs_ = 0;
+    bool autoplay_ = false;
+};
+
+}  // namespace cocotte::studio

@@ -1,0 +1,135 @@
+// The settings file: JSON via nlohmann_json, written atomically, damaged files kept as .bad.
+#include "settings.hpp"
+
+#include <algorithm>
+#include <cocotte/io.hpp>
+#include <cstdlib>
+#include <nlohmann/json.hpp>
+#include <system_error>
+
+namespace cocotte::studio {
+namespace {
+
+constexpr const char* kFormat = "cocotte-studio-settings";
+constexpr int kVersion = 1;
+
+// Reads `key` into `value` when present; a wrong type throws (the file counts as damaged).
+template <class T>
+void read(const nlohmann::json& object, const char* key, T& value) {
+    const auto found = object.find(key);
+    if (found != object.end()) value = found->get<T>();
+}
+
+void clamp_ranges(StudioSettings& s) {
+    s.window_width = std::clamp(s.window_width, 320, 16384);
+    s.window_height = std::clamp(s.window_height, 240, 16384);
+    s.ui_scale = std::clamp(s.ui_scale, 0.5f, 3.0f);
+    s.panel_width = std::clamp(s.panel_width, 200.0f, 1200.0f);
+    s.speed = std::clamp(s.speed, 0.25, 500.0);
+    s.input_x = std::clamp(s.input_x, 0, 1000);
+    s.input_y = std::clamp(s.input_y, 0, 1000);
+}
+
+}  // namespace
+
+std::filesystem::path default_settings_path() {
+    const char* xdg = std::getenv("XDG_CONFIG_HOME");
+    if (xdg != nullptr && *xdg != '\0') {
+        return std::filesystem::path(xdg) / "cocotte-studio" / "settings.json";
+    }
+    const char* home = std::getenv("HOME");
+    if (home != nullptr && *home != '\0') {
+        return std::filesystem::path(home) / ".config" / "cocotte-studio" / "settings.json";
+    }
+    return "settings.json";
+}
+
+std::string settings_to_json(const StudioSettings& s) {
+    nlohmann::json parameters = nlohmann::json::object();
+    for (const auto& [name, value] : s.parameters) parameters[name] = value;
+    const nlohmann::json json = {
+        {"format", kFormat},
+        {"version", kVersion},
+        {"window", {{"width", s.window_width}, {"height", s.window_height}}},
+        {"layout",
+         {{"name", s.layout},
+          {"panels_visible", s.panels_visible},
+          {"ui_scale", s.ui_scale},
+          {"panel_width", s.panel_width}}},
+        {"playback", {{"speed", s.speed}}},
+        {"session",
+         {{"scene", s.scene},
+          {"parameters", parameters},
+          {"seed", s.seed},
+          {"imported", s.imported},
+          {"import_csv", s.import_csv},
+          {"import_structure", s.import_structure}}},
+        {"data_view",
+         {{"two_inputs", s.two_inputs}, {"input_x", s.input_x}, {"input_y", s.input_y}}},
+    };
+    return json.dump(2) + "\n";
+}
+
+StudioSettings settings_from_json(const std::string& text) {
+    const nlohmann::json json = nlohmann::json::parse(text);
+    if (!json.is_object()) throw std::runtime_error("the settings are not a JSON object");
+    if (json.value("format", std::string()) != kFormat) {
+        throw std::runtime_error("not a cocotte-studio settings file");
+    }
+    StudioSettings s;
+    const nlohmann::json empty = nlohmann::json::object();
+    const auto section = [&](const char* key) -> const nlohmann::json& {
+        const auto found = json.find(key);
+        if (found == json.end()) return empty;
+        if (!found->is_object()) throw std::runtime_error(std::string(key) + " is not an object");
+        return *found;
+    };
+    const nlohmann::json& window = section("window");
+    read(window, "width", s.window_width);
+    read(window, "height", s.window_height);
+    const nlohmann::json& layout = section("layout");
+    read(layout, "name", s.layout);
+    read(layout, "panels_visible", s.panels_visible);
+    read(layout, "ui_scale", s.ui_scale);
+    read(layout, "panel_width", s.panel_width);
+    read(section("playback"), "speed", s.speed);
+    const nlohmann::json& session = section("session");
+    read(session, "scene", s.scene);
+    read(session, "parameters", s.parameters);
+    read(session, "seed", s.seed);
+    read(session, "imported", s.imported);
+    read(session, "import_csv", s.import_csv);
+    read(session, "import_structure", s.import_structure);
+    const nlohmann::json& data_view = section("data_view");
+    read(data_view, "two_inputs", s.two_inputs);
+    read(data_view, "input_x", s.input_x);
+    read(data_view, "input_y", s.input_y);
+    clamp_ranges(s);
+    return s;
+}
+
+LoadedSettings load_settings(const std::filesystem::path& path) {
+    std::error_code error;
+    if (!std::filesystem::exists(path, error)) return {};
+    try {
+        return {settings_from_json(read_text_file(path)), ""};
+    } catch (const std::exception& damage) {
+        std::filesystem::path aside = path;
+        aside += ".bad";
+        std::error_code rename_error;
+        std::filesystem::rename(path, aside, rename_error);
+        std::string notice = "The settings file " + path.string() + " was damaged (" +
+                             damage.what() + "); the studio started with its defaults. ";
+        notice += rename_error ? "It could not be moved aside (" + rename_error.message() +
+                                     ") and is left untouched."
+                               : "The damaged file was kept as " + aside.string() + ".";
+        return {StudioSettings{}, notice, !rename_error};
+    }
+}
+
+void save_settings(const std::filesystem::path& path, const StudioSettings& settings) {
+    if (path.has_parent_path()) std::filesystem::create_directories(path.parent_path());
+    write_file_atomically(path, settings_to_json(settings));
+}
+
+}  // namespace cocotte::studio

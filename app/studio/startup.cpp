@@ -1,0 +1,57 @@
+// Start-up and shut-down decisions of the studio, kept out of the main loop.
+#include "startup.hpp"
+
+#include <exception>
+#include <iostream>
+
+namespace cocotte::studio {
+
+namespace {
+constexpr const char* kDefaultScene = "pusher-table";
+}
+
+void apply_options(const StudioOptions& options, StudioSettings& settings) {
+    if (options.width) settings.window_width = *options.width;
+    if (options.height) settings.window_height = *options.height;
+    if (!options.layout.empty()) settings.layout = options.layout;
+    if (!views::is_layout(settings.layout)) settings.layout = "studio";
+    if (!options.scene.empty()) {
+        if (options.scene != settings.scene || settings.imported) settings.parameters.clear();
+        settings.scene = options.scene;
+        settings.imported = false;
+    }
+    if (!options.data.empty()) {
+        settings.imported = true;
+        settings.import_csv = options.data;
+        settings.import_structure = options.structure;
+    }
+    if (options.seed) settings.seed = *options.seed;
+}
+
+void open_first_session(Session& session, StudioSettings& settings, const StudioOptions& options) {
+    bool opened = false;
+    if (settings.imported) {
+        opened = session.import_dataset(settings.import_csv, settings.import_structure);
+    }
+    if (!opened) opened = session.open_scene(settings.scene);
+    if (!opened) {
+        settings.parameters.clear();
+        session.open_scene(kDefaultScene);
+    }
+    if (options.points) session.set_parameter("points", *options.points);
+    if (options.seed) session.set_parameter("seed", static_cast<double>(*options.seed));
+    session.set_autoplay(options.play);
+    session.learn();
+}
+
+void save_settings_if_allowed(const std::filesystem::path& path, const StudioSettings& settings,
+                              const LoadedSettings& loaded, const StudioOptions& options) {
+    if (options.quit_after_frames >= 0 || options.max_frames > 0 || !loaded.writable) return;
+    try {
+        save_settings(path, settings);
+    } catch (const std::exception& failure) {
+        std::cerr << "cocotte-studio: cannot save the settings: " << failure.what() << "\n";
+    }
+}
+
+}  // namespace cocotte::studio
