@@ -15,6 +15,14 @@ if(COCOTTE_WERROR)
   add_compile_options(-Werror)
 endif()
 
+# `make test-sanitize` builds everything in build-sanitize with this on.
+option(COCOTTE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+if(COCOTTE_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined
+                      -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 # System packages only (Debian 12); `.ci/deps.sh` installs them.
 find_package(Eigen3 REQUIRED NO_MODULE)
 find_package(nlohmann_json REQUIRED)

@@ -4,6 +4,10 @@ set -euo pipefail
 packages=(
   cmake g++ make pkg-config
   libglpk-dev libeigen3-dev libopencv-ml-dev nlohmann-json3-dev libcli11-dev libgtest-dev
+  clang libclang-rt-14-dev
+  libbox2d-dev
+  xvfb xauth
+  libimgui-dev libglfw3-dev libosmesa6-dev libstb-dev
 )
 missing=()
 for p in "${packages[@]}"; do

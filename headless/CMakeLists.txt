@@ -4,7 +4,12 @@ add_executable(cocotte
   learn_command.cpp
   predict_command.cpp
   evaluate_command.cpp
+  scenes_command.cpp
+  generate_command.cpp
   progress.cpp
 )
-target_link_libraries(cocotte PRIVATE cocotte_core CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(cocotte PRIVATE cocotte_core cocotte_scenes CLI11::CLI11 nlohmann_json::nlohmann_json)
+# `cocotte render`: offscreen frames of the studio's views.
+add_subdirectory(render)
+target_link_libraries(cocotte PRIVATE cocotte_render)
 install(TARGETS cocotte)

@@ -16,5 +16,8 @@ using Command = std::function<int()>;
 Command add_learn_command(CLI::App& app);
 Command add_predict_command(CLI::App& app);
 Command add_evaluate_command(CLI::App& app);
+Command add_scenes_command(CLI::App& app);
+Command add_generate_command(CLI::App& app);
+Command add_render_command(CLI::App& app);
 
 }  // namespace cocotte::cli

@@ -17,6 +17,9 @@ int main(int argc, char** argv) {
     add(add_learn_command, "learn", "learn skills from a CSV and a structure file");
     add(add_predict_command, "predict", "predict the outputs of new inputs with a model");
     add(add_evaluate_command, "evaluate", "measure a model's complexity and error on a test file");
+    add(add_scenes_command, "scenes", "list the scenes and their parameters");
+    add(add_generate_command, "generate", "write a scene's dataset as data.csv and structure.txt");
+    add(add_render_command, "render", "draw the learning as PNG frames, without a display");
     try {
         app.parse(argc, argv);
     } catch (const CLI::CallForHelp& help) {

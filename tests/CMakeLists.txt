@@ -18,3 +18,39 @@ target_compile_definitions(headless_tests PRIVATE
   COCOTTE_CLI="$<TARGET_FILE:cocotte>")
 add_dependencies(headless_tests cocotte)
 gtest_discover_tests(headless_tests DISCOVERY_TIMEOUT 60)
+
+file(GLOB SCENES_TEST_SOURCES CONFIGURE_DEPENDS scenes/*.cpp)
+add_executable(scenes_tests ${SCENES_TEST_SOURCES})
+target_link_libraries(scenes_tests PRIVATE cocotte_scenes cocotte_core GTest::gtest_main)
+target_compile_definitions(scenes_tests PRIVATE
+  COCOTTE_SHARED_DIR="${COCOTTE_SHARED_DIR}"
+  COCOTTE_ASSETS_DIR="${CMAKE_SOURCE_DIR}/assets"
+  COCOTTE_CLI="$<TARGET_FILE:cocotte>")
+add_dependencies(scenes_tests cocotte)
+gtest_discover_tests(scenes_tests DISCOVERY_TIMEOUT 60)
+
+# Bounded libFuzzer runs (fuzz.csv, fuzz.structure, fuzz.dataset, fuzz.model), built with clang.
+include(${CMAKE_CURRENT_SOURCE_DIR}/fuzz/register.cmake)
+
+file(GLOB STUDIO_TEST_SOURCES CONFIGURE_DEPENDS studio/*.cpp)
+add_executable(studio_tests ${STUDIO_TEST_SOURCES})
+target_link_libraries(studio_tests PRIVATE cocotte_studio_state cocotte_scenes cocotte_core
+  GTest::gtest_main)
+target_compile_definitions(studio_tests PRIVATE
+  COCOTTE_SHARED_DIR="${COCOTTE_SHARED_DIR}"
+  COCOTTE_ASSETS_DIR="${CMAKE_SOURCE_DIR}/assets"
+  COCOTTE_STUDIO="$<TARGET_FILE:cocotte-studio>")
+add_dependencies(studio_tests cocotte-studio)
+# xvfb-run -a can race for a display number: the studio's tests take turns.
+gtest_discover_tests(studio_tests DISCOVERY_TIMEOUT 60 PROPERTIES RESOURCE_LOCK xvfb)
+
+file(GLOB VIEWS_TEST_SOURCES CONFIGURE_DEPENDS app/*.cpp)
+add_executable(views_tests ${VIEWS_TEST_SOURCES})
+target_link_libraries(views_tests PRIVATE cocotte_views cocotte_scenes cocotte_core GTest::gtest_main)
+target_compile_definitions(views_tests PRIVATE
+  COCOTTE_SHARED_DIR="${COCOTTE_SHARED_DIR}"
+  COCOTTE_ASSETS_DIR="${CMAKE_SOURCE_DIR}/assets"
+  COCOTTE_CLI="$<TARGET_FILE:cocotte>")
+add_dependencies(views_tests cocotte)
+gtest_discover_tests(views_tests DISCOVERY_TIMEOUT 60)
+add_subdirectory(bench)
