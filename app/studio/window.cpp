@@ -1,7 +1,7 @@
 // GLFW window + OpenGL 2 context + ImGui backends, each acquired and released in RAII order.
 #include "window.hpp"
 
-#include "gl2_renderer.hpp"
+#include <cocotte/gl2/gl2_renderer.hpp>
 
 #define GLFW_INCLUDE_NONE
 #include <GL/gl.h>
@@ -96,7 +96,7 @@ Window::ImGuiSetup::ImGuiSetup(GLFWwindow* window) {
         ImGui::DestroyContext();
         throw std::runtime_error("cannot initialise the ImGui backends");
     }
-    enable_large_meshes();
+    gl2::enable_large_meshes();
 }
 
 Window::ImGuiSetup::~ImGuiSetup() {
@@ -152,7 +152,7 @@ void Window::render() {
     const ImVec4 clear = ImColor(views::theme().background);
     glClearColor(clear.x, clear.y, clear.z, 1.0f);
     glClear(GL_COLOR_BUFFER_BIT);
-    render_draw_data(ImGui::GetDrawData());
+    gl2::render_draw_data(ImGui::GetDrawData());
 }
 
 void Window::swap() {

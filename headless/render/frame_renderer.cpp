@@ -8,6 +8,7 @@
 #include <mutex>
 #include <stdexcept>
 
+#include <cocotte/gl2/gl2_renderer.hpp>
 #include <cocotte/views/fonts.hpp>
 
 namespace cocotte::render {
@@ -27,6 +28,7 @@ FrameRenderer::FrameRenderer(int width, int height, const std::string& fonts_dir
         ImGui::DestroyContext(imgui_);
         throw std::runtime_error("the ImGui OpenGL 2 backend did not start");
     }
+    gl2::enable_large_meshes();
 }
 
 FrameRenderer::~FrameRenderer() {
@@ -45,7 +47,7 @@ void FrameRenderer::render(const std::function<void(ImDrawList*)>& draw, Image& 
     glViewport(0, 0, width(), height());
     glClearColor(1.0f, 1.0f, 1.0f, 1.0f);
     glClear(GL_COLOR_BUFFER_BIT);
-    ImGui_ImplOpenGL2_RenderDrawData(ImGui::GetDrawData());
+    gl2::render_draw_data(ImGui::GetDrawData());
     context_->read_pixels(image);
 }
 

@@ -1,14 +1,14 @@
 // Adapted from Dear ImGui 1.86's backends/imgui_impl_opengl2.cpp (MIT licence, Omar Cornut):
 // the same fixed-function state, plus per-command vertex offsets; libimgui.a's copy ignores
 // VtxOffset, and ImDrawIdx is 16 bits in the prebuilt library.
-#include "gl2_renderer.hpp"
+#include <cocotte/gl2/gl2_renderer.hpp>
 
 #include <GL/gl.h>
 
 #include <cstddef>
 #include <cstdint>
 
-namespace cocotte::studio {
+namespace cocotte::gl2 {
 namespace {
 
 void setup_state(const ImDrawData* draw_data, int fb_width, int fb_height) {
@@ -99,4 +99,4 @@ void render_draw_data(const ImDrawData* draw_data) {
     glDisable(GL_SCISSOR_TEST);
 }
 
-}  // namespace cocotte::studio
+}  // namespace cocotte::gl2

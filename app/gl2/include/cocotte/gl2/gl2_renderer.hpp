@@ -4,7 +4,7 @@
 
 #include <imgui.h>
 
-namespace cocotte::studio {
+namespace cocotte::gl2 {
 
 // Call once after ImGui_ImplOpenGL2_Init: tells ImGui it may split big lists by vertex offset.
 void enable_large_meshes();
@@ -13,4 +13,4 @@ void enable_large_meshes();
 // offsetting the vertex pointers): same pixels, no 16-bit index limit.
 void render_draw_data(const ImDrawData* draw_data);
 
-}  // namespace cocotte::studio
+}  // namespace cocotte::gl2
