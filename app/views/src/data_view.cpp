@@ -89,6 +89,10 @@ void draw_points(ImDrawList* draw, const Frame& frame, const TimelineGroupState&
         low = data.outputs.col(out).minCoeff();
         high = std::max(data.outputs.col(out).maxCoeff(), low + 1e-12);
     }
+    // Software GL (llvmpipe under Xvfb or OSMesa) spends its time per vertex: thousands of
+    // points get coarser discs and no white rim (about a third of the vertices).
+    const bool crowded = data.size() > 1000;
+    const int segments = crowded ? 8 : 12;
     for (const auto& [id, set] : state.sets) {
         const ImU32 colour = detail::set_colour(frame, set);
         for (PointIndex p : set.points) {
@@ -99,8 +103,8 @@ void draw_points(ImDrawList* draw, const Frame& frame, const TimelineGroupState&
                 const double t = (data.outputs(p, out) - low) / (high - low);
                 fill = lighten(colour, static_cast<float>(0.6 * (1.0 - t)));
             }
-            draw->AddCircleFilled(at, r, fill, 12);
-            draw->AddCircle(at, r, IM_COL32(255, 255, 255, 200), 12, 1.0f);
+            draw->AddCircleFilled(at, r, fill, segments);
+            if (!crowded) draw->AddCircle(at, r, IM_COL32(255, 255, 255, 200), segments, 1.0f);
         }
     }
 }
