@@ -1,4 +1,4 @@
-// `cocotte`: learn, predict and evaluate from the command line.
+// `cocotte`: learn, predict, evaluate, list scenes, generate data and render frames.
 #include <cocotte/io.hpp>
 #include <iostream>
 #include <map>
