@@ -6,6 +6,7 @@
 #include <mutex>
 #include <stdexcept>
 
+#include <nlohmann/json.hpp>
 #include <opencv2/core.hpp>
 #include <opencv2/ml.hpp>
 
@@ -24,6 +25,128 @@ cv::Mat to_float_rows(const Eigen::MatrixXd& inputs) {
             samples.at<float>(i, j) = static_cast<float>(inputs(i, j));
     }
     return samples;
+}
+
+[[noreturn]] void damaged(const std::string& what) {
+    throw std::invalid_argument("classifier: the forest is damaged: " + what);
+}
+
+bool is_whole(const nlohmann::json& value, long long low, long long high) {
+    if (!value.is_number()) return false;
+    const double number = value.get<double>();
+    return number == std::floor(number) && number >= static_cast<double>(low) &&
+           number <= static_cast<double>(high);
+}
+
+const nlohmann::json& field(const nlohmann::json& object, const char* name) {
+    const auto found = object.find(name);
+    if (found == object.end()) damaged(std::string("no '") + name + "'");
+    return *found;
+}
+
+void expect_whole(const nlohmann::json& object, const char* name, long long value) {
+    if (!is_whole(field(object, name), value, value)) {
+        damaged(std::string("'") + name + "' should be " + std::to_string(value));
+    }
+}
+
+// One tree: OpenCV links its nodes in preorder, a node with a split taking the next two
+// subtrees as children, and never checks that they exist; an unfinished tree sends predict()
+// outside the node array. Returns the index after the subtree that starts at `index`.
+std::size_t check_subtree(const nlohmann::json& nodes, std::size_t index, int depth,
+                          std::size_t inputs, std::size_t labels) {
+    // OpenCV's own depth limit for a tree is far below this; it bounds the recursion.
+    constexpr int kDepthLimit = 1000;
+    if (depth > kDepthLimit) damaged("a tree deeper than " + std::to_string(kDepthLimit));
+    if (index >= nodes.size()) damaged("a tree ends before its last split has two children");
+    const nlohmann::json& node = nodes[index];
+    if (!node.is_object()) damaged("a node is not an object");
+    expect_whole(node, "depth", depth);
+    if (!field(node, "value").is_number()) damaged("a node's 'value' is not a number");
+    if (!is_whole(field(node, "norm_class_idx"), 0, static_cast<long long>(labels) - 1)) {
+        damaged("a node's 'norm_class_idx' is not one of the class labels");
+    }
+    const auto splits = node.find("splits");
+    if (splits == node.end()) return index + 1;
+    // Forests here are trained without surrogates and with ordered inputs only: one split, on
+    // an input, by a threshold.
+    if (!splits->is_array() || splits->size() != 1 || !(*splits)[0].is_object()) {
+        damaged("a node's 'splits' should hold one split");
+    }
+    const nlohmann::json& split = (*splits)[0];
+    if (!is_whole(field(split, "var"), 0, static_cast<long long>(inputs) - 1)) {
+        damaged("a split on an input that does not exist");
+    }
+    const bool le = split.contains("le");
+    const bool gt = split.contains("gt");
+    if (le == gt || split.contains("in") || split.contains("not_in")) {
+        damaged("a split should have one threshold, 'le' or 'gt'");
+    }
+    const nlohmann::json& threshold = split[le ? "le" : "gt"];
+    if (!threshold.is_number() || !std::isfinite(threshold.get<double>())) {
+        damaged("a split's threshold is not a finite number");
+    }
+    index = check_subtree(nodes, index + 1, depth + 1, inputs, labels);
+    return check_subtree(nodes, index, depth + 1, inputs, labels);
+}
+
+// OpenCV's reader trusts its file: given damaged metadata or trees it builds a forest whose
+// predict() and write() read outside their arrays. So the document is checked first against
+// what train() writes: `inputs` ordered variables, a categorical response, full binary trees.
+void check_forest_document(const std::string& text, std::size_t class_count, std::size_t inputs) {
+    const nlohmann::json document = nlohmann::json::parse(text, nullptr, false);
+    if (document.is_discarded() || !document.is_object()) damaged("not a JSON object");
+    const auto n = static_cast<long long>(inputs);
+    expect_whole(document, "format", 3);
+    expect_whole(document, "is_classifier", 1);
+    expect_whole(document, "var_all", n + 1);
+    expect_whole(document, "var_count", n);
+    expect_whole(document, "ord_var_count", n);
+    expect_whole(document, "cat_var_count", 1);
+    for (const char* name : {"global_var_idx", "var_idx", "var_type", "cat_ofs", "cat_count",
+                             "cat_map", "class_labels", "missing_subst", "trees"}) {
+        const auto found = document.find(name);
+        if (found != document.end() && std::string(name) != "global_var_idx" &&
+            !found->is_array()) {
+            damaged(std::string("'") + name + "' is not an array");
+        }
+    }
+    if (document.contains("var_idx")) {
+        const nlohmann::json& var_idx = document["var_idx"];
+        if (var_idx.size() != inputs) damaged("'var_idx' should list every input");
+        for (std::size_t i = 0; i < inputs; ++i) {
+            const auto at = static_cast<long long>(i);
+            if (!is_whole(var_idx[i], at, at)) damaged("'var_idx' should list the inputs in order");
+        }
+    }
+    const nlohmann::json& var_type = field(document, "var_type");
+    if (var_type.size() != inputs + 1) damaged("'var_type' should have one entry per variable");
+    for (std::size_t i = 0; i <= inputs; ++i) {
+        if (!is_whole(var_type[i], i < inputs ? 0 : 1, i < inputs ? 0 : 1)) {
+            damaged("'var_type' should make the inputs ordered and the class categorical");
+        }
+    }
+    if (document.contains("cat_map") || document.contains("cat_count")) {
+        damaged("categorical inputs are not used here");
+    }
+    const nlohmann::json& labels = field(document, "class_labels");
+    if (labels.empty() || labels.size() > class_count) damaged("'class_labels' is not the classes");
+    for (std::size_t i = 0; i < labels.size(); ++i) {
+        const long long low = i == 0 ? 0 : labels[i - 1].get<long long>() + 1;
+        if (!is_whole(labels[i], low, static_cast<long long>(class_count) - 1)) {
+            damaged("'class_labels' should rise through the class positions");
+        }
+    }
+    const nlohmann::json& trees = field(document, "trees");
+    expect_whole(document, "ntrees", static_cast<long long>(trees.size()));
+    if (trees.empty()) damaged("no tree");
+    for (const nlohmann::json& tree : trees) {
+        if (!tree.is_object() || !field(tree, "nodes").is_array()) damaged("a tree has no nodes");
+        const nlohmann::json& nodes = tree["nodes"];
+        if (check_subtree(nodes, 0, 0, inputs, labels.size()) != nodes.size()) {
+            damaged("a tree has nodes after its last leaf");
+        }
+    }
 }
 
 }  // namespace
@@ -105,7 +228,8 @@ std::string Classifier::serialized_forest() const {
     return storage.releaseAndGetString();
 }
 
-Classifier Classifier::restore(std::vector<SetId> classes, const std::string& forest) {
+Classifier Classifier::restore(std::vector<SetId> classes, const std::string& forest,
+                               std::size_t input_count) {
     Classifier classifier;
     classifier.classes_ = std::move(classes);
     if (classifier.classes_.empty()) throw std::invalid_argument("classifier: no classes");
@@ -116,13 +240,32 @@ Classifier Classifier::restore(std::vector<SetId> classes, const std::string& fo
         if (!forest.empty()) throw std::invalid_argument("classifier: a forest for one class");
         return classifier;
     }
+    if (input_count == 0) throw std::invalid_argument("classifier: a forest over no inputs");
+    check_forest_document(forest, classifier.classes_.size(), input_count);
     try {
         cv::FileStorage storage(
             forest, cv::FileStorage::READ | cv::FileStorage::MEMORY | cv::FileStorage::FORMAT_JSON);
         auto trees = cv::ml::RTrees::create();
         trees->read(storage.root());
-        if (!trees->isTrained() || trees->getRoots().empty()) {
+        if (!trees->isTrained() || trees->getRoots().empty() ||
+            trees->getVarCount() != static_cast<int>(input_count)) {
             throw std::invalid_argument("classifier: the forest is empty or damaged");
+        }
+        // What OpenCV built from the checked document: every index within its array.
+        const auto& nodes = trees->getNodes();
+        const auto& splits = trees->getSplits();
+        const auto node_count = static_cast<int>(nodes.size());
+        for (int root : trees->getRoots()) {
+            if (root < 0 || root >= node_count) damaged("a tree without a root");
+        }
+        for (const auto& node : nodes) {
+            if (node.split < 0) continue;
+            if (node.split >= static_cast<int>(splits.size()) || node.left < 0 ||
+                node.left >= node_count || node.right < 0 || node.right >= node_count) {
+                damaged("a split without two children");
+            }
+            const int var = splits[static_cast<std::size_t>(node.split)].varIdx;
+            if (var < 0 || var >= static_cast<int>(input_count)) damaged("a split on no input");
         }
         // Every node must name one of the given classes (labels are class positions).
         const double class_count = static_cast<double>(classifier.classes_.size());

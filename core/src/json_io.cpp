@@ -27,6 +27,23 @@ json form_to_json(const DimensionModel& model, const std::string& output,
                 {"formula", form.formula(input_names)}};
 }
 
+namespace {
+
+// C(degree + variables, variables), or `limit` + 1 as soon as the count passes `limit`.
+std::size_t tuple_count(int degree, std::size_t variables, std::size_t limit) {
+    // C(degree + k, k) = C(degree + k - 1, k - 1) * (degree + k) / k, exact at every k; count
+    // stays <= limit (a file's array size) before each product, so it cannot overflow.
+    std::size_t count = 1;
+    for (std::size_t k = 1; k <= variables; ++k) {
+        const std::size_t factor = static_cast<std::size_t>(degree) + k;
+        count = count * factor / k;
+        if (count > limit) return limit + 1;
+    }
+    return count;
+}
+
+}  // namespace
+
 DimensionModel read_form(const Reader& reader, const json& object, const std::string& path,
                          const std::vector<std::string>& input_names, std::size_t point_count) {
     DimensionModel model;
@@ -60,8 +77,16 @@ DimensionModel read_form(const Reader& reader, const json& object, const std::st
     for (double h : form.half_range) {
         if (!(h > 0.0)) reader.fail(path + ".half_range", "expected positive values");
     }
-    form.exponents = exponent_tuples(form.family.degree, d);
+    // The family has C(degree + d, d) exponent tuples; checking the file's count first bounds
+    // the enumeration by the size of the file (degree 65536 in two inputs is 2^31 tuples).
     const json& exponents = reader.array(object, "exponents", path);
+    const std::size_t expected = tuple_count(form.family.degree, d, exponents.size());
+    if (exponents.size() != expected) {
+        reader.fail(path + ".exponents", "expected " + std::to_string(expected) +
+                                             " exponent tuples for the family, found " +
+                                             std::to_string(exponents.size()));
+    }
+    form.exponents = exponent_tuples(form.family.degree, d);
     if (exponents != json(form.exponents)) {
         reader.fail(path + ".exponents", "not the exponent tuples of the family");
     }
@@ -87,6 +112,27 @@ json parse_document(const std::string& text, const std::string& file_name) {
         const std::size_t line =
             1 + static_cast<std::size_t>(std::count(text.begin(), text.begin() + byte, '\n'));
         throw InputError(file_name, line, "", "not valid JSON (truncated or damaged file?)");
+    } catch (const json::out_of_range& error) {
+        // nlohmann reports a number beyond a double ("number overflow parsing '1e400'") without
+        // its position: the quoted token, found in the text, gives the line.
+        const std::string message = error.what();
+        const std::size_t open = message.find('\'');
+        const std::size_t close = open == std::string::npos ? open : message.find('\'', open + 1);
+        std::size_t line = 0;
+        std::string token;
+        if (close != std::string::npos) {
+            token = message.substr(open + 1, close - open - 1);
+            const std::size_t at = token.empty() ? std::string::npos : text.find(token);
+            if (at != std::string::npos) {
+                line = 1 + static_cast<std::size_t>(std::count(
+                               text.begin(), text.begin() + static_cast<long>(at), '\n'));
+            }
+        }
+        throw InputError(file_name, line, "",
+                         "a number beyond the range of a double" +
+                             (token.empty() ? std::string() : " (" + token + ")"));
+    } catch (const json::exception& error) {
+        throw InputError(file_name, 0, "", std::string("not valid JSON: ") + error.what());
     }
 }
 

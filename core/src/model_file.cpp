@@ -57,7 +57,7 @@ GroupModel read_group(const Reader& reader, const json& object, const std::strin
     for (const auto& skill : group.skills) classes.push_back(skill.id);
     const std::string forest = reader.string(reader.get(object, "forest", path), path + ".forest");
     try {
-        group.classifier = Classifier::restore(classes, forest);
+        group.classifier = Classifier::restore(classes, forest, model.input_names.size());
     } catch (const std::invalid_argument& error) {
         reader.fail(path + ".forest", error.what());
     }

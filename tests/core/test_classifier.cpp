@@ -2,6 +2,7 @@
 #include <cocotte/classifier.hpp>
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include <random>
 #include <stdexcept>
@@ -152,7 +153,7 @@ TEST(ClassifierTest, RestoredForestPredictsTheSame) {
     const Problem problem = diagonal_problem(300, true);
     const Classifier original = Classifier::train(problem.inputs, problem.labels, options(30));
     const std::string text = original.serialized_forest();
-    const Classifier restored = Classifier::restore(original.classes(), text);
+    const Classifier restored = Classifier::restore(original.classes(), text, 2);
     EXPECT_EQ(restored.classes(), original.classes());
     EXPECT_EQ(restored.trees(), original.trees());
     const Eigen::MatrixXd points = grid(41);
@@ -163,7 +164,7 @@ TEST(ClassifierTest, RestoredForestPredictsTheSame) {
 }
 
 TEST(ClassifierTest, RestoreSingleClass) {
-    const Classifier restored = Classifier::restore({11}, "");
+    const Classifier restored = Classifier::restore({11}, "", 2);
     EXPECT_EQ(restored.classes(), (std::vector<SetId>{11}));
     const double x[] = {1.0, 2.0};
     EXPECT_EQ(restored.predict(x, 2), 11u);
@@ -173,15 +174,15 @@ TEST(ClassifierTest, RestoreRejectsGarbage) {
     const Problem problem = diagonal_problem(100, false);
     const Classifier original = Classifier::train(problem.inputs, problem.labels, options(5));
     const std::string text = original.serialized_forest();
-    EXPECT_THROW(Classifier::restore({3, 9}, "this is not a forest"), std::invalid_argument);
-    EXPECT_THROW(Classifier::restore({3, 9}, "{}"), std::invalid_argument);
-    EXPECT_THROW(Classifier::restore({3, 9}, ""), std::invalid_argument);
-    EXPECT_THROW(Classifier::restore({3, 9}, text.substr(0, text.size() / 2)),
+    EXPECT_THROW(Classifier::restore({3, 9}, "this is not a forest", 2), std::invalid_argument);
+    EXPECT_THROW(Classifier::restore({3, 9}, "{}", 2), std::invalid_argument);
+    EXPECT_THROW(Classifier::restore({3, 9}, "", 2), std::invalid_argument);
+    EXPECT_THROW(Classifier::restore({3, 9}, text.substr(0, text.size() / 2), 2),
                  std::invalid_argument);
     // The classes must be sorted, non-empty, and one class has no forest.
-    EXPECT_THROW(Classifier::restore({9, 3}, text), std::invalid_argument);
-    EXPECT_THROW(Classifier::restore({}, text), std::invalid_argument);
-    EXPECT_THROW(Classifier::restore({3}, text), std::invalid_argument);
+    EXPECT_THROW(Classifier::restore({9, 3}, text, 2), std::invalid_argument);
+    EXPECT_THROW(Classifier::restore({}, text, 2), std::invalid_argument);
+    EXPECT_THROW(Classifier::restore({3}, text, 2), std::invalid_argument);
 }
 
 TEST(ClassifierTest, RestoreRejectsAForestForOtherClasses) {
@@ -190,7 +191,7 @@ TEST(ClassifierTest, RestoreRejectsAForestForOtherClasses) {
     const Classifier original = Classifier::train(problem.inputs, problem.labels, options(10));
     bool threw = false;
     try {
-        const Classifier restored = Classifier::restore({3, 9}, original.serialized_forest());
+        const Classifier restored = Classifier::restore({3, 9}, original.serialized_forest(), 2);
         // If accepted, every prediction must at least be one of the given classes.
         for (SetId id : restored.predict(grid(11))) EXPECT_TRUE(id == 3 || id == 9) << id;
     } catch (const std::invalid_argument&) {
@@ -224,6 +225,46 @@ TEST(ClassifierTest, TrainingOnAnotherThreadGivesTheSameForest) {
     b.join();
     EXPECT_EQ(left, here.serialized_forest());
     EXPECT_EQ(right, here.serialized_forest());
+}
+
+// Damaged forests that OpenCV's reader accepts and then reads outside its arrays with: each
+// must be refused on restore, before predict() or write() can see it.
+TEST(ClassifierTest, RestoreRejectsForestsOpenCvWouldMisread) {
+    const Problem problem = diagonal_problem(200, false);
+    const Classifier original = Classifier::train(problem.inputs, problem.labels, options(3));
+    const std::string text = original.serialized_forest();
+    ASSERT_NO_THROW(Classifier::restore({3, 9}, text, 2));
+    const auto replaced = [&](const std::string& from, const std::string& to) {
+        const std::size_t at = text.find(from);
+        EXPECT_NE(at, std::string::npos) << from;
+        std::string damaged = text;
+        if (at != std::string::npos) damaged.replace(at, from.size(), to);
+        return damaged;
+    };
+    // A tree whose nodes are renamed away: OpenCV makes a root of index -1.
+    EXPECT_THROW(Classifier::restore({3, 9}, replaced("\"nodes\"", "\"nod1es\""), 2),
+                 std::invalid_argument);
+    // A split on an input that does not exist.
+    EXPECT_THROW(Classifier::restore({3, 9}, replaced("\"var\": 0", "\"var\": 7"), 2),
+                 std::invalid_argument);
+    // A forest over two inputs read for a model of three.
+    EXPECT_THROW(Classifier::restore({3, 9}, text, 3), std::invalid_argument);
+    // A tree cut after a split: the split's second child is missing.
+    {
+        nlohmann::json document = nlohmann::json::parse(text);
+        auto& nodes = document["trees"][0]["nodes"];
+        ASSERT_GE(nodes.size(), 3u);
+        nodes.erase(nodes.size() - 1);
+        EXPECT_THROW(Classifier::restore({3, 9}, document.dump(), 2), std::invalid_argument);
+    }
+    // More trees announced than given.
+    {
+        nlohmann::json document = nlohmann::json::parse(text);
+        document["ntrees"] = 4;
+        EXPECT_THROW(Classifier::restore({3, 9}, document.dump(), 2), std::invalid_argument);
+    }
+    // The same document re-encoded by another writer is still accepted.
+    EXPECT_NO_THROW(Classifier::restore({3, 9}, nlohmann::json::parse(text).dump(), 2));
 }
 
 }  // namespace

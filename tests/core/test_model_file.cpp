@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <functional>
@@ -345,6 +346,33 @@ TEST(ModelFileRejectTest, OtherDamagedFields) {
     expect_rejected(damaged([](json& d) { first_form(d)["max_error"] = nullptr; }),
                     "groups[0].skills[1].models[0].max_error", "number");
     expect_rejected(damaged([](json& d) { d["inputs"] = json::array(); }), "inputs", "inputs");
+}
+
+// Found by fuzz_model: a number beyond a double, and a degree whose exponent tuples alone
+// would take longer than anyone waits (2^31 of them in two inputs).
+TEST(ModelFileRejectTest, NumberBeyondADouble) {
+    std::string text = damaged([](json& d) { first_form(d)["max_error"] = 12345.5; });
+    const std::size_t at = text.find("12345.5");
+    ASSERT_NE(at, std::string::npos);
+    text.replace(at, 7, "1e400");
+    expect_rejected(text, "", "beyond the range of a double");
+    try {
+        model_from_json(text, kFile);
+    } catch (const InputError& error) {
+        const auto line = 1 + std::count(text.begin(), text.begin() + static_cast<long>(at), '\n');
+        EXPECT_EQ(error.line(), static_cast<std::size_t>(line)) << error.what();
+    }
+}
+
+TEST(ModelFileRejectTest, DegreeFarBeyondItsExponents) {
+    // Degree 65536 in the form's inputs, with the complexity to match and degree 1's exponents.
+    expect_rejected(damaged([](json& d) {
+                        json& form = first_form(d);
+                        const int dims = static_cast<int>(form["dims"].size());
+                        form["degree"] = 65536;
+                        form["complexity"] = 65536 * dims + 1;
+                    }),
+                    "groups[0].skills[1].models[0].exponents", "exponent tuples");
 }
 
 }  // namespace

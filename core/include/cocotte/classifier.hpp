@@ -32,8 +32,10 @@ class Classifier {
     int trees() const;
     // OpenCV's own serialisation of the forest (empty for a single class).
     std::string serialized_forest() const;
-    // Throws std::invalid_argument when the text is not a forest for these classes.
-    static Classifier restore(std::vector<SetId> classes, const std::string& forest);
+    // Throws std::invalid_argument when the text is not a forest for these classes over this
+    // many inputs.
+    static Classifier restore(std::vector<SetId> classes, const std::string& forest,
+                              std::size_t input_count);
 
   private:
     struct Forest;
