@@ -33,10 +33,27 @@ struct GlpProblemDeleter {
 };
 using GlpProblem = std::unique_ptr<glp_prob, GlpProblemDeleter>;
 
+// GLPK keeps one environment per thread, made by the thread's first glp_* call and never freed
+// by itself: every learning thread (the studio's worker, a learn() on a std::thread) would leak
+// it, about 5 KB. The first problem made on a thread therefore plants this thread_local, whose
+// destructor frees the environment when the thread ends, after every problem on it is gone. The
+// terminal is silenced here too because that setting belongs to the environment.
+struct GlpEnvironmentOwner {
+    GlpEnvironmentOwner() { glp_term_out(GLP_OFF); }
+    ~GlpEnvironmentOwner() { glp_free_env(); }
+    GlpEnvironmentOwner(const GlpEnvironmentOwner&) = delete;
+    GlpEnvironmentOwner& operator=(const GlpEnvironmentOwner&) = delete;
+};
+
+glp_prob* create_glp_problem() {
+    thread_local GlpEnvironmentOwner environment;
+    return glp_create_prob();
+}
+
 class GlpkChebyshevProblem final : public ChebyshevProblem {
   public:
     explicit GlpkChebyshevProblem(std::size_t coefficient_count)
-        : problem_(glp_create_prob()), coefficients_(static_cast<int>(coefficient_count)) {
+        : problem_(create_glp_problem()), coefficients_(static_cast<int>(coefficient_count)) {
         glp_set_obj_dir(problem_.get(), GLP_MIN);
         glp_add_cols(problem_.get(), coefficients_ + 1);
         for (int j = 1; j <= coefficients_; ++j) glp_set_col_bnds(problem_.get(), j, GLP_FR, 0, 0);
@@ -182,7 +199,6 @@ class GlpkChebyshevProblem final : public ChebyshevProblem {
 
 class GlpkBackend final : public LpBackend {
   public:
-    GlpkBackend() { glp_term_out(GLP_OFF); }
     std::unique_ptr<ChebyshevProblem> create(std::size_t coefficient_count) override {
         return std::make_unique<GlpkChebyshevProblem>(coefficient_count);
     }
