@@ -3,6 +3,7 @@
 #include <cocotte/scenes/scene.hpp>
 #include <cocotte/views/views.hpp>
 
+#include <algorithm>
 #include <charconv>
 #include <filesystem>
 #include <fstream>
@@ -10,6 +11,7 @@
 #include <limits>
 #include <memory>
 #include <stdexcept>
+#include <vector>
 
 #include "../arguments.hpp"
 #include "../commands.hpp"
@@ -28,6 +30,7 @@ struct RenderArguments {
     std::string size = "1280x720";
     std::string every = "1";
     std::string layout = "studio";
+    std::string projection;  // empty: the result against the first input
     bool captions = false;
     std::string video;
 };
@@ -67,6 +70,51 @@ void prepare_output(const std::filesystem::path& out) {
         if (!file) throw std::invalid_argument("--out: cannot write into " + out.string());
     }
     std::filesystem::remove(probe, error);
+}
+
+std::string joined(const std::vector<std::string>& names) {
+    std::string list;
+    for (const auto& name : names) list += (list.empty() ? "" : ", ") + name;
+    return list;
+}
+
+// `result:INPUT` or `inputs:INPUT_X,INPUT_Y`, by input name: the studio's two projections. Names
+// are checked against the data, so this runs once the data is known but before learning.
+views::DataViewSettings parse_projection(const std::string& text, const Dataset& data) {
+    views::DataViewSettings settings;
+    if (text.empty()) return settings;
+    const std::string inputs = " (inputs: " + joined(data.input_names) + ")";
+    const auto index_of = [&](const std::string& name) {
+        const auto& names = data.input_names;
+        const auto it = std::find(names.begin(), names.end(), name);
+        if (it == names.end()) {
+            throw std::invalid_argument("--projection: unknown input '" + name + "'" + inputs);
+        }
+        return static_cast<std::size_t>(it - names.begin());
+    };
+    const std::size_t colon = text.find(':');
+    const std::string kind = text.substr(0, colon);
+    const std::string rest = colon == std::string::npos ? std::string() : text.substr(colon + 1);
+    if (kind == "result" && !rest.empty() && rest.find(',') == std::string::npos) {
+        settings.projection = views::Projection::result_vs_input;
+        settings.input_x = index_of(rest);
+        return settings;
+    }
+    const std::size_t comma = rest.find(',');
+    if (kind == "inputs" && comma != std::string::npos) {
+        settings.projection = views::Projection::two_inputs;
+        settings.input_x = index_of(rest.substr(0, comma));
+        settings.input_y = index_of(rest.substr(comma + 1));
+        if (settings.input_x == settings.input_y) {
+            throw std::invalid_argument(
+                "--projection: inputs:INPUT_X,INPUT_Y needs two different "
+                "inputs, got '" +
+                text + "'" + inputs);
+        }
+        return settings;
+    }
+    throw std::invalid_argument(
+        "--projection must be result:INPUT or inputs:INPUT_X,INPUT_Y, got '" + text + "'" + inputs);
 }
 
 std::unique_ptr<scenes::Scene> make_scene(const RenderArguments& arguments) {
@@ -122,6 +170,7 @@ int run_render(const RenderArguments& arguments) {
         throw std::invalid_argument(
             "give --scene NAME, or --data FILE.csv with --structure FILE.txt");
     }
+    job.data_view = parse_projection(arguments.projection, job.data);
     prepare_output(job.out);
     const render::RenderReport report = render::render_frames(job);
     const double frames = static_cast<double>(std::max<std::size_t>(report.frames, 1));
@@ -154,6 +203,9 @@ Command add_render_command(CLI::App& app) {
         ->capture_default_str();
     app.add_option("--layout", arguments->layout, "studio, data or presentation")
         ->capture_default_str();
+    app.add_option("--projection", arguments->projection,
+                   "data view: result:INPUT (the result against one input; default: the first) "
+                   "or inputs:INPUT_X,INPUT_Y (two inputs, the result as colour)");
     app.add_flag("--captions", arguments->captions, "draw the explanation line into each frame");
     app.add_option("--video", arguments->video, "also write this MP4 (needs ffmpeg)");
     return [arguments] { return run_render(*arguments); };

@@ -122,6 +122,7 @@ RenderReport render_frames(const RenderJob& job) {
 
     views::ViewSettings settings;
     settings.captions = job.captions;
+    settings.data = job.data_view;
     const views::SetColours colours = views::compute_set_colours(timeline.trace(), group);
     const views::ComplexityHistory complexity = views::compute_complexity_history(timeline, group);
     const views::DomainMap domains =

@@ -7,6 +7,7 @@
 
 #include <cocotte/dataset.hpp>
 #include <cocotte/scenes/scene.hpp>
+#include <cocotte/views/views.hpp>
 
 namespace cocotte::render {
 
@@ -20,6 +21,7 @@ struct RenderJob {
     int height = 720;
     std::size_t every = 1;
     std::string layout = "studio";
+    views::DataViewSettings data_view;  // the data view's projection
     bool captions = false;
     std::filesystem::path video;  // empty: none
     std::string fonts_dir;
