@@ -9,6 +9,8 @@ add_library(cocotte_studio_state STATIC
   playback.cpp
   learning_job.cpp
   session.cpp
+  interaction.cpp
+  script.cpp
 )
 target_include_directories(cocotte_studio_state PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(cocotte_studio_state

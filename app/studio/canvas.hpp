@@ -6,6 +6,7 @@
 
 #include <cocotte/views/views.hpp>
 
+#include "interaction.hpp"
 #include "session.hpp"
 
 namespace cocotte::studio {
@@ -15,18 +16,21 @@ struct CanvasInput {
     views::Rect area;
     double replay_time = 0.0;
     double phase = 0.0;
-    bool mouse = true;  // false in scripted runs: the pointer's place must not change frames
+    bool mouse = true;  // false in scripted runs without a script: the pointer must not count
 };
 
-// Remembers a drag that started on the timeline, across frames.
+// The pointer as ImGui's io has it this frame (real, or injected by a script before NewFrame).
+MouseState imgui_mouse();
+
 class Canvas {
   public:
+    // Hover, select and scrub from this frame's pointer; call before draw(), so a click's
+    // experiment is drawn (from its replay's start) in the same frame.
+    void handle_pointer(Session& session, const CanvasInput& input);
     void draw(Session& session, const CanvasInput& input);
 
   private:
-    void handle_mouse(Session& session, const views::Frame& frame, const views::Layout& layout,
-                      const views::DataViewSettings& data_settings);
-    bool scrubbing_ = false;
+    Pointer pointer_;  // remembers a drag on the timeline across frames
 };
 
 }  // namespace cocotte::studio

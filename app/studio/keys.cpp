@@ -7,21 +7,40 @@
 
 namespace cocotte::studio {
 
-void handle_keys(Session& session, StudioSettings& settings) {
-    if (ImGui::GetIO().WantTextInput) return;
-    Playback& playback = session.playback();
+KeyPresses read_keys() {
+    KeyPresses keys;
+    if (ImGui::GetIO().WantTextInput) return keys;
     const auto pressed = [](int key, bool repeat = false) {
         return ImGui::IsKeyPressed(key, repeat);
     };
-    if (pressed(GLFW_KEY_SPACE)) playback.toggle();
-    if (pressed(GLFW_KEY_RIGHT, true)) playback.step_forward();
-    if (pressed(GLFW_KEY_LEFT, true)) playback.step_back();
-    if (pressed(GLFW_KEY_HOME)) playback.first();
-    if (pressed(GLFW_KEY_END)) playback.last();
-    if (pressed(GLFW_KEY_R)) playback.restart();
-    if (pressed(GLFW_KEY_LEFT_BRACKET)) session.open_neighbour_scene(-1);
-    if (pressed(GLFW_KEY_RIGHT_BRACKET)) session.open_neighbour_scene(+1);
-    if (pressed(GLFW_KEY_TAB)) settings.panels_visible = !settings.panels_visible;
+    keys.play_pause = pressed(GLFW_KEY_SPACE);
+    keys.step_forward = pressed(GLFW_KEY_RIGHT, true);
+    keys.step_back = pressed(GLFW_KEY_LEFT, true);
+    keys.first = pressed(GLFW_KEY_HOME);
+    keys.last = pressed(GLFW_KEY_END);
+    keys.restart = pressed(GLFW_KEY_R);
+    keys.previous_scene = pressed(GLFW_KEY_LEFT_BRACKET);
+    keys.next_scene = pressed(GLFW_KEY_RIGHT_BRACKET);
+    keys.toggle_panels = pressed(GLFW_KEY_TAB);
+    return keys;
+}
+
+void handle_keys(Session& session, StudioSettings& settings) {
+    apply_keys(read_keys(), session, settings);
+}
+
+std::optional<int> glfw_key(std::string_view name) {
+    static constexpr struct {
+        const char* name;
+        int key;
+    } kKeys[] = {
+        {"Space", GLFW_KEY_SPACE},    {"Left", GLFW_KEY_LEFT},       {"Right", GLFW_KEY_RIGHT},
+        {"Home", GLFW_KEY_HOME},      {"End", GLFW_KEY_END},         {"R", GLFW_KEY_R},
+        {"[", GLFW_KEY_LEFT_BRACKET}, {"]", GLFW_KEY_RIGHT_BRACKET}, {"Tab", GLFW_KEY_TAB}};
+    for (const auto& k : kKeys) {
+        if (name == k.name) return k.key;
+    }
+    return std::nullopt;
 }
 
 const char* key_help() {

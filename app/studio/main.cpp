@@ -4,6 +4,8 @@
 #include <cmath>
 #include <exception>
 #include <iostream>
+#include <optional>
+#include <vector>
 
 #include "canvas.hpp"
 #include "frame_stats.hpp"
@@ -11,6 +13,7 @@
 #include "options.hpp"
 #include "panels.hpp"
 #include "screenshot.hpp"
+#include "script.hpp"
 #include "session.hpp"
 #include "settings.hpp"
 #include "startup.hpp"
@@ -20,7 +23,84 @@ namespace studio = cocotte::studio;
 
 namespace {
 
+// Feeds a script's events into ImGui's io, frame by frame, in place of GLFW's keyboard and mouse
+// (a scripted run must not depend on where the real pointer is).
+class ScriptPlayer {
+  public:
+    explicit ScriptPlayer(studio::Script script) : script_(std::move(script)) {}
+
+    // Frame `frame` (0 before learning ends: nothing is injected then, as nothing is counted).
+    void inject(ImGuiIO& io, int frame) {
+        for (int key : held_) io.KeysDown[key] = false;
+        held_.clear();
+        bool click = false;
+        for (const studio::ScriptEvent* event : frame > 0 ? script_.at(frame) : NoEvents{}) {
+            using Kind = studio::ScriptEvent::Kind;
+            if (event->kind == Kind::key) {
+                const int key = *studio::glfw_key(event->text);
+                io.KeysDown[key] = true;
+                held_.push_back(key);
+            } else if (event->kind == Kind::move || event->kind == Kind::click) {
+                pointer_ = event->at;
+                click |= event->kind == Kind::click;
+            }
+        }
+        io.MousePos = pointer_;
+        for (bool& down : io.MouseDown) down = false;
+        io.MouseDown[0] = click;  // pressed for this frame, released the next
+        io.MouseWheel = 0.0f;
+        io.MouseWheelH = 0.0f;
+    }
+
+    // After frame `frame` is rendered: screenshots and state lines; true when it asks to quit.
+    bool after_render(int frame, const studio::Window& window, const studio::Session& session,
+                      const studio::StudioSettings& settings) const {
+        bool quit = false;
+        for (const studio::ScriptEvent* event : frame > 0 ? script_.at(frame) : NoEvents{}) {
+            using Kind = studio::ScriptEvent::Kind;
+            if (event->kind == Kind::screenshot) {
+                studio::write_png(event->text, window.read_pixels());
+                std::cout << "screenshot written to " << event->text << "\n";
+            } else if (event->kind == Kind::state) {
+                print_state(frame, session, settings);
+            } else if (event->kind == Kind::quit) {
+                quit = true;
+            }
+        }
+        return quit;
+    }
+
+  private:
+    using NoEvents = std::vector<const studio::ScriptEvent*>;
+
+    // One line of key=value words, for tests to read.
+    static void print_state(int frame, const studio::Session& session,
+                            const studio::StudioSettings& settings) {
+        const auto point = [](std::optional<cocotte::PointIndex> p) {
+            return p ? std::to_string(*p) : std::string("none");
+        };
+        const studio::Playback& playback = session.playback();
+        std::cout << "state frame=" << frame << " scene=" << session.source_name()
+                  << " step=" << playback.step() << " steps=" << playback.steps()
+                  << " playing=" << playback.playing() << " panels=" << settings.panels_visible
+                  << " learning=" << (session.job() != nullptr)
+                  << " selected=" << point(session.selected())
+                  << " hovered=" << point(session.hovered);
+        if (session.hovered) {
+            const auto set = session.set_of(*session.hovered);
+            std::cout << " hovered_set=" << (set ? std::to_string(*set) : std::string("none"));
+        }
+        std::cout << " replay=" << (session.replay() != nullptr) << "\n" << std::flush;
+    }
+
+    studio::Script script_;
+    std::vector<int> held_;
+    ImVec2 pointer_{-1e30f, -1e30f};  // no pointer until the script moves it
+};
+
 int run(const studio::StudioOptions& options) {
+    std::optional<ScriptPlayer> script;
+    if (!options.script.empty()) script.emplace(studio::load_script(options.script));
     const auto settings_path = studio::default_settings_path();
     studio::LoadedSettings loaded = studio::load_settings(settings_path);
     studio::StudioSettings& settings = loaded.settings;
@@ -33,40 +113,65 @@ int run(const studio::StudioOptions& options) {
     studio::Canvas canvas;
     studio::FrameStats stats;
 
-    // Scripted runs advance by a fixed step and ignore the pointer, so their frames repeat.
-    const bool scripted = options.quit_after_frames >= 0 || options.max_frames > 0;
+    // Scripted runs advance by a fixed step, for ImGui too, and see only the script's pointer
+    // (or none), so their frames repeat.
+    const bool scripted = options.quit_after_frames >= 0 || options.max_frames > 0 || script;
+    constexpr double kScriptedStep = 1.0 / 60.0;
     int frames = 0;
     int frames_after_learning = 0;
+    std::size_t runs_seen = 0;
+    std::size_t selections_seen = 0;
     double replay_time = 0.0;
     double phase = 0.0;
     while (!window.should_close()) {
         window.set_ui_scale(settings.ui_scale);  // between frames: it rebuilds the font atlas
-        window.begin_frame();
-        stats.started();
+        // Before the frame starts, so a script knows whether this frame is the first learned one.
         session.poll();
+        const bool learned = session.finished_runs() > 0;
+        const int frame = learned ? frames_after_learning + 1 : 0;
+        window.begin_frame([&](ImGuiIO& io) {
+            if (scripted) io.DeltaTime = static_cast<float>(kScriptedStep);
+            if (script) script->inject(io, frame);
+        });
+        stats.started();
 
-        const double dt = scripted ? 1.0 / 60.0 : ImGui::GetIO().DeltaTime;
+        const double dt = scripted ? kScriptedStep : ImGui::GetIO().DeltaTime;
         studio::handle_keys(session, settings);
         session.playback().update(dt);
         replay_time += dt;
         phase += dt;
+        // A finished run's highlights start their flashing afresh: frames counted from the end
+        // of learning are then the same on every run (and match `cocotte render`'s).
+        if (session.finished_runs() != runs_seen) {
+            runs_seen = session.finished_runs();
+            phase = 0.0;
+        }
 
         const ImVec2 display = ImGui::GetIO().DisplaySize;
         const float panel = studio::draw_panels(session, settings, display.y);
         studio::CanvasInput input;
         input.layout = settings.panels_visible ? settings.layout : "presentation";
         input.area = {ImVec2(panel, 0.0f), display};
+        input.mouse = !scripted || script.has_value();
+        canvas.handle_pointer(session, input);
+        // A newly selected experiment is replayed from its start.
+        if (session.selections() != selections_seen) {
+            selections_seen = session.selections();
+            replay_time = 0.0;
+        }
         input.replay_time = replay_time;
         input.phase = phase;
-        input.mouse = !scripted;
         canvas.draw(session, input);
         stats.built();
 
         window.render();
         stats.rendered(ImGui::GetDrawData()->TotalVtxCount);
-        const bool learned = session.finished_runs() > 0;
+        if (learned) ++frames_after_learning;
         const bool done = learned && options.quit_after_frames >= 0 &&
-                          ++frames_after_learning >= options.quit_after_frames;
+                          frames_after_learning >= options.quit_after_frames;
+        if (script && script->after_render(frame, window, session, settings)) {
+            window.request_close();
+        }
         if (done || ++frames == options.max_frames) {
             if (!options.screenshot.empty()) {
                 studio::write_png(options.screenshot, window.read_pixels());

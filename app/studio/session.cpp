@@ -155,6 +155,8 @@ views::Frame Session::frame(double replay_time, double phase) {
     frame.hovered = hovered;
     frame.selected = selected_;
     frame.replay = replay();
+    // As `cocotte render` says it: a formula or a file has no physics to replay.
+    frame.can_replay = shown_->scene && shown_->scene->can_replay();
     frame.replay_time = replay_time;
     frame.phase = phase;
     frame.title = shown_->title;
@@ -196,6 +198,7 @@ void Session::set_group(std::size_t group) {
 void Session::select(PointIndex point) {
     if (!shown_ || point >= shown_->data.size()) return;
     selected_ = point;
+    ++selections_;
     replay_.reset();
     if (!shown_->scene || !shown_->scene->can_replay()) return;
     // A row of a column-major matrix is strided: copy it value by value.

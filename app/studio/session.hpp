@@ -55,6 +55,9 @@ class Session {
 
     std::optional<PointIndex> hovered;
     std::optional<PointIndex> selected() const { return selected_; }
+    // Counts select() calls (a click, or a new session opening on its first experiment): the
+    // main loop restarts the replay's clock when it changes.
+    std::size_t selections() const { return selections_; }
     // Replays that experiment in the scene view; a scene that cannot replay says so.
     void select(PointIndex point);
     const scenes::Replay* replay() const { return replay_ ? &*replay_ : nullptr; }
@@ -84,6 +87,7 @@ class Session {
     std::optional<PointIndex> selected_;
     std::optional<scenes::Replay> replay_;
     std::size_t finished_runs_ = 0;
+    std::size_t selections_ = 0;
     bool autoplay_ = false;
 };
 

@@ -46,7 +46,10 @@ void open_first_session(Session& session, StudioSettings& settings, const Studio
 
 void save_settings_if_allowed(const std::filesystem::path& path, const StudioSettings& settings,
                               const LoadedSettings& loaded, const StudioOptions& options) {
-    if (options.quit_after_frames >= 0 || options.max_frames > 0 || !loaded.writable) return;
+    if (options.quit_after_frames >= 0 || options.max_frames > 0 || !options.script.empty() ||
+        !loaded.writable) {
+        return;
+    }
     try {
         save_settings(path, settings);
     } catch (const std::exception& failure) {

@@ -129,7 +129,7 @@ void Window::request_close() {
     glfwSetWindowShouldClose(window_.get(), GLFW_TRUE);
 }
 
-void Window::begin_frame() {
+void Window::begin_frame(const std::function<void(ImGuiIO&)>& before_new_frame) {
     // At most kMaxFramesPerSecond: without vsync (Xvfb, some drivers) an unthrottled loop
     // would take a whole core from the learner's worker thread. Input still wakes it at once.
     const double frame_start_due = last_frame_start_ + 1.0 / kMaxFramesPerSecond;
@@ -140,6 +140,7 @@ void Window::begin_frame() {
     last_frame_start_ = glfwGetTime();
     ImGui_ImplOpenGL2_NewFrame();
     ImGui_ImplGlfw_NewFrame();
+    if (before_new_frame) before_new_frame(ImGui::GetIO());
     ImGui::NewFrame();
 }
 

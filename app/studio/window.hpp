@@ -2,11 +2,13 @@
 // OpenGL 2 backends (the renderer `cocotte render` uses under OSMesa, so pixels match).
 #pragma once
 
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
 
 struct GLFWwindow;
+struct ImGuiIO;
 
 namespace cocotte::studio {
 
@@ -31,7 +33,9 @@ class Window {
     static constexpr double kMaxFramesPerSecond = 60.0;
 
     // Poll events (waiting out the rest of a 1/60 s frame) and start an ImGui frame.
-    void begin_frame();
+    // `before_new_frame` runs after the backends have filled ImGui's io from GLFW and before
+    // ImGui::NewFrame: where a script's input and a fixed time step replace them.
+    void begin_frame(const std::function<void(ImGuiIO&)>& before_new_frame = {});
     // Render ImGui's draw data into the back buffer (not yet shown).
     void render();
     void swap();

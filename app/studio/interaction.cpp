@@ -1,0 +1,80 @@
+// Input decisions without ImGui's io, so a test can press keys and click points.
+#include "interaction.hpp"
+
+#include <cstdio>
+
+namespace cocotte::studio {
+namespace {
+
+std::string format(const char* pattern, const std::string& name, double value) {
+    char text[160];
+    std::snprintf(text, sizeof text, pattern, name.c_str(), value);
+    return text;
+}
+
+}  // namespace
+
+void apply_keys(const KeyPresses& keys, Session& session, StudioSettings& settings) {
+    Playback& playback = session.playback();
+    if (keys.play_pause) playback.toggle();
+    if (keys.step_forward) playback.step_forward();
+    if (keys.step_back) playback.step_back();
+    if (keys.first) playback.first();
+    if (keys.last) playback.last();
+    if (keys.restart) playback.restart();
+    if (keys.previous_scene) session.open_neighbour_scene(-1);
+    if (keys.next_scene) session.open_neighbour_scene(+1);
+    if (keys.toggle_panels) settings.panels_visible = !settings.panels_visible;
+}
+
+void Pointer::update(const MouseState& mouse, Session& session, const views::Frame& frame,
+                     const views::Layout& layout, const views::DataViewSettings& data_settings,
+                     float radius) {
+    const bool free = !mouse.over_panel;
+    session.hovered.reset();
+    if (!mouse.down) scrubbing_ = false;
+    if (layout.timeline && free && mouse.clicked && layout.timeline->contains(mouse.position)) {
+        scrubbing_ = true;
+        session.playback().pause();
+    }
+    if (scrubbing_ && layout.timeline) {
+        session.playback().seek(views::timeline_step_at(frame, *layout.timeline, mouse.position.x));
+        return;
+    }
+    if (!free || !layout.data || !layout.data->contains(mouse.position)) return;
+    session.hovered =
+        views::hit_test_point(frame, data_settings, *layout.data, mouse.position, radius);
+    if (session.hovered && mouse.clicked) session.select(*session.hovered);
+}
+
+std::vector<std::string> describe_point(const Session& session, PointIndex point) {
+    std::vector<std::string> lines;
+    const LearnedSession* shown = session.shown();
+    if (shown == nullptr || point >= shown->data.size()) return lines;
+    const Dataset& data = shown->data;
+    const auto row = static_cast<Eigen::Index>(point);
+    lines.push_back("Experiment " + std::to_string(point));
+    for (std::size_t j = 0; j < data.input_count(); ++j) {
+        lines.push_back(format("%s = %.4g", data.input_names[j],
+                               data.inputs(row, static_cast<Eigen::Index>(j))));
+    }
+    for (std::size_t o = 0; o < data.output_names.size(); ++o) {
+        const auto col = static_cast<Eigen::Index>(o);
+        char precision[48];
+        std::snprintf(precision, sizeof precision, "  (precision %.3g)", data.precisions(row, col));
+        lines.push_back(format("%s = %.4g", data.output_names[o], data.outputs(row, col)) +
+                        precision);
+    }
+    const std::optional<SetId> set = session.set_of(point);
+    std::size_t members = 0;
+    if (set) members = shown->timeline->state().groups[shown->group].sets.at(*set).points.size();
+    if (!set || members <= 1) {
+        lines.push_back("alone in its own set");
+    } else {
+        lines.push_back("in set " + std::to_string(*set) + " with " + std::to_string(members) +
+                        " points");
+    }
+    return lines;
+}
+
+}  // namespace cocotte::studio

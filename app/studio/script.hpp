@@ -1,0 +1,45 @@
+// Scripted input for `cocotte-studio --script FILE`: key presses, pointer moves and clicks,
+// screenshots and state reports at given frames, so a test drives the studio as a user would
+// and gets the same frames every run.
+#pragma once
+
+#include <imgui.h>
+
+#include <filesystem>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace cocotte::studio {
+
+// One line of a script. Frames count from the first frame drawn with a learned result (1), the
+// way --quit-after-frames does: learning takes a different time on every run, frames after it
+// do not.
+struct ScriptEvent {
+    enum class Kind { key, move, click, screenshot, state, quit };
+    int frame = 1;
+    Kind kind = Kind::state;
+    std::string text;  // the key's name, or the screenshot's file
+    ImVec2 at{0, 0};   // move and click: window pixels
+    int line = 0;      // in the script file, for messages
+};
+
+struct Script {
+    std::vector<ScriptEvent> events;  // in frame order, lines of one frame in file order
+    // The events of `frame`.
+    std::vector<const ScriptEvent*> at(int frame) const;
+};
+
+// The key names a script may press: Space, Left, Right, Home, End, R, [, ], Tab.
+const std::vector<std::string>& script_key_names();
+
+// Lines `FRAME key NAME`, `FRAME move X Y`, `FRAME click X Y` (move there and press the left
+// button for that frame), `FRAME screenshot FILE`, `FRAME state` (one line on stdout) and
+// `FRAME quit`; blank lines and `#` comments are skipped. A key is down for its frame only, so
+// the same key on two consecutive frames counts once: leave a frame between presses. Throws
+// std::invalid_argument naming `name`, the line and what is wrong.
+Script parse_script(std::string_view text, const std::string& name);
+// Reads and parses the file; throws std::invalid_argument when it cannot be read.
+Script load_script(const std::filesystem::path& path);
+
+}  // namespace cocotte::studio

@@ -1,0 +1,242 @@
+// The studio's keys, pointer and tooltip over a real learned session, without a window: the
+// functions keys.cpp and canvas.cpp feed from ImGui's io, called with hand-made input.
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <cmath>
+#include <thread>
+
+#include <cocotte/views/fonts.hpp>
+
+#include "interaction.hpp"
+#include "session.hpp"
+
+namespace cocotte::studio {
+namespace {
+
+// The studio's views area beside its 300-pixel panel in a 1280x720 window.
+const views::Rect kArea{ImVec2(300, 0), ImVec2(1280, 720)};
+
+// A session on `scene` with `points` experiments, learned.
+class LearnedStudio : public ::testing::Test {
+  protected:
+    void learn(const std::string& scene, int points) {
+        ASSERT_TRUE(session_.open_scene(scene));
+        session_.set_parameter("points", points);
+        session_.learn();
+        wait();
+    }
+    void wait() {
+        const std::size_t runs = session_.finished_runs();
+        const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
+        while (session_.finished_runs() == runs && std::chrono::steady_clock::now() < deadline) {
+            std::this_thread::sleep_for(std::chrono::milliseconds(5));
+            session_.poll();
+        }
+        ASSERT_GT(session_.finished_runs(), runs) << "learning did not finish";
+        ASSERT_NE(session_.shown(), nullptr);
+        ASSERT_TRUE(session_.shown()->model.has_value()) << session_.error;
+    }
+    void press(void (*set)(KeyPresses&)) {
+        KeyPresses keys;
+        set(keys);
+        apply_keys(keys, session_, settings_);
+    }
+    StudioSettings settings_;
+    Session session_{settings_};
+};
+
+// The data view's geometry needs the font the studio draws with.
+class PointerTest : public LearnedStudio {
+  protected:
+    void SetUp() override {
+        ImGui::CreateContext();
+        ImGuiIO& io = ImGui::GetIO();
+        io.IniFilename = nullptr;
+        io.DisplaySize = ImVec2(1280, 720);
+        ASSERT_TRUE(views::add_theme_font(io, std::string(COCOTTE_ASSETS_DIR) + "/fonts"));
+        io.Fonts->Build();
+        ImGui::NewFrame();
+    }
+    void TearDown() override {
+        ImGui::EndFrame();
+        ImGui::DestroyContext();
+    }
+    views::Layout layout() const { return views::compute_layout("studio", kArea); }
+    void move(ImVec2 at, bool down = false, bool clicked = false, bool over_panel = false) {
+        MouseState mouse;
+        mouse.position = at;
+        mouse.down = down || clicked;
+        mouse.clicked = clicked;
+        mouse.over_panel = over_panel;
+        const views::Frame frame = session_.frame(0.0, 0.0);
+        pointer_.update(mouse, session_, frame, layout(), session_.view_settings(), 8.0f);
+    }
+    // A point with no other point within 20 pixels, so the hit test cannot pick a neighbour.
+    PointIndex lonely_point(PointIndex after = 0) {
+        const views::Frame frame = session_.frame(0.0, 0.0);
+        const auto& data = session_.shown()->data;
+        const auto at = [&](std::size_t p) {
+            return views::point_position(frame, session_.view_settings(), *layout().data,
+                                         static_cast<PointIndex>(p));
+        };
+        for (std::size_t p = after; p < data.size(); ++p) {
+            bool alone = true;
+            for (std::size_t q = 0; q < data.size() && alone; ++q) {
+                alone = q == p || std::hypot(at(q).x - at(p).x, at(q).y - at(p).y) > 20.0f;
+            }
+            if (alone) return static_cast<PointIndex>(p);
+        }
+        ADD_FAILURE() << "no lonely point after " << after;
+        return 0;
+    }
+    ImVec2 position(PointIndex p) {
+        return views::point_position(session_.frame(0.0, 0.0), session_.view_settings(),
+                                     *layout().data, p);
+    }
+    Pointer pointer_;
+};
+
+TEST_F(LearnedStudio, PlaybackKeys) {
+    learn("step", 40);
+    const Playback& playback = session_.playback();
+    const std::size_t steps = playback.steps();
+    ASSERT_GT(steps, 3u);
+    EXPECT_EQ(playback.step(), 0u);
+    press([](KeyPresses& k) { k.last = true; });
+    EXPECT_EQ(playback.step(), steps);
+    EXPECT_FALSE(playback.playing());
+    press([](KeyPresses& k) { k.first = true; });
+    EXPECT_EQ(playback.step(), 0u);
+    press([](KeyPresses& k) { k.play_pause = true; });
+    EXPECT_TRUE(playback.playing());
+    press([](KeyPresses& k) { k.play_pause = true; });
+    EXPECT_FALSE(playback.playing());
+    press([](KeyPresses& k) { k.step_forward = true; });
+    press([](KeyPresses& k) { k.step_forward = true; });
+    EXPECT_EQ(playback.step(), 2u);
+    press([](KeyPresses& k) { k.step_back = true; });
+    EXPECT_EQ(playback.step(), 1u);
+    press([](KeyPresses& k) { k.last = true; });
+    press([](KeyPresses& k) { k.step_forward = true; });  // stays at the end
+    EXPECT_EQ(playback.step(), steps);
+    press([](KeyPresses& k) { k.restart = true; });
+    EXPECT_EQ(playback.step(), 0u);
+    EXPECT_TRUE(playback.playing());
+    press([](KeyPresses& k) { k.first = true; });
+    press([](KeyPresses& k) { k.step_back = true; });  // stays at the start
+    EXPECT_EQ(playback.step(), 0u);
+}
+
+TEST_F(LearnedStudio, TabHidesAndShowsThePanels) {
+    learn("step", 20);
+    ASSERT_TRUE(settings_.panels_visible);
+    press([](KeyPresses& k) { k.toggle_panels = true; });
+    EXPECT_FALSE(settings_.panels_visible);
+    press([](KeyPresses& k) { k.toggle_panels = true; });
+    EXPECT_TRUE(settings_.panels_visible);
+}
+
+TEST_F(LearnedStudio, BracketsOpenTheNeighbourScenesAndLearnThem) {
+    learn("step", 20);
+    const auto& registry = scenes::scene_registry();
+    ASSERT_GE(registry.size(), 2u);
+    std::size_t index = 0;
+    while (registry[index].name != "step") ++index;
+    const std::string next = registry[(index + 1) % registry.size()].name;
+    const std::string previous = registry[(index + registry.size() - 1) % registry.size()].name;
+    press([](KeyPresses& k) { k.next_scene = true; });
+    EXPECT_EQ(session_.source_name(), next);
+    EXPECT_NE(session_.job(), nullptr) << "] starts learning the next scene";
+    press([](KeyPresses& k) { k.previous_scene = true; });
+    EXPECT_EQ(session_.source_name(), "step");
+    press([](KeyPresses& k) { k.previous_scene = true; });
+    EXPECT_EQ(session_.source_name(), previous);
+    EXPECT_EQ(settings_.scene, previous) << "remembered for the next run";
+    session_.cancel_learning();
+}
+
+TEST_F(PointerTest, HoverReadsAPointAndClickReplaysIt) {
+    learn("pusher-table-1d", 30);
+    const PointIndex p = lonely_point(1);
+    ASSERT_NE(p, 0u);
+    const ImVec2 at = position(p);
+    EXPECT_EQ(session_.selected(), PointIndex{0}) << "a new session opens on experiment 0";
+    const std::size_t selections = session_.selections();
+
+    move(ImVec2(at.x + 3, at.y - 2));
+    ASSERT_EQ(session_.hovered, p);
+    EXPECT_EQ(session_.selected(), PointIndex{0}) << "hovering does not select";
+    move(at, false, false, true);
+    EXPECT_FALSE(session_.hovered.has_value()) << "over a panel, the views do not see the mouse";
+    move(ImVec2(at.x + 40, at.y + 40));
+    EXPECT_NE(session_.hovered, p);
+
+    move(at, true, true);
+    EXPECT_EQ(session_.hovered, p);
+    EXPECT_EQ(session_.selected(), p);
+    EXPECT_EQ(session_.selections(), selections + 1);
+    ASSERT_NE(session_.replay(), nullptr);
+    EXPECT_FALSE(session_.replay()->frames.empty());
+    // The replay is that experiment's: its result is the point's output, up to the noise.
+    EXPECT_NEAR(session_.replay()->result, session_.shown()->data.outputs(p, 0), 0.05);
+    const views::Frame frame = session_.frame(0.0, 0.0);
+    EXPECT_EQ(frame.selected, p);
+    EXPECT_EQ(frame.replay, session_.replay());
+    EXPECT_TRUE(frame.can_replay);
+}
+
+TEST_F(PointerTest, TheTooltipNamesTheValuesAndTheSet) {
+    learn("pusher-table-1d", 30);
+    const PointIndex p = lonely_point(1);
+    const Dataset& data = session_.shown()->data;
+    std::vector<std::string> lines = describe_point(session_, p);
+    ASSERT_GE(lines.size(), 4u);
+    EXPECT_EQ(lines.front(), "Experiment " + std::to_string(p));
+    char expected[64];
+    std::snprintf(expected, sizeof expected, "x_actuator = %.4g", data.inputs(p, 0));
+    EXPECT_EQ(std::count(lines.begin(), lines.end(), std::string(expected)), 1) << expected;
+    EXPECT_EQ(lines.back(), "alone in its own set") << "at step 0 every point is alone";
+
+    session_.playback().last();
+    session_.frame(0.0, 0.0);  // seeks the timeline, as every drawn frame does
+    lines = describe_point(session_, p);
+    const std::optional<SetId> set = session_.set_of(p);
+    ASSERT_TRUE(set.has_value());
+    const std::size_t members =
+        session_.shown()->timeline->state().groups[0].sets.at(*set).points.size();
+    ASSERT_GT(members, 1u);
+    EXPECT_EQ(lines.back(),
+              "in set " + std::to_string(*set) + " with " + std::to_string(members) + " points");
+    const auto output = std::find_if(lines.begin(), lines.end(), [](const std::string& line) {
+        return line.rfind("x_object = ", 0) == 0;
+    });
+    ASSERT_NE(output, lines.end());
+    EXPECT_NE(output->find("(precision "), std::string::npos) << *output;
+}
+
+TEST_F(PointerTest, ClickingTheTimelineSeeksAndDraggingFollows) {
+    learn("step", 40);
+    ASSERT_TRUE(layout().timeline.has_value());
+    const views::Rect timeline = *layout().timeline;
+    const float y = (timeline.min.y + timeline.max.y) * 0.5f;
+    const views::Frame frame = session_.frame(0.0, 0.0);
+    const float x1 = timeline.min.x + timeline.width() * 0.25f;
+    const float x2 = timeline.min.x + timeline.width() * 0.75f;
+    const std::size_t at1 = views::timeline_step_at(frame, timeline, x1);
+    const std::size_t at2 = views::timeline_step_at(frame, timeline, x2);
+    ASSERT_LT(at1, at2);
+    session_.playback().toggle();
+    move(ImVec2(x1, y), true, true);
+    EXPECT_EQ(session_.playback().step(), at1);
+    EXPECT_FALSE(session_.playback().playing()) << "seeking pauses";
+    EXPECT_TRUE(pointer_.scrubbing());
+    move(ImVec2(x2, 5.0f), true);  // dragged off the timeline, still held
+    EXPECT_EQ(session_.playback().step(), at2);
+    move(ImVec2(x1, 5.0f));  // released
+    EXPECT_FALSE(pointer_.scrubbing());
+    EXPECT_EQ(session_.playback().step(), at2);
+}
+
+}  // namespace
+}  // namespace cocotte::studio
