@@ -1,0 +1,409 @@
+// The studio driven by `--script` under xvfb-run: keys, hover and click change what it shows,
+// and its frames are the very pixels `cocotte render` draws headless for the same state.
+#include <gtest/gtest.h>
+#include <stb_image.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <cocotte/scenes/scene.hpp>
+#include <cocotte/views/fonts.hpp>
+#include <cocotte/views/views.hpp>
+
+namespace {
+
+namespace fs = std::filesystem;
+namespace views = cocotte::views;
+
+std::string quote(const std::string& text) {
+    std::string quoted = "'";
+    for (char c : text) quoted += c == '\'' ? std::string("'\\''") : std::string(1, c);
+    return quoted + "'";
+}
+
+std::string read(const fs::path& path) {
+    std::ifstream in(path, std::ios::binary);
+    std::ostringstream text;
+    text << in.rdbuf();
+    return text.str();
+}
+
+bool have_xvfb() {
+    return std::system("command -v xvfb-run >/dev/null 2>&1") == 0;
+}
+
+// Beside the studio in the same build tree: <build>/app/studio/cocotte-studio and
+// <build>/headless/cocotte.
+fs::path cocotte_cli() {
+    return fs::path(COCOTTE_STUDIO).parent_path().parent_path().parent_path() / "headless" /
+           "cocotte";
+}
+
+struct Image {
+    int width = 0;
+    int height = 0;
+    std::vector<unsigned char> rgb;
+    unsigned char at(int x, int y, int c) const {
+        return rgb[(static_cast<std::size_t>(y) * static_cast<std::size_t>(width) +
+                    static_cast<std::size_t>(x)) *
+                       3 +
+                   static_cast<std::size_t>(c)];
+    }
+};
+
+// RGB only: the studio's back buffer and OSMesa's leave different alpha, which no one sees.
+Image decode(const fs::path& png) {
+    Image image;
+    int channels = 0;
+    unsigned char* data = stbi_load(png.c_str(), &image.width, &image.height, &channels, 3);
+    if (data == nullptr) return image;
+    image.rgb.assign(data, data + static_cast<std::size_t>(image.width) * image.height * 3);
+    stbi_image_free(data);
+    return image;
+}
+
+// Differing pixels inside [x0, x1) x [y0, y1), and where they are.
+struct Difference {
+    std::size_t pixels = 0;
+    int max_channel = 0;
+    int x_min = 1 << 30, y_min = 1 << 30, x_max = -1, y_max = -1;
+    std::string describe() const {
+        std::ostringstream text;
+        text << pixels << " pixels differ (by up to " << max_channel << " in a channel), in x "
+             << x_min << ".." << x_max << ", y " << y_min << ".." << y_max;
+        return text.str();
+    }
+};
+
+Difference compare(const Image& a, const Image& b, int x0, int y0, int x1, int y1) {
+    Difference d;
+    for (int y = y0; y < y1; ++y) {
+        for (int x = x0; x < x1; ++x) {
+            int worst = 0;
+            for (int c = 0; c < 3; ++c)
+                worst = std::max(worst, std::abs(a.at(x, y, c) - b.at(x, y, c)));
+            if (worst == 0) continue;
+            ++d.pixels;
+            d.max_channel = std::max(d.max_channel, worst);
+            d.x_min = std::min(d.x_min, x);
+            d.x_max = std::max(d.x_max, x);
+            d.y_min = std::min(d.y_min, y);
+            d.y_max = std::max(d.y_max, y);
+        }
+    }
+    return d;
+}
+
+Difference compare(const Image& a, const Image& b) {
+    return compare(a, b, 0, 0, a.width, a.height);
+}
+
+// The `state` lines a script printed, as key=value maps.
+std::vector<std::map<std::string, std::string>> states(const std::string& out) {
+    std::vector<std::map<std::string, std::string>> list;
+    std::istringstream lines(out);
+    for (std::string line; std::getline(lines, line);) {
+        if (line.rfind("state ", 0) != 0) continue;
+        std::map<std::string, std::string> state;
+        std::istringstream words(line.substr(6));
+        for (std::string word; words >> word;) {
+            const std::size_t eq = word.find('=');
+            if (eq != std::string::npos) state[word.substr(0, eq)] = word.substr(eq + 1);
+        }
+        list.push_back(state);
+    }
+    return list;
+}
+
+struct Outcome {
+    int exit_code = -1;
+    std::string out;
+    std::string err;
+};
+
+class StudioScript : public ::testing::Test {
+  protected:
+    void SetUp() override {
+        if (!have_xvfb()) GTEST_SKIP() << "xvfb-run is not installed (apt-get install xvfb xauth)";
+        dir_ = fs::temp_directory_path() /
+               ("cocotte-studio-script-" + std::to_string(::getpid()) + "-" +
+                ::testing::UnitTest::GetInstance()->current_test_info()->name());
+        fs::remove_all(dir_);
+        fs::create_directories(dir_ / "config");
+    }
+    void TearDown() override {
+        if (!dir_.empty()) fs::remove_all(dir_);
+    }
+
+    // The studio on `arguments` with `script`; a private config folder keeps a person's
+    // settings out of it (the default panel width and layout).
+    Outcome studio(const std::string& arguments, const std::string& script) const {
+        const fs::path file = dir_ / "script.txt";
+        std::ofstream(file) << script;
+        return shell("cd " + quote(dir_.string()) +
+                     " && XDG_CONFIG_HOME=" + quote((dir_ / "config").string()) +
+                     " xvfb-run -a -s '-screen 0 1400x900x24' " + quote(COCOTTE_STUDIO) + " " +
+                     arguments + " --script " + quote(file.string()));
+    }
+    Outcome render(const std::string& arguments) const {
+        return shell(quote(cocotte_cli().string()) + " render " + arguments);
+    }
+    Outcome shell(const std::string& command) const {
+        const int status = std::system((command + " >" + quote((dir_ / "out.txt").string()) +
+                                        " 2>" + quote((dir_ / "err.txt").string()))
+                                           .c_str());
+        Outcome run;
+        run.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+        run.out = read(dir_ / "out.txt");
+        run.err = read(dir_ / "err.txt");
+        return run;
+    }
+    fs::path dir_;
+};
+
+const std::string kPusher = "--scene pusher-table-1d --points 30 --seed 1";
+
+TEST_F(StudioScript, KeysStepPlayAndHideThePanels) {
+    const Outcome run = studio(kPusher + " --width 1280 --height 720",
+                               "1 state\n"
+                               "1 key End\n"
+                               "3 screenshot end.png\n"
+                               "3 state\n"
+                               "4 key Home\n"
+                               "6 screenshot home.png\n"
+                               "6 state\n"
+                               "7 key Space\n"
+                               "8 state\n"
+                               "9 key Space\n"
+                               "10 key Right\n"
+                               "12 key Right\n"
+                               "14 key Left\n"
+                               "14 state\n"
+                               "15 key R\n"
+                               "15 state\n"
+                               "16 key Home\n"
+                               "17 key Tab\n"
+                               "18 screenshot tab.png\n"
+                               "18 state\n"
+                               "19 key ]\n"
+                               "19 state\n"
+                               "20 key [\n"
+                               "20 state\n"
+                               "20 quit\n");
+    ASSERT_EQ(run.exit_code, 0) << run.out << run.err;
+    const auto s = states(run.out);
+    ASSERT_EQ(s.size(), 9u) << run.out;
+    const std::string steps = s[0].at("steps");
+    ASSERT_GT(std::stoi(steps), 3);
+    // A state line reports the frame after its keys: frame 1 has already pressed End.
+    EXPECT_EQ(s[0].at("learning"), "0");
+    EXPECT_EQ(s[0].at("step"), steps) << "End";
+    EXPECT_EQ(s[1].at("step"), steps) << "End stays";
+    EXPECT_EQ(s[2].at("step"), "0") << "Home";
+    EXPECT_EQ(s[3].at("playing"), "1") << "Space";
+    EXPECT_EQ(s[4].at("playing"), "0") << "Space again, then Right, Right, Left";
+    EXPECT_EQ(s[4].at("step"), "1");
+    EXPECT_EQ(s[5].at("step"), "0") << "R";
+    EXPECT_EQ(s[5].at("playing"), "1") << "R";
+    EXPECT_EQ(s[6].at("panels"), "0") << "Tab";
+    EXPECT_EQ(s[7].at("scene"), "step") << "] after pusher-table-1d wraps to the first scene";
+    EXPECT_EQ(s[7].at("learning"), "1");
+    EXPECT_EQ(s[8].at("scene"), "pusher-table-1d") << "[";
+
+    const Image end = decode(dir_ / "end.png");
+    const Image home = decode(dir_ / "home.png");
+    const Image tab = decode(dir_ / "tab.png");
+    ASSERT_EQ(end.width, 1280);
+    ASSERT_EQ(home.width, 1280);
+    ASSERT_EQ(tab.width, 1280);
+    EXPECT_GT(compare(end, home).pixels, 1000u) << "the last step is not the first";
+    // The panel is 300 pixels wide at scale 1; without it the views fill that strip.
+    EXPECT_GT(compare(tab, home, 0, 0, 300, 720).pixels, 10000u);
+}
+
+// Where the studio draws point `p` of the scene it opens with `kPusher`: its data view beside
+// the 300-pixel panel of a 1280x720 window.
+class PointPositions {
+  public:
+    PointPositions() {
+        auto scene = cocotte::scenes::find_scene("pusher-table-1d")->create();
+        scene->set_parameter("points", 30);
+        scene->set_parameter("seed", 1);
+        data_ = scene->generate();
+        ImGui::CreateContext();
+        ImGuiIO& io = ImGui::GetIO();
+        io.IniFilename = nullptr;
+        io.DisplaySize = ImVec2(1280, 720);
+        views::add_theme_font(io, std::string(COCOTTE_ASSETS_DIR) + "/fonts");
+        io.Fonts->Build();
+        ImGui::NewFrame();
+        frame_.data = &data_;
+        rect_ =
+            *views::compute_layout("studio", views::Rect{ImVec2(300, 0), ImVec2(1280, 720)}).data;
+    }
+    ~PointPositions() {
+        ImGui::EndFrame();
+        ImGui::DestroyContext();
+    }
+    ImVec2 at(std::size_t p) const {
+        return views::point_position(frame_, {}, rect_, static_cast<cocotte::PointIndex>(p));
+    }
+    // Points with no other within 20 pixels, so a click cannot pick a neighbour.
+    std::vector<std::size_t> lonely() const {
+        std::vector<std::size_t> list;
+        for (std::size_t p = 0; p < data_.size(); ++p) {
+            bool alone = true;
+            for (std::size_t q = 0; q < data_.size() && alone; ++q) {
+                alone = q == p || std::hypot(at(q).x - at(p).x, at(q).y - at(p).y) > 20.0f;
+            }
+            if (alone) list.push_back(p);
+        }
+        return list;
+    }
+    const cocotte::Dataset& data() const { return data_; }
+
+  private:
+    cocotte::Dataset data_;
+    views::Frame frame_;
+    views::Rect rect_;
+};
+
+TEST_F(StudioScript, HoverReadsAPointAndClickReplaysIt) {
+    const PointPositions points;
+    const std::vector<std::size_t> lonely = points.lonely();
+    ASSERT_GE(lonely.size(), 2u);
+    // Two experiments with different results: the pusher stops short, or pushes the cube far.
+    const std::size_t a = *std::min_element(lonely.begin(), lonely.end(), [&](auto p, auto q) {
+        return points.data().outputs(static_cast<Eigen::Index>(p), 0) <
+               points.data().outputs(static_cast<Eigen::Index>(q), 0);
+    });
+    const std::size_t b = *std::max_element(lonely.begin(), lonely.end(), [&](auto p, auto q) {
+        return points.data().outputs(static_cast<Eigen::Index>(p), 0) <
+               points.data().outputs(static_cast<Eigen::Index>(q), 0);
+    });
+    ASSERT_NE(a, b);
+    const auto script = [&](std::size_t p, const std::string& png) {
+        const auto x = std::to_string(static_cast<int>(std::lround(points.at(p).x)));
+        const auto y = std::to_string(static_cast<int>(std::lround(points.at(p).y)));
+        return "1 key End\n"
+               "2 move " +
+               x + " " + y +
+               "\n"
+               "2 state\n"
+               "3 click " +
+               x + " " + y +
+               "\n"
+               "3 state\n"
+               "5 screenshot " +
+               png +
+               "\n"
+               "5 move 5 5\n"
+               "5 quit\n";
+    };
+    const std::string window = " --width 1280 --height 720";
+    for (const auto& [p, png] : {std::pair{a, "a.png"}, std::pair{b, "b.png"}}) {
+        const Outcome run = studio(kPusher + window, script(p, png));
+        ASSERT_EQ(run.exit_code, 0) << run.out << run.err;
+        const auto s = states(run.out);
+        ASSERT_EQ(s.size(), 2u) << run.out;
+        EXPECT_EQ(s[0].at("hovered"), std::to_string(p)) << "hover reads point " << p;
+        EXPECT_NE(s[0].at("hovered_set"), "none");
+        EXPECT_EQ(s[0].at("selected"), "0") << "hovering does not select";
+        EXPECT_EQ(s[1].at("selected"), std::to_string(p)) << "the click selects it";
+        EXPECT_EQ(s[1].at("replay"), "1") << "and the scene replays it";
+    }
+    // The scene view (top right) shows each its own experiment: title, bodies and result.
+    const views::Layout layout =
+        views::compute_layout("studio", views::Rect{ImVec2(300, 0), ImVec2(1280, 720)});
+    const views::Rect scene = *layout.scene;
+    const Image first = decode(dir_ / "a.png");
+    const Image second = decode(dir_ / "b.png");
+    ASSERT_EQ(first.width, 1280);
+    ASSERT_EQ(second.width, 1280);
+    const Difference in_scene =
+        compare(first, second, static_cast<int>(scene.min.x), static_cast<int>(scene.min.y),
+                static_cast<int>(scene.max.x), static_cast<int>(scene.max.y));
+    EXPECT_GT(in_scene.pixels, 500u) << in_scene.describe();
+}
+
+// The same state through the studio's window and through `cocotte render`: panels hidden (Tab,
+// so the views fill the window in the presentation layout), at the first step and after End.
+// Frames after learning are 1/60 s apart in the studio and 1/30 s in `cocotte render`, so the
+// studio's frames 1 and 3 have the animation clocks of the render's frames 0 and 1.
+TEST_F(StudioScript, WindowPixelsEqualHeadlessPixels) {
+    ASSERT_TRUE(fs::exists(cocotte_cli())) << cocotte_cli() << ": build the cocotte target too";
+    for (const std::string size : {"1280x720", "900x560"}) {
+        const std::string width = size.substr(0, size.find('x'));
+        const std::string height = size.substr(size.find('x') + 1);
+        const Outcome shot = studio(kPusher + " --width " + width + " --height " + height,
+                                    "1 key Tab\n"
+                                    "1 screenshot start.png\n"
+                                    "2 key End\n"
+                                    "3 screenshot end.png\n"
+                                    "3 quit\n");
+        ASSERT_EQ(shot.exit_code, 0) << shot.out << shot.err;
+        const Outcome frames =
+            render(kPusher + " --every 1000000 --layout presentation --captions " + "--size " +
+                   size + " --out " + quote((dir_ / "frames").string()));
+        ASSERT_EQ(frames.exit_code, 0) << frames.out << frames.err;
+        for (const auto& [studio_png, render_png] : {std::pair{"start.png", "frame_000000.png"},
+                                                     std::pair{"end.png", "frame_000001.png"}}) {
+            const Image window = decode(dir_ / studio_png);
+            const Image headless = decode(dir_ / "frames" / render_png);
+            ASSERT_EQ(window.width, headless.width) << size;
+            ASSERT_EQ(window.height, headless.height) << size;
+            ASSERT_EQ(window.width, std::stoi(width));
+            const Difference d = compare(window, headless);
+            EXPECT_EQ(d.pixels, 0u)
+                << size << " " << studio_png << " vs " << render_png << ": " << d.describe();
+        }
+    }
+}
+
+}  // namespace
+
+namespace {
+
+// With the panel shown, the views fill the window right of it: the same picture as a headless
+// frame as wide as that area. Not quite the same bytes: shifted 300 pixels right, the vertices'
+// float coordinates round differently, and a few antialiased edge pixels (21 of 705 600 when
+// measured) come out one level apart. Anything else (a step, a clock, a font, a colour) moves
+// far more pixels by far more.
+TEST_F(StudioScript, ViewsBesideThePanelEqualAHeadlessFrameOfTheirSize) {
+    ASSERT_TRUE(fs::exists(cocotte_cli())) << cocotte_cli() << ": build the cocotte target too";
+    const Outcome shot = studio(kPusher + " --width 1280 --height 720 --layout studio",
+                                "2 key End\n"
+                                "3 screenshot end.png\n"
+                                "3 quit\n");
+    ASSERT_EQ(shot.exit_code, 0) << shot.out << shot.err;
+    const Outcome frames = render(kPusher + " --every 1000000 --layout studio --captions " +
+                                  "--size 980x720 --out " + quote((dir_ / "frames").string()));
+    ASSERT_EQ(frames.exit_code, 0) << frames.out << frames.err;
+    const Image window = decode(dir_ / "end.png");
+    const Image headless = decode(dir_ / "frames" / "frame_000001.png");
+    ASSERT_EQ(window.width, 1280);
+    ASSERT_EQ(headless.width, 980);
+    ASSERT_EQ(window.height, headless.height);
+    Image views;  // the window right of the panel
+    views.width = 980;
+    views.height = 720;
+    for (int y = 0; y < 720; ++y) {
+        for (int x = 300; x < 1280; ++x) {
+            for (int c = 0; c < 3; ++c) views.rgb.push_back(window.at(x, y, c));
+        }
+    }
+    const Difference d = compare(views, headless);
+    EXPECT_LE(d.max_channel, 1) << d.describe();
+    EXPECT_LT(d.pixels, 500u) << d.describe();
+}
+
+}  // namespace
