@@ -1,6 +1,7 @@
-// Point distances and the single-linkage candidate queue over a condensed distance matrix.
+// Point distances and the single-linkage candidate queue over a kd-tree of the points.
 #include <cocotte/linkage.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -43,58 +44,141 @@ double PointDistance::operator()(PointIndex a, PointIndex b) const {
     return sum;
 }
 
+namespace {
+
+constexpr std::uint32_t kLeafSize = 8;
+
+}  // namespace
+
+// The best partner of one point: the smallest (float distance, set id) over the points of
+// other sets that are not refused with the point's set.
+struct LinkageQueue::Search {
+    PointIndex point;
+    const double* x;
+    PointIndex root;
+    SetId id;
+    bool may_be_refused;
+    bool found = false;
+    float distance = std::numeric_limits<float>::infinity();
+    SetId partner = 0;
+    // The smallest distance a skipped refused partner could have had.
+    float skipped = std::numeric_limits<float>::infinity();
+
+    bool improves(float d, SetId other) const {
+        return !found || d < distance || (d == distance && other < partner);
+    }
+};
+
+// Heap order: the smallest key on top; the point only makes the order total.
+bool LinkageQueue::entry_after(const Entry& a, const Entry& b) {
+    if (a.distance != b.distance) return a.distance > b.distance;
+    if (a.low != b.low) return a.low > b.low;
+    if (a.high != b.high) return a.high > b.high;
+    return a.point > b.point;
+}
+
 LinkageQueue::LinkageQueue(const PointDistance& distance)
-    : slots_(static_cast<std::size_t>(distance.size())), live_count_(slots_) {
-    if (slots_ > kMaxLinkagePoints) {
-        throw std::invalid_argument(
-            "learning takes at most " + std::to_string(kMaxLinkagePoints) + " points per run (" +
-            std::to_string(slots_) +
-            " given): the closest-pair queue keeps every pairwise "
-            "distance (n^2/2 floats, 3.2 GB at the limit); take fewer with --points");
+    : distance_(distance),
+      dims_(static_cast<std::size_t>(distance.coordinates().rows())),
+      live_count_(distance.size()) {
+    const std::size_t n = distance.size();
+    if (n > kMaxLinkagePoints) {
+        throw std::invalid_argument("learning takes at most " + std::to_string(kMaxLinkagePoints) +
+                                    " points per run (" + std::to_string(n) +
+                                    " given): beyond that a run takes hours (its LP solves grow "
+                                    "about as n^1.5); take fewer with --points");
     }
-    distances_.resize(slots_ * (slots_ - (slots_ > 0 ? 1 : 0)) / 2);
-    id_of_slot_.resize(slots_);
-    slot_of_id_.resize(slots_);
-    live_.assign(slots_, 1);
-    nearest_.assign(slots_, kNone);
-    nearest_distance_.assign(slots_, std::numeric_limits<float>::infinity());
-    nearest_ties_.assign(slots_, 0);
-    for (Slot i = 0; i < slots_; ++i) {
-        id_of_slot_[i] = i;
-        slot_of_id_[i] = i;
+    order_.resize(n);
+    parent_.resize(n);
+    size_.assign(n, 1);
+    id_of_root_.resize(n);
+    root_of_id_.resize(n);
+    version_.assign(n, 0);
+    flagged_.assign(n, 0);
+    flagged_of_root_.resize(n);
+    refusals_of_id_.assign(n, 0);
+    for (PointIndex p = 0; p < n; ++p) {
+        order_[p] = p;
+        parent_[p] = p;
+        id_of_root_[p] = p;
+        root_of_id_[p] = p;
     }
-    // One pass over the pairs fills the matrix and every point's nearest neighbour: partners
-    // come in increasing id order and only a strictly smaller distance replaces the best, so
-    // ties go to the smaller id, as find_nearest would choose.
-    float* cell = distances_.data();
-    for (Slot i = 0; i < slots_; ++i) {
-        for (Slot j = i + 1; j < slots_; ++j, ++cell) {
-            const float d = static_cast<float>(distance(i, j));
-            *cell = d;
-            update_initial_nearest(i, j, d);
-            update_initial_nearest(j, i, d);
+    if (n > 0) {
+        nodes_.reserve(2 * (n / kLeafSize + 1));
+        build(0, static_cast<std::uint32_t>(n));
+    }
+    heap_.reserve(2 * n);
+    for (PointIndex p = 0; p < n; ++p) rescan(p);
+    settle();
+}
+
+std::uint32_t LinkageQueue::build(std::uint32_t begin, std::uint32_t end) {
+    const auto index = static_cast<std::uint32_t>(nodes_.size());
+    nodes_.push_back(Node{begin, end, kLeaf, kLeaf, false});
+    const Eigen::MatrixXd& c = distance_.coordinates();
+    box_.resize(box_.size() + 2 * dims_);
+    double* lo = box_.data() + static_cast<std::size_t>(index) * 2 * dims_;
+    double* hi = lo + dims_;
+    std::size_t widest = 0;
+    for (std::size_t k = 0; k < dims_; ++k) {
+        lo[k] = std::numeric_limits<double>::infinity();
+        hi[k] = -std::numeric_limits<double>::infinity();
+        for (std::uint32_t i = begin; i < end; ++i) {
+            const double v = c(static_cast<Eigen::Index>(k), order_[i]);
+            lo[k] = std::min(lo[k], v);
+            hi[k] = std::max(hi[k], v);
+        }
+        if (hi[k] - lo[k] > hi[widest] - lo[widest]) widest = k;
+    }
+    if (end - begin <= kLeafSize || dims_ == 0 || hi[widest] == lo[widest]) {
+        nodes_[index].uniform = end - begin == 1;
+        return index;
+    }
+    const std::uint32_t middle = begin + (end - begin) / 2;
+    const auto dim = static_cast<Eigen::Index>(widest);
+    // The index breaks coordinate ties, so that the tree does not depend on the sort.
+    std::nth_element(order_.begin() + begin, order_.begin() + middle, order_.begin() + end,
+                     [&](PointIndex a, PointIndex b) {
+                         const double va = c(dim, a), vb = c(dim, b);
+                         return va != vb ? va < vb : a < b;
+                     });
+    const std::uint32_t left = build(begin, middle);
+    const std::uint32_t right = build(middle, end);
+    nodes_[index].left = left;
+    nodes_[index].right = right;
+    return index;
+}
+
+// Computed term by term in PointDistance's order: every operation is monotone, so the bound
+// never exceeds the distance PointDistance computes for a point in the box. The small margin
+// keeps that true should the compiler fuse multiplications and additions differently.
+float LinkageQueue::lower_bound(std::uint32_t node, const double* x) const {
+    const double* lo = box_.data() + static_cast<std::size_t>(node) * 2 * dims_;
+    const double* hi = lo + dims_;
+    double sum = 0.0;
+    if (distance_.metric() == Metric::euclidean) {
+        for (std::size_t k = 0; k < dims_; ++k) {
+            const double t = x[k] < lo[k] ? lo[k] - x[k] : (x[k] > hi[k] ? x[k] - hi[k] : 0.0);
+            sum += t * t;
+        }
+        sum = std::sqrt(sum);
+    } else {
+        for (std::size_t k = 0; k < dims_; ++k) {
+            sum += x[k] < lo[k] ? lo[k] - x[k] : (x[k] > hi[k] ? x[k] - hi[k] : 0.0);
         }
     }
+    return static_cast<float>(sum * (1.0 - 1e-12));
 }
 
-void LinkageQueue::update_initial_nearest(Slot s, Slot partner, float d) {
-    if (d < nearest_distance_[s]) {
-        nearest_distance_[s] = d;
-        nearest_[s] = partner;
-        nearest_ties_[s] = 1;
-    } else if (d == nearest_distance_[s]) {
-        ++nearest_ties_[s];
+PointIndex LinkageQueue::find(PointIndex p) {
+    PointIndex root = p;
+    while (parent_[root] != root) root = parent_[root];
+    while (parent_[p] != root) {
+        const PointIndex next = parent_[p];
+        parent_[p] = root;
+        p = next;
     }
-}
-
-float& LinkageQueue::at(Slot i, Slot j) {
-    if (i > j) std::swap(i, j);
-    return distances_[static_cast<std::size_t>(i) * (2 * slots_ - i - 1) / 2 + (j - i - 1)];
-}
-
-float LinkageQueue::at(Slot i, Slot j) const {
-    if (i > j) std::swap(i, j);
-    return distances_[static_cast<std::size_t>(i) * (2 * slots_ - i - 1) / 2 + (j - i - 1)];
+    return root;
 }
 
 bool LinkageQueue::is_refused(SetId a, SetId b) const {
@@ -102,105 +186,150 @@ bool LinkageQueue::is_refused(SetId a, SetId b) const {
     return refused_.count((std::uint64_t{a} << 32) | b) > 0;
 }
 
-bool LinkageQueue::better(float d1, SetId a1, SetId b1, float d2, SetId a2, SetId b2) const {
-    if (a1 > b1) std::swap(a1, b1);
-    if (a2 > b2) std::swap(a2, b2);
-    if (d1 != d2) return d1 < d2;
-    if (a1 != a2) return a1 < a2;
-    return b1 < b2;
+void LinkageQueue::search(std::uint32_t index, float bound, Search& s) {
+    if (s.found && bound > s.distance) return;
+    Node& node = nodes_[index];
+    if (!node.uniform && node.left != kLeaf && nodes_[node.left].uniform &&
+        nodes_[node.right].uniform &&
+        find(order_[nodes_[node.left].begin]) == find(order_[nodes_[node.right].begin])) {
+        node.uniform = true;
+    }
+    if (node.uniform) {
+        const PointIndex root = find(order_[node.begin]);
+        if (root == s.root) return;
+        const SetId other = id_of_root_[root];
+        if (!s.improves(bound, other)) return;
+        if (s.may_be_refused && is_refused(s.id, other)) {
+            s.skipped = std::min(s.skipped, bound);
+            return;
+        }
+        if (node.left == kLeaf) {
+            for (std::uint32_t i = node.begin; i < node.end; ++i) {
+                const auto d = static_cast<float>(distance_(s.point, order_[i]));
+                if (s.improves(d, other)) {
+                    s.found = true;
+                    s.distance = d;
+                    s.partner = other;
+                }
+            }
+            return;
+        }
+    } else if (node.left == kLeaf) {
+        bool uniform = true;
+        const PointIndex first = find(order_[node.begin]);
+        for (std::uint32_t i = node.begin; i < node.end; ++i) {
+            const PointIndex root = find(order_[i]);
+            if (root != first) uniform = false;
+            if (root == s.root) continue;
+            const SetId other = id_of_root_[root];
+            const auto d = static_cast<float>(distance_(s.point, order_[i]));
+            if (!s.improves(d, other)) continue;
+            if (s.may_be_refused && is_refused(s.id, other)) {
+                s.skipped = std::min(s.skipped, d);
+                continue;
+            }
+            s.found = true;
+            s.distance = d;
+            s.partner = other;
+        }
+        node.uniform = uniform;
+        return;
+    }
+    // Nearer child first, so that the bound prunes more of the other.
+    std::uint32_t near = node.left, far = node.right;
+    float near_bound = lower_bound(near, s.x), far_bound = lower_bound(far, s.x);
+    if (far_bound < near_bound) {
+        std::swap(near, far);
+        std::swap(near_bound, far_bound);
+    }
+    search(near, near_bound, s);
+    search(far, far_bound, s);
 }
 
-void LinkageQueue::find_nearest(Slot s) {
-    Slot best = kNone;
-    float best_distance = std::numeric_limits<float>::infinity();
-    std::uint32_t ties = 0;
-    const SetId id = id_of_slot_[s];
-    for (Slot t = 0; t < slots_; ++t) {
-        if (t == s || !live_[t]) continue;
-        const float d = at(s, t);
-        if (d > best_distance) continue;
-        if (is_refused(id, id_of_slot_[t])) continue;
-        if (d < best_distance) {
-            best = t;
-            best_distance = d;
-            ties = 1;
-        } else {
-            ++ties;
-            if (better(d, id, id_of_slot_[t], best_distance, id, id_of_slot_[best])) best = t;
-        }
+LinkageQueue::Search LinkageQueue::best_partner(PointIndex p) {
+    const PointIndex root = find(p);
+    Search s{p, distance_.coordinates().data() + static_cast<std::size_t>(p) * dims_, root,
+             id_of_root_[root], refusals_of_id_[id_of_root_[root]] > 0};
+    if (!nodes_.empty()) search(0, lower_bound(0, s.x), s);
+    if (!flagged_[p] && s.skipped != std::numeric_limits<float>::infinity() &&
+        (!s.found || s.skipped <= s.distance)) {
+        flagged_[p] = 1;
+        flagged_of_root_[root].push_back(p);
     }
-    nearest_[s] = best;
-    nearest_distance_[s] = best_distance;
-    nearest_ties_[s] = ties;
+    return s;
 }
 
-std::optional<LinkageQueue::Candidate> LinkageQueue::next() const {
-    Slot best = kNone;
-    for (Slot s = 0; s < slots_; ++s) {
-        if (!live_[s] || nearest_[s] == kNone) continue;
-        if (best == kNone ||
-            better(nearest_distance_[s], id_of_slot_[s], id_of_slot_[nearest_[s]],
-                   nearest_distance_[best], id_of_slot_[best], id_of_slot_[nearest_[best]])) {
-            best = s;
-        }
+void LinkageQueue::rescan(PointIndex p) {
+    const Search s = best_partner(p);
+    const std::uint32_t version = ++version_[p];
+    if (!s.found) return;
+    heap_.push_back(
+        Entry{s.distance, std::min(s.id, s.partner), std::max(s.id, s.partner), p, version});
+    std::push_heap(heap_.begin(), heap_.end(), entry_after);
+}
+
+// Drops or raises stale entries until the top one is exact: it is then the best pair, since
+// every live pair keeps, at one of its closest point pairs, an entry no larger than its key.
+void LinkageQueue::settle() {
+    if (heap_.size() > 4 * version_.size() + 1024) {
+        std::erase_if(heap_, [&](const Entry& e) { return e.version != version_[e.point]; });
+        std::make_heap(heap_.begin(), heap_.end(), entry_after);
     }
-    if (best == kNone) return std::nullopt;
-    SetId a = id_of_slot_[best];
-    SetId b = id_of_slot_[nearest_[best]];
-    if (a > b) std::swap(a, b);
-    return Candidate{a, b, static_cast<double>(nearest_distance_[best])};
+    top_.reset();
+    while (!heap_.empty()) {
+        const Entry top = heap_.front();
+        if (top.version == version_[top.point]) {
+            const Search s = best_partner(top.point);
+            if (s.found && s.distance == top.distance && std::min(s.id, s.partner) == top.low &&
+                std::max(s.id, s.partner) == top.high) {
+                top_ = Candidate{top.low, top.high, static_cast<double>(top.distance)};
+                return;
+            }
+            std::pop_heap(heap_.begin(), heap_.end(), entry_after);
+            heap_.pop_back();
+            const std::uint32_t version = ++version_[top.point];
+            if (s.found) {
+                heap_.push_back(Entry{s.distance, std::min(s.id, s.partner),
+                                      std::max(s.id, s.partner), top.point, version});
+                std::push_heap(heap_.begin(), heap_.end(), entry_after);
+            }
+            continue;
+        }
+        std::pop_heap(heap_.begin(), heap_.end(), entry_after);
+        heap_.pop_back();
+    }
 }
 
 void LinkageQueue::merged(SetId a, SetId b, SetId merged_id) {
-    const Slot sa = slot_of_id_.at(a);
-    const Slot sb = slot_of_id_.at(b);
-    live_[sb] = 0;
-    --live_count_;
-    nearest_[sb] = kNone;
-    id_of_slot_[sa] = merged_id;
-    if (slot_of_id_.size() <= merged_id) slot_of_id_.resize(merged_id + 1, kNone);
-    slot_of_id_[merged_id] = sa;
-    std::vector<Slot> rescan;
-    for (Slot t = 0; t < slots_; ++t) {
-        if (!live_[t] || t == sa) continue;
-        const float da = at(sa, t);
-        const float db = at(sb, t);
-        const float d = std::min(da, db);
-        at(sa, t) = d;
-        const Slot previous = nearest_[t];
-        if (previous == kNone || d < nearest_distance_[t]) {
-            nearest_[t] = sa;
-            nearest_distance_[t] = d;
-            nearest_ties_[t] = 1;
-            continue;
-        }
-        if (d > nearest_distance_[t]) continue;
-        // d equals t's best distance: a and b leave the tied partners, the union joins them.
-        const SetId t_id = id_of_slot_[t];
-        std::uint32_t ties = nearest_ties_[t] + 1;
-        if (da == d && !is_refused(t_id, a)) --ties;
-        if (db == d && !is_refused(t_id, b)) --ties;
-        nearest_ties_[t] = ties;
-        if (previous == sa || previous == sb) {
-            // The best partner is gone; the union replaces it unless others tie with it.
-            if (ties == 1) {
-                nearest_[t] = sa;
-            } else {
-                rescan.push_back(t);
-            }
-        } else if (better(d, t_id, merged_id, nearest_distance_[t], t_id, id_of_slot_[previous])) {
-            nearest_[t] = sa;
-        }
+    PointIndex ra = root_of_id_.at(a);
+    PointIndex rb = root_of_id_.at(b);
+    if (size_[ra] < size_[rb]) std::swap(ra, rb);
+    parent_[rb] = ra;
+    size_[ra] += size_[rb];
+    id_of_root_[ra] = merged_id;
+    if (root_of_id_.size() <= merged_id) {
+        root_of_id_.resize(merged_id + 1, 0);
+        refusals_of_id_.resize(merged_id + 1, 0);
     }
-    find_nearest(sa);
-    for (Slot t : rescan) find_nearest(t);
+    root_of_id_[merged_id] = ra;
+    --live_count_;
+    // Their searches skipped partners refused with a or b, which the union may now take.
+    std::vector<PointIndex> again = std::move(flagged_of_root_[ra]);
+    again.insert(again.end(), flagged_of_root_[rb].begin(), flagged_of_root_[rb].end());
+    flagged_of_root_[ra].clear();
+    flagged_of_root_[rb] = {};
+    std::sort(again.begin(), again.end());
+    for (PointIndex p : again) flagged_[p] = 0;
+    for (PointIndex p : again) rescan(p);
+    settle();
 }
 
 void LinkageQueue::refused(SetId a, SetId b) {
     if (a > b) std::swap(a, b);
     refused_.insert((std::uint64_t{a} << 32) | b);
-    find_nearest(slot_of_id_.at(a));
-    find_nearest(slot_of_id_.at(b));
+    ++refusals_of_id_.at(a);
+    ++refusals_of_id_.at(b);
+    settle();
 }
 
 }  // namespace cocotte

@@ -33,18 +33,22 @@ class PointDistance {
     PointDistance(const Dataset& data, const OutputGroup& group, DistanceOptions options);
     double operator()(PointIndex a, PointIndex b) const;
     std::size_t size() const { return static_cast<std::size_t>(coordinates_.cols()); }
+    const Eigen::MatrixXd& coordinates() const { return coordinates_; }  // coordinates x points
+    Metric metric() const { return metric_; }
 
   private:
     Eigen::MatrixXd coordinates_;  // coordinates x points
     Metric metric_;
 };
 
-// The pairwise distance matrix of this many points is 3.2 GB: refused beyond, before allocating.
-inline constexpr std::size_t kMaxLinkagePoints = 40000;
+// The queue itself is linear in the points; beyond this many, learning would run for hours
+// (its LP solves grow about as n^1.5): refused up front.
+inline constexpr std::size_t kMaxLinkagePoints = 200000;
 
 // Candidate pairs of live sets, closest first. Starts with one set per point (set id =
 // point index). A refused pair is not offered again until one of its sides changes; ties are
-// broken by the smaller set id, then the larger.
+// broken by the smaller set id, then the larger. Set distances are single linkage over the
+// point distances rounded to float.
 class LinkageQueue {
   public:
     struct Candidate {
@@ -54,34 +58,60 @@ class LinkageQueue {
     };
 
     explicit LinkageQueue(const PointDistance& distance);
-    std::optional<Candidate> next() const;
+    std::optional<Candidate> next() const { return top_; }
     // `merged_id` replaces both `a` and `b`; its distance to a set is the smaller of theirs.
     void merged(SetId a, SetId b, SetId merged_id);
     void refused(SetId a, SetId b);
     std::size_t live_sets() const { return live_count_; }
 
   private:
-    using Slot = std::uint32_t;
-    static constexpr Slot kNone = std::numeric_limits<Slot>::max();
+    // A point's best partner, as the pair key (distance, smaller id, larger id). Point entries
+    // in the heap are lower bounds that are made exact only when they reach the top.
+    struct Entry {
+        float distance;
+        SetId low;
+        SetId high;
+        PointIndex point;
+        std::uint32_t version;
+    };
+    struct Node {
+        std::uint32_t begin, end;   // range in order_
+        std::uint32_t left, right;  // children; kLeaf for a leaf
+        bool uniform;               // all its points in one set (sets only grow: stays true)
+    };
+    struct Search;
 
-    float& at(Slot i, Slot j);
-    float at(Slot i, Slot j) const;
+    static constexpr std::uint32_t kLeaf = std::numeric_limits<std::uint32_t>::max();
+
+    std::uint32_t build(std::uint32_t begin, std::uint32_t end);
+    float lower_bound(std::uint32_t node, const double* x) const;
+    PointIndex find(PointIndex p);
     bool is_refused(SetId a, SetId b) const;
-    bool better(float d1, SetId a1, SetId b1, float d2, SetId a2, SetId b2) const;
-    void find_nearest(Slot s);
-    void update_initial_nearest(Slot s, Slot partner, float d);
+    static bool entry_after(const Entry& a, const Entry& b);
+    void search(std::uint32_t node, float bound, Search& s);
+    Search best_partner(PointIndex p);
+    void rescan(PointIndex p);
+    void settle();
 
-    std::size_t slots_;
-    std::vector<float> distances_;  // condensed upper triangle over slots
-    std::vector<SetId> id_of_slot_;
-    std::vector<Slot> slot_of_id_;
-    std::vector<char> live_;
-    std::vector<Slot> nearest_;
-    std::vector<float> nearest_distance_;
-    // How many untried partners share the nearest distance: a merge can then tell whether the
-    // union is the unique nearest without rescanning the row.
-    std::vector<std::uint32_t> nearest_ties_;
+    PointDistance distance_;
+    std::size_t dims_;
+    std::vector<PointIndex> order_;  // points, grouped by tree node
+    std::vector<Node> nodes_;
+    std::vector<double> box_;  // per node, dims_ minima then dims_ maxima
+    // Union-find over points; a root carries its set's id.
+    std::vector<PointIndex> parent_;
+    std::vector<std::uint32_t> size_;
+    std::vector<SetId> id_of_root_;
+    std::vector<PointIndex> root_of_id_;
+    std::vector<std::uint32_t> version_;
+    // Points whose last search skipped a refused partner that could have been their best: their
+    // entries may be too high once their set merges, so they search again then.
+    std::vector<char> flagged_;
+    std::vector<std::vector<PointIndex>> flagged_of_root_;
+    std::vector<std::uint32_t> refusals_of_id_;
     std::unordered_set<std::uint64_t> refused_;
+    std::vector<Entry> heap_;
+    std::optional<Candidate> top_;
     std::size_t live_count_;
 };
 
