@@ -114,7 +114,7 @@ LinkageQueue::LinkageQueue(const PointDistance& distance)
 
 std::uint32_t LinkageQueue::build(std::uint32_t begin, std::uint32_t end) {
     const auto index = static_cast<std::uint32_t>(nodes_.size());
-    nodes_.push_back(Node{begin, end, kLeaf, kLeaf, false});
+    nodes_.push_back(Node{begin, end, kLeaf, kLeaf, false, 0});
     const Eigen::MatrixXd& c = distance_.coordinates();
     box_.resize(box_.size() + 2 * dims_);
     double* lo = box_.data() + static_cast<std::size_t>(index) * 2 * dims_;
@@ -130,8 +130,11 @@ std::uint32_t LinkageQueue::build(std::uint32_t begin, std::uint32_t end) {
         }
         if (hi[k] - lo[k] > hi[widest] - lo[widest]) widest = k;
     }
-    if (end - begin <= kLeafSize || dims_ == 0 || hi[widest] == lo[widest]) {
+    // Duplicate points are split too (by index): a large leaf would be scanned whole by every
+    // search that reaches it.
+    if (end - begin <= kLeafSize || dims_ == 0) {
         nodes_[index].uniform = end - begin == 1;
+        nodes_[index].min_id = *std::min_element(order_.begin() + begin, order_.begin() + end);
         return index;
     }
     const std::uint32_t middle = begin + (end - begin) / 2;
@@ -146,6 +149,7 @@ std::uint32_t LinkageQueue::build(std::uint32_t begin, std::uint32_t end) {
     const std::uint32_t right = build(middle, end);
     nodes_[index].left = left;
     nodes_[index].right = right;
+    nodes_[index].min_id = std::min(nodes_[left].min_id, nodes_[right].min_id);
     return index;
 }
 
@@ -187,8 +191,9 @@ bool LinkageQueue::is_refused(SetId a, SetId b) const {
 }
 
 void LinkageQueue::search(std::uint32_t index, float bound, Search& s) {
-    if (s.found && bound > s.distance) return;
     Node& node = nodes_[index];
+    // Ids only grow, so a stale smallest id still bounds the node's keys from below.
+    if (!s.improves(bound, node.min_id)) return;
     if (!node.uniform && node.left != kLeaf && nodes_[node.left].uniform &&
         nodes_[node.right].uniform &&
         find(order_[nodes_[node.left].begin]) == find(order_[nodes_[node.right].begin])) {
@@ -198,6 +203,7 @@ void LinkageQueue::search(std::uint32_t index, float bound, Search& s) {
         const PointIndex root = find(order_[node.begin]);
         if (root == s.root) return;
         const SetId other = id_of_root_[root];
+        node.min_id = other;
         if (!s.improves(bound, other)) return;
         if (s.may_be_refused && is_refused(s.id, other)) {
             s.skipped = std::min(s.skipped, bound);
@@ -217,11 +223,13 @@ void LinkageQueue::search(std::uint32_t index, float bound, Search& s) {
     } else if (node.left == kLeaf) {
         bool uniform = true;
         const PointIndex first = find(order_[node.begin]);
+        SetId min_id = std::numeric_limits<SetId>::max();
         for (std::uint32_t i = node.begin; i < node.end; ++i) {
             const PointIndex root = find(order_[i]);
             if (root != first) uniform = false;
-            if (root == s.root) continue;
             const SetId other = id_of_root_[root];
+            min_id = std::min(min_id, other);
+            if (root == s.root) continue;
             const auto d = static_cast<float>(distance_(s.point, order_[i]));
             if (!s.improves(d, other)) continue;
             if (s.may_be_refused && is_refused(s.id, other)) {
@@ -233,17 +241,20 @@ void LinkageQueue::search(std::uint32_t index, float bound, Search& s) {
             s.partner = other;
         }
         node.uniform = uniform;
+        node.min_id = min_id;
         return;
     }
-    // Nearer child first, so that the bound prunes more of the other.
+    // The child with the smaller key bound first, so that its best prunes more of the other.
     std::uint32_t near = node.left, far = node.right;
     float near_bound = lower_bound(near, s.x), far_bound = lower_bound(far, s.x);
-    if (far_bound < near_bound) {
+    if (far_bound < near_bound ||
+        (far_bound == near_bound && nodes_[far].min_id < nodes_[near].min_id)) {
         std::swap(near, far);
         std::swap(near_bound, far_bound);
     }
     search(near, near_bound, s);
     search(far, far_bound, s);
+    if (!node.uniform) node.min_id = std::min(nodes_[near].min_id, nodes_[far].min_id);
 }
 
 LinkageQueue::Search LinkageQueue::best_partner(PointIndex p) {

@@ -359,5 +359,14 @@ TEST(LinkageEquivalence, DuplicatePointsTie) {
     }
 }
 
+TEST(LinkageEquivalence, ThousandsOfPointsMostlyMerged) {
+    // Like a learning run: most candidates merge, sets grow large, few refusals.
+    run_scenario(Scenario{3000, 3, true, Metric::manhattan, 0, 0.95}, 3, 100000);
+    if (HasFatalFailure()) return;
+    run_scenario(Scenario{2000, 4, false, Metric::euclidean, 0, 0.8}, 5, 100000);
+    if (HasFatalFailure()) return;
+    run_scenario(Scenario{2000, 2, false, Metric::manhattan, 6, 0.7}, 9, 100000);
+}
+
 }  // namespace
 }  // namespace cocotte

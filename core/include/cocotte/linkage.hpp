@@ -78,6 +78,7 @@ class LinkageQueue {
         std::uint32_t begin, end;   // range in order_
         std::uint32_t left, right;  // children; kLeaf for a leaf
         bool uniform;               // all its points in one set (sets only grow: stays true)
+        SetId min_id;               // at most the smallest set id among its points
     };
     struct Search;
 
