@@ -40,7 +40,8 @@ target_compile_definitions(studio_tests PRIVATE
   COCOTTE_SHARED_DIR="${COCOTTE_SHARED_DIR}"
   COCOTTE_ASSETS_DIR="${CMAKE_SOURCE_DIR}/assets"
   COCOTTE_STUDIO="$<TARGET_FILE:cocotte-studio>")
-add_dependencies(studio_tests cocotte-studio)
+# The window tests run the studio, and compare its pixels with the `cocotte render` beside it.
+add_dependencies(studio_tests cocotte-studio cocotte)
 # xvfb-run -a can race for a display number: the studio's tests take turns.
 gtest_discover_tests(studio_tests DISCOVERY_TIMEOUT 60 PROPERTIES RESOURCE_LOCK xvfb)
 

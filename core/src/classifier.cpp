@@ -103,6 +103,18 @@ void check_forest_document(const std::string& text, std::size_t class_count, std
     expect_whole(document, "var_count", n);
     expect_whole(document, "ord_var_count", n);
     expect_whole(document, "cat_var_count", 1);
+    // Without its training parameters OpenCV reads the forest with its own defaults, then
+    // writes a cross-validation count that it refuses to read back: a model file that loads
+    // but cannot be saved and loaded again.
+    const nlohmann::json& parameters = field(document, "training_params");
+    if (!parameters.is_object()) damaged("'training_params' is not an object");
+    expect_whole(parameters, "use_surrogates", 0);
+    expect_whole(parameters, "cross_validation_folds", 0);
+    for (const char* name : {"max_categories", "max_depth", "min_sample_count", "nactive_vars"}) {
+        if (!is_whole(field(parameters, name), 0, 1 << 30)) {
+            damaged(std::string("'training_params.") + name + "' is not a whole number");
+        }
+    }
     for (const char* name : {"global_var_idx", "var_idx", "var_type", "cat_ofs", "cat_count",
                              "cat_map", "class_labels", "missing_subst", "trees"}) {
         const auto found = document.find(name);

@@ -257,6 +257,10 @@ TEST(ClassifierTest, RestoreRejectsForestsOpenCvWouldMisread) {
         nodes.erase(nodes.size() - 1);
         EXPECT_THROW(Classifier::restore({3, 9}, document.dump(), 2), std::invalid_argument);
     }
+    // No training parameters: OpenCV would write back a file it cannot read.
+    EXPECT_THROW(
+        Classifier::restore({3, 9}, replaced("\"training_params\"", "\"traileng_params\""), 2),
+        std::invalid_argument);
     // More trees announced than given.
     {
         nlohmann::json document = nlohmann::json::parse(text);

@@ -5,11 +5,14 @@
 #include <filesystem>
 #include <random>
 #include <thread>
+#include <utility>
 #include <variant>
+#include <vector>
 
 #include <cocotte/io.hpp>
 #include <cocotte/learner.hpp>
 #include <cocotte/model_file.hpp>
+#include <cocotte/trace.hpp>
 
 namespace cocotte {
 namespace {
@@ -182,6 +185,33 @@ TEST(Learner, SameInputsGiveTheSameModelOnAnyThread) {
     std::thread worker([&] { on_thread = model_to_json(learn(data, LearnOptions{})); });
     worker.join();
     EXPECT_EQ(first, on_thread);
+}
+
+// Byte-identical model and trace files however many learners run at once: nothing a run
+// computes may depend on another thread (GLPK's and OpenCV's per-thread state, the order
+// threads happen to run in).
+TEST(Learner, ModelAndTraceBytesAreTheSameWithOneTwoOrFourThreadsLearning) {
+    const Dataset data = arm_present() ? arm_data(120) : step_data();
+    const auto run = [&data] {
+        TraceRecorder recorder(data);
+        const Model model = learn(data, LearnOptions{}, &recorder);
+        return std::pair{model_to_json(model), trace_to_json(recorder.trace())};
+    };
+    const auto reference = run();
+    ASSERT_FALSE(reference.second.empty());
+    for (std::size_t threads : {1u, 2u, 4u}) {
+        std::vector<std::pair<std::string, std::string>> results(threads);
+        {
+            std::vector<std::jthread> workers;
+            for (std::size_t i = 0; i < threads; ++i) {
+                workers.emplace_back([&results, &run, i] { results[i] = run(); });
+            }
+        }
+        for (std::size_t i = 0; i < threads; ++i) {
+            EXPECT_EQ(results[i].first, reference.first) << threads << " threads, learner " << i;
+            EXPECT_EQ(results[i].second, reference.second) << threads << " threads, learner " << i;
+        }
+    }
 }
 
 // Three regions over two inputs: a constant, a quadratic and a plane, with bounded noise.
