@@ -281,6 +281,9 @@ void LinkageQueue::rescan(PointIndex p) {
 
 // Drops or raises stale entries until the top one is exact: it is then the best pair, since
 // every live pair keeps, at one of its closest point pairs, an entry no larger than its key.
+// Keys only grow (sets grow, ids grow, refusals add) except where a refused partner merges into
+// a new set; the point at the other end of that closest pair searched after both sides existed,
+// or is flagged and searches again when its own set merges.
 void LinkageQueue::settle() {
     if (heap_.size() > 4 * version_.size() + 1024) {
         std::erase_if(heap_, [&](const Entry& e) { return e.version != version_[e.point]; });

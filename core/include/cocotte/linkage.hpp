@@ -105,8 +105,8 @@ class LinkageQueue {
     std::vector<SetId> id_of_root_;
     std::vector<PointIndex> root_of_id_;
     std::vector<std::uint32_t> version_;
-    // Points whose last search skipped a refused partner that could have been their best: their
-    // entries may be too high once their set merges, so they search again then.
+    // Points that, since their set was formed, skipped a refused partner that could have been
+    // their best: their entries may be too high once their set merges, so they search again then.
     std::vector<char> flagged_;
     std::vector<std::vector<PointIndex>> flagged_of_root_;
     std::vector<std::uint32_t> refusals_of_id_;
