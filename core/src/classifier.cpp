@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <mutex>
 #include <stdexcept>
 
@@ -47,6 +48,21 @@ const nlohmann::json& field(const nlohmann::json& object, const char* name) {
 void expect_whole(const nlohmann::json& object, const char* name, long long value) {
     if (!is_whole(field(object, name), value, value)) {
         damaged(std::string("'") + name + "' should be " + std::to_string(value));
+    }
+}
+
+// OpenCV keeps a forest's numbers as floats: a double beyond float range becomes infinity,
+// which it then writes as ".Inf", and the saved model is no longer JSON. The forests written
+// here nest five levels deep; far deeper is damage, refused before it can exhaust the stack.
+void check_numbers_fit_a_float(const nlohmann::json& value, int depth) {
+    constexpr int kNestingLimit = 16;
+    if (depth > kNestingLimit) damaged("nested deeper than a forest");
+    if (value.is_number()) {
+        if (!(std::abs(value.get<double>()) <= std::numeric_limits<float>::max())) {
+            damaged("a number beyond the range of a float");
+        }
+    } else if (value.is_structured()) {
+        for (const auto& element : value) check_numbers_fit_a_float(element, depth + 1);
     }
 }
 
@@ -96,6 +112,7 @@ std::size_t check_subtree(const nlohmann::json& nodes, std::size_t index, int de
 void check_forest_document(const std::string& text, std::size_t class_count, std::size_t inputs) {
     const nlohmann::json document = nlohmann::json::parse(text, nullptr, false);
     if (document.is_discarded() || !document.is_object()) damaged("not a JSON object");
+    check_numbers_fit_a_float(document, 0);
     const auto n = static_cast<long long>(inputs);
     expect_whole(document, "format", 3);
     expect_whole(document, "is_classifier", 1);

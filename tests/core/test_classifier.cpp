@@ -261,6 +261,12 @@ TEST(ClassifierTest, RestoreRejectsForestsOpenCvWouldMisread) {
     EXPECT_THROW(
         Classifier::restore({3, 9}, replaced("\"training_params\"", "\"traileng_params\""), 2),
         std::invalid_argument);
+    // A threshold beyond a float: OpenCV would keep infinity and write ".Inf", not JSON.
+    {
+        nlohmann::json document = nlohmann::json::parse(text);
+        document["trees"][0]["nodes"][0]["splits"][0]["le"] = 5e101;
+        EXPECT_THROW(Classifier::restore({3, 9}, document.dump(), 2), std::invalid_argument);
+    }
     // More trees announced than given.
     {
         nlohmann::json document = nlohmann::json::parse(text);
