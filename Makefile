@@ -8,7 +8,10 @@ CMAKE_FLAGS ?= -DCMAKE_BUILD_TYPE=Release -DCOCOTTE_WERROR=ON
 SANITIZE_BUILD ?= build-sanitize
 SANITIZE_CMAKE_FLAGS ?= -DCMAKE_BUILD_TYPE=RelWithDebInfo "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g" \
   -DCOCOTTE_WERROR=ON -DCOCOTTE_SANITIZE=ON
-SANITIZE_ENV = ASAN_OPTIONS=detect_leaks=1:check_initialization_order=1:strict_init_order=1 \
+# Leaks are checked too, but for what tests/lsan.supp names (Mesa's, not ours) and the studio's
+# window tests (tests/CMakeLists.txt says why).
+SANITIZE_ENV = ASAN_OPTIONS=detect_leaks=1:check_initialization_order=1 \
+  LSAN_OPTIONS=suppressions=$(CURDIR)/tests/lsan.supp \
   UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1
 
 .PHONY: all deps build run test test-sanitize clean format

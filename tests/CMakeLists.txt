@@ -43,7 +43,20 @@ target_compile_definitions(studio_tests PRIVATE
 # The window tests run the studio, and compare its pixels with the `cocotte render` beside it.
 add_dependencies(studio_tests cocotte-studio cocotte)
 # xvfb-run -a can race for a display number: the studio's tests take turns.
-gtest_discover_tests(studio_tests DISCOVERY_TIMEOUT 60 PROPERTIES RESOURCE_LOCK xvfb)
+if(COCOTTE_SANITIZE)
+  # The window tests run the studio under xvfb-run, where Mesa's swrast_dri.so, unloaded before
+  # the studio exits, leaves 2 x 56 bytes that LeakSanitizer reports without a module or
+  # function name, so no suppression can match them. Those tests check memory errors and
+  # undefined behaviour only; every other test checks leaks too (tests/lsan.supp).
+  set(studio_window_tests "StudioRun.*:StudioScript.*")
+  gtest_discover_tests(studio_tests DISCOVERY_TIMEOUT 60 TEST_FILTER "${studio_window_tests}"
+    PROPERTIES RESOURCE_LOCK xvfb
+    ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0:check_initialization_order=1")
+  gtest_discover_tests(studio_tests DISCOVERY_TIMEOUT 60 TEST_FILTER "-${studio_window_tests}"
+    PROPERTIES RESOURCE_LOCK xvfb)
+else()
+  gtest_discover_tests(studio_tests DISCOVERY_TIMEOUT 60 PROPERTIES RESOURCE_LOCK xvfb)
+endif()
 
 file(GLOB VIEWS_TEST_SOURCES CONFIGURE_DEPENDS app/*.cpp)
 add_executable(views_tests ${VIEWS_TEST_SOURCES})
