@@ -5,7 +5,10 @@
 #include <cmath>
 #include <limits>
 #include <mutex>
+#include <set>
 #include <stdexcept>
+#include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 #include <opencv2/core.hpp>
@@ -110,8 +113,26 @@ std::size_t check_subtree(const nlohmann::json& nodes, std::size_t index, int de
 // predict() and write() read outside their arrays. So the document is checked first against
 // what train() writes: `inputs` ordered variables, a categorical response, full binary trees.
 void check_forest_document(const std::string& text, std::size_t class_count, std::size_t inputs) {
-    const nlohmann::json document = nlohmann::json::parse(text, nullptr, false);
+    // OpenCV keeps the first of two equal keys, nlohmann the last: with a key twice in an
+    // object, the checks below would check another forest than the one OpenCV builds.
+    std::vector<std::set<std::string>> keys_per_object;
+    bool duplicate_key = false;
+    const nlohmann::json::parser_callback_t note_keys =
+        [&](int, nlohmann::json::parse_event_t event, nlohmann::json& parsed) {
+            using Event = nlohmann::json::parse_event_t;
+            if (event == Event::object_start) {
+                keys_per_object.emplace_back();
+            } else if (event == Event::object_end && !keys_per_object.empty()) {
+                keys_per_object.pop_back();
+            } else if (event == Event::key && !keys_per_object.empty() &&
+                       !keys_per_object.back().insert(parsed.get<std::string>()).second) {
+                duplicate_key = true;
+            }
+            return true;
+        };
+    const nlohmann::json document = nlohmann::json::parse(text, note_keys, false);
     if (document.is_discarded() || !document.is_object()) damaged("not a JSON object");
+    if (duplicate_key) damaged("a key appears twice in one object");
     check_numbers_fit_a_float(document, 0);
     const auto n = static_cast<long long>(inputs);
     expect_whole(document, "format", 3);

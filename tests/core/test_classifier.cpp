@@ -267,6 +267,12 @@ TEST(ClassifierTest, RestoreRejectsForestsOpenCvWouldMisread) {
         document["trees"][0]["nodes"][0]["splits"][0]["le"] = 5e101;
         EXPECT_THROW(Classifier::restore({3, 9}, document.dump(), 2), std::invalid_argument);
     }
+    // A key twice in one node: OpenCV would read the first, a JSON library the last.
+    EXPECT_THROW(
+        Classifier::restore(
+            {3, 9},
+            replaced("\"norm_class_idx\": 0", "\"norm_class_idx\": 5, \"norm_class_idx\": 0"), 2),
+        std::invalid_argument);
     // More trees announced than given.
     {
         nlohmann::json document = nlohmann::json::parse(text);
