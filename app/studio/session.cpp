@@ -115,7 +115,10 @@ void Session::poll() {
     std::erase_if(retiring_, [](const auto& job) { return job->finished(); });
     if (!job_) return;
     if (auto preview = job_->take_preview()) {
-        if (!previous_) previous_ = std::move(shown_);
+        if (!previous_) {
+            previous_ = std::move(shown_);
+            previous_step_ = playback_.step();
+        }
         adopt(std::move(preview), false);
     }
     if (!job_->finished()) return;
@@ -124,7 +127,11 @@ void Session::poll() {
         previous_.reset();
     } else {
         if (!job_->was_cancelled()) error = "Learning failed: " + job_->error();
-        if (previous_) adopt(std::move(previous_), true);
+        if (previous_) {
+            // Back where the user was: the same session at the same step.
+            adopt(std::move(previous_), true);
+            playback_.seek(previous_step_);
+        }
     }
     job_.reset();
     ++finished_runs_;

@@ -83,6 +83,7 @@ class Session {
     std::unique_ptr<LearnedSession> shown_;
     // The session before a job's preview replaced it: back on screen if the job fails.
     std::unique_ptr<LearnedSession> previous_;
+    std::size_t previous_step_ = 0;  // the playback's step in `previous_`
     Playback playback_;
     std::optional<PointIndex> selected_;
     std::optional<scenes::Replay> replay_;
