@@ -31,6 +31,7 @@ struct RenderArguments {
     std::string every = "1";
     std::string layout = "studio";
     std::string projection;  // empty: the result against the first input
+    std::string output;      // empty: the first output of the first group
     bool captions = false;
     std::string video;
 };
@@ -117,6 +118,29 @@ views::DataViewSettings parse_projection(const std::string& text, const Dataset&
         "--projection must be result:INPUT or inputs:INPUT_X,INPUT_Y, got '" + text + "'" + inputs);
 }
 
+// The output group holding `name`, and the output's place in it: the sets, models and domains
+// drawn are that group's.
+void select_output(const std::string& name, const Dataset& data, render::RenderJob& job) {
+    if (name.empty()) return;
+    const auto& names = data.output_names;
+    const auto it = std::find(names.begin(), names.end(), name);
+    if (it == names.end()) {
+        throw std::invalid_argument("--output: unknown output '" + name +
+                                    "' (outputs: " + joined(names) + ")");
+    }
+    const auto output = static_cast<std::size_t>(it - names.begin());
+    for (std::size_t g = 0; g < data.groups.size(); ++g) {
+        const auto& outputs = data.groups[g].outputs;
+        const auto place = std::find(outputs.begin(), outputs.end(), output);
+        if (place != outputs.end()) {
+            job.group = g;
+            job.data_view.output = static_cast<std::size_t>(place - outputs.begin());
+            return;
+        }
+    }
+    throw std::invalid_argument("--output: output '" + name + "' is in no output group");
+}
+
 std::unique_ptr<scenes::Scene> make_scene(const RenderArguments& arguments) {
     const scenes::SceneEntry* entry = scenes::find_scene(arguments.scene);
     if (entry == nullptr) {
@@ -171,6 +195,7 @@ int run_render(const RenderArguments& arguments) {
             "give --scene NAME, or --data FILE.csv with --structure FILE.txt");
     }
     job.data_view = parse_projection(arguments.projection, job.data);
+    select_output(arguments.output, job.data, job);
     prepare_output(job.out);
     const render::RenderReport report = render::render_frames(job);
     const double frames = static_cast<double>(std::max<std::size_t>(report.frames, 1));
@@ -206,6 +231,9 @@ Command add_render_command(CLI::App& app) {
     app.add_option("--projection", arguments->projection,
                    "data view: result:INPUT (the result against one input; default: the first) "
                    "or inputs:INPUT_X,INPUT_Y (two inputs, the result as colour)");
+    app.add_option("--output", arguments->output,
+                   "the output to plot, by name (default: the first); its output group's sets, "
+                   "models and domains are drawn");
     app.add_flag("--captions", arguments->captions, "draw the explanation line into each frame");
     app.add_option("--video", arguments->video, "also write this MP4 (needs ffmpeg)");
     return [arguments] { return run_render(*arguments); };

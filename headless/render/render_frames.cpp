@@ -11,6 +11,8 @@
 #include <iostream>
 #include <map>
 #include <sstream>
+#include <stdexcept>
+#include <string>
 
 #include <cocotte/io.hpp>
 #include <cocotte/learner.hpp>
@@ -118,7 +120,11 @@ RenderReport render_frames(const RenderJob& job) {
     ObserverFanout observers({&progress, &recorder});
     const Model model = learn(job.data, options, &observers);
     Timeline timeline(job.data, recorder.take());
-    const std::size_t group = 0;
+    if (job.group >= job.data.groups.size()) {
+        throw std::invalid_argument("render: output group " + std::to_string(job.group) +
+                                    " does not exist");
+    }
+    const std::size_t group = job.group;
 
     views::ViewSettings settings;
     settings.captions = job.captions;

@@ -21,7 +21,8 @@ struct RenderJob {
     int height = 720;
     std::size_t every = 1;
     std::string layout = "studio";
-    views::DataViewSettings data_view;  // the data view's projection
+    views::DataViewSettings data_view;  // the data view's projection and output
+    std::size_t group = 0;              // the output group drawn
     bool captions = false;
     std::filesystem::path video;  // empty: none
     std::string fonts_dir;

@@ -230,8 +230,9 @@ void draw_legend(ImDrawList* draw, const Frame& frame, const TimelineGroupState&
     const float line = detail::font_size(t.label_scale) * 1.35f;
     const float x = m.plot.max.x + 14;
     float y = m.plot.min.y;
-    detail::draw_text(draw, ImVec2(x, y), t.text, t.label_scale,
-                      std::to_string(state.sets.size()) + " sets");
+    detail::draw_text(
+        draw, ImVec2(x, y), t.text, t.label_scale,
+        std::to_string(state.sets.size()) + (state.sets.size() == 1 ? " set" : " sets"));
     y += line * 1.2f;
     const auto entry = [&](ImU32 colour, const std::string& text) {
         draw->AddCircleFilled(ImVec2(x + 6, y + line * 0.4f), 5.5f, colour, 12);
