@@ -2,6 +2,7 @@
 #include "json_io.hpp"
 
 #include <algorithm>
+#include <cstddef>
 
 namespace cocotte::json_io {
 
@@ -40,6 +41,12 @@ std::size_t tuple_count(int degree, std::size_t variables, std::size_t limit) {
         if (count > limit) return limit + 1;
     }
     return count;
+}
+
+// The 1-based line of the byte at `offset` (the last line past the end).
+std::size_t line_at(const std::string& text, std::size_t offset) {
+    const auto end = text.begin() + static_cast<std::ptrdiff_t>(std::min(offset, text.size()));
+    return 1 + static_cast<std::size_t>(std::count(text.begin(), end, '\n'));
 }
 
 }  // namespace
@@ -108,10 +115,8 @@ json parse_document(const std::string& text, const std::string& file_name) {
     try {
         return json::parse(text);
     } catch (const json::parse_error& error) {
-        const std::size_t byte = std::min<std::size_t>(error.byte, text.size());
-        const std::size_t line =
-            1 + static_cast<std::size_t>(std::count(text.begin(), text.begin() + byte, '\n'));
-        throw InputError(file_name, line, "", "not valid JSON (truncated or damaged file?)");
+        throw InputError(file_name, line_at(text, error.byte), "",
+                         "not valid JSON (truncated or damaged file?)");
     } catch (const json::out_of_range& error) {
         // nlohmann reports a number beyond a double ("number overflow parsing '1e400'") without
         // its position: the quoted token, found in the text, gives the line.
@@ -123,10 +128,7 @@ json parse_document(const std::string& text, const std::string& file_name) {
         if (close != std::string::npos) {
             token = message.substr(open + 1, close - open - 1);
             const std::size_t at = token.empty() ? std::string::npos : text.find(token);
-            if (at != std::string::npos) {
-                line = 1 + static_cast<std::size_t>(std::count(
-                               text.begin(), text.begin() + static_cast<long>(at), '\n'));
-            }
+            if (at != std::string::npos) line = line_at(text, at);
         }
         throw InputError(file_name, line, "",
                          "a number beyond the range of a double" +
