@@ -20,13 +20,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::vector<fs::path> frames_in(const fs::path& folder) {
-    std::vector<fs::path> frames;
-    for (const auto& entry : fs::directory_iterator(folder)) frames.push_back(entry.path());
-    std::sort(frames.begin(), frames.end());
-    return frames;
-}
-
 struct Pixels {
     int width = 0, height = 0;
     std::vector<unsigned char> rgb;

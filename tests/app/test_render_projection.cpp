@@ -13,13 +13,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::vector<fs::path> frames_in(const fs::path& folder) {
-    std::vector<fs::path> frames;
-    for (const auto& entry : fs::directory_iterator(folder)) frames.push_back(entry.path());
-    std::sort(frames.begin(), frames.end());
-    return frames;
-}
-
 // Start and classified state only: enough to see the projection, quick to learn.
 const std::string kRender =
     "render --scene pusher-table --points 60 --seed 2 --every 1000000 --size 640x400 ";

@@ -3,11 +3,13 @@
 
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <vector>
 
 namespace cocotte::testing {
 
@@ -16,6 +18,16 @@ struct CliResult {
     std::string out;
     std::string err;
 };
+
+// The files `cocotte render` wrote into `folder`, in frame order.
+inline std::vector<std::filesystem::path> frames_in(const std::filesystem::path& folder) {
+    std::vector<std::filesystem::path> frames;
+    for (const auto& entry : std::filesystem::directory_iterator(folder)) {
+        frames.push_back(entry.path());
+    }
+    std::sort(frames.begin(), frames.end());
+    return frames;
+}
 
 inline std::string read_text(const std::filesystem::path& path) {
     std::ifstream in(path, std::ios::binary);
