@@ -51,6 +51,7 @@ set(COCOTTE_SHARED_DIR "${CMAKE_SOURCE_DIR}/../shared")
 
 add_subdirectory(core)
 add_subdirectory(scenes)
+add_subdirectory(run)
 add_subdirectory(app)
 add_subdirectory(headless)
 add_subdirectory(tests)

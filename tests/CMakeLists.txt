@@ -68,3 +68,12 @@ target_compile_definitions(views_tests PRIVATE
 add_dependencies(views_tests cocotte)
 gtest_discover_tests(views_tests DISCOVERY_TIMEOUT 60)
 add_subdirectory(bench)
+
+# Reference outputs (tests/golden/*.sha256): models, traces and frames must not change unless a
+# commit says why. Exit 77 (the arm data absent) counts as skipped.
+foreach(golden_case arm-default arm-euclidean pusher-table step render-pusher-table)
+  add_test(NAME golden.${golden_case}
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/golden/check_golden.sh $<TARGET_FILE:cocotte>
+            ${COCOTTE_SHARED_DIR} ${CMAKE_SOURCE_DIR}/assets ${golden_case})
+  set_tests_properties(golden.${golden_case} PROPERTIES SKIP_RETURN_CODE 77)
+endforeach()
