@@ -4,13 +4,11 @@
 #include <cocotte/io.hpp>
 #include <cocotte/learner.hpp>
 #include <cocotte/model_file.hpp>
+#include <cocotte/run/learned_run.hpp>
+#include <cocotte/run/options.hpp>
 #include <cocotte/trace.hpp>
 #include <iostream>
-#include <limits>
 #include <memory>
-#include <stdexcept>
-
-#include "arguments.hpp"
 #include "commands.hpp"
 #include "progress.hpp"
 
@@ -20,13 +18,7 @@ namespace {
 struct LearnArguments {
     std::string data;
     std::string structure;
-    std::string points;  // empty: all rows
-    std::string seed = "1";
-    std::string trees = "100";
-    std::string metric = to_string(DistanceOptions{}.metric);
-    bool distance_outputs = DistanceOptions{}.use_outputs;
-    bool reference_fit = false;
-    bool no_artifact_filter = false;
+    run::SharedOptions shared{run::OptionGroups{.learner = true}};
     std::string output;
     std::string trace;
     bool stats = false;
@@ -63,32 +55,19 @@ void print_skills(const Model& model, std::ostream& out) {
 }
 
 int run_learn(const LearnArguments& arguments) {
-    LearnOptions options;
-    options.seed = static_cast<std::uint64_t>(
-        parse_integer("--seed", arguments.seed, 0, std::numeric_limits<std::int64_t>::max()));
-    options.trees = static_cast<int>(parse_integer("--trees", arguments.trees, 1, 100000));
-    const std::optional<std::size_t> rows = parse_row_count(arguments.points);
-    const auto metric = parse_metric(arguments.metric);
-    if (!metric) {
-        throw std::invalid_argument("--metric must be euclidean or manhattan, got '" +
-                                    arguments.metric + "'");
-    }
-    options.distance.metric = *metric;
-    options.distance.use_outputs = arguments.distance_outputs;
-    options.reference_fit = arguments.reference_fit;
-    options.artifact_filter = !arguments.no_artifact_filter;
-
-    const Dataset data = read_dataset(arguments.data, arguments.structure, rows);
-    StderrProgress progress;
-    TraceRecorder recorder(data);
+    const LearnOptions options = run::learn_options(arguments.shared);
+    const run::FileSource source{
+        arguments.data, arguments.structure, run::parse_row_count(arguments.shared.points), {}};
+    StderrProgress progress("cocotte");
     // The trace holds every step's models: recorded only when asked for.
-    std::vector<LearnObserver*> listeners{&progress};
-    if (!arguments.trace.empty()) listeners.push_back(&recorder);
-    ObserverFanout observers(listeners);
-    LearnStats stats;
-    const Model model = learn(data, options, &observers, &stats);
+    const run::LearnedRun learned = run::learn_run(
+        source, options, &progress,
+        arguments.trace.empty() ? run::TraceRecording::skip : run::TraceRecording::record);
+    const Dataset& data = learned.data;
+    const Model& model = *learned.model;
+    const LearnStats& stats = learned.stats;
     save_model(model, arguments.output);
-    if (!arguments.trace.empty()) save_trace(recorder.trace(), arguments.trace);
+    if (learned.trace() != nullptr) save_trace(*learned.trace(), arguments.trace);
     print_skills(model, std::cout);
     if (arguments.stats) {
         std::cout << "stats: points=" << data.size() << " wall_seconds=" << stats.seconds
@@ -101,7 +80,7 @@ int run_learn(const LearnArguments& arguments) {
     }
     std::cout << "model written to " << arguments.output << "\n";
     if (!arguments.trace.empty()) {
-        std::cout << "trace of " << recorder.trace().steps.size() << " steps written to "
+        std::cout << "trace of " << learned.trace()->steps.size() << " steps written to "
                   << arguments.trace << "\n";
     }
     return kExitSuccess;
@@ -114,19 +93,7 @@ Command add_learn_command(CLI::App& app) {
     app.add_option("--data", arguments->data, "CSV of experiments (header row)")->required();
     app.add_option("--structure", arguments->structure, "structure file: inputs, outputs, groups")
         ->required();
-    app.add_option("--points", arguments->points, "use the first N data rows");
-    app.add_option("--seed", arguments->seed, "random seed of the classifier")
-        ->capture_default_str();
-    app.add_option("--trees", arguments->trees, "trees in the random forest")
-        ->capture_default_str();
-    app.add_option("--metric", arguments->metric, "set distance: euclidean or manhattan")
-        ->capture_default_str();
-    app.add_flag("--distance-outputs,!--inputs-only-distance", arguments->distance_outputs,
-                 "count the group's outputs in the set distance (default) or only the inputs");
-    app.add_flag("--reference-fit", arguments->reference_fit,
-                 "solve every LP on all points (slow baseline)");
-    app.add_flag("--no-artifact-filter", arguments->no_artifact_filter,
-                 "try to dissolve every set, not only those already explained elsewhere");
+    run::add_shared_options(app, arguments->shared);
     app.add_option("-o,--output", arguments->output, "model file to write (JSON)")->required();
     app.add_option("--trace", arguments->trace,
                    "also write every step the learner took (JSON, see README)");

@@ -32,7 +32,7 @@ void point_tooltip(const Session& session, PointIndex point) {
         if (i == 0) ImGui::Separator();
     }
     const LearnedSession& shown = *session.shown();
-    if (shown.scene && shown.scene->can_replay()) ImGui::TextDisabled("click to replay it");
+    if (shown.run.scene && shown.run.scene->can_replay()) ImGui::TextDisabled("click to replay it");
     ImGui::EndTooltip();
 }
 

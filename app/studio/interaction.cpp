@@ -50,8 +50,8 @@ void Pointer::update(const MouseState& mouse, Session& session, const views::Fra
 std::vector<std::string> describe_point(const Session& session, PointIndex point) {
     std::vector<std::string> lines;
     const LearnedSession* shown = session.shown();
-    if (shown == nullptr || point >= shown->data.size()) return lines;
-    const Dataset& data = shown->data;
+    if (shown == nullptr || point >= shown->run.data.size()) return lines;
+    const Dataset& data = shown->run.data;
     const auto row = static_cast<Eigen::Index>(point);
     lines.push_back("Experiment " + std::to_string(point));
     for (std::size_t j = 0; j < data.input_count(); ++j) {
@@ -67,7 +67,9 @@ std::vector<std::string> describe_point(const Session& session, PointIndex point
     }
     const std::optional<SetId> set = session.set_of(point);
     std::size_t members = 0;
-    if (set) members = shown->timeline->state().groups[shown->group].sets.at(*set).points.size();
+    if (set)
+        members =
+            shown->run.timeline->state().groups[shown->views.group].sets.at(*set).points.size();
     if (!set || members <= 1) {
         lines.push_back("alone in its own set");
     } else {

@@ -1,7 +1,6 @@
-// The worker: generate, publish a preview, learn with a trace, build the timeline and views.
+// The worker: load the source, publish a preview, learn the run, prepare the views.
 #include "learning_job.hpp"
 
-#include <cocotte/trace.hpp>
 #include <exception>
 
 namespace cocotte::studio {
@@ -18,18 +17,6 @@ class LearningJob::Observer final : public LearnObserver {
   private:
     LearningJob& job_;
 };
-
-void prepare_views(LearnedSession& session, std::size_t group,
-                   const views::DataViewSettings& settings) {
-    session.group = group;
-    const Trace& trace = session.timeline->trace();
-    session.colours = views::compute_set_colours(trace, group);
-    session.complexity = views::compute_complexity_history(*session.timeline, group);
-    session.domains.reset();
-    if (session.model) {
-        session.domains = views::compute_domain_map(session.data, *session.model, group, settings);
-    }
-}
 
 LearningJob::LearningJob(LearnRequest request)
     : thread_([this, request = std::move(request)] { run(request); }) {}
@@ -66,19 +53,13 @@ std::unique_ptr<LearnedSession> LearningJob::take_result() {
 void LearningJob::run(const LearnRequest& request) {
     try {
         set_phase("generating", 0.0);
-        std::shared_ptr<scenes::Scene> scene = request.make_scene();
-        for (const auto& [name, value] : request.parameters) scene->set_parameter(name, value);
-        Dataset data = scene->generate();
-        data.validate();
+        run::SourceData source = run::load_source(request.source);
         if (cancel_.load(std::memory_order_relaxed)) throw LearnCancelled();
 
         auto preview = std::make_unique<LearnedSession>();
         preview->title = request.title;
-        preview->scene = scene;
-        preview->data = data;
-        Trace empty{data.size(), data.input_names, data.output_names, data.groups, {}};
-        preview->timeline = std::make_unique<Timeline>(preview->data, std::move(empty));
-        prepare_views(*preview, 0, request.view_settings);
+        preview->run = run::preview_run(source);
+        preview->views = views::compute_view_caches(preview->run, 0, request.view_settings);
         {
             std::lock_guard lock(mutex_);
             preview_ = std::move(preview);
@@ -86,15 +67,10 @@ void LearningJob::run(const LearnRequest& request) {
 
         auto session = std::make_unique<LearnedSession>();
         session->title = request.title;
-        session->scene = scene;
-        session->data = std::move(data);
         Observer progress(*this);
-        TraceRecorder recorder(session->data);
-        ObserverFanout observers({&progress, &recorder});
-        session->model = learn(session->data, request.options, &observers, &session->stats);
+        session->run = run::learn_run(std::move(source), request.options, &progress);
         set_phase("preparing the views", 1.0);
-        session->timeline = std::make_unique<Timeline>(session->data, recorder.take());
-        prepare_views(*session, 0, request.view_settings);
+        session->views = views::compute_view_caches(session->run, 0, request.view_settings);
         result_ = std::move(session);
     } catch (const LearnCancelled&) {
         was_cancelled_ = true;

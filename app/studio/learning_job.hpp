@@ -1,50 +1,32 @@
-// Generating a dataset and learning it on a worker thread, so the UI thread never blocks.
+// Learning a run on a worker thread, so the UI thread never blocks.
 #pragma once
 
 #include <atomic>
 #include <chrono>
-#include <functional>
-#include <map>
 #include <memory>
 #include <mutex>
 #include <optional>
 #include <string>
 #include <thread>
 
-#include <cocotte/dataset.hpp>
 #include <cocotte/learner.hpp>
-#include <cocotte/model.hpp>
-#include <cocotte/scenes/scene.hpp>
-#include <cocotte/timeline.hpp>
+#include <cocotte/run/learned_run.hpp>
 #include <cocotte/views/views.hpp>
 
 namespace cocotte::studio {
 
-// What the views show: a dataset, its timeline and what is derived from them for one group.
-// A preview (before learning ends) has an empty trace and no model.
+// What the views show: a learned run (or a preview of its points, with an empty trace and no
+// model) and the views' caches for one output group.
 struct LearnedSession {
     std::string title;
-    // The worker's scene, done with once generated: the UI replays experiments with it.
-    std::shared_ptr<const scenes::Scene> scene;
-    Dataset data;
-    std::optional<Model> model;
-    std::unique_ptr<Timeline> timeline;
-    LearnStats stats;
-    std::size_t group = 0;
-    views::SetColours colours;
-    views::ComplexityHistory complexity;
-    std::optional<views::DomainMap> domains;
+    run::LearnedRun run;
+    views::ViewCaches views;
 };
-
-// Recomputes colours, complexity history and domains for `group` and the data view settings.
-void prepare_views(LearnedSession& session, std::size_t group,
-                   const views::DataViewSettings& settings);
 
 struct LearnRequest {
     std::string title;
-    // Makes a private scene for the worker: the UI keeps editing its own.
-    std::function<std::unique_ptr<scenes::Scene>()> make_scene;
-    std::map<std::string, double> parameters;
+    // The worker loads its own copy of the source: the UI keeps editing its scene.
+    run::DataSource source;
     LearnOptions options;
     views::DataViewSettings view_settings;
 };

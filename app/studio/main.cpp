@@ -116,26 +116,30 @@ int run(const studio::StudioOptions& options) {
     // Scripted runs advance by a fixed step, for ImGui too, and see only the script's pointer
     // (or none), so their frames repeat.
     const bool scripted = options.quit_after_frames >= 0 || options.max_frames > 0 || script;
-    constexpr double kScriptedStep = 1.0 / 60.0;
     int frames = 0;
     int frames_after_learning = 0;
     std::size_t runs_seen = 0;
     std::size_t selections_seen = 0;
     double replay_time = 0.0;
     double phase = 0.0;
+    bool model_saved = false;
     while (!window.should_close()) {
         window.set_ui_scale(settings.ui_scale);  // between frames: it rebuilds the font atlas
         // Before the frame starts, so a script knows whether this frame is the first learned one.
         session.poll();
         const bool learned = session.finished_runs() > 0;
+        if (learned && !options.save_model.empty() && !model_saved) {
+            studio::save_learned_model(session, options.save_model);
+            model_saved = true;
+        }
         const int frame = learned ? frames_after_learning + 1 : 0;
         window.begin_frame([&](ImGuiIO& io) {
-            if (scripted) io.DeltaTime = static_cast<float>(kScriptedStep);
+            if (scripted) io.DeltaTime = static_cast<float>(cocotte::views::kFrameSeconds);
             if (script) script->inject(io, frame);
         });
         stats.started();
 
-        const double dt = scripted ? kScriptedStep : ImGui::GetIO().DeltaTime;
+        const double dt = scripted ? cocotte::views::kFrameSeconds : ImGui::GetIO().DeltaTime;
         studio::handle_keys(session, settings);
         session.playback().update(dt);
         replay_time += dt;

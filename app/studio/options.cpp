@@ -29,8 +29,9 @@ ParsedOptions parse_options(int argc, char** argv) {
     scene->excludes(data);
     data->needs(structure);
     structure->needs(data);
-    app.add_option("--points", o.points, "experiments to generate")->check(CLI::Range(1, 1000000));
-    app.add_option("--seed", o.seed, "seed of the scene and of the learner");
+    run::add_shared_options(app, o.shared);
+    app.add_option("--save-model", o.save_model,
+                   "write the model when the first learning run ends (JSON, as cocotte learn)");
     app.add_flag("--play", o.play, "play the timeline as soon as learning ends");
     app.add_option("--screenshot", o.screenshot, "write the window as a PNG, then quit");
     app.add_option("--quit-after-frames", o.quit_after_frames,
@@ -53,7 +54,16 @@ ParsedOptions parse_options(int argc, char** argv) {
         parsed.exit_code = app.exit(error);
         return parsed;
     }
-    if (!o.scene.empty() && scenes::find_scene(o.scene) == nullptr) {
+    std::string invalid;
+    try {
+        run::learn_options(o.shared);  // checked now: the scene options once a scene is open
+    } catch (const std::invalid_argument& error) {
+        invalid = error.what();
+    }
+    if (!invalid.empty()) {
+        std::cerr << "cocotte-studio: " << invalid << "\n";
+        parsed.exit_code = 1;
+    } else if (!o.scene.empty() && scenes::find_scene(o.scene) == nullptr) {
         std::cerr << "cocotte-studio: unknown scene '" << o.scene << "' (known: " << scene_names()
                   << ")\n";
         parsed.exit_code = 1;

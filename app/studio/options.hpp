@@ -4,14 +4,17 @@
 #include <optional>
 #include <string>
 
+#include <cocotte/run/options.hpp>
+
 namespace cocotte::studio {
 
 struct StudioOptions {
     std::string scene;  // empty: the last session's, else the default scene
     std::string data;   // an import instead of a scene (with `structure`)
     std::string structure;
-    std::optional<int> points;
-    std::optional<std::uint64_t> seed;
+    // The options schema's learner and scene options (cocotte/run/options.hpp).
+    run::SharedOptions shared{run::OptionGroups{.learner = true, .scene = true}};
+    std::string save_model;  // written when the first learning run ends
     bool play = false;
     std::string screenshot;      // written after the last frame when set
     int quit_after_frames = -1;  // frames after the first learning ends; -1: run until closed

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cocotte/run/options.hpp>
 #include <cocotte/views/views.hpp>
 #include <cstdio>
 
@@ -55,7 +56,8 @@ void scene_picker(Session& session) {
 }
 
 void parameter_widget(Session& session, const scenes::Parameter& p) {
-    const char* label = p.name.c_str();
+    // The scene's seed is named apart from the forest's, as on the command line.
+    const char* label = p.name == "seed" ? "scene seed" : p.name.c_str();
     if (p.name == "seed") {
         auto seed = static_cast<std::uint64_t>(p.value);
         const std::uint64_t step = 1;
@@ -81,6 +83,37 @@ void parameter_widget(Session& session, const scenes::Parameter& p) {
     if (ImGui::IsItemHovered() && !p.help.empty()) ImGui::SetTooltip("%s", p.help.c_str());
 }
 
+void tooltip(const char* text) {
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", text);
+}
+
+// The options schema's learner options (cocotte/run/options.hpp), used by the next Learn.
+void learner_options(LearnOptions& options) {
+    const std::string metric = to_string(options.distance.metric);
+    if (ImGui::BeginCombo("metric", metric.c_str())) {
+        for (const Metric choice : {Metric::manhattan, Metric::euclidean}) {
+            if (ImGui::Selectable(to_string(choice).c_str(), choice == options.distance.metric)) {
+                options.distance.metric = choice;
+            }
+        }
+        ImGui::EndCombo();
+    }
+    tooltip("set distance (--metric)");
+    ImGui::Checkbox("distance outputs", &options.distance.use_outputs);
+    tooltip("count the group's outputs in the set distance, or only the inputs");
+    if (ImGui::InputInt("trees", &options.trees)) {
+        options.trees = std::clamp(options.trees, 1, run::kMaxTrees);
+    }
+    tooltip("trees in the random forest (--trees)");
+    ImGui::Checkbox("artifact filter", &options.artifact_filter);
+    tooltip("dissolve only sets already explained elsewhere (off: --no-artifact-filter)");
+    ImGui::Checkbox("reference fit", &options.reference_fit);
+    tooltip("solve every LP on all points (slow baseline, --reference-fit)");
+    const std::uint64_t step = 1;
+    ImGui::InputScalar("forest seed", ImGuiDataType_U64, &options.forest_seed, &step);
+    tooltip("seed of the classifier's random forest (--forest-seed)");
+}
+
 void learning(Session& session, StudioSettings& settings) {
     if (!ImGui::CollapsingHeader("Parameters and learning", ImGuiTreeNodeFlags_DefaultOpen)) {
         return;
@@ -89,9 +122,7 @@ void learning(Session& session, StudioSettings& settings) {
     for (const auto& parameter : session.scene().parameters()) {
         parameter_widget(session, parameter);
     }
-    const std::uint64_t step = 1;
-    ImGui::InputScalar("learner seed", ImGuiDataType_U64, &settings.seed, &step);
-    if (ImGui::IsItemHovered()) ImGui::SetTooltip("seed of the classifier's random forest");
+    learner_options(settings.learner);
     ImGui::PopItemWidth();
 
     const LearningJob* job = session.job();
@@ -106,9 +137,9 @@ void learning(Session& session, StudioSettings& settings) {
             session.cancel_learning();
         }
     }
-    if (const LearnedSession* shown = session.shown(); shown && shown->model && !job) {
-        ImGui::TextDisabled("%zu points, %zu steps, learned in %.2f s", shown->data.size(),
-                            shown->timeline->steps(), shown->stats.seconds);
+    if (const LearnedSession* shown = session.shown(); shown && shown->run.model && !job) {
+        ImGui::TextDisabled("%zu points, %zu steps, learned in %.2f s", shown->run.data.size(),
+                            shown->run.timeline->steps(), shown->run.stats.seconds);
     }
 }
 
@@ -169,7 +200,7 @@ void view_panel(Session& session, StudioSettings& settings) {
         view.projection = two ? views::Projection::two_inputs : views::Projection::result_vs_input;
     }
     if (const LearnedSession* shown = session.shown()) {
-        const auto& names = shown->data.input_names;
+        const auto& names = shown->run.data.input_names;
         const auto input_combo = [&](const char* label, std::size_t& index) {
             if (!ImGui::BeginCombo(label, names[index].c_str())) return;
             for (std::size_t i = 0; i < names.size(); ++i) {
@@ -179,8 +210,8 @@ void view_panel(Session& session, StudioSettings& settings) {
         };
         input_combo("x axis", view.input_x);
         if (two) input_combo("y axis", view.input_y);
-        int group = static_cast<int>(shown->group);
-        const int groups = static_cast<int>(shown->data.groups.size());
+        int group = static_cast<int>(shown->views.group);
+        const int groups = static_cast<int>(shown->run.data.groups.size());
         if (groups > 1 && ImGui::SliderInt("output group", &group, 0, groups - 1)) {
             session.set_group(static_cast<std::size_t>(group));
         }

@@ -73,6 +73,11 @@ void Session::set_parameter(const std::string& name, double value) {
     remember_parameters();
 }
 
+void Session::apply_scene_options(const run::SharedOptions& options) {
+    run::apply_scene_options(options, *scene_);
+    remember_parameters();
+}
+
 void Session::remember_parameters() {
     if (settings_.imported) return;  // an import's points/noise are not the scene's
     settings_.parameters.clear();
@@ -82,19 +87,17 @@ void Session::remember_parameters() {
 }
 
 LearnRequest Session::request() const {
+    std::map<std::string, double> parameters;
+    for (const auto& parameter : scene_->parameters()) parameters[parameter.name] = parameter.value;
     LearnRequest request;
     request.title = source_name_;
     if (settings_.imported) {
-        request.make_scene = [csv = settings_.import_csv, structure = settings_.import_structure] {
-            return scenes::open_dataset_scene(csv, structure);
-        };
+        request.source =
+            run::FileSource{settings_.import_csv, settings_.import_structure, {}, parameters};
     } else {
-        request.make_scene = scenes::find_scene(source_name_)->create;
+        request.source = run::SceneSource{source_name_, parameters};
     }
-    for (const auto& parameter : scene_->parameters()) {
-        request.parameters[parameter.name] = parameter.value;
-    }
-    request.options.seed = settings_.seed;
+    request.options = settings_.learner;
     request.view_settings = view_settings();
     return request;
 }
@@ -139,42 +142,33 @@ void Session::poll() {
 
 void Session::adopt(std::unique_ptr<LearnedSession> session, bool learned) {
     shown_ = std::move(session);
-    const std::size_t steps = shown_->timeline->steps();
+    const std::size_t steps = shown_->run.timeline->steps();
     playback_.reset(steps, learned && autoplay_);
     hovered.reset();
     selected_.reset();
     replay_.reset();
     // Open on an experiment so the scene view is never empty.
-    if (shown_->data.size() > 0 && shown_->scene && shown_->scene->can_replay()) select(0);
+    const run::LearnedRun& run = shown_->run;
+    if (run.data.size() > 0 && run.scene && run.scene->can_replay()) select(0);
 }
 
 views::Frame Session::frame(double replay_time, double phase) {
-    views::Frame frame;
-    if (!shown_) return frame;
-    shown_->timeline->seek(playback_.step());
-    frame.data = &shown_->data;
-    frame.timeline = shown_->timeline.get();
-    frame.group = shown_->group;
-    frame.model = shown_->model ? &*shown_->model : nullptr;
-    frame.domains = shown_->domains ? &*shown_->domains : nullptr;
-    frame.complexity = &shown_->complexity;
-    frame.colours = &shown_->colours;
-    frame.hovered = hovered;
-    frame.selected = selected_;
-    frame.replay = replay();
-    // As `cocotte render` says it: a formula or a file has no physics to replay.
-    frame.can_replay = shown_->scene && shown_->scene->can_replay();
-    frame.replay_time = replay_time;
-    frame.phase = phase;
-    frame.title = shown_->title;
-    return frame;
+    if (!shown_) return {};
+    views::FrameMoment moment;
+    moment.step = playback_.step();
+    moment.phase = phase;
+    moment.replay_time = replay_time;
+    moment.hovered = hovered;
+    moment.selected = selected_;
+    moment.replay = replay();
+    return views::make_frame(shown_->run, shown_->views, shown_->title, moment);
 }
 
 views::DataViewSettings Session::view_settings() const {
     views::DataViewSettings view;
     view.projection =
         settings_.two_inputs ? views::Projection::two_inputs : views::Projection::result_vs_input;
-    const std::size_t inputs = shown_ ? shown_->data.input_count() : 0;
+    const std::size_t inputs = shown_ ? shown_->run.data.input_count() : 0;
     const auto clamp = [&](int index) {
         return inputs == 0 ? std::size_t{0} : std::min(static_cast<std::size_t>(index), inputs - 1);
     };
@@ -191,30 +185,31 @@ void Session::set_view_settings(const views::DataViewSettings& view) {
     const views::DataViewSettings after = view_settings();
     const bool changed = before.projection != after.projection || before.input_x != after.input_x ||
                          before.input_y != after.input_y;
-    if (changed && shown_ && shown_->model) {
-        shown_->domains =
-            views::compute_domain_map(shown_->data, *shown_->model, shown_->group, after);
+    if (changed && shown_ && shown_->run.model) {
+        shown_->views.domains = views::compute_domain_map(shown_->run.data, *shown_->run.model,
+                                                          shown_->views.group, after);
     }
 }
 
 void Session::set_group(std::size_t group) {
-    if (!shown_ || group == shown_->group || group >= shown_->data.groups.size()) return;
-    prepare_views(*shown_, group, view_settings());
+    if (!shown_ || group == shown_->views.group || group >= shown_->run.data.groups.size()) return;
+    shown_->views = views::compute_view_caches(shown_->run, group, view_settings());
 }
 
 void Session::select(PointIndex point) {
-    if (!shown_ || point >= shown_->data.size()) return;
+    if (!shown_ || point >= shown_->run.data.size()) return;
     selected_ = point;
     ++selections_;
     replay_.reset();
-    if (!shown_->scene || !shown_->scene->can_replay()) return;
+    const run::LearnedRun& run = shown_->run;
+    if (!run.scene || !run.scene->can_replay()) return;
     // A row of a column-major matrix is strided: copy it value by value.
     std::vector<double> inputs;
-    for (Eigen::Index j = 0; j < shown_->data.inputs.cols(); ++j) {
-        inputs.push_back(shown_->data.inputs(point, j));
+    for (Eigen::Index j = 0; j < run.data.inputs.cols(); ++j) {
+        inputs.push_back(run.data.inputs(point, j));
     }
     try {
-        replay_ = shown_->scene->replay(inputs);
+        replay_ = run.scene->replay(inputs);
     } catch (const std::exception& failure) {
         error = "Cannot replay experiment " + std::to_string(point) + ": " + failure.what();
     }
@@ -222,9 +217,9 @@ void Session::select(PointIndex point) {
 
 std::optional<SetId> Session::set_of(PointIndex point) const {
     if (!shown_) return std::nullopt;
-    const TimelineState& state = shown_->timeline->state();
-    if (shown_->group >= state.groups.size()) return std::nullopt;
-    for (const auto& [id, set] : state.groups[shown_->group].sets) {
+    const TimelineState& state = shown_->run.timeline->state();
+    if (shown_->views.group >= state.groups.size()) return std::nullopt;
+    for (const auto& [id, set] : state.groups[shown_->views.group].sets) {
         if (std::binary_search(set.points.begin(), set.points.end(), point)) return id;
     }
     return std::nullopt;

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include <cocotte/run/options.hpp>
 #include <cocotte/scenes/scene.hpp>
 #include <cocotte/views/views.hpp>
 
@@ -33,6 +34,9 @@ class Session {
     const std::string& source_name() const { return source_name_; }
     bool imported() const { return settings_.imported; }
     void set_parameter(const std::string& name, double value);
+    // The command line's scene options (--points, the scene seed, --noise, --set) on the
+    // current scene or import. Throws std::invalid_argument naming the option.
+    void apply_scene_options(const run::SharedOptions& options);
 
     void learn();  // replaces a running job
     void cancel_learning();

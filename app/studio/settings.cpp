@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cocotte/io.hpp>
+#include <cocotte/run/options.hpp>
 #include <cstdlib>
 #include <nlohmann/json.hpp>
 #include <system_error>
@@ -20,6 +21,29 @@ void read(const nlohmann::json& object, const char* key, T& value) {
     if (found != object.end()) value = found->get<T>();
 }
 
+nlohmann::json learner_to_json(const LearnOptions& o) {
+    return {{"metric", to_string(o.distance.metric)},
+            {"distance_outputs", o.distance.use_outputs},
+            {"trees", o.trees},
+            {"artifact_filter", o.artifact_filter},
+            {"reference_fit", o.reference_fit},
+            {"forest_seed", o.forest_seed}};
+}
+
+// Missing fields keep their defaults; a wrong type or an unknown metric counts as damage.
+void read_learner(const nlohmann::json& object, LearnOptions& o) {
+    std::string metric = to_string(o.distance.metric);
+    read(object, "metric", metric);
+    const auto parsed = parse_metric(metric);
+    if (!parsed) throw std::runtime_error("unknown metric '" + metric + "'");
+    o.distance.metric = *parsed;
+    read(object, "distance_outputs", o.distance.use_outputs);
+    read(object, "trees", o.trees);
+    read(object, "artifact_filter", o.artifact_filter);
+    read(object, "reference_fit", o.reference_fit);
+    read(object, "forest_seed", o.forest_seed);
+}
+
 void clamp_ranges(StudioSettings& s) {
     s.window_width = std::clamp(s.window_width, 320, 16384);
     s.window_height = std::clamp(s.window_height, 240, 16384);
@@ -28,6 +52,7 @@ void clamp_ranges(StudioSettings& s) {
     s.speed = std::clamp(s.speed, 0.25, 500.0);
     s.input_x = std::clamp(s.input_x, 0, 1000);
     s.input_y = std::clamp(s.input_y, 0, 1000);
+    s.learner.trees = std::clamp(s.learner.trees, 1, run::kMaxTrees);
 }
 
 }  // namespace
@@ -60,10 +85,10 @@ std::string settings_to_json(const StudioSettings& s) {
         {"session",
          {{"scene", s.scene},
           {"parameters", parameters},
-          {"seed", s.seed},
           {"imported", s.imported},
           {"import_csv", s.import_csv},
           {"import_structure", s.import_structure}}},
+        {"learner", learner_to_json(s.learner)},
         {"data_view",
          {{"two_inputs", s.two_inputs}, {"input_x", s.input_x}, {"input_y", s.input_y}}},
     };
@@ -96,10 +121,12 @@ StudioSettings settings_from_json(const std::string& text) {
     const nlohmann::json& session = section("session");
     read(session, "scene", s.scene);
     read(session, "parameters", s.parameters);
-    read(session, "seed", s.seed);
+    // Before the learner section existed, session.seed was the forest's seed.
+    read(session, "seed", s.learner.forest_seed);
     read(session, "imported", s.imported);
     read(session, "import_csv", s.import_csv);
     read(session, "import_structure", s.import_structure);
+    read_learner(section("learner"), s.learner);
     const nlohmann::json& data_view = section("data_view");
     read(data_view, "two_inputs", s.two_inputs);
     read(data_view, "input_x", s.input_x);

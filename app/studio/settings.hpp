@@ -6,6 +6,8 @@
 #include <map>
 #include <string>
 
+#include <cocotte/learn_options.hpp>
+
 namespace cocotte::studio {
 
 struct StudioSettings {
@@ -19,8 +21,8 @@ struct StudioSettings {
 
     // The last session: a registered scene, or an imported dataset when `imported`.
     std::string scene = "pusher-table";
-    std::map<std::string, double> parameters;  // that scene's, by name
-    std::uint64_t seed = 1;                    // the learner's (the classifier's forest)
+    std::map<std::string, double> parameters;  // that scene's, by name (its seed among them)
+    LearnOptions learner;                      // the forest seed among them
     bool imported = false;
     std::string import_csv = "../shared/datasets/arm-2016/training.csv";
     std::string import_structure = "../shared/datasets/arm-2016/structure.txt";

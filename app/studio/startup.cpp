@@ -1,8 +1,10 @@
 // Start-up and shut-down decisions of the studio, kept out of the main loop.
 #include "startup.hpp"
 
+#include <cocotte/model_file.hpp>
 #include <exception>
 #include <iostream>
+#include <stdexcept>
 
 namespace cocotte::studio {
 
@@ -25,7 +27,7 @@ void apply_options(const StudioOptions& options, StudioSettings& settings) {
         settings.import_csv = options.data;
         settings.import_structure = options.structure;
     }
-    if (options.seed) settings.seed = *options.seed;
+    settings.learner = run::learn_options(options.shared, settings.learner);
 }
 
 void open_first_session(Session& session, StudioSettings& settings, const StudioOptions& options) {
@@ -38,10 +40,19 @@ void open_first_session(Session& session, StudioSettings& settings, const Studio
         settings.parameters.clear();
         session.open_scene(kDefaultScene);
     }
-    if (options.points) session.set_parameter("points", *options.points);
-    if (options.seed) session.set_parameter("seed", static_cast<double>(*options.seed));
+    session.apply_scene_options(options.shared);
     session.set_autoplay(options.play);
     session.learn();
+}
+
+void save_learned_model(const Session& session, const std::string& path) {
+    const LearnedSession* shown = session.shown();
+    if (shown == nullptr || !shown->run.model) {
+        throw std::runtime_error("--save-model: the first learning run has no model (" +
+                                 session.error + ")");
+    }
+    save_model(*shown->run.model, path);
+    std::cout << "model written to " << path << "\n";
 }
 
 void save_settings_if_allowed(const std::filesystem::path& path, const StudioSettings& settings,

@@ -9,12 +9,17 @@
 
 namespace cocotte::studio {
 
-// Command-line window size, layout and scene override the remembered ones.
+// Command-line window size, layout, scene and learner options override the remembered ones.
 void apply_options(const StudioOptions& options, StudioSettings& settings);
 
-// Opens the remembered (or asked-for) scene or import, applies --points and --seed, and
-// starts learning. A remembered import that no longer loads falls back to the default scene.
+// Opens the remembered (or asked-for) scene or import, applies the scene options (--points,
+// the scene seed, --noise, --set; throws std::invalid_argument for a bad one), and starts
+// learning. A remembered import that no longer loads falls back to the default scene.
 void open_first_session(Session& session, StudioSettings& settings, const StudioOptions& options);
+
+// --save-model: writes the shown run's model (call once the first learning run has ended).
+// Throws when that run failed or the file cannot be written.
+void save_learned_model(const Session& session, const std::string& path);
 
 // Saves on exit, except for scripted runs (a test must not rewrite a person's settings) and a
 // damaged file that could not be moved aside. A failed write is reported on stderr.

@@ -13,10 +13,11 @@ add_library(cocotte_views
   src/timeline_view.cpp
   src/explanation.cpp
   src/layout.cpp
+  src/run_frame.cpp
 )
 target_include_directories(cocotte_views PUBLIC include)
 # Only the scene headers (Replay, BodyPose): cocotte_scenes is an OBJECT library whose objects
 # (and registrations) belong to the executables that link it directly.
 target_include_directories(cocotte_views PUBLIC
   $<TARGET_PROPERTY:cocotte_scenes,INTERFACE_INCLUDE_DIRECTORIES>)
-target_link_libraries(cocotte_views PUBLIC cocotte_core PkgConfig::IMGUI)
+target_link_libraries(cocotte_views PUBLIC cocotte_run cocotte_core PkgConfig::IMGUI)

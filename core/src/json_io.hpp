@@ -5,7 +5,9 @@
 #include <cmath>
 #include <cocotte/complexity.hpp>
 #include <cocotte/io.hpp>
+#include <cocotte/learn_options.hpp>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -98,5 +100,10 @@ json form_to_json(const DimensionModel& model, const std::string& output,
                   const std::vector<std::string>& input_names);
 DimensionModel read_form(const Reader& reader, const json& object, const std::string& path,
                          const std::vector<std::string>& input_names, std::size_t point_count);
+
+// The "learned_with" member of model and trace files (defined in model_file.cpp). A file
+// without it reads as empty; a malformed one is refused.
+json learn_record_to_json(const LearnRecord& record);
+std::optional<LearnRecord> read_learn_record(const Reader& reader, const json& document);
 
 }  // namespace cocotte::json_io

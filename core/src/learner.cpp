@@ -16,7 +16,7 @@ std::string describe_options(const LearnOptions& options) {
     std::ostringstream text;
     text << "metric=" << to_string(options.distance.metric)
          << " outputs_in_distance=" << (options.distance.use_outputs ? "yes" : "no")
-         << " seed=" << options.seed << " trees=" << options.trees
+         << " seed=" << options.forest_seed << " trees=" << options.trees
          << " fit=" << (options.reference_fit ? "reference" : "active-set")
          << " artifact_filter=" << (options.artifact_filter ? "yes" : "no");
     return text.str();
@@ -59,7 +59,7 @@ Run run_pipeline(const Dataset& data, const LearnOptions& options, LearnObserver
             }
             ForestOptions forest;
             forest.trees = options.trees;
-            forest.seed = options.seed;
+            forest.seed = options.forest_seed;
             result.classifier = Classifier::train(data.inputs, labels, forest);
             if (observer) {
                 observer->classifier_trained(

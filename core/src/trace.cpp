@@ -226,13 +226,14 @@ std::string trace_to_json(const Trace& trace) {
     }
     json steps = json::array();
     for (const TraceStep& step : trace.steps) steps.push_back(step_to_json(step, trace));
-    const json document{{"format", kTraceFormat},
-                        {"version", kTraceVersion},
-                        {"points", trace.points},
-                        {"inputs", trace.input_names},
-                        {"outputs", trace.output_names},
-                        {"groups", groups},
-                        {"steps", steps}};
+    json document{{"format", kTraceFormat},
+                  {"version", kTraceVersion},
+                  {"points", trace.points},
+                  {"inputs", trace.input_names},
+                  {"outputs", trace.output_names},
+                  {"groups", groups},
+                  {"steps", steps}};
+    if (trace.learned_with) document["learned_with"] = learn_record_to_json(*trace.learned_with);
     return document.dump(1) + "\n";
 }
 
@@ -264,6 +265,7 @@ Trace trace_from_json(const std::string& text, const std::string& file_name) {
         trace.steps.push_back(
             read_step(reader, steps[i], "steps[" + std::to_string(i) + "]", trace));
     }
+    trace.learned_with = read_learn_record(reader, document);
     return trace;
 }
 

@@ -1,5 +1,8 @@
 // `cocotte render`: the studio's frames as PNG files, drawn offscreen (no display needed).
 #include <cocotte/io.hpp>
+#include <cocotte/model_file.hpp>
+#include <cocotte/run/learned_run.hpp>
+#include <cocotte/run/options.hpp>
 #include <cocotte/scenes/scene.hpp>
 #include <cocotte/views/views.hpp>
 
@@ -15,6 +18,7 @@
 
 #include "../arguments.hpp"
 #include "../commands.hpp"
+#include "../progress.hpp"
 #include "render_frames.hpp"
 
 namespace cocotte::cli {
@@ -22,8 +26,7 @@ namespace {
 
 struct RenderArguments {
     std::string scene;
-    std::string points;
-    std::string seed = "1";
+    run::SharedOptions shared{run::OptionGroups{.learner = true, .scene = true}};
     std::string data;
     std::string structure;
     std::string out;
@@ -34,6 +37,7 @@ struct RenderArguments {
     std::string output;      // empty: the first output of the first group
     bool captions = false;
     std::string video;
+    std::string save_model;  // empty: the model is not written
 };
 
 void parse_size(const std::string& text, int& width, int& height) {
@@ -141,27 +145,22 @@ void select_output(const std::string& name, const Dataset& data, render::RenderJ
     throw std::invalid_argument("--output: output '" + name + "' is in no output group");
 }
 
-std::unique_ptr<scenes::Scene> make_scene(const RenderArguments& arguments) {
-    const scenes::SceneEntry* entry = scenes::find_scene(arguments.scene);
-    if (entry == nullptr) {
-        std::string known;
-        for (const auto& e : scenes::scene_registry())
-            known += (known.empty() ? "" : ", ") + e.name;
-        throw std::invalid_argument("--scene: unknown scene '" + arguments.scene +
-                                    "' (known scenes: " + known + ")");
+// The scene, or the files: scene options apply to a scene only.
+run::DataSource data_source(const RenderArguments& arguments) {
+    const run::SharedOptions& shared = arguments.shared;
+    if (!arguments.scene.empty()) {
+        const scenes::SceneEntry& entry = run::scene_entry(arguments.scene);
+        return run::SceneSource{entry.name, run::scene_parameters(shared, entry)};
     }
-    std::unique_ptr<scenes::Scene> scene = entry->create();
-    const auto set = [&](const char* option, const char* name, const std::string& text) {
-        const auto value = parse_integer(option, text, 0, std::numeric_limits<std::int32_t>::max());
-        try {
-            scene->set_parameter(name, static_cast<double>(value));
-        } catch (const std::invalid_argument& error) {
-            throw std::invalid_argument(std::string(option) + ": " + error.what());
-        }
-    };
-    if (!arguments.points.empty()) set("--points", "points", arguments.points);
-    set("--seed", "seed", arguments.seed);
-    return scene;
+    if (arguments.data.empty() || arguments.structure.empty()) {
+        throw std::invalid_argument(
+            "give --scene NAME, or --data FILE.csv with --structure FILE.txt");
+    }
+    if (!shared.scene_seed.empty() || !shared.noise.empty() || !shared.settings.empty()) {
+        throw std::invalid_argument("--scene-seed, --noise and --set apply to --scene only");
+    }
+    return run::FileSource{
+        arguments.data, arguments.structure, run::parse_row_count(shared.points), {}};
 }
 
 int run_render(const RenderArguments& arguments) {
@@ -169,8 +168,7 @@ int run_render(const RenderArguments& arguments) {
     parse_size(arguments.size, job.width, job.height);
     job.every =
         static_cast<std::size_t>(parse_integer("--every", arguments.every, 1, 1'000'000'000));
-    job.seed = static_cast<std::uint64_t>(
-        parse_integer("--seed", arguments.seed, 0, std::numeric_limits<std::int64_t>::max()));
+    const LearnOptions options = run::learn_options(arguments.shared);
     if (!views::is_layout(arguments.layout)) {
         throw std::invalid_argument("--layout must be studio, data or presentation, got '" +
                                     arguments.layout + "'");
@@ -180,24 +178,18 @@ int run_render(const RenderArguments& arguments) {
     job.video = arguments.video;
     job.out = arguments.out;
     job.fonts_dir = COCOTTE_FONTS_DIR;
-    std::unique_ptr<scenes::Scene> scene;
-    if (!arguments.scene.empty()) {
-        scene = make_scene(arguments);
-        job.data = scene->generate();
-        job.title = arguments.scene;
-        job.scene = scene.get();
-    } else if (!arguments.data.empty() && !arguments.structure.empty()) {
-        job.data =
-            read_dataset(arguments.data, arguments.structure, parse_row_count(arguments.points));
-        job.title = std::filesystem::path(arguments.data).filename().string();
-    } else {
-        throw std::invalid_argument(
-            "give --scene NAME, or --data FILE.csv with --structure FILE.txt");
-    }
-    job.data_view = parse_projection(arguments.projection, job.data);
-    select_output(arguments.output, job.data, job);
+    run::SourceData source = run::load_source(data_source(arguments));
+    job.title = arguments.scene.empty() ? std::filesystem::path(arguments.data).filename().string()
+                                        : arguments.scene;
+    const Dataset& data = source.data;
+    job.data_view = parse_projection(arguments.projection, data);
+    select_output(arguments.output, data, job);
     prepare_output(job.out);
-    const render::RenderReport report = render::render_frames(job);
+    std::cerr << "cocotte render: learning " << data.size() << " points\n";
+    StderrProgress progress("cocotte render");
+    run::LearnedRun learned = run::learn_run(std::move(source), options, &progress);
+    if (!arguments.save_model.empty()) save_model(*learned.model, arguments.save_model);
+    const render::RenderReport report = render::render_frames(job, learned);
     const double frames = static_cast<double>(std::max<std::size_t>(report.frames, 1));
     std::cerr << "cocotte render: " << report.frames << " frames at " << job.width << "x"
               << job.height << ": drawing " << report.draw_seconds * 1000 / frames << " ms, PNG "
@@ -205,6 +197,8 @@ int run_render(const RenderArguments& arguments) {
               << report.cpu_seconds * 1000 / frames << " ms per frame; "
               << frames / std::max(report.wall_seconds, 1e-9) << " frames/s\n";
     std::cout << "wrote " << report.frames << " frames to " << job.out.string() << "\n";
+    if (!arguments.save_model.empty())
+        std::cout << "model written to " << arguments.save_model << "\n";
     if (report.video_written) std::cout << "wrote the video " << job.video << "\n";
     return kExitSuccess;
 }
@@ -215,9 +209,7 @@ Command add_render_command(CLI::App& app) {
     auto arguments = std::make_shared<RenderArguments>();
     auto* scene =
         app.add_option("--scene", arguments->scene, "scene to generate (see `cocotte scenes`)");
-    app.add_option("--points", arguments->points, "experiments to generate, or data rows to read");
-    app.add_option("--seed", arguments->seed, "seed of the scene and of the classifier")
-        ->capture_default_str();
+    run::add_shared_options(app, arguments->shared);
     auto* data =
         app.add_option("--data", arguments->data, "CSV of experiments (instead of --scene)");
     app.add_option("--structure", arguments->structure, "structure file of --data");
@@ -236,6 +228,7 @@ Command add_render_command(CLI::App& app) {
                    "models and domains are drawn");
     app.add_flag("--captions", arguments->captions, "draw the explanation line into each frame");
     app.add_option("--video", arguments->video, "also write this MP4 (needs ffmpeg)");
+    app.add_option("--save-model", arguments->save_model, "also write the learned model (JSON)");
     return [arguments] { return run_render(*arguments); };
 }
 

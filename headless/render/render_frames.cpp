@@ -95,44 +95,15 @@ bool write_video(const RenderJob& job) {
     return true;
 }
 
-// Learning progress on stderr, a line a second at most, so a long run shows it is alive.
-class LearnProgress final : public LearnObserver {
-  public:
-    void progress(std::string_view phase, double fraction) override {
-        if (seconds_since(last_) < 1.0) return;
-        last_ = Clock::now();
-        std::cerr << "cocotte render: " << phase << " " << static_cast<int>(fraction * 100)
-                  << "%\n";
-    }
-
-  private:
-    Clock::time_point last_ = Clock::now();
-};
-
 }  // namespace
 
-RenderReport render_frames(const RenderJob& job) {
-    std::cerr << "cocotte render: learning " << job.data.size() << " points\n";
-    LearnOptions options;
-    options.seed = job.seed;
-    TraceRecorder recorder(job.data);
-    LearnProgress progress;
-    ObserverFanout observers({&progress, &recorder});
-    const Model model = learn(job.data, options, &observers);
-    Timeline timeline(job.data, recorder.take());
-    if (job.group >= job.data.groups.size()) {
-        throw std::invalid_argument("render: output group " + std::to_string(job.group) +
-                                    " does not exist");
-    }
+RenderReport render_frames(const RenderJob& job, run::LearnedRun& run) {
     const std::size_t group = job.group;
-
     views::ViewSettings settings;
     settings.captions = job.captions;
     settings.data = job.data_view;
-    const views::SetColours colours = views::compute_set_colours(timeline.trace(), group);
-    const views::ComplexityHistory complexity = views::compute_complexity_history(timeline, group);
-    const views::DomainMap domains =
-        views::compute_domain_map(job.data, model, group, settings.data);
+    const views::ViewCaches caches = views::compute_view_caches(run, group, settings.data);
+    const Timeline& timeline = *run.timeline;
     std::map<PointIndex, scenes::Replay> replays;
 
     FrameRenderer renderer(job.width, job.height, job.fonts_dir);
@@ -149,32 +120,25 @@ RenderReport render_frames(const RenderJob& job) {
     const double cpu_start = cpu_seconds();
     Clock::time_point last_note = loop_start;
     for (std::size_t i = 0; i < steps.size(); ++i) {
-        timeline.seek(steps[i]);
-        views::Frame frame;
-        frame.data = &job.data;
-        frame.timeline = &timeline;
-        frame.group = group;
-        frame.model = &model;
-        frame.domains = &domains;
-        frame.complexity = &complexity;
-        frame.colours = &colours;
-        frame.title = job.title;
-        // Frames are 1/30 s apart in time, whatever the wall clock did.
-        frame.phase = static_cast<double>(i) / 30.0;
-        frame.can_replay = job.scene != nullptr && job.scene->can_replay();
-        if (frame.can_replay) {
+        views::FrameMoment moment;
+        moment.step = steps[i];
+        moment.phase = views::clock_seconds(i * kTicksPerRenderedFrame);
+        moment.replay_time = moment.phase;
+        if (run.scene && run.scene->can_replay()) {
+            // The subject is the step's own: read from the state at this step.
+            run.timeline->seek(steps[i]);
             const PointIndex p = subject_point(timeline, group);
-            frame.selected = p;
+            moment.selected = p;
             auto it = replays.find(p);
             if (it == replays.end()) {
-                std::vector<double> inputs(job.data.input_count());
+                std::vector<double> inputs(run.data.input_count());
                 for (std::size_t k = 0; k < inputs.size(); ++k)
-                    inputs[k] = job.data.inputs(p, static_cast<Eigen::Index>(k));
-                it = replays.emplace(p, job.scene->replay(inputs)).first;
+                    inputs[k] = run.data.inputs(p, static_cast<Eigen::Index>(k));
+                it = replays.emplace(p, run.scene->replay(inputs)).first;
             }
-            frame.replay = &it->second;
-            frame.replay_time = frame.phase;
+            moment.replay = &it->second;
         }
+        const views::Frame frame = views::make_frame(run, caches, job.title, moment);
         const Clock::time_point drawing = Clock::now();
         Image& image = images[i % 2];
         renderer.render(

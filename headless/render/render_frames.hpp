@@ -5,17 +5,13 @@
 #include <memory>
 #include <string>
 
-#include <cocotte/dataset.hpp>
-#include <cocotte/scenes/scene.hpp>
+#include <cocotte/run/learned_run.hpp>
 #include <cocotte/views/views.hpp>
 
 namespace cocotte::render {
 
 struct RenderJob {
-    Dataset data;
-    const scenes::Scene* scene = nullptr;  // for replays; may be null
     std::string title;
-    std::uint64_t seed = 1;
     std::filesystem::path out;
     int width = 1280;
     int height = 720;
@@ -37,8 +33,12 @@ struct RenderReport {
     bool video_written = false;
 };
 
-// Learns job.data, then writes out/frame_000000.png ... Progress goes to stderr. Throws
-// std::runtime_error (or InputError) when a frame cannot be made or written.
-RenderReport render_frames(const RenderJob& job);
+// Animation time between two rendered frames: two ticks of the frame clock (1/30 s), as the
+// frames have always been drawn.
+inline constexpr std::size_t kTicksPerRenderedFrame = 2;
+
+// Draws `run` (learned with its trace) as out/frame_000000.png ... Progress goes to stderr.
+// Throws std::runtime_error (or InputError) when a frame cannot be made or written.
+RenderReport render_frames(const RenderJob& job, run::LearnedRun& run);
 
 }  // namespace cocotte::render

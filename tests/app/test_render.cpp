@@ -49,7 +49,7 @@ struct StepRun {
         data = scene->generate();
         TraceRecorder recorder(data);
         LearnOptions options;
-        options.seed = 1;
+        options.forest_seed = 1;
         learn(data, options, &recorder);
         timeline = std::make_unique<Timeline>(data, recorder.take());
     }

@@ -35,7 +35,7 @@ class LearnedStudio : public ::testing::Test {
         }
         ASSERT_GT(session_.finished_runs(), runs) << "learning did not finish";
         ASSERT_NE(session_.shown(), nullptr);
-        ASSERT_TRUE(session_.shown()->model.has_value()) << session_.error;
+        ASSERT_TRUE(session_.shown()->run.model.has_value()) << session_.error;
     }
     void press(void (*set)(KeyPresses&)) {
         KeyPresses keys;
@@ -75,7 +75,7 @@ class PointerTest : public LearnedStudio {
     // A point with no other point within 20 pixels, so the hit test cannot pick a neighbour.
     PointIndex lonely_point(PointIndex after = 0) {
         const views::Frame frame = session_.frame(0.0, 0.0);
-        const auto& data = session_.shown()->data;
+        const auto& data = session_.shown()->run.data;
         const auto at = [&](std::size_t p) {
             return views::point_position(frame, session_.view_settings(), *layout().data,
                                          static_cast<PointIndex>(p));
@@ -179,7 +179,7 @@ TEST_F(PointerTest, HoverReadsAPointAndClickReplaysIt) {
     ASSERT_NE(session_.replay(), nullptr);
     EXPECT_FALSE(session_.replay()->frames.empty());
     // The replay is that experiment's: its result is the point's output, up to the noise.
-    EXPECT_NEAR(session_.replay()->result, session_.shown()->data.outputs(p, 0), 0.05);
+    EXPECT_NEAR(session_.replay()->result, session_.shown()->run.data.outputs(p, 0), 0.05);
     const views::Frame frame = session_.frame(0.0, 0.0);
     EXPECT_EQ(frame.selected, p);
     EXPECT_EQ(frame.replay, session_.replay());
@@ -189,7 +189,7 @@ TEST_F(PointerTest, HoverReadsAPointAndClickReplaysIt) {
 TEST_F(PointerTest, TheTooltipNamesTheValuesAndTheSet) {
     learn("pusher-table-1d", 30);
     const PointIndex p = lonely_point(1);
-    const Dataset& data = session_.shown()->data;
+    const Dataset& data = session_.shown()->run.data;
     std::vector<std::string> lines = describe_point(session_, p);
     ASSERT_GE(lines.size(), 4u);
     EXPECT_EQ(lines.front(), "Experiment " + std::to_string(p));
@@ -204,7 +204,7 @@ TEST_F(PointerTest, TheTooltipNamesTheValuesAndTheSet) {
     const std::optional<SetId> set = session_.set_of(p);
     ASSERT_TRUE(set.has_value());
     const std::size_t members =
-        session_.shown()->timeline->state().groups[0].sets.at(*set).points.size();
+        session_.shown()->run.timeline->state().groups[0].sets.at(*set).points.size();
     ASSERT_GT(members, 1u);
     EXPECT_EQ(lines.back(),
               "in set " + std::to_string(*set) + " with " + std::to_string(members) + " points");

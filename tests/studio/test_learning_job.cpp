@@ -13,8 +13,7 @@ namespace {
 LearnRequest step_request(int points) {
     LearnRequest request;
     request.title = "step";
-    request.make_scene = scenes::find_scene("step")->create;
-    request.parameters = {{"points", points}};
+    request.source = run::SceneSource{"step", {{"points", points}}};
     return request;
 }
 
@@ -33,23 +32,22 @@ TEST(LearningJob, LearnsOnItsThreadAndHandsOverTheSession) {
     EXPECT_TRUE(job.error().empty()) << job.error();
     std::unique_ptr<LearnedSession> preview = job.take_preview();
     ASSERT_NE(preview, nullptr);
-    EXPECT_EQ(preview->timeline->steps(), 0u);
-    EXPECT_FALSE(preview->model.has_value());
+    EXPECT_EQ(preview->run.timeline->steps(), 0u);
+    EXPECT_FALSE(preview->run.model.has_value());
     std::unique_ptr<LearnedSession> result = job.take_result();
     ASSERT_NE(result, nullptr);
-    EXPECT_EQ(result->data.size(), 60u);
-    EXPECT_GT(result->timeline->steps(), 0u);
-    ASSERT_TRUE(result->model.has_value());
-    EXPECT_EQ(result->complexity.totals.size(), result->timeline->steps() + 1);
-    EXPECT_TRUE(result->domains.has_value());
+    EXPECT_EQ(result->run.data.size(), 60u);
+    EXPECT_GT(result->run.timeline->steps(), 0u);
+    ASSERT_TRUE(result->run.model.has_value());
+    EXPECT_EQ(result->views.complexity.totals.size(), result->run.timeline->steps() + 1);
+    EXPECT_TRUE(result->views.domains.has_value());
     EXPECT_EQ(job.take_result(), nullptr);  // taken once
 }
 
 TEST(LearningJob, AGenerationErrorIsAMessage) {
     LearnRequest request = step_request(60);
-    request.make_scene = []() -> std::unique_ptr<scenes::Scene> {
-        throw std::invalid_argument("no such file: missing.csv");
-    };
+    request.source = run::FileSource{
+        "missing.csv", std::string(COCOTTE_ASSETS_DIR) + "/examples/step/structure.txt", {}, {}};
     LearningJob job(std::move(request));
     wait_for(job);
     EXPECT_EQ(job.take_result(), nullptr);

@@ -42,8 +42,8 @@ class SessionErrors : public ::testing::Test {
         finish_job(session_);
         ASSERT_TRUE(session_.error.empty()) << session_.error;
         ASSERT_NE(session_.shown(), nullptr);
-        ASSERT_TRUE(session_.shown()->model.has_value());
-        steps_ = session_.shown()->timeline->steps();
+        ASSERT_TRUE(session_.shown()->run.model.has_value());
+        steps_ = session_.shown()->run.timeline->steps();
         ASSERT_GT(steps_, 0u);
         session_.playback().seek(steps_ / 2);
     }
@@ -52,9 +52,9 @@ class SessionErrors : public ::testing::Test {
     // The learned step session, unchanged.
     void expect_learned_session_kept() const {
         ASSERT_NE(session_.shown(), nullptr);
-        EXPECT_TRUE(session_.shown()->model.has_value());
-        EXPECT_EQ(session_.shown()->data.size(), 40u);
-        EXPECT_EQ(session_.shown()->timeline->steps(), steps_);
+        EXPECT_TRUE(session_.shown()->run.model.has_value());
+        EXPECT_EQ(session_.shown()->run.data.size(), 40u);
+        EXPECT_EQ(session_.shown()->run.timeline->steps(), steps_);
         EXPECT_EQ(session_.playback().step(), steps_ / 2);
     }
 

@@ -45,7 +45,12 @@ TEST_F(SettingsFile, SavedSettingsLoadBackEqual) {
     s.speed = 20.0;
     s.scene = "step";
     s.parameters = {{"points", 120.0}, {"noise", 0.02}};
-    s.seed = 7;
+    s.learner.forest_seed = 7;
+    s.learner.distance.metric = Metric::euclidean;
+    s.learner.distance.use_outputs = false;
+    s.learner.trees = 12;
+    s.learner.artifact_filter = false;
+    s.learner.reference_fit = true;
     s.two_inputs = true;
     save_settings(file(), s);  // creates the folder
     const LoadedSettings loaded = load_settings(file());
@@ -58,8 +63,31 @@ TEST_F(SettingsFile, SavedSettingsLoadBackEqual) {
     EXPECT_DOUBLE_EQ(loaded.settings.speed, 20.0);
     EXPECT_EQ(loaded.settings.scene, "step");
     EXPECT_EQ(loaded.settings.parameters, s.parameters);
-    EXPECT_EQ(loaded.settings.seed, 7u);
+    const LearnOptions& learner = loaded.settings.learner;
+    EXPECT_EQ(learner.forest_seed, 7u);
+    EXPECT_EQ(learner.distance.metric, Metric::euclidean);
+    EXPECT_FALSE(learner.distance.use_outputs);
+    EXPECT_EQ(learner.trees, 12);
+    EXPECT_FALSE(learner.artifact_filter);
+    EXPECT_TRUE(learner.reference_fit);
     EXPECT_TRUE(loaded.settings.two_inputs);
+}
+
+// A file written before the learner section: its session seed was the forest's.
+TEST_F(SettingsFile, AnOldFileKeepsItsSeedAsTheForestSeed) {
+    write(R"({"format": "cocotte-studio-settings", "version": 1,
+              "session": {"scene": "step", "seed": 9}})");
+    const LoadedSettings loaded = load_settings(file());
+    EXPECT_TRUE(loaded.notice.empty()) << loaded.notice;
+    EXPECT_EQ(loaded.settings.learner.forest_seed, 9u);
+    EXPECT_EQ(loaded.settings.learner.trees, LearnOptions{}.trees);
+    EXPECT_EQ(loaded.settings.learner.distance.metric, LearnOptions{}.distance.metric);
+}
+
+TEST_F(SettingsFile, AnUnknownMetricIsDamage) {
+    write(R"({"format": "cocotte-studio-settings", "learner": {"metric": "chebyshev"}})");
+    const LoadedSettings loaded = load_settings(file());
+    EXPECT_NE(loaded.notice.find("chebyshev"), std::string::npos) << loaded.notice;
 }
 
 TEST_F(SettingsFile, MissingFileGivesDefaultsSilently) {

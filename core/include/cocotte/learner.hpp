@@ -6,6 +6,7 @@
 
 #include <cocotte/dataset.hpp>
 #include <cocotte/fit.hpp>
+#include <cocotte/learn_options.hpp>
 #include <cocotte/linkage.hpp>
 #include <cocotte/model.hpp>
 #include <cocotte/observer.hpp>
@@ -14,15 +15,6 @@
 #include <vector>
 
 namespace cocotte {
-
-struct LearnOptions {
-    DistanceOptions distance;
-    std::uint64_t seed = 1;
-    int trees = 100;
-    bool reference_fit = false;          // every LP on all points, from scratch (the baseline)
-    bool artifact_filter = true;         // the authors' cheap pre-check before trying to dissolve
-    std::shared_ptr<LpBackend> backend;  // GLPK when empty
-};
 
 struct LearnStats {
     double seconds = 0.0;

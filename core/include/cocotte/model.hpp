@@ -1,12 +1,14 @@
 // A learned model: per output group, the skills (sets with explicit forms) and the classifier.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
 #include <Eigen/Core>
 #include <cocotte/classifier.hpp>
 #include <cocotte/complexity.hpp>
+#include <cocotte/learn_options.hpp>
 #include <cocotte/linkage.hpp>
 
 namespace cocotte {
@@ -36,7 +38,8 @@ struct Model {
     std::vector<std::string> output_names;
     std::vector<GroupModel> groups;
     std::size_t training_points = 0;
-    std::string options;  // how it was learned, for the record
+    std::string options;                      // how it was learned, for the record
+    std::optional<LearnRecord> learned_with;  // the options and source, when they were recorded
 
     Prediction predict(const Eigen::MatrixXd& inputs) const;
 };

@@ -2,10 +2,12 @@
 #pragma once
 
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include <cocotte/dataset.hpp>
+#include <cocotte/learn_options.hpp>
 #include <cocotte/observer.hpp>
 
 namespace cocotte {
@@ -29,6 +31,7 @@ struct Trace {
     std::vector<std::string> output_names;
     std::vector<OutputGroup> groups;
     std::vector<TraceStep> steps;
+    std::optional<LearnRecord> learned_with;  // the options and source, when they were recorded
 };
 
 // Records a learning run; pass it as the learner's observer (it forwards nothing).

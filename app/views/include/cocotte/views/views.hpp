@@ -14,6 +14,7 @@
 #include <cocotte/dataset.hpp>
 #include <cocotte/linkage.hpp>
 #include <cocotte/model.hpp>
+#include <cocotte/run/learned_run.hpp>
 #include <cocotte/scenes/scene.hpp>
 #include <cocotte/timeline.hpp>
 #include <cocotte/trace.hpp>
@@ -105,6 +106,47 @@ struct Frame {
     double phase = 0.0;        // seconds of animation, for flashing highlights
     std::string title;         // e.g. the scene's name, drawn in the layout's header
 };
+
+// ---- The frame clock ----------------------------------------------------------------------
+
+// Animation (flashing highlights, replayed experiments) advances one tick per studio frame.
+// Headless frames read the same clock, so a studio frame and a rendered frame at the same time
+// are the same picture.
+inline constexpr int kFramesPerSecond = 60;
+inline constexpr double kFrameSeconds = 1.0 / kFramesPerSecond;
+// The clock after `ticks` ticks, divided at once rather than summed: the same value every run.
+inline double clock_seconds(std::size_t ticks) {
+    return static_cast<double>(ticks) / kFramesPerSecond;
+}
+
+// ---- A run's frames ----------------------------------------------------------------------
+
+// What the views derive from a run for one output group: made once per group (and the domains
+// again when the data view's axes change), not per frame.
+struct ViewCaches {
+    std::size_t group = 0;
+    SetColours colours;
+    ComplexityHistory complexity;
+    std::optional<DomainMap> domains;  // only with a model
+};
+// Throws std::invalid_argument when `group` does not exist; needs the run's timeline.
+ViewCaches compute_view_caches(run::LearnedRun& run, std::size_t group,
+                               const DataViewSettings& settings);
+
+// What changes from one frame to the next.
+struct FrameMoment {
+    std::size_t step = 0;      // steps applied
+    double phase = 0.0;        // seconds on the frame clock
+    double replay_time = 0.0;  // seconds into the replayed experiment
+    std::optional<PointIndex> hovered;
+    std::optional<PointIndex> selected;
+    const scenes::Replay* replay = nullptr;
+};
+
+// The frame of `run` at `moment`: seeks the run's timeline to the step. The frame borrows from
+// `run` and `caches` until the next seek.
+Frame make_frame(run::LearnedRun& run, const ViewCaches& caches, const std::string& title,
+                 const FrameMoment& moment);
 
 // ---- Views: each only adds to `draw` -----------------------------------------------------
 

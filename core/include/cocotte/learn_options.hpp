@@ -1,0 +1,39 @@
+// The learner's options, and the record of how a model or trace was learned that both files keep.
+#pragma once
+
+#include <cstdint>
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include <cocotte/fit.hpp>
+#include <cocotte/linkage.hpp>
+
+namespace cocotte {
+
+// Every default of the learner lives here: the command line, the studio and the files take them
+// from this struct.
+struct LearnOptions {
+    DistanceOptions distance;
+    std::uint64_t forest_seed = 1;  // the classifier's random forest
+    int trees = 100;
+    bool reference_fit = false;          // every LP on all points, from scratch (the baseline)
+    bool artifact_filter = true;         // the authors' cheap pre-check before trying to dissolve
+    std::shared_ptr<LpBackend> backend;  // GLPK when empty
+};
+
+// A registered scene and the parameter values it generated the points with.
+struct SceneRecord {
+    std::string name;
+    std::map<std::string, double> parameters;
+};
+
+// How a run was learned, for the record in its model and trace files (the LP backend is not
+// recorded: files are only written by runs on GLPK).
+struct LearnRecord {
+    LearnOptions options;
+    std::optional<SceneRecord> scene;  // empty when the points came from a file
+};
+
+}  // namespace cocotte
