@@ -30,8 +30,7 @@ case "$case" in
   arm-euclidean) need_arm; learn "$arm/training.csv" "$arm/structure.txt" --metric euclidean ;;
   pusher-table)
     "$cli" generate --scene pusher-table --points 300 --seed 1 -o "$work/scene" >/dev/null
-    learn "$work/scene/data.csv" "$work/scene/structure.txt"
-    cp "$work/scene/data.csv" "$work/data.csv" ;;
+    learn "$work/scene/data.csv" "$work/scene/structure.txt" ;;
   step) learn "$assets/examples/step/data.csv" "$assets/examples/step/structure.txt" ;;
   render-pusher-table)
     "$cli" render --scene pusher-table --points 40 --seed 1 --size 320x180 --every 15 \
