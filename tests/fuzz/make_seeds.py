@@ -126,6 +126,7 @@ def model_seeds(cocotte):
     write("model", "degree-1-in-two-inputs.json", json.dumps(model, indent=1))
     form.update(degree=2, complexity=5)  # exponents and coefficients no longer match
     write("model", "wrong-exponents.json", json.dumps(model))
+    learned_with_seeds("model", step_text)
 
 
 def trace_seeds(cocotte):
@@ -160,6 +161,23 @@ def trace_seeds(cocotte):
     broken = json.loads(step_text)
     broken["groups"][0]["outputs"] = ["nope"]
     write("trace", "unknown-output.json", json.dumps(broken))
+    learned_with_seeds("trace", step_text)
+
+
+def learned_with_seeds(target, text):
+    """The optional learned_with record: absent (files from before it), with a scene, damaged."""
+    document = json.loads(text)
+    write(target, "without-learned-with.json",
+          json.dumps({k: v for k, v in document.items() if k != "learned_with"}, indent=1))
+    document["learned_with"]["scene"] = {"name": "step",
+                                         "parameters": {"points": 40.0, "seed": 1.0, "noise": 0.04}}
+    write(target, "learned-with-scene.json", json.dumps(document, indent=1))
+    broken = json.loads(json.dumps(document))
+    broken["learned_with"]["options"]["metric"] = "cosine"
+    write(target, "learned-with-bad-metric.json", json.dumps(broken))
+    broken = json.loads(json.dumps(document))
+    broken["learned_with"]["options"]["forest_seed"] = -1
+    write(target, "learned-with-negative-seed.json", json.dumps(broken))
 
 
 def main():
