@@ -1,4 +1,4 @@
-// The render loop: learn with a trace, then one frame per K steps and the final state, as PNG.
+// The render loop over a learned run: one frame per K steps and the final state, as PNG.
 #include "render_frames.hpp"
 
 #include <sys/resource.h>
@@ -15,9 +15,7 @@
 #include <string>
 
 #include <cocotte/io.hpp>
-#include <cocotte/learner.hpp>
 #include <cocotte/timeline.hpp>
-#include <cocotte/trace.hpp>
 #include <cocotte/views/views.hpp>
 
 #include "frame_renderer.hpp"

@@ -101,4 +101,20 @@ TEST_F(StudioOneRun, SavesTheModelCocotteLearnFinds) {
     EXPECT_EQ(from_studio.at("learned_with").at("scene").at("name"), "pusher-table");
 }
 
+// The schema's checks run before the window opens: a bad value is named, as `cocotte` names it.
+TEST(StudioOptions, ABadLearnerOptionIsNamedBeforeTheWindowOpens) {
+    const fs::path err = fs::temp_directory_path() /
+                         ("cocotte-studio-options-" + std::to_string(::getpid()) + ".txt");
+    const int status = std::system(
+        (quote(COCOTTE_STUDIO) + " --trees 0 >/dev/null 2>" + quote(err.string())).c_str());
+    std::ifstream in(err);
+    std::ostringstream text;
+    text << in.rdbuf();
+    fs::remove(err);
+    EXPECT_EQ(WIFEXITED(status) ? WEXITSTATUS(status) : -1, 1) << text.str();
+    EXPECT_NE(text.str().find("--trees must be a whole number from 1 to 100000, got '0'"),
+              std::string::npos)
+        << text.str();
+}
+
 }  // namespace
