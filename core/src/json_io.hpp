@@ -4,7 +4,7 @@
 
 #include <cmath>
 #include <cocotte/complexity.hpp>
-#include <cocotte/io.hpp>
+#include <cocotte/errors.hpp>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>

@@ -11,6 +11,7 @@
 
 #include <cocotte/io.hpp>
 #include <cocotte/learner.hpp>
+#include <cocotte/linkage.hpp>
 #include <cocotte/model_file.hpp>
 #include <cocotte/trace.hpp>
 

@@ -7,7 +7,7 @@
 #include <vector>
 
 #include <Eigen/Core>
-#include <cocotte/linkage.hpp>
+#include <cocotte/ids.hpp>
 
 namespace cocotte {
 

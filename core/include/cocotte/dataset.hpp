@@ -2,13 +2,12 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <cocotte/ids.hpp>
 #include <cstddef>
 #include <string>
 #include <vector>
 
 namespace cocotte {
-
-using PointIndex = std::uint32_t;
 
 // One output group: output dimensions learned together (one partition, one model per set).
 struct OutputGroup {

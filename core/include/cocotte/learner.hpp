@@ -5,8 +5,9 @@
 #include <memory>
 
 #include <cocotte/dataset.hpp>
+#include <cocotte/distance_options.hpp>
 #include <cocotte/fit.hpp>
-#include <cocotte/linkage.hpp>
+#include <cocotte/learn_stats.hpp>
 #include <cocotte/model.hpp>
 #include <cocotte/observer.hpp>
 #include <cocotte/partition.hpp>
@@ -22,17 +23,6 @@ struct LearnOptions {
     bool reference_fit = false;          // every LP on all points, from scratch (the baseline)
     bool artifact_filter = true;         // the authors' cheap pre-check before trying to dissolve
     std::shared_ptr<LpBackend> backend;  // GLPK when empty
-};
-
-struct LearnStats {
-    double seconds = 0.0;
-    std::uint64_t lp_solves = 0;
-    std::uint64_t fits = 0;
-    std::uint64_t failed_fits = 0;
-    std::uint64_t merges_tried = 0;
-    std::uint64_t merges_accepted = 0;
-    std::uint64_t artifacts_tried = 0;
-    std::uint64_t artifacts_dissolved = 0;
 };
 
 class LearnCancelled : public std::runtime_error {

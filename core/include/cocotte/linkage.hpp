@@ -9,22 +9,10 @@
 #include <vector>
 
 #include <cocotte/dataset.hpp>
+#include <cocotte/distance_options.hpp>
+#include <cocotte/ids.hpp>
 
 namespace cocotte {
-
-using SetId = std::uint32_t;
-
-enum class Metric { euclidean, manhattan };
-
-// The default, L1 over the inputs and the group's outputs (the authors' choice), gave the
-// paper's four models on arm-2016 where the other settings left artifacts (README, "Distance").
-struct DistanceOptions {
-    Metric metric = Metric::manhattan;
-    bool use_outputs = true;  // also count the group's output values
-};
-
-std::string to_string(Metric metric);
-std::optional<Metric> parse_metric(const std::string& text);
 
 // Distance between two points over the inputs (and the group's outputs when asked), on raw
 // values.

@@ -7,7 +7,7 @@
 #include <Eigen/Core>
 #include <cocotte/classifier.hpp>
 #include <cocotte/complexity.hpp>
-#include <cocotte/linkage.hpp>
+#include <cocotte/ids.hpp>
 
 namespace cocotte {
 

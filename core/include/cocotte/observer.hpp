@@ -8,7 +8,7 @@
 #include <vector>
 
 #include <cocotte/complexity.hpp>
-#include <cocotte/linkage.hpp>
+#include <cocotte/ids.hpp>
 #include <cocotte/polynomial.hpp>
 
 namespace cocotte {

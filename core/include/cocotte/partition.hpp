@@ -5,7 +5,7 @@
 #include <vector>
 
 #include <cocotte/complexity.hpp>
-#include <cocotte/linkage.hpp>
+#include <cocotte/ids.hpp>
 
 namespace cocotte {
 

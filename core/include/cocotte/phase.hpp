@@ -3,7 +3,7 @@
 
 #include <cocotte/dataset.hpp>
 #include <cocotte/fit.hpp>
-#include <cocotte/learner.hpp>
+#include <cocotte/learn_stats.hpp>
 #include <cocotte/linkage.hpp>
 #include <cocotte/observer.hpp>
 #include <cocotte/partition.hpp>

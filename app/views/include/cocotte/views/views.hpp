@@ -12,7 +12,7 @@
 #include <vector>
 
 #include <cocotte/dataset.hpp>
-#include <cocotte/linkage.hpp>
+#include <cocotte/ids.hpp>
 #include <cocotte/model.hpp>
 #include <cocotte/scenes/scene.hpp>
 #include <cocotte/timeline.hpp>
