@@ -2,6 +2,7 @@
 // predicted outside their precision.
 #include <algorithm>
 #include <cmath>
+#include <cocotte/explained.hpp>
 #include <cocotte/io.hpp>
 #include <cocotte/model_file.hpp>
 #include <cstdio>
@@ -55,11 +56,12 @@ std::vector<GroupScore> score(const Model& model, const Dataset& data,
             }
             const auto column = static_cast<Eigen::Index>(found - data.output_names.begin());
             DimensionScore dimension{name, group.total_complexity(t), 0, data.size()};
+            // The learner's own rule, so a training point it called explained is no error here.
             for (Eigen::Index i = 0; i < inputs.rows(); ++i) {
                 const double error =
-                    std::abs(prediction.outputs(i, static_cast<Eigen::Index>(model_output)) -
-                             data.outputs(i, column));
-                if (error > data.precisions(i, column)) ++dimension.errors;
+                    normalised_error(prediction.outputs(i, static_cast<Eigen::Index>(model_output)),
+                                     data.outputs(i, column), data.precisions(i, column));
+                if (!explains(error)) ++dimension.errors;
             }
             result.outputs.push_back(name);
             result.dimensions.push_back(dimension);

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <limits>
 
+#include <cocotte/explained.hpp>
 #include <cocotte/phase.hpp>
 
 namespace cocotte {
@@ -10,16 +11,12 @@ namespace {
 
 bool set_explains_point(const PointSet& set, const Dataset& data, const OutputGroup& group,
                         PointIndex p) {
-    const double* inputs = nullptr;
-    std::vector<double> row(data.input_count());
-    for (std::size_t c = 0; c < row.size(); ++c) row[c] = data.inputs(p, c);
-    inputs = row.data();
+    const std::vector<double> inputs = data.input_row(p);
     for (std::size_t t = 0; t < group.outputs.size(); ++t) {
         const std::size_t output = group.outputs[t];
-        const double error =
-            std::abs(set.models[t].form.evaluate(inputs) - data.outputs(p, output)) /
-            data.precisions(p, output);
-        if (error > 1.0 + kExplainTolerance) return false;
+        const double error = normalised_error(set.models[t].form.evaluate(inputs.data()),
+                                              data.outputs(p, output), data.precisions(p, output));
+        if (!explains(error)) return false;
     }
     return true;
 }

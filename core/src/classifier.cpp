@@ -1,6 +1,8 @@
 // The domain classifier over OpenCV's random forest, seeded and serialised to text.
 #include <cocotte/classifier.hpp>
 
+#include <cocotte/dataset.hpp>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -257,9 +259,9 @@ SetId Classifier::predict(const double* inputs, std::size_t count) const {
 
 std::vector<SetId> Classifier::predict(const Eigen::MatrixXd& inputs) const {
     std::vector<SetId> out(static_cast<std::size_t>(inputs.rows()));
-    std::vector<double> row(static_cast<std::size_t>(inputs.cols()));
+    std::vector<double> row;
     for (Eigen::Index i = 0; i < inputs.rows(); ++i) {
-        for (Eigen::Index j = 0; j < inputs.cols(); ++j) row[j] = inputs(i, j);
+        copy_row(inputs, i, row);
         out[i] = predict(row.data(), row.size());
     }
     return out;

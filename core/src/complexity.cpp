@@ -1,5 +1,6 @@
 // The complexity search for a union: candidate families, binary search, deterministic choice.
 #include <cocotte/complexity.hpp>
+#include <cocotte/explained.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -29,12 +30,12 @@ bool varies_on(const Dataset& data, const std::vector<PointIndex>& points, int d
 bool explains_points(const Form& form, const Dataset& data, std::size_t output,
                      const std::vector<PointIndex>& points, double* worst) {
     double max_error = 0.0;
-    std::vector<double> row(data.input_count());
+    std::vector<double> row;
     for (PointIndex p : points) {
-        for (std::size_t c = 0; c < row.size(); ++c) row[c] = data.inputs(p, c);
-        const double error = std::abs(form.evaluate(row.data()) - data.outputs(p, output)) /
-                             data.precisions(p, output);
-        if (error > 1.0 + kExplainTolerance) return false;
+        data.input_row(p, row);
+        const double error = normalised_error(form.evaluate(row.data()), data.outputs(p, output),
+                                              data.precisions(p, output));
+        if (!explains(error)) return false;
         max_error = std::max(max_error, error);
     }
     if (worst) *worst = std::max(*worst, max_error);
@@ -143,9 +144,7 @@ class DimensionSearch {
             const FitResult fit =
                 run(Family{degree_for_level(dims, level), dims}, FitGoal::optimum);
             if (fit.status != FitResult::Status::explains) continue;
-            // Errors within 1e-9 of each other count as equal, so that solver rounding
-            // never decides between two families.
-            if (!best || fit.max_error < best->max_error - 1e-9) {
+            if (!best || fit.max_error < best->max_error - kErrorTieTolerance) {
                 best = DimensionModel{fit.form, option.complexity, fit.max_error, fit.active};
                 best_key = key;
             }

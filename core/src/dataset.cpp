@@ -1,4 +1,4 @@
-// Dataset checks (validate) and point selection (head, subset).
+// Dataset checks (validate), point selection (head, subset) and the copy of a point's row.
 #include <cocotte/dataset.hpp>
 
 #include <cmath>
@@ -121,6 +121,23 @@ void Dataset::validate() const {
     check_finite(inputs, input_names, "input");
     check_finite(outputs, output_names, "output");
     check_precisions(*this);
+}
+
+void copy_row(const Eigen::MatrixXd& matrix, Eigen::Index row, std::vector<double>& values) {
+    values.resize(static_cast<std::size_t>(matrix.cols()));
+    for (Eigen::Index c = 0; c < matrix.cols(); ++c) {
+        values[static_cast<std::size_t>(c)] = matrix(row, c);
+    }
+}
+
+std::vector<double> Dataset::input_row(PointIndex point) const {
+    std::vector<double> row;
+    input_row(point, row);
+    return row;
+}
+
+void Dataset::input_row(PointIndex point, std::vector<double>& row) const {
+    copy_row(inputs, static_cast<Eigen::Index>(point), row);
 }
 
 Dataset Dataset::head(std::size_t count) const {

@@ -13,9 +13,6 @@
 namespace cocotte {
 namespace {
 
-// Rejections are taken from the LP's objective only past this margin, well above GLPK's
-// feasibility tolerance (1e-7), so a rejection is never an artefact of solver rounding.
-constexpr double kRejectMargin = 1e-6;
 constexpr int kIterationLimit = 200000;
 constexpr int kSimplexTimeLimitMs = 20000;
 // Exact arithmetic took 8-40 s on a 600-row LP here: a last resort with a short leash.
@@ -266,7 +263,7 @@ std::vector<PointIndex> binding_points(const std::vector<PointIndex>& points,
                                        const std::vector<char>& in_lp, std::size_t limit) {
     std::vector<std::size_t> binding;
     for (std::size_t i = 0; i < points.size(); ++i) {
-        if (errors[i] >= worst - 1e-7) binding.push_back(i);
+        if (errors[i] >= worst - kBindingTolerance) binding.push_back(i);
     }
     std::stable_sort(binding.begin(), binding.end(), [&](std::size_t a, std::size_t b) {
         if (in_lp[a] != in_lp[b]) return in_lp[a] > in_lp[b];
@@ -358,23 +355,27 @@ FitResult fit_family(const Dataset& data, std::size_t output, const std::vector<
             std::sort(result.active.begin(), result.active.end());
             return result;
         }
-        errors =
-            ((basis * solution.coefficients - targets).array().abs() / weights.array()).matrix();
+        const Eigen::VectorXd fitted = basis * solution.coefficients;
+        for (std::size_t i = 0; i < n; ++i) {
+            errors[i] = normalised_error(fitted[i], targets[i], weights[i]);
+        }
         const double worst = errors.maxCoeff();
-        const bool explains = worst <= 1.0 + kExplainTolerance;
+        const bool explained = explains(worst);
+        // Seeking the optimum, points beyond the subset's optimum join the LP, not only the
+        // unexplained ones; with the same tolerance, so a point on the edge never joins.
         const double threshold =
             (goal == FitGoal::decide ? 1.0 : subset_optimum) + kExplainTolerance;
         pending.clear();
-        if (!(goal == FitGoal::decide && explains)) {
+        if (!(goal == FitGoal::decide && explained)) {
             for (std::size_t i = 0; i < n; ++i) {
                 if (!in_active[i] && errors[i] > threshold) pending.push_back(i);
             }
         }
         if (pending.empty()) {
             result.status =
-                explains ? FitResult::Status::explains : FitResult::Status::cannot_explain;
+                explained ? FitResult::Status::explains : FitResult::Status::cannot_explain;
             result.max_error = worst;
-            if (explains) {
+            if (explained) {
                 form.coefficients.assign(m, 0.0);
                 for (std::size_t k = 0; k < lp_columns; ++k) {
                     form.coefficients[columns[k]] = solution.coefficients[k] * scale;

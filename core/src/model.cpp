@@ -1,6 +1,8 @@
 // Prediction with a learned model: the classifier picks a skill, the skill's forms predict.
 #include <cocotte/model.hpp>
 
+#include <cocotte/dataset.hpp>
+
 #include <algorithm>
 #include <stdexcept>
 
@@ -29,12 +31,11 @@ Prediction Model::predict(const Eigen::MatrixXd& inputs) const {
     Prediction prediction;
     prediction.outputs =
         Eigen::MatrixXd::Zero(inputs.rows(), static_cast<Eigen::Index>(output_names.size()));
-    std::vector<double> row(input_names.size());
+    std::vector<double> row;
     for (const auto& group : groups) {
         std::vector<SetId> chosen(static_cast<std::size_t>(inputs.rows()));
         for (Eigen::Index i = 0; i < inputs.rows(); ++i) {
-            for (std::size_t c = 0; c < row.size(); ++c)
-                row[c] = inputs(i, static_cast<Eigen::Index>(c));
+            copy_row(inputs, i, row);
             const SetId id = group.classifier.predict(row.data(), row.size());
             chosen[i] = id;
             const Skill& skill = group.skill(id);

@@ -1,12 +1,12 @@
 // Families, exponent tuples, Chebyshev-basis forms and their expansion into monomials.
 #include <cocotte/polynomial.hpp>
 
+#include <cocotte/dataset.hpp>
+
 #include <algorithm>
 #include <cmath>
 #include <map>
 #include <sstream>
-
-#include <cocotte/io.hpp>
 
 namespace cocotte {
 namespace {
@@ -130,9 +130,9 @@ double Form::evaluate(const double* inputs) const {
 
 Eigen::VectorXd Form::evaluate(const Eigen::MatrixXd& inputs) const {
     Eigen::VectorXd out(inputs.rows());
-    std::vector<double> row(static_cast<std::size_t>(inputs.cols()));
+    std::vector<double> row;
     for (Eigen::Index i = 0; i < inputs.rows(); ++i) {
-        for (Eigen::Index c = 0; c < inputs.cols(); ++c) row[c] = inputs(i, c);
+        copy_row(inputs, i, row);
         out[i] = evaluate(row.data());
     }
     return out;

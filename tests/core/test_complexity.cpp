@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include <cocotte/explained.hpp>
 #include <cocotte/partition.hpp>
 
 namespace cocotte {
@@ -81,15 +82,13 @@ UnionOutcome merge(const Dataset& data, const TestSet& a, const TestSet& b,
 void expect_explains(const Dataset& data, const UnionOutcome& outcome,
                      const std::vector<PointIndex>& points) {
     ASSERT_EQ(outcome.models.size(), data.groups[0].outputs.size());
-    std::vector<double> row(data.input_count());
     for (std::size_t t = 0; t < outcome.models.size(); ++t) {
         const std::size_t output = data.groups[0].outputs[t];
         for (PointIndex p : points) {
-            for (std::size_t c = 0; c < row.size(); ++c) row[c] = data.inputs(p, c);
             const double error =
-                std::abs(outcome.models[t].form.evaluate(row.data()) - data.outputs(p, output)) /
-                data.precisions(p, output);
-            EXPECT_LE(error, 1.0 + 1e-9) << "dimension " << t << ", point " << p;
+                normalised_error(outcome.models[t].form.evaluate(data.input_row(p).data()),
+                                 data.outputs(p, output), data.precisions(p, output));
+            EXPECT_TRUE(explains(error)) << "dimension " << t << ", point " << p << ": " << error;
         }
     }
 }

@@ -1,4 +1,4 @@
-// Tests of Dataset: validate's shape and value checks, head and subset.
+// Tests of Dataset: validate's shape and value checks, head and subset, the row copy.
 #include <cocotte/dataset.hpp>
 
 #include <gtest/gtest.h>
@@ -176,6 +176,14 @@ TEST(DatasetSubsetTest, EmptySelection) {
 
 TEST(DatasetSubsetTest, RejectsIndexOutOfRange) {
     EXPECT_THROW(three_points().subset({0, 3}), std::out_of_range);
+}
+
+TEST(Dataset, InputRowCopiesOnePointsInputsInOrder) {
+    const Dataset dataset = three_points();
+    EXPECT_EQ(dataset.input_row(1), (std::vector<double>{10, 11}));
+    std::vector<double> reused{9, 9, 9};
+    dataset.input_row(2, reused);
+    EXPECT_EQ(reused, (std::vector<double>{20, 21}));
 }
 
 }  // namespace

@@ -47,11 +47,10 @@ FitContext glpk_context(FitCounters* counters = nullptr, bool reference = false)
 double max_error_of(const Form& form, const Dataset& data, std::size_t output,
                     const std::vector<PointIndex>& points) {
     double worst = 0.0;
-    std::vector<double> row(data.input_count());
     for (PointIndex p : points) {
-        for (std::size_t c = 0; c < row.size(); ++c) row[c] = data.inputs(p, c);
-        worst = std::max(worst, std::abs(form.evaluate(row.data()) - data.outputs(p, output)) /
-                                    data.precisions(p, output));
+        worst =
+            std::max(worst, normalised_error(form.evaluate(data.input_row(p).data()),
+                                             data.outputs(p, output), data.precisions(p, output)));
     }
     return worst;
 }

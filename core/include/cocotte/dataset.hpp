@@ -14,6 +14,10 @@ struct OutputGroup {
     std::vector<std::size_t> outputs;  // indices into Dataset::output_names
 };
 
+// Row `row` of `matrix` into `values` (resized to the columns): the one row copy for the
+// column-major points x columns matrices of core.
+void copy_row(const Eigen::MatrixXd& matrix, Eigen::Index row, std::vector<double>& values);
+
 struct Dataset {
     std::vector<std::string> input_names;
     std::vector<std::string> output_names;
@@ -24,6 +28,10 @@ struct Dataset {
 
     std::size_t size() const { return static_cast<std::size_t>(inputs.rows()); }
     std::size_t input_count() const { return input_names.size(); }
+    // The inputs of one point, in input order (a copy: the matrix is column-major, so a row
+    // is strided). The second form reuses `row`'s storage, for loops over many points.
+    std::vector<double> input_row(PointIndex point) const;
+    void input_row(PointIndex point, std::vector<double>& row) const;
 
     // Throws std::invalid_argument when shapes disagree or a value or precision is invalid.
     void validate() const;

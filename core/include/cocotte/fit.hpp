@@ -9,6 +9,7 @@
 
 #include <Eigen/Core>
 #include <cocotte/dataset.hpp>
+#include <cocotte/explained.hpp>
 #include <cocotte/polynomial.hpp>
 
 namespace cocotte {
@@ -55,10 +56,6 @@ struct FitContext {
     FitCounters* counters = nullptr;
 };
 
-// A family explains a set when its best max normalised error is <= 1 + kExplainTolerance,
-// computed from the solution's own residuals in double precision.
-inline constexpr double kExplainTolerance = 1e-9;
-
 enum class FitGoal {
     decide,   // stop as soon as the answer to "does it explain?" is known
     optimum,  // the Chebyshev optimum: the least max normalised error
@@ -75,7 +72,9 @@ struct FitResult {
     std::string failure;
 };
 
-// Fits `family` to `points` on output column `output`. `seed` points (e.g. the parts' active
+// Fits `family` to `points` on output column `output`; the family explains the points when
+// explains() holds for its max normalised error, computed from the solution's own residuals in
+// double precision. `seed` points (e.g. the parts' active
 // sets) start the active set.
 FitResult fit_family(const Dataset& data, std::size_t output, const std::vector<PointIndex>& points,
                      const Family& family, const std::vector<PointIndex>& seed, FitGoal goal,
