@@ -8,7 +8,8 @@ add_executable(cocotte
   generate_command.cpp
   progress.cpp
 )
-target_link_libraries(cocotte PRIVATE cocotte_core cocotte_scenes CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(cocotte PRIVATE cocotte_run cocotte_core cocotte_scenes CLI11::CLI11
+                      nlohmann_json::nlohmann_json)
 # `cocotte render`: offscreen frames of the studio's views.
 add_subdirectory(render)
 target_link_libraries(cocotte PRIVATE cocotte_render)

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <CLI/CLI.hpp>
+#include <cocotte/run/usage.hpp>
 #include <functional>
 
 namespace cocotte::cli {
@@ -9,7 +10,7 @@ namespace cocotte::cli {
 // Exit codes shared by every subcommand.
 inline constexpr int kExitSuccess = 0;
 inline constexpr int kExitFailure = 1;  // bad input, or the work failed
-inline constexpr int kExitUsage = 2;    // bad command line
+using run::kExitUsage;                  // bad command line, the same in every program
 
 using Command = std::function<int()>;
 

@@ -23,14 +23,6 @@ struct GenerateArguments {
     std::string output;
 };
 
-std::string known_scenes() {
-    std::string names;
-    for (const auto& entry : scenes::scene_registry()) {
-        names += (names.empty() ? "" : ", ") + entry.name;
-    }
-    return names;
-}
-
 double parse_number(const std::string& option, const std::string& text) {
     double value = 0.0;
     const char* end = text.data() + text.size();
@@ -63,8 +55,8 @@ void apply_setting(scenes::Scene& scene, const std::string& setting) {
 int run_generate(const GenerateArguments& arguments) {
     const scenes::SceneEntry* entry = scenes::find_scene(arguments.scene);
     if (!entry) {
-        throw std::invalid_argument("--scene: unknown scene '" + arguments.scene +
-                                    "' (known scenes: " + known_scenes() + ")");
+        throw run::UsageError(
+            "--scene: " + run::unknown_name_message("scene", arguments.scene, run::scene_names()));
     }
     std::unique_ptr<scenes::Scene> scene = entry->create();
     if (!arguments.points.empty()) apply(*scene, "--points", "points", arguments.points);

@@ -7,7 +7,8 @@
 
 int main(int argc, char** argv) {
     using namespace cocotte::cli;
-    CLI::App app{"cocotte: discover skills (COCOTTE, ICDL-EPIROB 2016) in experiment data"};
+    CLI::App app{"cocotte: discover skills (COCOTTE, ICDL-EPIROB 2016) in experiment data",
+                 "cocotte"};
     app.require_subcommand(1);
     std::map<CLI::App*, Command> commands;
     const auto add = [&](Command (*factory)(CLI::App&), const char* name, const char* description) {
@@ -22,18 +23,16 @@ int main(int argc, char** argv) {
     add(add_render_command, "render", "draw the learning as PNG frames, without a display");
     try {
         app.parse(argc, argv);
-    } catch (const CLI::CallForHelp& help) {
-        return app.exit(help);
-    } catch (const CLI::CallForAllHelp& help) {
-        return app.exit(help);
     } catch (const CLI::ParseError& error) {
-        app.exit(error);
-        return kExitUsage;
+        return cocotte::run::report_parse_error(app, error);
     }
     for (auto& [sub, command] : commands) {
         if (!sub->parsed()) continue;
         try {
             return command();
+        } catch (const cocotte::run::UsageError& error) {
+            std::cerr << "cocotte " << sub->get_name() << ": error: " << error.what() << "\n";
+            return kExitUsage;
         } catch (const cocotte::InputError& error) {
             std::cerr << "cocotte " << sub->get_name() << ": error: " << error.what() << "\n";
             return kExitFailure;

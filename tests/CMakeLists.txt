@@ -11,7 +11,8 @@ gtest_discover_tests(core_tests DISCOVERY_TIMEOUT 60)
 
 file(GLOB HEADLESS_TEST_SOURCES CONFIGURE_DEPENDS headless/*.cpp)
 add_executable(headless_tests ${HEADLESS_TEST_SOURCES})
-target_link_libraries(headless_tests PRIVATE cocotte_core GTest::gtest_main nlohmann_json::nlohmann_json)
+target_link_libraries(headless_tests PRIVATE cocotte_run cocotte_scenes cocotte_core GTest::gtest_main
+  nlohmann_json::nlohmann_json)
 target_compile_definitions(headless_tests PRIVATE
   COCOTTE_SHARED_DIR="${COCOTTE_SHARED_DIR}"
   COCOTTE_ASSETS_DIR="${CMAKE_SOURCE_DIR}/assets"

@@ -2,6 +2,7 @@
 #include "options.hpp"
 
 #include <CLI/CLI.hpp>
+#include <cocotte/run/usage.hpp>
 #include <cocotte/scenes/scene.hpp>
 #include <cocotte/views/views.hpp>
 #include <iostream>
@@ -9,11 +10,9 @@
 namespace cocotte::studio {
 namespace {
 
-std::string scene_names() {
+std::string scene_list() {
     std::string names;
-    for (const auto& entry : scenes::scene_registry()) {
-        names += (names.empty() ? "" : ", ") + entry.name;
-    }
+    for (const std::string& name : run::scene_names()) names += (names.empty() ? "" : ", ") + name;
     return names;
 }
 
@@ -23,7 +22,7 @@ ParsedOptions parse_options(int argc, char** argv) {
     ParsedOptions parsed;
     StudioOptions& o = parsed.options;
     CLI::App app("Cocotte Studio: watch COCOTTE discover skills, step by step", "cocotte-studio");
-    auto* scene = app.add_option("--scene", o.scene, "scene to open (" + scene_names() + ")");
+    auto* scene = app.add_option("--scene", o.scene, "scene to open (" + scene_list() + ")");
     auto* data = app.add_option("--data", o.data, "import this CSV instead of a scene");
     auto* structure = app.add_option("--structure", o.structure, "structure file of --data");
     scene->excludes(data);
@@ -50,16 +49,17 @@ ParsedOptions parse_options(int argc, char** argv) {
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& error) {
-        parsed.exit_code = app.exit(error);
+        parsed.exit_code = run::report_parse_error(app, error);
         return parsed;
     }
     if (!o.scene.empty() && scenes::find_scene(o.scene) == nullptr) {
-        std::cerr << "cocotte-studio: unknown scene '" << o.scene << "' (known: " << scene_names()
-                  << ")\n";
-        parsed.exit_code = 1;
+        std::cerr << "cocotte-studio: error: --scene: "
+                  << run::unknown_name_message("scene", o.scene, run::scene_names()) << "\n";
+        parsed.exit_code = run::kExitUsage;
     } else if (!o.layout.empty() && !views::is_layout(o.layout)) {
-        std::cerr << "cocotte-studio: unknown layout '" << o.layout << "'\n";
-        parsed.exit_code = 1;
+        std::cerr << "cocotte-studio: error: --layout: "
+                  << run::unknown_name_message("layout", o.layout, views::layout_names()) << "\n";
+        parsed.exit_code = run::kExitUsage;
     } else if (!o.screenshot.empty() && o.quit_after_frames < 0) {
         o.quit_after_frames = 1;  // a screenshot needs an end: the first learned frame
     }

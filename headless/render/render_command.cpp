@@ -144,11 +144,8 @@ void select_output(const std::string& name, const Dataset& data, render::RenderJ
 std::unique_ptr<scenes::Scene> make_scene(const RenderArguments& arguments) {
     const scenes::SceneEntry* entry = scenes::find_scene(arguments.scene);
     if (entry == nullptr) {
-        std::string known;
-        for (const auto& e : scenes::scene_registry())
-            known += (known.empty() ? "" : ", ") + e.name;
-        throw std::invalid_argument("--scene: unknown scene '" + arguments.scene +
-                                    "' (known scenes: " + known + ")");
+        throw run::UsageError(
+            "--scene: " + run::unknown_name_message("scene", arguments.scene, run::scene_names()));
     }
     std::unique_ptr<scenes::Scene> scene = entry->create();
     const auto set = [&](const char* option, const char* name, const std::string& text) {
@@ -172,8 +169,8 @@ int run_render(const RenderArguments& arguments) {
     job.seed = static_cast<std::uint64_t>(
         parse_integer("--seed", arguments.seed, 0, std::numeric_limits<std::int64_t>::max()));
     if (!views::is_layout(arguments.layout)) {
-        throw std::invalid_argument("--layout must be studio, data or presentation, got '" +
-                                    arguments.layout + "'");
+        throw run::UsageError("--layout: " + run::unknown_name_message("layout", arguments.layout,
+                                                                       views::layout_names()));
     }
     job.layout = arguments.layout;
     job.captions = arguments.captions;

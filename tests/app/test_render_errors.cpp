@@ -1,4 +1,5 @@
-// `cocotte render` refuses bad arguments with exit 1 and a message naming what is wrong.
+// `cocotte render` refuses bad arguments with a message naming what is wrong: exit 1, or 2 for
+// a name outside a fixed list (bad usage).
 #include <gtest/gtest.h>
 
 #include "../headless/cli_runner.hpp"
@@ -6,11 +7,11 @@
 namespace cocotte::testing {
 namespace {
 
-TEST(RenderErrors, UnknownSceneIsNamed) {
+TEST(RenderErrors, UnknownSceneIsNamedAsBadUsage) {
     ScratchDir scratch("render-unknown-scene");
     const CliResult r =
         run_cli("render --scene no-such-scene --out " + quote(scratch / "out"), scratch);
-    EXPECT_EQ(r.exit_code, 1);
+    EXPECT_EQ(r.exit_code, 2);
     EXPECT_NE(r.err.find("unknown scene 'no-such-scene'"), std::string::npos) << r.err;
     EXPECT_NE(r.err.find("step"), std::string::npos) << "lists the known scenes: " << r.err;
 }
@@ -42,7 +43,7 @@ TEST(RenderErrors, SourceAndLayoutAreChecked) {
     EXPECT_EQ(r.exit_code, 1);
     EXPECT_NE(r.err.find("give --scene NAME"), std::string::npos) << r.err;
     r = run_cli("render --scene step --layout poster --out " + quote(scratch / "out"), scratch);
-    EXPECT_EQ(r.exit_code, 1);
+    EXPECT_EQ(r.exit_code, 2) << "a layout outside the list is bad usage";
     EXPECT_NE(r.err.find("--layout"), std::string::npos) << r.err;
     r = run_cli("render --scene step --points 0 --out " + quote(scratch / "out"), scratch);
     EXPECT_EQ(r.exit_code, 1);

@@ -59,7 +59,6 @@ struct BadCase {
 
 TEST(GenerateCommand, BadParametersExitOneWithAClearMessageAndWriteNothing) {
     const BadCase cases[] = {
-        {"--scene no-such-scene", "unknown scene 'no-such-scene' (known scenes: "},
         {"--scene pusher-table --points=-5",
          "--points: parameter 'points' must be a whole number from 1 to 1000000, got -5"},
         {"--scene pusher-table --points -5", "--points: parameter 'points'"},
@@ -94,6 +93,17 @@ TEST(GenerateCommand, MissingSceneOrOutputIsAUsageError) {
     ScratchDir scratch("generate-usage");
     EXPECT_EQ(run_cli("generate -o " + quote(scratch / "out"), scratch).exit_code, 2);
     EXPECT_EQ(run_cli("generate --scene step", scratch).exit_code, 2);
+}
+
+TEST(GenerateCommand, UnknownSceneIsAUsageErrorThatListsTheScenesAndWritesNothing) {
+    ScratchDir scratch("generate-unknown-scene");
+    const std::string out = scratch / "out";
+    const CliResult result = run_cli("generate --scene no-such-scene -o " + quote(out), scratch);
+    EXPECT_EQ(result.exit_code, 2) << result.err;
+    EXPECT_NE(result.err.find("cocotte generate: error: "), std::string::npos) << result.err;
+    EXPECT_NE(result.err.find("unknown scene 'no-such-scene' (known scenes: "), std::string::npos)
+        << result.err;
+    EXPECT_FALSE(fs::exists(out)) << "nothing may be written";
 }
 
 }  // namespace

@@ -65,11 +65,36 @@ class StudioRun : public ::testing::Test {
     fs::path dir_;
 };
 
-TEST_F(StudioRun, UnknownSceneExitsOneWithAMessage) {
+TEST_F(StudioRun, UnknownSceneIsBadUsageWithAMessage) {
     const StudioResult result = run("--scene no-such-scene", false);
-    EXPECT_EQ(result.exit_code, 1);
+    EXPECT_EQ(result.exit_code, 2);
     EXPECT_NE(result.err.find("unknown scene 'no-such-scene'"), std::string::npos) << result.err;
     EXPECT_NE(result.err.find("pusher-table"), std::string::npos) << result.err;
+}
+
+// Bad usage fails before a window opens, so these need no display.
+TEST_F(StudioRun, AnUnknownFlagIsBadUsageNamedLikeCocottesOwn) {
+    const StudioResult result = run("--scen step", false);
+    EXPECT_EQ(result.exit_code, 2) << result.err;
+    EXPECT_NE(result.err.find("cocotte-studio: error: unknown option '--scen' (did you mean "
+                              "--scene?)"),
+              std::string::npos)
+        << result.err;
+    const StudioResult range = run("--points 0", false);
+    EXPECT_EQ(range.exit_code, 2) << range.err;
+    EXPECT_NE(range.err.find("--points"), std::string::npos) << range.err;
+}
+
+TEST_F(StudioRun, AnUnknownLayoutIsBadUsage) {
+    const StudioResult result = run("--layout presentatoin", false);
+    EXPECT_EQ(result.exit_code, 2) << result.err;
+    EXPECT_NE(result.err.find("did you mean presentation?"), std::string::npos) << result.err;
+}
+
+TEST_F(StudioRun, HelpExitsZero) {
+    const StudioResult result = run("--help", false);
+    EXPECT_EQ(result.exit_code, 0) << result.err;
+    EXPECT_NE(result.out.find("--scene"), std::string::npos) << result.out;
 }
 
 TEST_F(StudioRun, PlaysTheDefaultSceneAndWritesAScreenshot) {
