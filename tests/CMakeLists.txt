@@ -78,3 +78,8 @@ foreach(golden_case arm-default arm-euclidean pusher-table step render-pusher-ta
             ${COCOTTE_SHARED_DIR} ${CMAKE_SOURCE_DIR}/assets ${golden_case})
   set_tests_properties(golden.${golden_case} PROPERTIES SKIP_RETURN_CODE 77)
 endforeach()
+
+# An installed `cocotte render`, run away from the build and source trees, finds the theme font
+# installed beside it (needs cocotte and cocotte-studio built: it runs `cmake --install`).
+add_test(NAME install.render_finds_installed_fonts
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install/check_install.sh ${CMAKE_BINARY_DIR})

@@ -34,6 +34,4 @@ add_executable(cocotte-studio
 target_link_libraries(cocotte-studio PRIVATE
   cocotte_studio_state cocotte_run cocotte_scenes cocotte_views cocotte_gl2
   glfw OpenGL::GL CLI11::CLI11 PkgConfig::IMGUI)
-target_compile_definitions(cocotte-studio PRIVATE
-  COCOTTE_STUDIO_FONTS_DIR="${CMAKE_SOURCE_DIR}/assets/fonts")
 install(TARGETS cocotte-studio)

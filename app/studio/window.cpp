@@ -14,7 +14,9 @@
 #include <cocotte/views/theme.hpp>
 #include <cstring>
 #include <filesystem>
+#include <iostream>
 #include <stdexcept>
+#include <vector>
 
 namespace cocotte::studio {
 namespace {
@@ -50,17 +52,26 @@ void apply_style() {
 void load_font(float scale) {
     ImGuiIO& io = ImGui::GetIO();
     io.Fonts->Clear();
-    // At scale 1 exactly the call `cocotte render` makes, so the views' pixels match.
-    for (const char* dir : {COCOTTE_STUDIO_FONTS_DIR, kSystemFontsDir}) {
-        const std::filesystem::path file = std::filesystem::path(dir) / views::kThemeFontFile;
-        std::error_code error;
-        if (!std::filesystem::exists(file, error)) continue;
+    std::vector<std::filesystem::path> dirs = views::theme_font_dirs();
+    dirs.emplace_back(kSystemFontsDir);
+    std::filesystem::path dir;
+    try {
+        dir = views::find_theme_fonts_dir(dirs);
+    } catch (const std::runtime_error& error) {
+        // A studio without its font still works: say so once, and draw with ImGui's own.
+        static bool warned = false;
+        if (!warned) std::cerr << "cocotte-studio: warning: " << error.what() << "\n";
+        warned = true;
+    }
+    if (!dir.empty()) {
+        // At scale 1 exactly the call `cocotte render` makes, so the views' pixels match.
         if (scale == 1.0f) {
-            views::add_theme_font(io, dir);
+            views::add_theme_font(io, dir.string());
             return;
         }
         ImFontConfig config;
         config.PixelSnapH = true;
+        const std::filesystem::path file = dir / views::kThemeFontFile;
         if (io.Fonts->AddFontFromFileTTF(file.c_str(), views::kThemeFontSize * scale, &config,
                                          views::glyph_ranges()) != nullptr) {
             return;

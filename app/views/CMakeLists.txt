@@ -20,3 +20,14 @@ target_include_directories(cocotte_views PUBLIC include)
 target_include_directories(cocotte_views PUBLIC
   $<TARGET_PROPERTY:cocotte_scenes,INTERFACE_INCLUDE_DIRECTORIES>)
 target_link_libraries(cocotte_views PUBLIC cocotte_core PkgConfig::IMGUI)
+
+# The theme font: installed beside the binaries, and found first there (then in the source tree)
+# by views::theme_font_dirs(), through a path relative to the binary's folder.
+include(GNUInstallDirs)
+set(COCOTTE_FONTS_INSTALL_DIR "${CMAKE_INSTALL_DATADIR}/cocotte-studio/fonts")
+cmake_path(RELATIVE_PATH COCOTTE_FONTS_INSTALL_DIR BASE_DIRECTORY "${CMAKE_INSTALL_BINDIR}"
+           OUTPUT_VARIABLE fonts_from_binary)
+target_compile_definitions(cocotte_views PRIVATE
+  COCOTTE_FONTS_FROM_BINARY="${fonts_from_binary}"
+  COCOTTE_SOURCE_FONTS_DIR="${CMAKE_SOURCE_DIR}/assets/fonts")
+install(DIRECTORY "${CMAKE_SOURCE_DIR}/assets/fonts/" DESTINATION "${COCOTTE_FONTS_INSTALL_DIR}")

@@ -8,8 +8,6 @@ add_library(cocotte_render
   render_command.cpp
 )
 target_include_directories(cocotte_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_compile_definitions(cocotte_render PRIVATE
-  COCOTTE_FONTS_DIR="${CMAKE_SOURCE_DIR}/assets/fonts")
 # OSMesa also provides the gl* entry points the opengl2 backend in libimgui.a calls.
 target_link_libraries(cocotte_render PUBLIC cocotte_run cocotte_views cocotte_core CLI11::CLI11
                       PRIVATE cocotte_gl2 PkgConfig::OSMESA)

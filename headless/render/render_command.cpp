@@ -1,6 +1,7 @@
 // `cocotte render`: the studio's frames as PNG files, drawn offscreen (no display needed).
 #include <cocotte/io.hpp>
 #include <cocotte/scenes/scene.hpp>
+#include <cocotte/views/fonts.hpp>
 #include <cocotte/views/views.hpp>
 
 #include <algorithm>
@@ -176,7 +177,7 @@ int run_render(const RenderArguments& arguments) {
     job.captions = arguments.captions;
     job.video = arguments.video;
     job.out = arguments.out;
-    job.fonts_dir = COCOTTE_FONTS_DIR;
+    job.fonts_dir = views::find_theme_fonts_dir(views::theme_font_dirs()).string();
     std::unique_ptr<scenes::Scene> scene;
     if (!arguments.scene.empty()) {
         scene = make_scene(arguments);

@@ -2,8 +2,29 @@
 #include <cocotte/views/fonts.hpp>
 
 #include <filesystem>
+#include <stdexcept>
 
 namespace cocotte::views {
+
+std::vector<std::filesystem::path> theme_font_dirs() {
+    std::vector<std::filesystem::path> dirs;
+    std::error_code error;
+    const std::filesystem::path exe = std::filesystem::read_symlink("/proc/self/exe", error);
+    if (!error) dirs.push_back((exe.parent_path() / COCOTTE_FONTS_FROM_BINARY).lexically_normal());
+    dirs.emplace_back(COCOTTE_SOURCE_FONTS_DIR);
+    return dirs;
+}
+
+std::filesystem::path find_theme_fonts_dir(const std::vector<std::filesystem::path>& dirs) {
+    std::string tried;
+    for (const std::filesystem::path& dir : dirs) {
+        std::error_code error;
+        if (std::filesystem::is_regular_file(dir / kThemeFontFile, error)) return dir;
+        tried += (tried.empty() ? "" : ", ") + dir.string();
+    }
+    throw std::runtime_error(std::string("the font ") + kThemeFontFile +
+                             " is in none of: " + (tried.empty() ? "(no folder to try)" : tried));
+}
 
 const ImWchar* glyph_ranges() {
     // Latin-1 plus the dash, middle dot and comparison signs the explanation line uses.
