@@ -1,6 +1,7 @@
 // `cocotte render`: the studio's frames as PNG files, drawn offscreen (no display needed).
 #include <cocotte/io.hpp>
 #include <cocotte/scenes/scene.hpp>
+#include <cocotte/views/fonts.hpp>
 #include <cocotte/views/views.hpp>
 
 #include <algorithm>
@@ -144,11 +145,8 @@ void select_output(const std::string& name, const Dataset& data, render::RenderJ
 std::unique_ptr<scenes::Scene> make_scene(const RenderArguments& arguments) {
     const scenes::SceneEntry* entry = scenes::find_scene(arguments.scene);
     if (entry == nullptr) {
-        std::string known;
-        for (const auto& e : scenes::scene_registry())
-            known += (known.empty() ? "" : ", ") + e.name;
-        throw std::invalid_argument("--scene: unknown scene '" + arguments.scene +
-                                    "' (known scenes: " + known + ")");
+        throw run::UsageError(
+            "--scene: " + run::unknown_name_message("scene", arguments.scene, run::scene_names()));
     }
     std::unique_ptr<scenes::Scene> scene = entry->create();
     const auto set = [&](const char* option, const char* name, const std::string& text) {
@@ -172,14 +170,14 @@ int run_render(const RenderArguments& arguments) {
     job.seed = static_cast<std::uint64_t>(
         parse_integer("--seed", arguments.seed, 0, std::numeric_limits<std::int64_t>::max()));
     if (!views::is_layout(arguments.layout)) {
-        throw std::invalid_argument("--layout must be studio, data or presentation, got '" +
-                                    arguments.layout + "'");
+        throw run::UsageError("--layout: " + run::unknown_name_message("layout", arguments.layout,
+                                                                       views::layout_names()));
     }
     job.layout = arguments.layout;
     job.captions = arguments.captions;
     job.video = arguments.video;
     job.out = arguments.out;
-    job.fonts_dir = COCOTTE_FONTS_DIR;
+    job.fonts_dir = views::find_theme_fonts_dir(views::theme_font_dirs()).string();
     std::unique_ptr<scenes::Scene> scene;
     if (!arguments.scene.empty()) {
         scene = make_scene(arguments);
