@@ -11,7 +11,8 @@ gtest_discover_tests(core_tests DISCOVERY_TIMEOUT 60)
 
 file(GLOB HEADLESS_TEST_SOURCES CONFIGURE_DEPENDS headless/*.cpp)
 add_executable(headless_tests ${HEADLESS_TEST_SOURCES})
-target_link_libraries(headless_tests PRIVATE cocotte_core GTest::gtest_main nlohmann_json::nlohmann_json)
+target_link_libraries(headless_tests PRIVATE cocotte_run cocotte_scenes cocotte_core GTest::gtest_main
+  nlohmann_json::nlohmann_json)
 target_compile_definitions(headless_tests PRIVATE
   COCOTTE_SHARED_DIR="${COCOTTE_SHARED_DIR}"
   COCOTTE_ASSETS_DIR="${CMAKE_SOURCE_DIR}/assets"
@@ -77,3 +78,8 @@ foreach(golden_case arm-default arm-euclidean pusher-table step render-pusher-ta
             ${COCOTTE_SHARED_DIR} ${CMAKE_SOURCE_DIR}/assets ${golden_case})
   set_tests_properties(golden.${golden_case} PROPERTIES SKIP_RETURN_CODE 77)
 endforeach()
+
+# An installed `cocotte render`, run away from the build and source trees, finds the theme font
+# installed beside it (needs cocotte and cocotte-studio built: it runs `cmake --install`).
+add_test(NAME install.render_finds_installed_fonts
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install/check_install.sh ${CMAKE_BINARY_DIR})

@@ -203,13 +203,8 @@ void Session::select(PointIndex point) {
     replay_.reset();
     const run::LearnedRun& run = shown_->run;
     if (!run.scene || !run.scene->can_replay()) return;
-    // A row of a column-major matrix is strided: copy it value by value.
-    std::vector<double> inputs;
-    for (Eigen::Index j = 0; j < run.data.inputs.cols(); ++j) {
-        inputs.push_back(run.data.inputs(point, j));
-    }
     try {
-        replay_ = run.scene->replay(inputs);
+        replay_ = run.scene->replay(run.data.input_row(point));
     } catch (const std::exception& failure) {
         error = "Cannot replay experiment " + std::to_string(point) + ": " + failure.what();
     }

@@ -4,6 +4,7 @@
 #include <cocotte/run/learned_run.hpp>
 #include <cocotte/run/options.hpp>
 #include <cocotte/scenes/scene.hpp>
+#include <cocotte/views/fonts.hpp>
 #include <cocotte/views/views.hpp>
 
 #include <algorithm>
@@ -169,14 +170,14 @@ int run_render(const RenderArguments& arguments) {
         static_cast<std::size_t>(parse_integer("--every", arguments.every, 1, 1'000'000'000));
     const LearnOptions options = run::learn_options(arguments.shared);
     if (!views::is_layout(arguments.layout)) {
-        throw std::invalid_argument("--layout must be studio, data or presentation, got '" +
-                                    arguments.layout + "'");
+        throw run::UsageError("--layout: " + run::unknown_name_message("layout", arguments.layout,
+                                                                       views::layout_names()));
     }
     job.layout = arguments.layout;
     job.captions = arguments.captions;
     job.video = arguments.video;
     job.out = arguments.out;
-    job.fonts_dir = COCOTTE_FONTS_DIR;
+    job.fonts_dir = views::find_theme_fonts_dir(views::theme_font_dirs()).string();
     run::SourceData source = run::load_source(data_source(arguments));
     job.title = arguments.scene.empty() ? std::filesystem::path(arguments.data).filename().string()
                                         : arguments.scene;

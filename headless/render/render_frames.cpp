@@ -128,12 +128,8 @@ RenderReport render_frames(const RenderJob& job, run::LearnedRun& run) {
             const PointIndex p = subject_point(timeline, group);
             moment.selected = p;
             auto it = replays.find(p);
-            if (it == replays.end()) {
-                std::vector<double> inputs(run.data.input_count());
-                for (std::size_t k = 0; k < inputs.size(); ++k)
-                    inputs[k] = run.data.inputs(p, static_cast<Eigen::Index>(k));
-                it = replays.emplace(p, run.scene->replay(inputs)).first;
-            }
+            if (it == replays.end())
+                it = replays.emplace(p, run.scene->replay(run.data.input_row(p))).first;
             moment.replay = &it->second;
         }
         const views::Frame frame = views::make_frame(run, caches, job.title, moment);

@@ -6,17 +6,10 @@
 #include <vector>
 
 #include <cocotte/io.hpp>
+#include <cocotte/run/usage.hpp>
 
 namespace cocotte::run {
 namespace {
-
-std::string known_scenes() {
-    std::string names;
-    for (const auto& entry : scenes::scene_registry()) {
-        names += (names.empty() ? "" : ", ") + entry.name;
-    }
-    return names;
-}
 
 void set_parameters(scenes::Scene& scene, const std::map<std::string, double>& parameters) {
     for (const auto& [name, value] : parameters) scene.set_parameter(name, value);
@@ -48,8 +41,7 @@ SourceData load(const FileSource& source) {
 const scenes::SceneEntry& scene_entry(const std::string& name) {
     const scenes::SceneEntry* entry = scenes::find_scene(name);
     if (entry == nullptr) {
-        throw std::invalid_argument("--scene: unknown scene '" + name +
-                                    "' (known scenes: " + known_scenes() + ")");
+        throw UsageError("--scene: " + unknown_name_message("scene", name, scene_names()));
     }
     return *entry;
 }

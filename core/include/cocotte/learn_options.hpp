@@ -7,8 +7,8 @@
 #include <optional>
 #include <string>
 
+#include <cocotte/distance_options.hpp>
 #include <cocotte/fit.hpp>
-#include <cocotte/linkage.hpp>
 
 namespace cocotte {
 

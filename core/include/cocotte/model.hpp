@@ -8,8 +8,8 @@
 #include <Eigen/Core>
 #include <cocotte/classifier.hpp>
 #include <cocotte/complexity.hpp>
+#include <cocotte/ids.hpp>
 #include <cocotte/learn_options.hpp>
-#include <cocotte/linkage.hpp>
 
 namespace cocotte {
 

@@ -46,7 +46,8 @@ struct SourceData {
     std::optional<SceneRecord> record;  // a registered scene's name and final parameters
 };
 
-// The registered scene `name`; throws std::invalid_argument naming the known scenes.
+// The registered scene `name`; throws UsageError (cocotte/run/usage.hpp) naming the known
+// scenes and the closest one.
 const scenes::SceneEntry& scene_entry(const std::string& name);
 
 // Generates or reads the points. Throws std::invalid_argument for an unknown scene or a
