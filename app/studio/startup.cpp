@@ -2,6 +2,7 @@
 #include "startup.hpp"
 
 #include <cocotte/model_file.hpp>
+#include <cocotte/run/learned_run.hpp>
 #include <exception>
 #include <iostream>
 #include <stdexcept>
@@ -28,6 +29,12 @@ void apply_options(const StudioOptions& options, StudioSettings& settings) {
         settings.import_structure = options.structure;
     }
     settings.learner = run::learn_options(options.shared, settings.learner);
+    // The scene options are checked on a scratch copy of the scene now, before a window opens,
+    // so that a bad value is named even without a display. An import is checked when it opens:
+    // its ranges depend on the file.
+    if (!settings.imported && scenes::find_scene(settings.scene) != nullptr) {
+        run::scene_parameters(options.shared, run::scene_entry(settings.scene));
+    }
 }
 
 void open_first_session(Session& session, StudioSettings& settings, const StudioOptions& options) {

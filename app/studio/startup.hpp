@@ -10,6 +10,7 @@
 namespace cocotte::studio {
 
 // Command-line window size, layout, scene and learner options override the remembered ones.
+// Throws std::invalid_argument for a scene option the scene refuses (e.g. --points 0).
 void apply_options(const StudioOptions& options, StudioSettings& settings);
 
 // Opens the remembered (or asked-for) scene or import, applies the scene options (--points,

@@ -80,9 +80,12 @@ TEST_F(StudioRun, AnUnknownFlagIsBadUsageNamedLikeCocottesOwn) {
                               "--scene?)"),
               std::string::npos)
         << result.err;
+    // A value out of range is bad input, as in `cocotte generate --points 0`: exit 1, named
+    // by the scene's own range before any window opens.
     const StudioResult range = run("--points 0", false);
-    EXPECT_EQ(range.exit_code, 2) << range.err;
-    EXPECT_NE(range.err.find("--points"), std::string::npos) << range.err;
+    EXPECT_EQ(range.exit_code, 1) << range.err;
+    EXPECT_NE(range.err.find("--points: parameter 'points' must be"), std::string::npos)
+        << range.err;
 }
 
 TEST_F(StudioRun, AnUnknownLayoutIsBadUsage) {
