@@ -1,9 +1,24 @@
 # GoogleTest suites, one executable per folder, each test registered with CTest.
 include(GoogleTest)
 
+# What the suites share: scratch folders, running a program, the ImGui frame the views draw in,
+# and the step and arm-2016 datasets.
+add_library(cocotte_test_support STATIC
+  support/scratch.cpp
+  support/process.cpp
+  support/datasets.cpp
+  support/imgui_frame.cpp
+)
+target_link_libraries(cocotte_test_support PUBLIC cocotte_core GTest::gtest
+                      PRIVATE cocotte_views)
+target_compile_definitions(cocotte_test_support PRIVATE
+  COCOTTE_SHARED_DIR="${COCOTTE_SHARED_DIR}"
+  COCOTTE_ASSETS_DIR="${CMAKE_SOURCE_DIR}/assets")
+
 file(GLOB CORE_TEST_SOURCES CONFIGURE_DEPENDS core/*.cpp)
 add_executable(core_tests ${CORE_TEST_SOURCES})
-target_link_libraries(core_tests PRIVATE cocotte_core GTest::gtest_main nlohmann_json::nlohmann_json)
+target_link_libraries(core_tests PRIVATE cocotte_test_support cocotte_core GTest::gtest_main
+  nlohmann_json::nlohmann_json)
 target_compile_definitions(core_tests PRIVATE
   COCOTTE_SHARED_DIR="${COCOTTE_SHARED_DIR}"
   COCOTTE_ASSETS_DIR="${CMAKE_SOURCE_DIR}/assets")
@@ -11,8 +26,8 @@ gtest_discover_tests(core_tests DISCOVERY_TIMEOUT 60)
 
 file(GLOB HEADLESS_TEST_SOURCES CONFIGURE_DEPENDS headless/*.cpp)
 add_executable(headless_tests ${HEADLESS_TEST_SOURCES})
-target_link_libraries(headless_tests PRIVATE cocotte_run cocotte_scenes cocotte_core GTest::gtest_main
-  nlohmann_json::nlohmann_json)
+target_link_libraries(headless_tests PRIVATE cocotte_test_support cocotte_run cocotte_scenes
+  cocotte_core GTest::gtest_main nlohmann_json::nlohmann_json)
 target_compile_definitions(headless_tests PRIVATE
   COCOTTE_SHARED_DIR="${COCOTTE_SHARED_DIR}"
   COCOTTE_ASSETS_DIR="${CMAKE_SOURCE_DIR}/assets"
@@ -22,7 +37,7 @@ gtest_discover_tests(headless_tests DISCOVERY_TIMEOUT 60)
 
 file(GLOB SCENES_TEST_SOURCES CONFIGURE_DEPENDS scenes/*.cpp)
 add_executable(scenes_tests ${SCENES_TEST_SOURCES})
-target_link_libraries(scenes_tests PRIVATE cocotte_scenes cocotte_core GTest::gtest_main)
+target_link_libraries(scenes_tests PRIVATE cocotte_test_support cocotte_scenes cocotte_core GTest::gtest_main)
 target_compile_definitions(scenes_tests PRIVATE
   COCOTTE_SHARED_DIR="${COCOTTE_SHARED_DIR}"
   COCOTTE_ASSETS_DIR="${CMAKE_SOURCE_DIR}/assets"
@@ -35,7 +50,7 @@ include(${CMAKE_CURRENT_SOURCE_DIR}/fuzz/register.cmake)
 
 file(GLOB STUDIO_TEST_SOURCES CONFIGURE_DEPENDS studio/*.cpp)
 add_executable(studio_tests ${STUDIO_TEST_SOURCES})
-target_link_libraries(studio_tests PRIVATE cocotte_studio_state cocotte_scenes cocotte_core
+target_link_libraries(studio_tests PRIVATE cocotte_test_support cocotte_studio_state cocotte_scenes cocotte_core
   GTest::gtest_main)
 target_compile_definitions(studio_tests PRIVATE
   COCOTTE_SHARED_DIR="${COCOTTE_SHARED_DIR}"
@@ -61,7 +76,8 @@ endif()
 
 file(GLOB VIEWS_TEST_SOURCES CONFIGURE_DEPENDS app/*.cpp)
 add_executable(views_tests ${VIEWS_TEST_SOURCES})
-target_link_libraries(views_tests PRIVATE cocotte_views cocotte_scenes cocotte_core GTest::gtest_main)
+target_link_libraries(views_tests PRIVATE cocotte_test_support cocotte_views cocotte_scenes
+  cocotte_core GTest::gtest_main)
 target_compile_definitions(views_tests PRIVATE
   COCOTTE_SHARED_DIR="${COCOTTE_SHARED_DIR}"
   COCOTTE_ASSETS_DIR="${CMAKE_SOURCE_DIR}/assets"

@@ -1,12 +1,12 @@
 // Where the studio and `cocotte render` look for the theme font, and the error when it is gone.
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <cocotte/views/fonts.hpp>
 #include <filesystem>
-#include <fstream>
 #include <stdexcept>
 #include <string>
+
+#include "../support/scratch.hpp"
 
 namespace cocotte::views {
 namespace {
@@ -24,15 +24,12 @@ TEST(ThemeFontDirs, BesideTheBinaryFirstThenTheSourceTree) {
 
 class FontFolders : public ::testing::Test {
   protected:
-    FontFolders()
-        : root_(fs::temp_directory_path() / ("cocotte-fonts-" + std::to_string(::getpid()))) {
-        fs::remove_all(root_);
+    FontFolders() {
         fs::create_directories(root_ / "empty");
-        fs::create_directories(root_ / "with-font");
-        std::ofstream(root_ / "with-font" / kThemeFontFile) << "not read here";
+        scratch_.write(std::string("with-font/") + kThemeFontFile, "not read here");
     }
-    ~FontFolders() override { fs::remove_all(root_); }
-    fs::path root_;
+    test_support::ScratchDir scratch_;
+    fs::path root_ = scratch_.path();
 };
 
 TEST_F(FontFolders, TheFirstFolderHoldingTheFontWins) {

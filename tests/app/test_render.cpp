@@ -9,11 +9,11 @@
 #include <cocotte/scenes/scene.hpp>
 #include <cocotte/timeline.hpp>
 #include <cocotte/trace.hpp>
-#include <cocotte/views/fonts.hpp>
 #include <cocotte/views/theme.hpp>
 #include <cocotte/views/views.hpp>
 
 #include "../headless/cli_runner.hpp"
+#include "../support/imgui_frame.hpp"
 
 namespace cocotte::testing {
 namespace {
@@ -56,22 +56,7 @@ struct StepRun {
 };
 
 // An ImGui context with the renderer's font, so text-dependent margins match its frames.
-class ImGuiFixture : public ::testing::Test {
-  protected:
-    void SetUp() override {
-        ImGui::CreateContext();
-        ImGuiIO& io = ImGui::GetIO();
-        io.IniFilename = nullptr;
-        io.DisplaySize = ImVec2(1280, 720);
-        ASSERT_TRUE(views::add_theme_font(io, asset("fonts")));
-        io.Fonts->Build();
-        ImGui::NewFrame();
-    }
-    void TearDown() override {
-        ImGui::EndFrame();
-        ImGui::DestroyContext();
-    }
-};
+using test_support::ImGuiFixture;
 
 TEST(Render, StepFramesHaveTheSizeAndRepeatExactly) {
     ScratchDir scratch("render-step");

@@ -4,10 +4,10 @@
 
 #include <cocotte/learner.hpp>
 #include <cocotte/scenes/scene.hpp>
-#include <cocotte/views/fonts.hpp>
 #include <cocotte/views/views.hpp>
+#include <optional>
 
-#include "../headless/cli_runner.hpp"
+#include "../support/imgui_frame.hpp"
 
 namespace cocotte::views {
 namespace {
@@ -15,13 +15,7 @@ namespace {
 class ViewsTest : public ::testing::Test {
   protected:
     void SetUp() override {
-        ImGui::CreateContext();
-        ImGuiIO& io = ImGui::GetIO();
-        io.IniFilename = nullptr;
-        io.DisplaySize = ImVec2(1280, 720);
-        add_theme_font(io, testing::asset("fonts"));
-        io.Fonts->Build();
-        ImGui::NewFrame();
+        imgui_.emplace();
         // Two inputs, so both projections have something to show.
         auto scene = scenes::find_scene("pusher-table")->create();
         scene->set_parameter("points", 30);
@@ -37,11 +31,9 @@ class ViewsTest : public ::testing::Test {
         frame_.colours = &colours_;
         frame_.complexity = &complexity_;
     }
-    void TearDown() override {
-        ImGui::EndFrame();
-        ImGui::DestroyContext();
-    }
+    void TearDown() override { imgui_.reset(); }
 
+    std::optional<test_support::ImGuiFrame> imgui_;
     Dataset data_;
     Model model_;
     std::unique_ptr<Timeline> timeline_;

@@ -3,7 +3,6 @@
 
 #include <gtest/gtest.h>
 
-#include <atomic>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -12,49 +11,16 @@
 #include <string>
 #include <vector>
 
-#include <unistd.h>
-
-#ifndef COCOTTE_SHARED_DIR
-#define COCOTTE_SHARED_DIR ""
-#endif
+#include "../support/datasets.hpp"
+#include "../support/scratch.hpp"
 
 namespace cocotte {
 namespace {
 
 namespace fs = std::filesystem;
 
-// A fresh directory per test, unique across processes so that CTest may run tests in parallel.
-class TempDir {
-  public:
-    TempDir() {
-        static std::atomic<int> counter{0};
-        path_ = fs::temp_directory_path() /
-                ("cocotte-test-io-" + std::to_string(getpid()) + "-" + std::to_string(counter++));
-        fs::create_directories(path_);
-    }
-    ~TempDir() {
-        std::error_code ignored;
-        fs::remove_all(path_, ignored);
-    }
-    TempDir(const TempDir&) = delete;
-    TempDir& operator=(const TempDir&) = delete;
-
-    const fs::path& path() const { return path_; }
-
-    fs::path write(const std::string& name, const std::string& text) const {
-        const fs::path file = path_ / name;
-        std::ofstream(file, std::ios::binary) << text;
-        return file;
-    }
-
-  private:
-    fs::path path_;
-};
-
-std::string read_text(const fs::path& path) {
-    std::ifstream in(path, std::ios::binary);
-    return std::string(std::istreambuf_iterator<char>(in), {});
-}
+using TempDir = test_support::ScratchDir;
+using test_support::read_text;
 
 bool contains(const std::string& text, const std::string& part) {
     return text.find(part) != std::string::npos;
@@ -543,13 +509,9 @@ TEST(DatasetFromFilesTest, ReadDatasetFromFiles) {
 class ArmDataTest : public testing::Test {
   protected:
     void SetUp() override {
-        const fs::path folder = fs::path(COCOTTE_SHARED_DIR) / "datasets" / "arm-2016";
-        csv_ = folder / "training.csv";
-        structure_ = folder / "structure.txt";
-        if (!fs::exists(csv_) || !fs::exists(structure_)) {
-            GTEST_SKIP() << "arm-2016 data not found at " << folder << " (COCOTTE_SHARED_DIR=\""
-                         << COCOTTE_SHARED_DIR << "\")";
-        }
+        COCOTTE_SKIP_WITHOUT_ARM_DATA();
+        csv_ = test_support::arm_file("training.csv");
+        structure_ = test_support::arm_file("structure.txt");
     }
     fs::path csv_;
     fs::path structure_;

@@ -14,27 +14,17 @@
 #include <cocotte/model_file.hpp>
 #include <cocotte/trace.hpp>
 
+#include "../support/datasets.hpp"
+
 namespace cocotte {
 namespace {
 
-const std::string kAssets = COCOTTE_ASSETS_DIR;
-const std::string kArm = std::string(COCOTTE_SHARED_DIR) + "/datasets/arm-2016/";
-
-Dataset step_data() {
-    return read_dataset(kAssets + "/examples/step/data.csv",
-                        kAssets + "/examples/step/structure.txt");
-}
-
-bool arm_present() {
-    return std::filesystem::exists(kArm + "training.csv");
-}
-
-Dataset arm_data(std::optional<std::size_t> rows = std::nullopt) {
-    return read_dataset(kArm + "training.csv", kArm + "structure.txt", rows);
-}
+using test_support::arm_data_present;
+using test_support::arm_dataset;
+using test_support::step_dataset;
 
 TEST(Learner, StepFunctionEndsInTwoConstantSets) {
-    const Dataset data = step_data();
+    const Dataset data = step_dataset();
     const Model model = learn(data, LearnOptions{});
     ASSERT_EQ(model.groups.size(), 1u);
     const GroupModel& group = model.groups[0];
@@ -55,8 +45,8 @@ TEST(Learner, StepFunctionEndsInTwoConstantSets) {
 }
 
 TEST(Learner, ArmDataGivesThePapersModelsOnY) {
-    if (!arm_present()) GTEST_SKIP() << "arm-2016 data not found at " << kArm;
-    const Dataset data = arm_data();
+    COCOTTE_SKIP_WITHOUT_ARM_DATA();
+    const Dataset data = arm_dataset();
     const Model model = learn(data, LearnOptions{});
     const GroupModel& group = model.groups.at(0);
     ASSERT_EQ(group.outputs.size(), 3u);  // x y z
@@ -82,8 +72,8 @@ TEST(Learner, ArmDataGivesThePapersModelsOnY) {
 }
 
 TEST(Learner, ArmDataHeldOutErrorRate) {
-    if (!arm_present()) GTEST_SKIP() << "arm-2016 data not found at " << kArm;
-    const Dataset all = arm_data();
+    COCOTTE_SKIP_WITHOUT_ARM_DATA();
+    const Dataset all = arm_dataset();
     std::vector<PointIndex> train, test;
     for (PointIndex p = 0; p < all.size(); ++p) (p % 3 == 2 ? test : train).push_back(p);
     const Model model = learn(all.subset(train), LearnOptions{});
@@ -132,7 +122,7 @@ class Recorder final : public LearnObserver {
 };
 
 TEST(Learner, ObserverSeesEveryStepInOrder) {
-    const Dataset data = step_data();
+    const Dataset data = step_dataset();
     Recorder recorder;
     LearnStats stats;
     const Model model = learn(data, LearnOptions{}, &recorder, &stats);
@@ -177,7 +167,7 @@ TEST(Learner, ObserverSeesEveryStepInOrder) {
 }
 
 TEST(Learner, SameInputsGiveTheSameModelOnAnyThread) {
-    const Dataset data = arm_present() ? arm_data(120) : step_data();
+    const Dataset data = arm_data_present() ? arm_dataset(120) : step_dataset();
     const std::string first = model_to_json(learn(data, LearnOptions{}));
     const std::string second = model_to_json(learn(data, LearnOptions{}));
     EXPECT_EQ(first, second);
@@ -191,7 +181,7 @@ TEST(Learner, SameInputsGiveTheSameModelOnAnyThread) {
 // computes may depend on another thread (GLPK's and OpenCV's per-thread state, the order
 // threads happen to run in).
 TEST(Learner, ModelAndTraceBytesAreTheSameWithOneTwoOrFourThreadsLearning) {
-    const Dataset data = arm_present() ? arm_data(120) : step_data();
+    const Dataset data = arm_data_present() ? arm_dataset(120) : step_dataset();
     const auto run = [&data] {
         TraceRecorder recorder(data);
         const Model model = learn(data, LearnOptions{}, &recorder);
@@ -257,14 +247,14 @@ void expect_same_partition(const Dataset& data, const std::string& name) {
 }
 
 TEST(Learner, ReferenceFitGivesTheSamePartition) {
-    expect_same_partition(step_data(), "step");
+    expect_same_partition(step_dataset(), "step");
     expect_same_partition(piecewise_surface(250, 3), "piecewise surface, seed 3");
     expect_same_partition(piecewise_surface(250, 4), "piecewise surface, seed 4");
-    if (arm_present()) expect_same_partition(arm_data(), "arm-2016");
+    if (arm_data_present()) expect_same_partition(arm_dataset(), "arm-2016");
 }
 
 TEST(Learner, PredictionsMatchAfterSavingAndLoading) {
-    const Dataset data = step_data();
+    const Dataset data = step_dataset();
     const Model model = learn(data, LearnOptions{});
     const Model loaded = model_from_json(model_to_json(model), "memory");
     const Prediction a = model.predict(data.inputs);
@@ -274,7 +264,7 @@ TEST(Learner, PredictionsMatchAfterSavingAndLoading) {
 }
 
 TEST(Learner, RejectsInvalidOptionsAndData) {
-    Dataset data = step_data();
+    Dataset data = step_dataset();
     LearnOptions options;
     options.trees = 0;
     EXPECT_THROW(learn(data, options), std::invalid_argument);

@@ -15,6 +15,8 @@
 #include <cocotte/io.hpp>
 #include <cocotte/learner.hpp>
 
+#include "../support/scratch.hpp"
+
 namespace cocotte {
 namespace {
 
@@ -196,15 +198,12 @@ TEST(ModelFileTest, FileCarriesFormatVersionAndFormulas) {
 }
 
 TEST(ModelFileTest, SaveAndLoad) {
-    const auto directory = std::filesystem::temp_directory_path() /
-                           ("cocotte-model-file-test-" + std::to_string(std::random_device{}()));
-    std::filesystem::create_directories(directory);
-    const auto path = directory / "model.json";
+    const test_support::ScratchDir directory;
+    const auto path = directory.path() / "model.json";
     const Model model = hand_model();
     save_model(model, path);
     const Model loaded = load_model(path);
     EXPECT_EQ(model_to_json(loaded), model_to_json(model));
-    std::filesystem::remove_all(directory);
 }
 
 TEST(ModelFileTest, LoadingAMissingFileNamesIt) {

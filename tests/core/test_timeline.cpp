@@ -10,18 +10,14 @@
 #include <cocotte/timeline.hpp>
 #include <cocotte/trace.hpp>
 
+#include "../support/datasets.hpp"
+
 namespace cocotte {
 namespace {
 
-const std::string kAssets = COCOTTE_ASSETS_DIR;
-const std::string kArm = std::string(COCOTTE_SHARED_DIR) + "/datasets/arm-2016/";
-
 Dataset small_data() {
-    if (std::filesystem::exists(kArm + "training.csv")) {
-        return read_dataset(kArm + "training.csv", kArm + "structure.txt", 50);
-    }
-    return read_dataset(kAssets + "/examples/step/data.csv",
-                        kAssets + "/examples/step/structure.txt");
+    if (test_support::arm_data_present()) return test_support::arm_dataset(50);
+    return test_support::step_dataset();
 }
 
 Trace record(const Dataset& data) {

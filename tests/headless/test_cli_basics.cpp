@@ -8,8 +8,8 @@
 namespace cocotte::testing {
 namespace {
 
-const std::string kStepData = asset("examples/step/data.csv");
-const std::string kStepStructure = asset("examples/step/structure.txt");
+const std::string kStepData = test_support::step_data_file();
+const std::string kStepStructure = test_support::step_structure_file();
 
 TEST(CliBasics, HelpOnEveryCommandExitsZero) {
     ScratchDir scratch("help");

@@ -14,8 +14,8 @@
 namespace cocotte::testing {
 namespace {
 
-const std::string kStepData = asset("examples/step/data.csv");
-const std::string kStepStructure = asset("examples/step/structure.txt");
+const std::string kStepData = test_support::step_data_file();
+const std::string kStepStructure = test_support::step_structure_file();
 
 // The lines of the step example without their line endings: [0] is the header "x, y, y_prec",
 // [k] is the data row on line k + 1 of the file.

@@ -23,7 +23,7 @@ TEST(CliLimits, AMillionRowsAreReadThenRefusedOrLearnedFromTheFirstRows) {
         }
         std::fclose(file);
     }
-    const std::string structure = asset("examples/step/structure.txt");
+    const std::string structure = test_support::step_structure_file();
     const std::string model = scratch / "model.json";
     const auto refused = run_cli(
         "learn --data " + quote(data) + " --structure " + quote(structure) + " -o " + quote(model),

@@ -16,8 +16,8 @@
 namespace cocotte::testing {
 namespace {
 
-const std::string kStepData = asset("examples/step/data.csv");
-const std::string kStepStructure = asset("examples/step/structure.txt");
+const std::string kStepData = test_support::step_data_file();
+const std::string kStepStructure = test_support::step_structure_file();
 
 using Table = std::vector<std::vector<std::string>>;
 
@@ -122,9 +122,7 @@ TEST(CliOutputs, LearnIsDeterministicOnTheStepExample) {
 }
 
 TEST(CliOutputs, LearnIsDeterministicOnTheArmData) {
-    if (!arm_data_present()) {
-        GTEST_SKIP() << "arm-2016 data not found at " << arm_file("training.csv");
-    }
+    COCOTTE_SKIP_WITHOUT_ARM_DATA();
     ScratchDir scratch("out-deterministic-arm");
     const std::string data = arm_file("training.csv");
     const std::string structure = arm_file("structure.txt");

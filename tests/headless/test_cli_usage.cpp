@@ -35,8 +35,8 @@ TEST(CliUsage, AMisspeltFlagGetsTheClosestOne) {
     ScratchDir scratch("usage-trac");
     expect_usage_error(run_cli("learn --trac x", scratch), "--trac", "--trace");
     const CliResult full =
-        run_cli("learn --data " + quote(asset("examples/step/data.csv")) + " --structure " +
-                    quote(asset("examples/step/structure.txt")) + " -o " +
+        run_cli("learn --data " + quote(test_support::step_data_file()) + " --structure " +
+                    quote(test_support::step_structure_file()) + " -o " +
                     quote(scratch / "m.json") + " --trac t.json",
                 scratch);
     expect_usage_error(full, "--trac", "--trace");

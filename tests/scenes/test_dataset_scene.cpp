@@ -6,10 +6,12 @@
 #include <cocotte/io.hpp>
 #include <cocotte/scenes/scene.hpp>
 
+#include "../support/datasets.hpp"
+
 namespace cocotte::scenes {
 namespace {
 
-const std::string kStep = std::string(COCOTTE_ASSETS_DIR) + "/examples/step/";
+const std::string kStep = test_support::asset("examples/step/");
 
 TEST(DatasetScene, GivesTheFileOrItsFirstRows) {
     auto scene = open_dataset_scene(kStep + "data.csv", kStep + "structure.txt");

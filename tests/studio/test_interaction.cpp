@@ -6,8 +6,9 @@
 #include <cmath>
 #include <thread>
 
-#include <cocotte/views/fonts.hpp>
+#include <optional>
 
+#include "../support/imgui_frame.hpp"
 #include "interaction.hpp"
 #include "session.hpp"
 
@@ -50,18 +51,11 @@ class LearnedStudio : public ::testing::Test {
 class PointerTest : public LearnedStudio {
   protected:
     void SetUp() override {
-        ImGui::CreateContext();
-        ImGuiIO& io = ImGui::GetIO();
-        io.IniFilename = nullptr;
-        io.DisplaySize = ImVec2(1280, 720);
-        ASSERT_TRUE(views::add_theme_font(io, std::string(COCOTTE_ASSETS_DIR) + "/fonts"));
-        io.Fonts->Build();
-        ImGui::NewFrame();
+        imgui_.emplace();
+        ASSERT_TRUE(imgui_->theme_font_loaded());
     }
-    void TearDown() override {
-        ImGui::EndFrame();
-        ImGui::DestroyContext();
-    }
+    void TearDown() override { imgui_.reset(); }
+    std::optional<test_support::ImGuiFrame> imgui_;
     views::Layout layout() const { return views::compute_layout("studio", kArea); }
     void move(ImVec2 at, bool down = false, bool clicked = false, bool over_panel = false) {
         MouseState mouse;

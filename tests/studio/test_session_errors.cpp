@@ -8,10 +8,9 @@
 #include <fstream>
 #include <thread>
 
-#include <unistd.h>
-
 #include <cocotte/linkage.hpp>
 
+#include "../support/scratch.hpp"
 #include "session.hpp"
 
 namespace cocotte::studio {
@@ -32,10 +31,6 @@ void finish_job(Session& session) {
 class SessionErrors : public ::testing::Test {
   protected:
     void SetUp() override {
-        folder_ = fs::temp_directory_path() /
-                  ("cocotte-session-errors-" + std::to_string(::getpid()) + "-" +
-                   ::testing::UnitTest::GetInstance()->current_test_info()->name());
-        fs::create_directories(folder_);
         ASSERT_TRUE(session_.open_scene("step"));
         session_.set_parameter("points", 40);
         session_.learn();
@@ -47,7 +42,6 @@ class SessionErrors : public ::testing::Test {
         ASSERT_GT(steps_, 0u);
         session_.playback().seek(steps_ / 2);
     }
-    void TearDown() override { fs::remove_all(folder_); }
 
     // The learned step session, unchanged.
     void expect_learned_session_kept() const {
@@ -58,7 +52,8 @@ class SessionErrors : public ::testing::Test {
         EXPECT_EQ(session_.playback().step(), steps_ / 2);
     }
 
-    fs::path folder_;
+    test_support::ScratchDir scratch_;
+    fs::path folder_ = scratch_.path();
     StudioSettings settings_;
     Session session_{settings_};
     std::size_t steps_ = 0;

@@ -3,8 +3,8 @@
 
 #include <filesystem>
 #include <fstream>
-#include <sstream>
 
+#include "../support/scratch.hpp"
 #include "settings.hpp"
 
 namespace cocotte::studio {
@@ -14,25 +14,13 @@ namespace fs = std::filesystem;
 
 class SettingsFile : public ::testing::Test {
   protected:
-    void SetUp() override {
-        dir_ = fs::temp_directory_path() /
-               ("cocotte-studio-settings-" + std::to_string(::getpid()) + "-" +
-                ::testing::UnitTest::GetInstance()->current_test_info()->name());
-        fs::remove_all(dir_);
-    }
-    void TearDown() override { fs::remove_all(dir_); }
     fs::path file() const { return dir_ / "cocotte-studio" / "settings.json"; }
     void write(const std::string& text) const {
         fs::create_directories(file().parent_path());
         std::ofstream(file()) << text;
     }
-    static std::string read(const fs::path& path) {
-        std::ifstream in(path);
-        std::ostringstream text;
-        text << in.rdbuf();
-        return text.str();
-    }
-    fs::path dir_;
+    test_support::ScratchDir scratch_;
+    fs::path dir_ = scratch_.path();
 };
 
 TEST_F(SettingsFile, SavedSettingsLoadBackEqual) {
@@ -80,7 +68,7 @@ TEST_F(SettingsFile, DamagedFileFallsBackAndIsKeptAside) {
     EXPECT_FALSE(fs::exists(file()));
     fs::path aside = file();
     aside += ".bad";
-    EXPECT_EQ(read(aside), damaged);
+    EXPECT_EQ(test_support::read_text(aside), damaged);
 }
 
 TEST_F(SettingsFile, WrongTypeCountsAsDamage) {

@@ -2,44 +2,30 @@
 // and its frames are the very pixels `cocotte render` draws headless for the same state.
 #include <gtest/gtest.h>
 #include <stb_image.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
 #include <algorithm>
 #include <cmath>
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <vector>
 
 #include <cocotte/scenes/scene.hpp>
-#include <cocotte/views/fonts.hpp>
 #include <cocotte/views/views.hpp>
+
+#include "../support/imgui_frame.hpp"
+#include "../support/process.hpp"
+#include "../support/scratch.hpp"
 
 namespace {
 
 namespace fs = std::filesystem;
 namespace views = cocotte::views;
 
-std::string quote(const std::string& text) {
-    std::string quoted = "'";
-    for (char c : text) quoted += c == '\'' ? std::string("'\\''") : std::string(1, c);
-    return quoted + "'";
-}
-
-std::string read(const fs::path& path) {
-    std::ifstream in(path, std::ios::binary);
-    std::ostringstream text;
-    text << in.rdbuf();
-    return text.str();
-}
-
-bool have_xvfb() {
-    return std::system("command -v xvfb-run >/dev/null 2>&1") == 0;
-}
+using cocotte::test_support::quote;
 
 // Beside the studio in the same build tree: <build>/app/studio/cocotte-studio and
 // <build>/headless/cocotte.
@@ -124,25 +110,17 @@ std::vector<std::map<std::string, std::string>> states(const std::string& out) {
     return list;
 }
 
-struct Outcome {
-    int exit_code = -1;
-    std::string out;
-    std::string err;
-};
+using Outcome = cocotte::test_support::ProcessResult;
 
 class StudioScript : public ::testing::Test {
   protected:
     void SetUp() override {
-        if (!have_xvfb()) GTEST_SKIP() << "xvfb-run is not installed (apt-get install xvfb xauth)";
-        dir_ = fs::temp_directory_path() /
-               ("cocotte-studio-script-" + std::to_string(::getpid()) + "-" +
-                ::testing::UnitTest::GetInstance()->current_test_info()->name());
-        fs::remove_all(dir_);
+        COCOTTE_SKIP_WITHOUT_XVFB();
+        scratch_.emplace();
+        dir_ = scratch_->path();
         fs::create_directories(dir_ / "config");
     }
-    void TearDown() override {
-        if (!dir_.empty()) fs::remove_all(dir_);
-    }
+    void TearDown() override { scratch_.reset(); }
 
     // The studio on `arguments` with `script`; a private config folder keeps a person's
     // settings out of it (the default panel width and layout).
@@ -150,23 +128,17 @@ class StudioScript : public ::testing::Test {
         const fs::path file = dir_ / "script.txt";
         std::ofstream(file) << script;
         return shell("cd " + quote(dir_.string()) +
-                     " && XDG_CONFIG_HOME=" + quote((dir_ / "config").string()) +
-                     " xvfb-run -a -s '-screen 0 1400x900x24' " + quote(COCOTTE_STUDIO) + " " +
+                     " && XDG_CONFIG_HOME=" + quote((dir_ / "config").string()) + " " +
+                     cocotte::test_support::kXvfbRun + " " + quote(COCOTTE_STUDIO) + " " +
                      arguments + " --script " + quote(file.string()));
     }
     Outcome render(const std::string& arguments) const {
         return shell(quote(cocotte_cli().string()) + " render " + arguments);
     }
     Outcome shell(const std::string& command) const {
-        const int status = std::system((command + " >" + quote((dir_ / "out.txt").string()) +
-                                        " 2>" + quote((dir_ / "err.txt").string()))
-                                           .c_str());
-        Outcome run;
-        run.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-        run.out = read(dir_ / "out.txt");
-        run.err = read(dir_ / "err.txt");
-        return run;
+        return cocotte::test_support::run_command(command, *scratch_);
     }
+    std::optional<cocotte::test_support::ScratchDir> scratch_;
     fs::path dir_;
 };
 
@@ -239,20 +211,9 @@ class PointPositions {
         scene->set_parameter("points", 30);
         scene->set_parameter("seed", 1);
         data_ = scene->generate();
-        ImGui::CreateContext();
-        ImGuiIO& io = ImGui::GetIO();
-        io.IniFilename = nullptr;
-        io.DisplaySize = ImVec2(1280, 720);
-        views::add_theme_font(io, std::string(COCOTTE_ASSETS_DIR) + "/fonts");
-        io.Fonts->Build();
-        ImGui::NewFrame();
         frame_.data = &data_;
         rect_ =
             *views::compute_layout("studio", views::Rect{ImVec2(300, 0), ImVec2(1280, 720)}).data;
-    }
-    ~PointPositions() {
-        ImGui::EndFrame();
-        ImGui::DestroyContext();
     }
     ImVec2 at(std::size_t p) const {
         return views::point_position(frame_, {}, rect_, static_cast<cocotte::PointIndex>(p));
@@ -272,6 +233,7 @@ class PointPositions {
     const cocotte::Dataset& data() const { return data_; }
 
   private:
+    cocotte::test_support::ImGuiFrame imgui_{ImVec2(1280, 720)};
     cocotte::Dataset data_;
     views::Frame frame_;
     views::Rect rect_;

@@ -2,67 +2,35 @@
 // that is not blank, and exits 0; plus the command-line errors that need no display.
 #include <gtest/gtest.h>
 #include <stb_image.h>
-#include <sys/wait.h>
 
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <set>
-#include <sstream>
 #include <string>
+
+#include "../support/process.hpp"
+#include "../support/scratch.hpp"
 
 namespace {
 
 namespace fs = std::filesystem;
-
-struct StudioResult {
-    int exit_code = -1;
-    std::string out;
-    std::string err;
-};
-
-std::string quote(const std::string& text) {
-    std::string quoted = "'";
-    for (char c : text) quoted += c == '\'' ? std::string("'\\''") : std::string(1, c);
-    return quoted + "'";
-}
-
-std::string read(const fs::path& path) {
-    std::ifstream in(path, std::ios::binary);
-    std::ostringstream text;
-    text << in.rdbuf();
-    return text.str();
-}
-
-bool have_xvfb() {
-    return std::system("command -v xvfb-run >/dev/null 2>&1") == 0;
-}
+using cocotte::test_support::quote;
+using cocotte::test_support::read_text;
+using StudioResult = cocotte::test_support::ProcessResult;
 
 class StudioRun : public ::testing::Test {
   protected:
-    void SetUp() override {
-        dir_ = fs::temp_directory_path() /
-               ("cocotte-studio-test-" + std::to_string(::getpid()) + "-" +
-                ::testing::UnitTest::GetInstance()->current_test_info()->name());
-        fs::remove_all(dir_);
-        fs::create_directories(dir_ / "config");
-    }
-    void TearDown() override { fs::remove_all(dir_); }
+    void SetUp() override { fs::create_directories(dir_ / "config"); }
 
     // A private config folder, so a test never reads or rewrites a person's settings.
     StudioResult run(const std::string& arguments, bool with_display) const {
         std::string command = "XDG_CONFIG_HOME=" + quote((dir_ / "config").string()) + " ";
-        if (with_display) command += "xvfb-run -a -s '-screen 0 1400x900x24' ";
-        command += quote(COCOTTE_STUDIO) + " " + arguments + " >" +
-                   quote((dir_ / "out.txt").string()) + " 2>" + quote((dir_ / "err.txt").string());
-        const int status = std::system(command.c_str());
-        StudioResult result;
-        result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-        result.out = read(dir_ / "out.txt");
-        result.err = read(dir_ / "err.txt");
-        return result;
+        if (with_display) command += std::string(cocotte::test_support::kXvfbRun) + " ";
+        command += quote(COCOTTE_STUDIO) + " " + arguments;
+        return cocotte::test_support::run_command(command, scratch_);
     }
-    fs::path dir_;
+    cocotte::test_support::ScratchDir scratch_;
+    fs::path dir_ = scratch_.path();
 };
 
 TEST_F(StudioRun, UnknownSceneIsBadUsageWithAMessage) {
@@ -98,7 +66,7 @@ TEST_F(StudioRun, HelpExitsZero) {
 }
 
 TEST_F(StudioRun, PlaysTheDefaultSceneAndWritesAScreenshot) {
-    if (!have_xvfb()) GTEST_SKIP() << "xvfb-run is not installed (apt-get install xvfb xauth)";
+    COCOTTE_SKIP_WITHOUT_XVFB();
     const fs::path png = dir_ / "studio.png";
     const StudioResult result =
         run("--scene pusher-table --points 120 --seed 3 --play --width 1280 "
@@ -127,7 +95,7 @@ TEST_F(StudioRun, PlaysTheDefaultSceneAndWritesAScreenshot) {
 }
 
 TEST_F(StudioRun, DamagedSettingsFallBackAndAreKeptAside) {
-    if (!have_xvfb()) GTEST_SKIP() << "xvfb-run is not installed (apt-get install xvfb xauth)";
+    COCOTTE_SKIP_WITHOUT_XVFB();
     const fs::path settings = dir_ / "config" / "cocotte-studio" / "settings.json";
     fs::create_directories(settings.parent_path());
     std::ofstream(settings) << "{ not json";
@@ -135,7 +103,7 @@ TEST_F(StudioRun, DamagedSettingsFallBackAndAreKeptAside) {
     EXPECT_EQ(result.exit_code, 0) << result.out << result.err;
     fs::path aside = settings;
     aside += ".bad";
-    EXPECT_EQ(read(aside), "{ not json");
+    EXPECT_EQ(read_text(aside), "{ not json");
 }
 
 }  // namespace
