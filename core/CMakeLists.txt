@@ -1,8 +1,14 @@
-# The COCOTTE algorithm and its data types: no GUI, no physics, files only in io.cpp.
+# The COCOTTE algorithm and its data types: no GUI, no physics, files only in files.cpp.
 add_library(cocotte_core
   src/dataset.cpp
   src/partition.cpp
-  src/io.cpp
+  src/errors.cpp
+  src/text_scan.cpp
+  src/files.cpp
+  src/structure_reader.cpp
+  src/csv_reader.cpp
+  src/dataset_reader.cpp
+  src/dataset_writer.cpp
   src/polynomial.cpp
   src/fit.cpp
   src/complexity.cpp

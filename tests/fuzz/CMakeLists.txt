@@ -28,9 +28,12 @@ add_compile_options(-Wall -Wextra)
 
 find_package(Eigen3 REQUIRED NO_MODULE)
 
-# The readers (io.cpp, dataset.cpp) need only Eigen. Compiled with the fuzzer's coverage
-# instrumentation (-fsanitize=fuzzer-no-link), linked into each target.
-add_library(fuzz_readers OBJECT "${CORE}/src/io.cpp" "${CORE}/src/dataset.cpp")
+# The readers (the io.hpp sources and dataset.cpp) need only Eigen. Compiled with the fuzzer's
+# coverage instrumentation (-fsanitize=fuzzer-no-link), linked into each target.
+add_library(fuzz_readers OBJECT
+  "${CORE}/src/errors.cpp" "${CORE}/src/text_scan.cpp" "${CORE}/src/files.cpp"
+  "${CORE}/src/structure_reader.cpp" "${CORE}/src/csv_reader.cpp"
+  "${CORE}/src/dataset_reader.cpp" "${CORE}/src/dataset_writer.cpp" "${CORE}/src/dataset.cpp")
 target_include_directories(fuzz_readers PUBLIC "${CORE}/include")
 target_link_libraries(fuzz_readers PUBLIC Eigen3::Eigen)
 target_compile_options(fuzz_readers PRIVATE -fsanitize=fuzzer-no-link,address,undefined

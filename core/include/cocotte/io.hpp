@@ -1,4 +1,5 @@
-// Reading the authors' structure + CSV format and writing CSV; the only file access in core/.
+// Reading the authors' structure + CSV format and writing CSV, and core's file access
+// (structure_reader, csv_reader, dataset_reader, dataset_writer and files.cpp).
 #pragma once
 
 #include <cocotte/dataset.hpp>
@@ -41,6 +42,7 @@ struct CsvTable {
 
     // Index of the column named `name`; throws InputError (naming `context_line`) if absent.
     std::size_t column(const std::string& name) const;
+    std::optional<std::size_t> find_column(const std::string& name) const;  // none if absent
 };
 
 // Reads at most `max_rows` data rows when given (and refuses a file with fewer).

@@ -1,0 +1,81 @@
+// The only file access in core/: whole files read in one buffer, files written atomically.
+#include <cocotte/io.hpp>
+
+#include <cstdint>
+#include <fstream>
+#include <system_error>
+
+#ifdef _WIN32
+#include <process.h>
+#else
+#include <unistd.h>
+#endif
+
+namespace cocotte {
+namespace {
+
+namespace fs = std::filesystem;
+
+// Files are read in one buffer; beyond this size that buffer is not worth the risk.
+constexpr std::uintmax_t kMaxFileBytes = std::uintmax_t{2} << 30;
+
+bool write_whole_file(const fs::path& path, const std::string& text) {
+    std::ofstream out(path, std::ios::binary | std::ios::trunc);
+    if (!out) return false;
+    out.write(text.data(), static_cast<std::streamsize>(text.size()));
+    out.flush();
+    if (!out) return false;
+    out.close();
+    return !out.fail();
+}
+
+long process_id() {
+#ifdef _WIN32
+    return static_cast<long>(_getpid());
+#else
+    return static_cast<long>(getpid());
+#endif
+}
+
+}  // namespace
+
+std::string read_text_file(const std::filesystem::path& path) {
+    const std::string file = path.string();
+    std::error_code error;
+    const std::uintmax_t size = fs::file_size(path, error);
+    if (error) throw InputError(file, 0, "", "cannot open file: " + error.message());
+    if (size > kMaxFileBytes) {
+        throw InputError(
+            file, 0, "",
+            "the file has " + std::to_string(size) + " bytes; files larger than 2 GiB are refused");
+    }
+    std::ifstream in(path, std::ios::binary);
+    if (!in) throw InputError(file, 0, "", "cannot open file");
+    std::string buffer(size, '\0');
+    in.read(buffer.data(), static_cast<std::streamsize>(size));
+    if (in.gcount() != static_cast<std::streamsize>(size)) {
+        throw InputError(file, 0, "",
+                         "cannot read the file: got " + std::to_string(in.gcount()) + " of " +
+                             std::to_string(size) + " bytes");
+    }
+    return buffer;
+}
+
+void write_file_atomically(const std::filesystem::path& path, const std::string& text) {
+    fs::path temporary = path;
+    temporary += ".tmp-" + std::to_string(process_id());
+    std::error_code ignored;
+    if (!write_whole_file(temporary, text)) {
+        fs::remove(temporary, ignored);
+        throw std::runtime_error("cannot write " + path.string() + ": writing the temporary file " +
+                                 temporary.string() + " failed");
+    }
+    std::error_code error;
+    fs::rename(temporary, path, error);
+    if (error) {
+        fs::remove(temporary, ignored);
+        throw std::runtime_error("cannot write " + path.string() + ": " + error.message());
+    }
+}
+
+}  // namespace cocotte
