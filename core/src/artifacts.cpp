@@ -63,7 +63,7 @@ bool no_dimension_rose(const std::vector<int>& before, const std::vector<int>& a
 // Tries to dissolve `set_id`; on success the partition holds the change, else it is unchanged.
 ArtifactAttempt try_dissolve(PhaseContext& context, Partition& partition, SetId set_id,
                              bool use_filter) {
-    const std::size_t dims = context.group.outputs.size();
+    const std::size_t output_count = context.group.outputs.size();
     ArtifactAttempt attempt;
     attempt.group = context.group_index;
     attempt.set = set_id;
@@ -75,7 +75,7 @@ ArtifactAttempt try_dissolve(PhaseContext& context, Partition& partition, SetId 
             return attempt;
         }
     }
-    const std::vector<int> before = total_complexity(partition, dims);
+    const std::vector<int> before = total_complexity(partition, output_count);
     partition.erase(set_id);
     std::map<SetId, PointSet> originals;  // sets changed so far, as they were
     auto roll_back = [&] {
@@ -107,7 +107,7 @@ ArtifactAttempt try_dissolve(PhaseContext& context, Partition& partition, SetId 
             return attempt;
         }
     }
-    if (!no_dimension_rose(before, total_complexity(partition, dims))) {
+    if (!no_dimension_rose(before, total_complexity(partition, output_count))) {
         attempt.reason = "the total complexity would rise";
         attempt.moves.clear();
         roll_back();

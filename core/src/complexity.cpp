@@ -42,19 +42,19 @@ bool explains_points(const Form& form, const Dataset& data, std::size_t output,
     return true;
 }
 
-// Candidate dimension sets: subsets of the parts' dimensions, alone or with one other input
-// dimension (the paper's heuristic), restricted to dimensions that vary on the union, ordered
-// by size then lexicographically.
-std::vector<std::vector<int>> candidate_dimension_sets(const Dataset& data,
-                                                       const std::vector<PointIndex>& points,
-                                                       const std::vector<int>& part_dims) {
+// Candidate input sets: subsets of the parts' inputs, alone or with one other input (the
+// paper's heuristic), restricted to inputs that vary on the union, ordered by size then
+// lexicographically.
+std::vector<std::vector<int>> candidate_input_sets(const Dataset& data,
+                                                   const std::vector<PointIndex>& points,
+                                                   const std::vector<int>& part_inputs) {
     std::vector<int> base;
-    for (int dim : part_dims) {
+    for (int dim : part_inputs) {
         if (varies_on(data, points, dim)) base.push_back(dim);
     }
     std::vector<int> extras;
     for (int dim = 0; dim < static_cast<int>(data.input_count()); ++dim) {
-        if (!std::binary_search(part_dims.begin(), part_dims.end(), dim) &&
+        if (!std::binary_search(part_inputs.begin(), part_inputs.end(), dim) &&
             varies_on(data, points, dim)) {
             extras.push_back(dim);
         }
@@ -88,9 +88,9 @@ std::vector<std::vector<int>> candidate_dimension_sets(const Dataset& data,
 }
 
 // The largest degree a dimension set affords within `level`, or -1 if none.
-int degree_for_level(const std::vector<int>& dims, int level) {
-    if (dims.empty()) return level >= 1 ? 0 : -1;
-    const int degree = (level - 1) / static_cast<int>(dims.size());
+int degree_for_level(const std::vector<int>& inputs, int level) {
+    if (inputs.empty()) return level >= 1 ? 0 : -1;
+    const int degree = (level - 1) / static_cast<int>(inputs.size());
     return degree >= 1 ? degree : -1;
 }
 
@@ -110,10 +110,10 @@ class DimensionSearch {
 
     // Does some candidate family within `level` explain the union?
     bool feasible(int level) {
-        for (const auto& dims : candidates_) {
-            const int degree = degree_for_level(dims, level);
+        for (const auto& inputs : candidates_) {
+            const int degree = degree_for_level(inputs, level);
             if (degree < 0) continue;
-            if (decide(dims, degree)) return true;
+            if (decide(inputs, degree)) return true;
         }
         return false;
     }
@@ -124,7 +124,7 @@ class DimensionSearch {
     std::optional<DimensionModel> choose(int level) {
         struct Option {
             int complexity;
-            std::size_t index;  // into candidates_, which are sorted by size then dims
+            std::size_t index;  // into candidates_, which are sorted by size then inputs
         };
         std::vector<Option> options;
         for (std::size_t i = 0; i < candidates_.size(); ++i) {
@@ -138,11 +138,11 @@ class DimensionSearch {
         std::optional<DimensionModel> best;
         std::pair<int, std::size_t> best_key;
         for (const Option& option : options) {
-            const auto& dims = candidates_[option.index];
-            const std::pair<int, std::size_t> key{option.complexity, dims.size()};
+            const auto& inputs = candidates_[option.index];
+            const std::pair<int, std::size_t> key{option.complexity, inputs.size()};
             if (best && key != best_key) break;
             const FitResult fit =
-                run(Family{degree_for_level(dims, level), dims}, FitGoal::optimum);
+                run(Family{degree_for_level(inputs, level), inputs}, FitGoal::optimum);
             if (fit.status != FitResult::Status::explains) continue;
             if (!best || fit.max_error < best->max_error - kErrorTieTolerance) {
                 best = DimensionModel{fit.form, option.complexity, fit.max_error, fit.active};
@@ -153,12 +153,12 @@ class DimensionSearch {
     }
 
   private:
-    bool decide(const std::vector<int>& dims, int degree) {
-        auto& known = known_[dims];
+    bool decide(const std::vector<int>& inputs, int degree) {
+        auto& known = known_[inputs];
         // Monotone in the degree for a fixed dimension set.
         if (known.least_explaining >= 0 && degree >= known.least_explaining) return true;
         if (degree <= known.most_failing) return false;
-        const FitResult fit = run(Family{degree, dims}, FitGoal::decide);
+        const FitResult fit = run(Family{degree, inputs}, FitGoal::decide);
         if (fit.status == FitResult::Status::explains) {
             known.least_explaining =
                 known.least_explaining < 0 ? degree : std::min(known.least_explaining, degree);
@@ -199,6 +199,24 @@ struct PendingDimension {
 
 }  // namespace
 
+int UnionComplexity::recorded_value() const {
+    switch (outcome) {
+        case Outcome::explained:
+            return complexity;
+        case Outcome::unexplained_within_budget:
+            return 0;
+        case Outcome::not_searched:
+            break;
+    }
+    return -1;
+}
+
+UnionComplexity UnionComplexity::from_recorded_value(int value) {
+    if (value >= 1) return explained_at(value);
+    if (value == 0) return unexplained();
+    return UnionComplexity{};
+}
+
 std::vector<DimensionModel> singleton_models(const Dataset& data, const OutputGroup& group,
                                              PointIndex p) {
     std::vector<DimensionModel> models;
@@ -212,18 +230,18 @@ UnionOutcome search_union(const Dataset& data, const OutputGroup& group, const S
                           const SetView& b, const std::vector<PointIndex>& union_points,
                           const FitContext& context) {
     UnionOutcome outcome;
-    const std::size_t dims = group.outputs.size();
-    outcome.models.resize(dims);
-    outcome.complexities.assign(dims, kNotSearched);
-    outcome.budgets.assign(dims, 0);
+    const std::size_t output_count = group.outputs.size();
+    outcome.models.resize(output_count);
+    outcome.complexities.assign(output_count, UnionComplexity{});
+    outcome.budgets.assign(output_count, 0);
     std::vector<PendingDimension> pending;
-    for (std::size_t t = 0; t < dims; ++t) {
+    for (std::size_t t = 0; t < output_count; ++t) {
         outcome.budgets[t] = (*a.models)[t].complexity + (*b.models)[t].complexity;
     }
 
     // First pass, cheap to expensive: a part's own function may explain the whole union; else
     // the union must be explainable within the budget at all, or the merge is refused at once.
-    for (std::size_t t = 0; t < dims; ++t) {
+    for (std::size_t t = 0; t < output_count; ++t) {
         const std::size_t output = group.outputs[t];
         const DimensionModel& ma = (*a.models)[t];
         const DimensionModel& mb = (*b.models)[t];
@@ -246,7 +264,7 @@ UnionOutcome search_union(const Dataset& data, const OutputGroup& group, const S
         }
         if (part_model && part_model->complexity <= low) {
             // No family can do better than max(comp A, comp B): keep the part's function.
-            outcome.complexities[t] = part_model->complexity;
+            outcome.complexities[t] = UnionComplexity::explained_at(part_model->complexity);
             outcome.models[t] = std::move(*part_model);
             continue;
         }
@@ -254,13 +272,13 @@ UnionOutcome search_union(const Dataset& data, const OutputGroup& group, const S
         seed.insert(seed.end(), mb.active.begin(), mb.active.end());
         auto search = std::make_unique<DimensionSearch>(
             data, output, union_points, seed,
-            candidate_dimension_sets(data, union_points,
-                                     sorted_union(ma.form.family.dims, mb.form.family.dims)),
+            candidate_input_sets(data, union_points,
+                                 sorted_union(ma.form.family.inputs, mb.form.family.inputs)),
             context, outcome);
         if (part_model) {
             high = part_model->complexity;
         } else if (!search->feasible(budget)) {
-            outcome.complexities[t] = 0;
+            outcome.complexities[t] = UnionComplexity::unexplained();
             return outcome;  // refused: some dimension cannot stay within its budget
         }
         pending.push_back(PendingDimension{t, low, high, std::move(search)});
@@ -280,10 +298,10 @@ UnionOutcome search_union(const Dataset& data, const OutputGroup& group, const S
         auto chosen = dimension.search->choose(high);
         if (!chosen) {
             // Only a solver failure can make a feasible level yield nothing.
-            outcome.complexities[dimension.index] = 0;
+            outcome.complexities[dimension.index] = UnionComplexity::unexplained();
             return outcome;
         }
-        outcome.complexities[dimension.index] = chosen->complexity;
+        outcome.complexities[dimension.index] = UnionComplexity::explained_at(chosen->complexity);
         outcome.models[dimension.index] = std::move(*chosen);
     }
     outcome.mergeable = true;

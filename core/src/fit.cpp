@@ -206,7 +206,7 @@ Form prepare_form(const Dataset& data, const std::vector<PointIndex>& points, Fa
     Form form;
     if (family.is_constant()) family = Family{};
     form.family = family;
-    for (int dim : family.dims) {
+    for (int dim : family.inputs) {
         double low = std::numeric_limits<double>::infinity();
         double high = -low;
         for (PointIndex p : points) {
@@ -217,7 +217,7 @@ Form prepare_form(const Dataset& data, const std::vector<PointIndex>& points, Fa
         form.center.push_back((high + low) / 2.0);
         form.half_range.push_back(half > 0.0 ? half : 1.0);
     }
-    form.exponents = exponent_tuples(family.degree, family.dims.size());
+    form.exponents = exponent_tuples(family.degree, family.inputs.size());
     return form;
 }
 

@@ -14,7 +14,8 @@ json form_to_json(const DimensionModel& model, const std::string& output,
                   const std::vector<std::string>& input_names) {
     const Form& form = model.form;
     json dims = json::array();
-    for (int dim : form.family.dims) dims.push_back(input_names.at(static_cast<std::size_t>(dim)));
+    for (int dim : form.family.inputs)
+        dims.push_back(input_names.at(static_cast<std::size_t>(dim)));
     return json{{"output", output},
                 {"complexity", model.complexity},
                 {"max_error", model.max_error},
@@ -63,15 +64,15 @@ DimensionModel read_form(const Reader& reader, const json& object, const std::st
     for (const std::string& name : reader.strings(object, "dims", path)) {
         const std::size_t dim = index_of(input_names, name);
         if (dim == input_names.size()) reader.fail(path + ".dims", "unknown input '" + name + "'");
-        form.family.dims.push_back(static_cast<int>(dim));
+        form.family.inputs.push_back(static_cast<int>(dim));
     }
-    if (!std::is_sorted(form.family.dims.begin(), form.family.dims.end()) ||
-        std::adjacent_find(form.family.dims.begin(), form.family.dims.end()) !=
-            form.family.dims.end()) {
+    if (!std::is_sorted(form.family.inputs.begin(), form.family.inputs.end()) ||
+        std::adjacent_find(form.family.inputs.begin(), form.family.inputs.end()) !=
+            form.family.inputs.end()) {
         reader.fail(path + ".dims", "inputs must be unique and in input order");
     }
-    const std::size_t d = form.family.is_constant() ? 0 : form.family.dims.size();
-    if (d == 0 && !form.family.dims.empty())
+    const std::size_t d = form.family.is_constant() ? 0 : form.family.inputs.size();
+    if (d == 0 && !form.family.inputs.empty())
         reader.fail(path + ".dims", "a constant uses no inputs");
     if (model.complexity != form.family.complexity()) {
         reader.fail(path + ".complexity", "does not match degree and dims");

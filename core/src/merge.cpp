@@ -14,7 +14,7 @@ Partition initial_partition(const Dataset& data, const OutputGroup& group) {
 
 void run_merge_phase(PhaseContext& context, Partition& partition) {
     LinkageQueue queue(context.distance);
-    const std::size_t dims = context.group.outputs.size();
+    const std::size_t output_count = context.group.outputs.size();
     const double total = static_cast<double>(std::max<std::size_t>(partition.size(), 2) - 1);
     const std::size_t start = partition.size();
     while (!context.out_of_steps()) {
@@ -36,7 +36,7 @@ void run_merge_phase(PhaseContext& context, Partition& partition) {
         attempt.candidate = tried;
         attempt.accepted = outcome.mergeable;
         attempt.failed_fits = outcome.failed_fits;
-        for (std::size_t t = 0; t < dims; ++t) {
+        for (std::size_t t = 0; t < output_count; ++t) {
             attempt.complexity_a.push_back(a.models[t].complexity);
             attempt.complexity_b.push_back(b.models[t].complexity);
         }

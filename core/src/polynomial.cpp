@@ -23,14 +23,14 @@ std::string input_label(const std::vector<std::string>& input_names, int dim) {
 
 int Family::complexity() const {
     if (is_constant()) return 1;
-    return degree * static_cast<int>(dims.size()) + 1;
+    return degree * static_cast<int>(inputs.size()) + 1;
 }
 
 std::size_t Family::coefficient_count() const {
     if (is_constant()) return 1;
     // C(N + d, d), computed incrementally to stay exact.
     std::size_t result = 1;
-    const std::size_t d = dims.size();
+    const std::size_t d = inputs.size();
     for (std::size_t k = 1; k <= d; ++k) result = result * (degree + k) / k;
     return result;
 }
@@ -38,16 +38,16 @@ std::size_t Family::coefficient_count() const {
 bool Family::contained_in(const Family& other) const {
     if (is_constant()) return true;
     if (degree > other.degree) return false;
-    return std::includes(other.dims.begin(), other.dims.end(), dims.begin(), dims.end());
+    return std::includes(other.inputs.begin(), other.inputs.end(), inputs.begin(), inputs.end());
 }
 
 std::string Family::describe(const std::vector<std::string>& input_names) const {
     if (is_constant()) return "constant";
     std::ostringstream text;
     text << "degree " << degree << " in ";
-    for (std::size_t i = 0; i < dims.size(); ++i) {
+    for (std::size_t i = 0; i < inputs.size(); ++i) {
         if (i > 0) text << ", ";
-        text << input_label(input_names, dims[i]);
+        text << input_label(input_names, inputs[i]);
     }
     return text.str();
 }
@@ -103,7 +103,7 @@ Form Form::constant(double value) {
 }
 
 double Form::evaluate(const double* inputs) const {
-    const std::size_t d = family.is_constant() ? 0 : family.dims.size();
+    const std::size_t d = family.is_constant() ? 0 : family.inputs.size();
     if (d == 0) return coefficients.empty() ? 0.0 : coefficients[0];
     const int n = family.degree;
     // Stack storage for the usual small cases keeps evaluation allocation-free.
@@ -116,7 +116,7 @@ double Form::evaluate(const double* inputs) const {
         values = heap_values.data();
     }
     for (std::size_t t = 0; t < d; ++t) {
-        const double z = (inputs[family.dims[t]] - center[t]) / half_range[t];
+        const double z = (inputs[family.inputs[t]] - center[t]) / half_range[t];
         chebyshev_values(z, n, values + t * (n + 1));
     }
     double sum = 0.0;
@@ -142,12 +142,12 @@ Eigen::MatrixXd basis_matrix(const Form& form, const Eigen::MatrixXd& inputs,
                              const std::vector<std::uint32_t>& rows) {
     const std::size_t m = form.exponents.size();
     Eigen::MatrixXd basis(static_cast<Eigen::Index>(rows.size()), static_cast<Eigen::Index>(m));
-    const std::size_t d = form.family.is_constant() ? 0 : form.family.dims.size();
+    const std::size_t d = form.family.is_constant() ? 0 : form.family.inputs.size();
     const int n = form.family.degree;
     std::vector<double> values(d * static_cast<std::size_t>(n + 1));
     for (std::size_t r = 0; r < rows.size(); ++r) {
         for (std::size_t t = 0; t < d; ++t) {
-            const double x = inputs(rows[r], form.family.dims[t]);
+            const double x = inputs(rows[r], form.family.inputs[t]);
             chebyshev_values((x - form.center[t]) / form.half_range[t], n,
                              values.data() + t * (n + 1));
         }
@@ -195,7 +195,7 @@ std::vector<double> chebyshev_in_raw_variable(int e, double c, double h) {
 
 Monomials expand(const Form& form) {
     Monomials total;
-    const std::size_t d = form.family.is_constant() ? 0 : form.family.dims.size();
+    const std::size_t d = form.family.is_constant() ? 0 : form.family.inputs.size();
     for (std::size_t k = 0; k < form.exponents.size(); ++k) {
         Monomials term;
         term[std::vector<int>(d, 0)] = form.coefficients[k];
@@ -248,7 +248,7 @@ std::string Form::formula(const std::vector<std::string>& input_names,
         std::string monomial;
         for (std::size_t t = 0; t < exps.size(); ++t) {
             if (exps[t] == 0) continue;
-            monomial.append("*").append(input_label(input_names, family.dims[t]));
+            monomial.append("*").append(input_label(input_names, family.inputs[t]));
             if (exps[t] > 1) monomial.append("^").append(std::to_string(exps[t]));
         }
         const bool negative = coef < 0.0;

@@ -27,6 +27,14 @@ json models_to_json(const std::vector<DimensionModel>& models, const Trace& trac
     return out;
 }
 
+std::vector<int> recorded_values(const std::vector<UnionComplexity>& complexities) {
+    std::vector<int> values;
+    for (const UnionComplexity& complexity : complexities) {
+        values.push_back(complexity.recorded_value());
+    }
+    return values;
+}
+
 json step_to_json(const TraceStep& step, const Trace& trace) {
     switch (step.kind) {
         case TraceStep::Kind::merge: {
@@ -39,7 +47,7 @@ json step_to_json(const TraceStep& step, const Trace& trace) {
                      {"accepted", m.accepted},
                      {"complexity_a", m.complexity_a},
                      {"complexity_b", m.complexity_b},
-                     {"complexity_union", m.complexity_union},
+                     {"complexity_union", recorded_values(m.complexity_union)},
                      {"budgets", m.budgets},
                      {"failed_fits", m.failed_fits}};
             if (m.accepted) {
@@ -122,12 +130,15 @@ TraceStep read_step(const Reader& reader, const json& object, const std::string&
         m.accepted = accepted.get<bool>();
         m.complexity_a = read_ints(reader, object, "complexity_a", path);
         m.complexity_b = read_ints(reader, object, "complexity_b", path);
-        m.complexity_union = read_ints(reader, object, "complexity_union", path);
+        // read_ints keeps to [-1, 2^20]: every number there is a recorded value.
+        std::vector<int> union_values = read_ints(reader, object, "complexity_union", path);
         m.budgets = read_ints(reader, object, "budgets", path);
-        for (const auto* values :
-             {&m.complexity_a, &m.complexity_b, &m.complexity_union, &m.budgets}) {
+        for (const auto* values : {&m.complexity_a, &m.complexity_b, &union_values, &m.budgets}) {
             if (values->size() != dims)
                 reader.fail(path, "expected one complexity per output of the group");
+        }
+        for (int value : union_values) {
+            m.complexity_union.push_back(UnionComplexity::from_recorded_value(value));
         }
         m.failed_fits = static_cast<std::size_t>(reader.integer(
             reader.get(object, "failed_fits", path), path + ".failed_fits", 0, 1LL << 40));

@@ -25,13 +25,13 @@ TraceStep merge_step(bool accepted) {
     step.merge.budgets = {4};
     if (accepted) {
         step.merge.merged = 21;
-        step.merge.complexity_union = {3};
+        step.merge.complexity_union = {UnionComplexity::explained_at(3)};
         DimensionModel model;
         model.form.family = Family{2, {0}};
         model.complexity = 3;
         step.merge.models = {model};
     } else {
-        step.merge.complexity_union = {0};
+        step.merge.complexity_union = {UnionComplexity::unexplained()};
     }
     return step;
 }
@@ -65,7 +65,7 @@ TEST(ExplainStep, RefusalSkipsDimensionsNeverSearched) {
     TraceStep step = merge_step(false);
     step.merge.complexity_a = {1, 1};
     step.merge.complexity_b = {1, 1};
-    step.merge.complexity_union = {0, kNotSearched};
+    step.merge.complexity_union = {UnionComplexity::unexplained(), UnionComplexity{}};
     step.merge.budgets = {2, 2};
     trace.steps = {step};
     const std::string text = explain_step(trace, 1);

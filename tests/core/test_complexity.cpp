@@ -119,7 +119,7 @@ TEST(SearchUnionTest, EqualSingletonsMergeAtComplexityOne) {
     const auto a = singleton(data, 0), b = singleton(data, 1);
     const UnionOutcome outcome = merge(data, a, b);
     ASSERT_TRUE(outcome.mergeable);
-    EXPECT_EQ(outcome.complexities, (std::vector<int>{1}));
+    EXPECT_EQ(outcome.complexities, (std::vector{UnionComplexity::explained_at(1)}));
     EXPECT_EQ(outcome.budgets, (std::vector<int>{2}));
     EXPECT_EQ(outcome.models[0].complexity, 1);
     EXPECT_TRUE(outcome.models[0].form.family.is_constant());
@@ -132,7 +132,7 @@ TEST(SearchUnionTest, DifferentSingletonsMergeIntoALine) {
     const Dataset data = make_data({"x"}, {{0.0, 1.0}}, {"y"}, {{0.0, 3.0}}, 0.1);
     const UnionOutcome outcome = merge(data, singleton(data, 0), singleton(data, 1));
     ASSERT_TRUE(outcome.mergeable);
-    EXPECT_EQ(outcome.complexities, (std::vector<int>{2}));
+    EXPECT_EQ(outcome.complexities, (std::vector{UnionComplexity::explained_at(2)}));
     EXPECT_EQ(outcome.models[0].complexity, 2);
     EXPECT_EQ(outcome.models[0].form.family, (Family{1, {0}}));
     for (double x : {0.0, 0.5, 1.0, 2.0}) {
@@ -147,7 +147,7 @@ TEST(SearchUnionTest, DifferentOutputsAtTheSameInputCannotMerge) {
     const Dataset data = make_data({"x"}, {{1.0, 1.0}}, {"y"}, {{0.0, 2.0}}, 0.1);
     const UnionOutcome outcome = merge(data, singleton(data, 0), singleton(data, 1));
     EXPECT_FALSE(outcome.mergeable);
-    EXPECT_EQ(outcome.complexities, (std::vector<int>{0}));
+    EXPECT_EQ(outcome.complexities, (std::vector{UnionComplexity::unexplained()}));
     EXPECT_EQ(outcome.budgets, (std::vector<int>{2}));
     EXPECT_EQ(outcome.failed_fits, 0u);
 }
@@ -164,12 +164,12 @@ TEST(SearchUnionTest, TwoLevelsOfAStepCannotMerge) {
     const TestSet high = fitted_set(data, range(10, 20), {Family{}});
     const UnionOutcome outcome = merge(data, low, high);
     EXPECT_FALSE(outcome.mergeable);
-    EXPECT_EQ(outcome.complexities, (std::vector<int>{0}));
+    EXPECT_EQ(outcome.complexities, (std::vector{UnionComplexity::unexplained()}));
     EXPECT_EQ(outcome.budgets, (std::vector<int>{2}));
     // Two points, one on each side, can merge into a line.
     const UnionOutcome pair = merge(data, singleton(data, 9), singleton(data, 10));
     EXPECT_TRUE(pair.mergeable);
-    EXPECT_EQ(pair.complexities, (std::vector<int>{2}));
+    EXPECT_EQ(pair.complexities, (std::vector{UnionComplexity::explained_at(2)}));
 }
 
 TEST(SearchUnionTest, LinesOnAParabolaMergeIntoAQuadratic) {
@@ -181,7 +181,8 @@ TEST(SearchUnionTest, LinesOnAParabolaMergeIntoAQuadratic) {
     const UnionOutcome outcome = merge(data, a, b);
     ASSERT_TRUE(outcome.mergeable);
     EXPECT_EQ(outcome.budgets, (std::vector<int>{4}));
-    EXPECT_EQ(outcome.complexities, (std::vector<int>{3}));  // not the cubic within budget
+    EXPECT_EQ(outcome.complexities,
+              (std::vector{UnionComplexity::explained_at(3)}));  // not the cubic within budget
     EXPECT_EQ(outcome.models[0].form.family, (Family{2, {0}}));
     const double at[] = {4.0};
     EXPECT_NEAR(outcome.models[0].form.evaluate(at), 16.0, 1e-6);
@@ -209,7 +210,7 @@ TEST(SearchUnionTest, HalvesOfAQuadraticMergeAtDegreeTwo) {
     const UnionOutcome outcome = merge(data, a, b);
     ASSERT_TRUE(outcome.mergeable);
     EXPECT_EQ(outcome.budgets, (std::vector<int>{6}));
-    EXPECT_EQ(outcome.complexities, (std::vector<int>{3}));
+    EXPECT_EQ(outcome.complexities, (std::vector{UnionComplexity::explained_at(3)}));
     EXPECT_EQ(outcome.models[0].complexity, 3);
     EXPECT_EQ(outcome.models[0].form.family, (Family{2, {0}}));
     expect_explains(data, outcome, range(0, 16));
@@ -220,7 +221,7 @@ TEST(SearchUnionTest, ConstantInputIsIgnored) {
     const Dataset data = make_data({"k", "x"}, {{7.0, 7.0}, {0.0, 2.0}}, {"y"}, {{1.0, 5.0}}, 0.1);
     const UnionOutcome outcome = merge(data, singleton(data, 0), singleton(data, 1));
     ASSERT_TRUE(outcome.mergeable);
-    EXPECT_EQ(outcome.complexities, (std::vector<int>{2}));
+    EXPECT_EQ(outcome.complexities, (std::vector{UnionComplexity::explained_at(2)}));
     EXPECT_EQ(outcome.models[0].form.family, (Family{1, {1}}));
     const double at[] = {-100.0, 1.0};  // k's value must not matter
     EXPECT_NEAR(outcome.models[0].form.evaluate(at), 3.0, 1e-6);
@@ -241,7 +242,7 @@ TEST(SearchUnionTest, IrrelevantVaryingInputIsNotAdded) {
     const TestSet b = fitted_set(data, range(6, 12), {Family{1, {0}}});
     const UnionOutcome outcome = merge(data, a, b);
     ASSERT_TRUE(outcome.mergeable);
-    EXPECT_EQ(outcome.complexities, (std::vector<int>{2}));
+    EXPECT_EQ(outcome.complexities, (std::vector{UnionComplexity::explained_at(2)}));
     EXPECT_EQ(outcome.models[0].form.family, (Family{1, {0}}));
 }
 
@@ -250,7 +251,8 @@ TEST(SearchUnionTest, MergeRuleHoldsOnEveryDimension) {
     const Dataset data = make_data({"x"}, {{0.0, 1.0}}, {"u", "v"}, {{2.0, 2.0}, {0.0, 3.0}}, 0.1);
     const UnionOutcome outcome = merge(data, singleton(data, 0), singleton(data, 1));
     ASSERT_TRUE(outcome.mergeable);
-    EXPECT_EQ(outcome.complexities, (std::vector<int>{1, 2}));
+    EXPECT_EQ(outcome.complexities,
+              (std::vector{UnionComplexity::explained_at(1), UnionComplexity::explained_at(2)}));
     EXPECT_EQ(outcome.budgets, (std::vector<int>{2, 2}));
     ASSERT_EQ(outcome.models.size(), 2u);
     EXPECT_TRUE(outcome.models[0].form.family.is_constant());
@@ -275,7 +277,8 @@ TEST(SearchUnionTest, OneFailingDimensionRefusesTheMerge) {
         EXPECT_FALSE(outcome.mergeable) << "step first: " << step_first;
         const std::size_t step = step_first ? 0 : 1;
         ASSERT_EQ(outcome.complexities.size(), 2u);
-        EXPECT_EQ(outcome.complexities[step], 0) << "step first: " << step_first;
+        EXPECT_EQ(outcome.complexities[step], UnionComplexity::unexplained())
+            << "step first: " << step_first;
         EXPECT_EQ(outcome.budgets[step], 2) << "step first: " << step_first;
         // Alone, the constant dimension would merge.
         const Dataset constant_only = make_data({"x"}, {x}, {"u"}, {u}, 0.1);
@@ -301,7 +304,8 @@ TEST(SearchUnionTest, RefusalStillReportsEveryDimensionsBudget) {
     EXPECT_FALSE(outcome.mergeable);
     EXPECT_EQ(outcome.budgets, (std::vector<int>{2, 2}));
     // The first dimension refused; the second was not searched.
-    EXPECT_EQ(outcome.complexities, (std::vector<int>{0, kNotSearched}));
+    EXPECT_EQ(outcome.complexities,
+              (std::vector{UnionComplexity::unexplained(), UnionComplexity{}}));
 }
 
 TEST(SearchUnionTest, UnionExplainedBelowThePartsComplexityIsMerged) {
@@ -323,8 +327,9 @@ TEST(SearchUnionTest, UnionExplainedBelowThePartsComplexityIsMerged) {
         FitResult::Status::explains);
     const UnionOutcome outcome = merge(data, a, b);
     EXPECT_EQ(outcome.failed_fits, 0u);
-    ASSERT_TRUE(outcome.mergeable) << "complexity reported: " << outcome.complexities[0];
-    EXPECT_LE(outcome.complexities[0], 4);
+    ASSERT_TRUE(outcome.mergeable) << "complexity reported: " << outcome.complexities[0].complexity;
+    EXPECT_EQ(outcome.complexities[0].outcome, UnionComplexity::Outcome::explained);
+    EXPECT_LE(outcome.complexities[0].complexity, 4);
     expect_explains(data, outcome, {0, 1, 2, 3, 4});
 }
 
@@ -335,7 +340,7 @@ TEST(SearchUnionTest, UnionIsAtLeastAsComplexAsEitherPart) {
     const TestSet a = fitted_set(data, {0, 1, 2}, {Family{1, {0}}});
     const UnionOutcome outcome = merge(data, a, singleton(data, 3));
     ASSERT_TRUE(outcome.mergeable);
-    EXPECT_EQ(outcome.complexities, (std::vector<int>{2}));
+    EXPECT_EQ(outcome.complexities, (std::vector{UnionComplexity::explained_at(2)}));
     EXPECT_EQ(outcome.budgets, (std::vector<int>{3}));
     EXPECT_EQ(outcome.models[0].form.family, (Family{1, {0}}));
     expect_explains(data, outcome, {0, 1, 2, 3});
@@ -389,7 +394,7 @@ TEST(SearchUnionTest, NoisyTiesAreDeterministic) {
     const TestSet second_half = fitted_set(data, range(12, 24), {Family{1, {0, 1}}});
     const UnionOutcome first = merge(data, first_half, second_half);
     ASSERT_TRUE(first.mergeable);
-    EXPECT_EQ(first.complexities, (std::vector<int>{3}));
+    EXPECT_EQ(first.complexities, (std::vector{UnionComplexity::explained_at(3)}));
     EXPECT_EQ(first.models[0].form.family, (Family{1, {0, 1}}));
     const UnionOutcome again = merge(data, first_half, second_half);
     expect_same_models(again.models, first.models);
@@ -435,6 +440,16 @@ TEST(SearchUnionTest, NoFitNeededWhenAPartExplainsTheUnion) {
     EXPECT_TRUE(outcome.mergeable);
     EXPECT_EQ(outcome.failed_fits, 0u);
     EXPECT_EQ(counters.fits.load(), 0u);
+}
+
+TEST(UnionComplexity, RecordedValuesAreTheTraceFilesNumbers) {
+    EXPECT_EQ(UnionComplexity::explained_at(3).recorded_value(), 3);
+    EXPECT_EQ(UnionComplexity::unexplained().recorded_value(), 0);
+    EXPECT_EQ(UnionComplexity{}.recorded_value(), -1);
+    EXPECT_EQ(UnionComplexity::from_recorded_value(3), UnionComplexity::explained_at(3));
+    EXPECT_EQ(UnionComplexity::from_recorded_value(0), UnionComplexity::unexplained());
+    EXPECT_EQ(UnionComplexity::from_recorded_value(-1).outcome,
+              UnionComplexity::Outcome::not_searched);
 }
 
 }  // namespace

@@ -70,10 +70,10 @@ TEST(Learner, ArmDataGivesThePapersModelsOnY) {
             continue;
         }
         y_degrees.push_back(y.degree);
-        ASSERT_EQ(y.dims.size(), 1u);
+        ASSERT_EQ(y.inputs.size(), 1u);
         // The action's joints (q1_*), never the start configuration.
-        EXPECT_EQ(data.input_names.at(y.dims[0]).rfind("q1_", 0), 0u)
-            << data.input_names[y.dims[0]];
+        EXPECT_EQ(data.input_names.at(y.inputs[0]).rfind("q1_", 0), 0u)
+            << data.input_names[y.inputs[0]];
     }
     std::sort(y_degrees.begin(), y_degrees.end());
     EXPECT_EQ(y_degrees, (std::vector<int>{0, 0, 2, 3}));

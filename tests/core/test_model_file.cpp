@@ -50,7 +50,7 @@ const Model& step_model() {
 Form make_form(Family family, std::vector<double> center, std::vector<double> half_range,
                std::vector<double> coefficients) {
     Form form;
-    form.exponents = exponent_tuples(family.degree, family.dims.size());
+    form.exponents = exponent_tuples(family.degree, family.inputs.size());
     form.family = std::move(family);
     form.center = std::move(center);
     form.half_range = std::move(half_range);

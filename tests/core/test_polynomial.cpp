@@ -141,7 +141,7 @@ TEST(PolynomialFamilyTest, CoefficientCountIsBinomial) {
     for (int degree = 1; degree <= 6; ++degree) {
         for (int d = 1; d <= 5; ++d) {
             Family family{degree, {}};
-            for (int k = 0; k < d; ++k) family.dims.push_back(k);
+            for (int k = 0; k < d; ++k) family.inputs.push_back(k);
             EXPECT_EQ(family.coefficient_count(), binomial(degree + d, d))
                 << "degree " << degree << ", " << d << " dims";
         }
@@ -339,7 +339,7 @@ TEST(FormulaTest, LineInOneVariable) {
 
 TEST(FormulaTest, UnnamedInputFallsBackToIndex) {
     Form form = line_form(5.0, 1.0, 2.0, 0.5);
-    form.family.dims = {2};
+    form.family.inputs = {2};
     EXPECT_EQ(form.formula({"a"}), "1 + 2*x2");
 }
 
@@ -378,7 +378,7 @@ TEST(FormulaTest, ExpansionEvaluatesLikeTheForm) {
     for (int trial = 0; trial < 5; ++trial) {
         Form form;
         form.family = trial % 2 == 0 ? Family{2, {0, 2}} : Family{3, {0, 1, 2}};
-        const std::size_t d = form.family.dims.size();
+        const std::size_t d = form.family.inputs.size();
         for (std::size_t t = 0; t < d; ++t) {
             form.center.push_back(uniform(random));
             form.half_range.push_back(0.5 + std::abs(uniform(random)));

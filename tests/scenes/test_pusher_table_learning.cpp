@@ -49,8 +49,8 @@ TEST(PusherTableLearning, FindsThreeSkillsAndPredictsAnotherSeedWithin2Percent) 
         EXPECT_GE(skill.points.size(), 60u) << "each regime holds about a third of the points";
         // Each line has slope 1: the cube ends where the cube, the pusher or the edge was.
         const Form& form = skill.models.at(0).form;
-        ASSERT_EQ(form.family.dims.size(), 1u);
-        const auto dimension = static_cast<std::size_t>(form.family.dims[0]);
+        ASSERT_EQ(form.family.inputs.size(), 1u);
+        const auto dimension = static_cast<std::size_t>(form.family.inputs[0]);
         std::vector<double> at = {1.5, 5.8, 3.0};
         const double before = form.evaluate(at.data());
         at[dimension] += 0.1;

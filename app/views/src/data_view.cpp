@@ -194,10 +194,10 @@ void draw_point_marks(ImDrawList* draw, const Frame& frame, const TimelineGroupS
     label += std::to_string(p);
     for (std::size_t k = 0; k < data.input_count(); ++k)
         label += "  " + data.input_names[k] + "=" +
-                 detail::format_value(data.inputs(p, static_cast<Eigen::Index>(k)));
+                 detail::format_3_digits(data.inputs(p, static_cast<Eigen::Index>(k)));
     for (std::size_t o : data.groups[frame.group].outputs)
         label += "  " + data.output_names[o] + "=" +
-                 detail::format_value(data.outputs(p, static_cast<Eigen::Index>(o)));
+                 detail::format_3_digits(data.outputs(p, static_cast<Eigen::Index>(o)));
     if (const TimelineSet* set = detail::set_of(state, p))
         label += "  (set " + std::to_string(set->id) + ")";
     const ImVec2 at = detail::point_at(data, m, frame.group, s, p);

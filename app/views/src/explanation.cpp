@@ -34,23 +34,25 @@ std::string join_ids(const std::vector<SetId>& ids) {
 std::string explain_merge(const Trace& trace, const MergeAttempt& m) {
     std::ostringstream text;
     text << "sets " << m.candidate.a << " and " << m.candidate.b << " (distance "
-         << detail::format_value(m.candidate.distance) << "): ";
+         << detail::format_3_digits(m.candidate.distance) << "): ";
     bool first = true;
     for (std::size_t j = 0; j < m.budgets.size(); ++j) {
-        const int c = j < m.complexity_union.size() ? m.complexity_union[j] : kNotSearched;
-        if (c == kNotSearched) continue;  // an earlier dimension already said no
+        const UnionComplexity c =
+            j < m.complexity_union.size() ? m.complexity_union[j] : UnionComplexity{};
+        if (c.outcome == UnionComplexity::Outcome::not_searched)
+            continue;  // an earlier one said no
         if (!first) text << "; ";
         first = false;
         const int a = j < m.complexity_a.size() ? m.complexity_a[j] : 0;
         const int b = j < m.complexity_b.size() ? m.complexity_b[j] : 0;
         text << output_name(trace, m.candidate.group, j) << " ";
-        if (c == 0) {
+        if (c.outcome == UnionComplexity::Outcome::unexplained_within_budget) {
             text << "fits no polynomial of complexity <= " << a << " + " << b;
         } else {
             if (m.accepted && j < m.models.size()) {
                 text << family_words(m.models[j].form.family, trace.input_names) << ", ";
             }
-            text << "complexity " << c << " <= " << a << " + " << b;
+            text << "complexity " << c.complexity << " <= " << a << " + " << b;
         }
     }
     if (m.accepted)

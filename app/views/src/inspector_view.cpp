@@ -67,7 +67,7 @@ void draw_inspector(ImDrawList* draw, const Frame& frame, const ViewSettings& se
         write(t.text_dim, "= " + model.form.formula(data.input_names, 1e-3), 12.0f);
         // The learner measures errors in units of each point's precision.
         write(t.text_dim,
-              "largest error: " + detail::format_value(model.max_error) + " of the precision",
+              "largest error: " + detail::format_3_digits(model.max_error) + " of the precision",
               12.0f);
     }
 }

@@ -85,7 +85,7 @@ std::string format_tick(double value, double spacing) {
     return text;
 }
 
-std::string format_value(double value) {
+std::string format_3_digits(double value) {
     char text[32];
     std::snprintf(text, sizeof text, "%.3g", value);
     return text;

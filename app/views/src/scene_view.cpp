@@ -119,7 +119,7 @@ void draw_scene_view(ImDrawList* draw, const Frame& frame, Rect rect) {
     }
     draw->PopClipRect();
     const std::string words = "t = " + detail::format_tick(shown.time, 0.01) + " s   result " +
-                              detail::format_value(replay.result);
+                              detail::format_3_digits(replay.result);
     detail::draw_text(draw, ImVec2(area.min.x, area.max.y - caption + 4), t.text_dim, t.label_scale,
                       words);
 }

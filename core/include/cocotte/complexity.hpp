@@ -29,15 +29,31 @@ struct SetView {
 std::vector<DimensionModel> singleton_models(const Dataset& data, const OutputGroup& group,
                                              PointIndex p);
 
-inline constexpr int kNotSearched = -1;
+// What the search found for a union on one output of the group.
+struct UnionComplexity {
+    enum class Outcome {
+        explained,                  // `complexity` is the least found within the budget
+        unexplained_within_budget,  // no family within the budget explains the union
+        not_searched,               // an earlier output had already refused the merge
+    };
+    Outcome outcome = Outcome::not_searched;
+    int complexity = 0;  // when explained
+
+    static UnionComplexity explained_at(int complexity) { return {Outcome::explained, complexity}; }
+    static UnionComplexity unexplained() { return {Outcome::unexplained_within_budget, 0}; }
+    bool operator==(const UnionComplexity&) const = default;
+
+    // The number the trace file keeps (README, "Trace file"): the complexity when explained, 0
+    // when unexplained within the budget, -1 when not searched. Reading takes `value` >= -1.
+    int recorded_value() const;
+    static UnionComplexity from_recorded_value(int value);
+};
 
 struct UnionOutcome {
     bool mergeable = false;
     std::vector<DimensionModel> models;  // the union's, when mergeable
-    // Per group dimension: the budget, and the least complexity found: 0 when no family
-    // within the budget explains the union, kNotSearched when an earlier dimension had already
-    // refused the merge.
-    std::vector<int> complexities;
+    // Per output of the group: the budget, and what the search found within it.
+    std::vector<UnionComplexity> complexities;
     std::vector<int> budgets;
     std::size_t failed_fits = 0;  // fits the solver could not decide (counted as "cannot")
     std::string failure;          // the first such failure's message

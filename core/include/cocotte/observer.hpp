@@ -27,9 +27,7 @@ struct MergeAttempt {
     // Per output dimension of the group.
     std::vector<int> complexity_a;
     std::vector<int> complexity_b;
-    // 0 where no family within the budget explains the union, -1 where the search stopped
-    // before this dimension because an earlier one refused.
-    std::vector<int> complexity_union;
+    std::vector<UnionComplexity> complexity_union;
     std::vector<int> budgets;            // comp_j(A) + comp_j(B)
     std::vector<DimensionModel> models;  // the union's, when accepted
     std::size_t failed_fits = 0;         // fits the solver could not decide

@@ -8,15 +8,17 @@
 
 namespace cocotte {
 
-// All polynomials of total degree <= degree in the input dimensions `dims` (sorted, unique).
+// All polynomials of total degree <= degree in the inputs `inputs` (indices into the dataset's
+// inputs, sorted, unique): the paper's F = (N, d), N the degree and d the number of inputs.
+// (The model file calls them "dims".)
 struct Family {
     int degree = 0;
-    std::vector<int> dims;
+    std::vector<int> inputs;
 
     // N * d + 1; the constant family (N = 0 or d = 0) has complexity 1.
     int complexity() const;
     std::size_t coefficient_count() const;  // C(N + d, d), or 1 for a constant
-    bool is_constant() const { return degree == 0 || dims.empty(); }
+    bool is_constant() const { return degree == 0 || inputs.empty(); }
     // True when every polynomial of this family belongs to `other`.
     bool contained_in(const Family& other) const;
     bool operator==(const Family&) const = default;
@@ -29,11 +31,11 @@ std::vector<std::vector<int>> exponent_tuples(int degree, std::size_t variables)
 
 // An explicit polynomial. Inputs are mapped to z = (x - center) / half_range (about [-1, 1]
 // over the set that was fitted) and the basis is the product of Chebyshev polynomials
-// T_e(z) over the family's dimensions: the same space as monomials, far better conditioned.
+// T_e(z) over the family's inputs: the same space as monomials, far better conditioned.
 struct Form {
     Family family;
-    std::vector<double> center;      // per family dimension
-    std::vector<double> half_range;  // per family dimension, > 0
+    std::vector<double> center;      // per input of the family
+    std::vector<double> half_range;  // per input of the family, > 0
     std::vector<std::vector<int>> exponents;
     std::vector<double> coefficients;
 
