@@ -8,10 +8,9 @@
 #include <fstream>
 #include <thread>
 
-#include <unistd.h>
-
 #include <cocotte/linkage.hpp>
 
+#include "../support/scratch.hpp"
 #include "session.hpp"
 
 namespace cocotte::studio {
@@ -32,33 +31,29 @@ void finish_job(Session& session) {
 class SessionErrors : public ::testing::Test {
   protected:
     void SetUp() override {
-        folder_ = fs::temp_directory_path() /
-                  ("cocotte-session-errors-" + std::to_string(::getpid()) + "-" +
-                   ::testing::UnitTest::GetInstance()->current_test_info()->name());
-        fs::create_directories(folder_);
         ASSERT_TRUE(session_.open_scene("step"));
         session_.set_parameter("points", 40);
         session_.learn();
         finish_job(session_);
         ASSERT_TRUE(session_.error.empty()) << session_.error;
         ASSERT_NE(session_.shown(), nullptr);
-        ASSERT_TRUE(session_.shown()->model.has_value());
-        steps_ = session_.shown()->timeline->steps();
+        ASSERT_TRUE(session_.shown()->run.model.has_value());
+        steps_ = session_.shown()->run.timeline->steps();
         ASSERT_GT(steps_, 0u);
         session_.playback().seek(steps_ / 2);
     }
-    void TearDown() override { fs::remove_all(folder_); }
 
     // The learned step session, unchanged.
     void expect_learned_session_kept() const {
         ASSERT_NE(session_.shown(), nullptr);
-        EXPECT_TRUE(session_.shown()->model.has_value());
-        EXPECT_EQ(session_.shown()->data.size(), 40u);
-        EXPECT_EQ(session_.shown()->timeline->steps(), steps_);
+        EXPECT_TRUE(session_.shown()->run.model.has_value());
+        EXPECT_EQ(session_.shown()->run.data.size(), 40u);
+        EXPECT_EQ(session_.shown()->run.timeline->steps(), steps_);
         EXPECT_EQ(session_.playback().step(), steps_ / 2);
     }
 
-    fs::path folder_;
+    test_support::ScratchDir scratch_;
+    fs::path folder_ = scratch_.path();
     StudioSettings settings_;
     Session session_{settings_};
     std::size_t steps_ = 0;

@@ -5,8 +5,8 @@
 #include <memory>
 
 #include <cocotte/dataset.hpp>
-#include <cocotte/distance_options.hpp>
 #include <cocotte/fit.hpp>
+#include <cocotte/learn_options.hpp>
 #include <cocotte/learn_stats.hpp>
 #include <cocotte/model.hpp>
 #include <cocotte/observer.hpp>
@@ -15,15 +15,6 @@
 #include <vector>
 
 namespace cocotte {
-
-struct LearnOptions {
-    DistanceOptions distance;
-    std::uint64_t seed = 1;
-    int trees = 100;
-    bool reference_fit = false;          // every LP on all points, from scratch (the baseline)
-    bool artifact_filter = true;         // the authors' cheap pre-check before trying to dissolve
-    std::shared_ptr<LpBackend> backend;  // GLPK when empty
-};
 
 class LearnCancelled : public std::runtime_error {
   public:
