@@ -12,6 +12,7 @@ add_library(cocotte_core
   src/polynomial.cpp
   src/fit.cpp
   src/complexity.cpp
+  src/distance_options.cpp
   src/linkage.cpp
   src/merge.cpp
   src/artifacts.cpp
@@ -20,6 +21,7 @@ add_library(cocotte_core
   src/observer.cpp
   src/model.cpp
   src/json_io.cpp
+  src/learn_record.cpp
   src/model_file.cpp
   src/trace.cpp
   src/timeline.cpp

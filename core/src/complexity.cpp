@@ -199,24 +199,6 @@ struct PendingDimension {
 
 }  // namespace
 
-int UnionComplexity::recorded_value() const {
-    switch (outcome) {
-        case Outcome::explained:
-            return complexity;
-        case Outcome::unexplained_within_budget:
-            return 0;
-        case Outcome::not_searched:
-            break;
-    }
-    return -1;
-}
-
-UnionComplexity UnionComplexity::from_recorded_value(int value) {
-    if (value >= 1) return explained_at(value);
-    if (value == 0) return unexplained();
-    return UnionComplexity{};
-}
-
 std::vector<DimensionModel> singleton_models(const Dataset& data, const OutputGroup& group,
                                              PointIndex p) {
     std::vector<DimensionModel> models;

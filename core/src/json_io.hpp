@@ -101,8 +101,10 @@ json form_to_json(const DimensionModel& model, const std::string& output,
 DimensionModel read_form(const Reader& reader, const json& object, const std::string& path,
                          const std::vector<std::string>& input_names, std::size_t point_count);
 
-// The "learned_with" member of model and trace files (defined in model_file.cpp). A file
-// without it reads as empty; a malformed one is refused.
+// The member holding the learner's options (and the data's scene) in model and trace files
+// (learn_record.cpp); not "options", which a model file already uses for the learner's summary
+// line. A file without it reads as empty; a malformed one is refused.
+inline constexpr const char* kLearnedWith = "learned_with";
 json learn_record_to_json(const LearnRecord& record);
 std::optional<LearnRecord> read_learn_record(const Reader& reader, const json& document);
 

@@ -7,16 +7,6 @@
 
 namespace cocotte {
 
-std::string to_string(Metric metric) {
-    return metric == Metric::euclidean ? "euclidean" : "manhattan";
-}
-
-std::optional<Metric> parse_metric(const std::string& text) {
-    if (text == "euclidean" || text == "l2") return Metric::euclidean;
-    if (text == "manhattan" || text == "l1") return Metric::manhattan;
-    return std::nullopt;
-}
-
 PointDistance::PointDistance(const Dataset& data, const OutputGroup& group, DistanceOptions options)
     : metric_(options.metric) {
     const Eigen::Index n = data.inputs.rows();

@@ -244,7 +244,7 @@ std::string trace_to_json(const Trace& trace) {
                   {"outputs", trace.output_names},
                   {"groups", groups},
                   {"steps", steps}};
-    if (trace.learned_with) document["learned_with"] = learn_record_to_json(*trace.learned_with);
+    if (trace.learned_with) document[kLearnedWith] = learn_record_to_json(*trace.learned_with);
     return document.dump(1) + "\n";
 }
 

@@ -58,12 +58,13 @@ find_library(OPENCV_ML_LIBRARY opencv_ml REQUIRED)
 find_library(OPENCV_CORE_LIBRARY opencv_core REQUIRED)
 cocotte_fuzz_target(fuzz_model
   "${CORE}/src/model_file.cpp" "${CORE}/src/json_io.cpp" "${CORE}/src/polynomial.cpp" "${CORE}/src/classifier.cpp"
-  "${CORE}/src/model.cpp")
+  "${CORE}/src/model.cpp" "${CORE}/src/learn_record.cpp" "${CORE}/src/distance_options.cpp")
 target_include_directories(fuzz_model PRIVATE "${OPENCV_INCLUDE_DIR}")
 target_link_libraries(fuzz_model PRIVATE nlohmann_json::nlohmann_json "${OPENCV_ML_LIBRARY}"
                       "${OPENCV_CORE_LIBRARY}")
 
 # The trace loader: the same JSON field readers and forms, no classifier.
 cocotte_fuzz_target(fuzz_trace
-  "${CORE}/src/trace.cpp" "${CORE}/src/json_io.cpp" "${CORE}/src/polynomial.cpp")
+  "${CORE}/src/trace.cpp" "${CORE}/src/json_io.cpp" "${CORE}/src/polynomial.cpp"
+  "${CORE}/src/learn_record.cpp" "${CORE}/src/distance_options.cpp")
 target_link_libraries(fuzz_trace PRIVATE nlohmann_json::nlohmann_json)

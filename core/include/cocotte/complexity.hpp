@@ -45,8 +45,22 @@ struct UnionComplexity {
 
     // The number the trace file keeps (README, "Trace file"): the complexity when explained, 0
     // when unexplained within the budget, -1 when not searched. Reading takes `value` >= -1.
-    int recorded_value() const;
-    static UnionComplexity from_recorded_value(int value);
+    int recorded_value() const {
+        switch (outcome) {
+            case Outcome::explained:
+                return complexity;
+            case Outcome::unexplained_within_budget:
+                return 0;
+            case Outcome::not_searched:
+                break;
+        }
+        return -1;
+    }
+    static UnionComplexity from_recorded_value(int value) {
+        if (value >= 1) return explained_at(value);
+        if (value == 0) return unexplained();
+        return UnionComplexity{};
+    }
 };
 
 struct UnionOutcome {

@@ -1,0 +1,74 @@
+// The learned_with record of model and trace files: the learner's options and the data's scene.
+#include <limits>
+#include <nlohmann/json.hpp>
+
+#include "json_io.hpp"
+
+namespace cocotte::json_io {
+namespace {
+
+bool read_bool(const Reader& reader, const json& object, const std::string& key,
+               const std::string& path) {
+    const json& value = reader.get(object, key, path);
+    if (!value.is_boolean()) reader.fail(path + "." + key, "expected true or false");
+    return value.get<bool>();
+}
+
+}  // namespace
+
+json learn_record_to_json(const LearnRecord& record) {
+    const LearnOptions& o = record.options;
+    json out{{"options",
+              {{"metric", to_string(o.distance.metric)},
+               {"distance_outputs", o.distance.use_outputs},
+               {"trees", o.trees},
+               {"artifact_filter", o.artifact_filter},
+               {"reference_fit", o.reference_fit},
+               {"forest_seed", o.forest_seed}}}};
+    if (record.scene) {
+        out["scene"] = json{{"name", record.scene->name}, {"parameters", record.scene->parameters}};
+    }
+    return out;
+}
+
+std::optional<LearnRecord> read_learn_record(const Reader& reader, const json& document) {
+    const auto found = document.find(kLearnedWith);
+    if (found == document.end()) return std::nullopt;
+    const std::string path = kLearnedWith;
+    if (!found->is_object()) reader.fail(path, "expected an object");
+    LearnRecord record;
+    const std::string options_path = path + ".options";
+    const json& options = reader.get(*found, "options", path);
+    const std::string metric =
+        reader.string(reader.get(options, "metric", options_path), options_path + ".metric");
+    const auto parsed = parse_metric(metric);
+    if (!parsed) reader.fail(options_path + ".metric", "unknown metric '" + metric + "'");
+    LearnOptions& o = record.options;
+    o.distance.metric = *parsed;
+    o.distance.use_outputs = read_bool(reader, options, "distance_outputs", options_path);
+    o.trees = static_cast<int>(reader.integer(reader.get(options, "trees", options_path),
+                                              options_path + ".trees", 1,
+                                              std::numeric_limits<int>::max()));
+    o.artifact_filter = read_bool(reader, options, "artifact_filter", options_path);
+    o.reference_fit = read_bool(reader, options, "reference_fit", options_path);
+    const json& seed = reader.get(options, "forest_seed", options_path);
+    if (!seed.is_number_unsigned()) {
+        reader.fail(options_path + ".forest_seed", "expected a whole number from 0");
+    }
+    o.forest_seed = seed.get<std::uint64_t>();
+    const auto scene = found->find("scene");
+    if (scene != found->end()) {
+        const std::string scene_path = path + ".scene";
+        SceneRecord source;
+        source.name = reader.string(reader.get(*scene, "name", scene_path), scene_path + ".name");
+        const json& parameters = reader.get(*scene, "parameters", scene_path);
+        if (!parameters.is_object()) reader.fail(scene_path + ".parameters", "expected an object");
+        for (const auto& [name, value] : parameters.items()) {
+            source.parameters[name] = reader.number(value, scene_path + ".parameters." + name);
+        }
+        record.scene = std::move(source);
+    }
+    return record;
+}
+
+}  // namespace cocotte::json_io
