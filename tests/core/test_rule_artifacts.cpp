@@ -137,6 +137,56 @@ TEST(RuleArtifactTotal, ADissolutionThatKeepsTheTotalStands) {
     EXPECT_EQ(filtered.partition.at(2).points, std::vector<PointIndex>{9});
 }
 
+// Set 1 (the far one) at x = 10..14, y = 0.4; set 2 (the near one) at x = 0..4, y = -0.4; set
+// 3, the artifact, one point at x = `artifact_x`, y = 0. Precision 0.5: either constant takes
+// the artifact's point, neither takes the other's.
+Dataset two_homes(double artifact_x) {
+    std::vector<double> x, y;
+    for (int i = 0; i < 5; ++i) x.push_back(10.0 + i), y.push_back(0.4);
+    for (int i = 0; i < 5; ++i) x.push_back(i), y.push_back(-0.4);
+    x.push_back(artifact_x);
+    y.push_back(0.0);
+    return rules::columns({x}, {y}, 0.5);
+}
+
+Partition two_homes_sets(const Dataset& data) {
+    Partition partition;
+    partition.emplace(1, fitted(data, 1, rules::range(0, 5), Family{}));
+    partition.emplace(2, fitted(data, 2, rules::range(5, 10), Family{}));
+    partition.emplace(3, fitted(data, 3, {10}, Family{}));
+    return partition;
+}
+
+TEST(RuleArtifactHome, APointGoesToTheClosestSetThatTakesIt) {
+    // Both sets would take point 10 at no cost; at x = 5 the near set (id 2) is closer.
+    const Dataset data = two_homes(5.0);
+    const PhaseRun run = remove(data, two_homes_sets(data), true);
+    ASSERT_EQ(run.recorder.dissolved.size(), 1u);
+    EXPECT_EQ(run.recorder.dissolved[0].moves,
+              (std::vector<std::pair<PointIndex, SetId>>{{10, 2}}));
+    EXPECT_EQ(run.partition.at(2).points, (std::vector<PointIndex>{5, 6, 7, 8, 9, 10}));
+    EXPECT_EQ(run.partition.at(1).points, rules::range(0, 5));
+}
+
+TEST(RuleArtifactHome, EqualDistancesGoToTheSmallerId) {
+    // At x = 7 both sets are 3 away: set 1 (the smaller id) takes the point.
+    const Dataset data = two_homes(7.0);
+    const PhaseRun run = remove(data, two_homes_sets(data), true);
+    ASSERT_EQ(run.recorder.dissolved.size(), 1u);
+    EXPECT_EQ(run.recorder.dissolved[0].moves,
+              (std::vector<std::pair<PointIndex, SetId>>{{10, 1}}));
+}
+
+TEST(RuleArtifactHome, TwoSetsCanBecomeOne) {
+    // No stop at two sets (the authors' code stops there): the artifact still dissolves.
+    const Dataset data = two_homes(5.0);
+    Partition partition;
+    partition.emplace(2, fitted(data, 2, rules::range(5, 10), Family{}));
+    partition.emplace(3, fitted(data, 3, {10}, Family{}));
+    const PhaseRun run = remove(data, partition, true);
+    EXPECT_EQ(sets_of(run.partition), (std::vector<std::vector<PointIndex>>{{5, 6, 7, 8, 9, 10}}));
+}
+
 TEST(RuleArtifactFilter, LearnHonoursTheOption) {
     // Learning the shelf: with the filter, a set of points no other set explains is kept with
     // the filter's reason, without trying to rehome its points; without it, it is tried.
