@@ -14,7 +14,7 @@ SANITIZE_ENV = ASAN_OPTIONS=detect_leaks=1:check_initialization_order=1 \
   LSAN_OPTIONS=suppressions=$(CURDIR)/tests/lsan.supp \
   UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1
 
-.PHONY: all deps build run test test-sanitize clean format
+.PHONY: all deps build run test test-sanitize test-mutants clean format
 
 all: build
 
@@ -49,6 +49,11 @@ $(SANITIZE_BUILD)/CMakeCache.txt: | deps
 test-sanitize: deps $(SANITIZE_BUILD)/CMakeCache.txt
 	$(SANITIZE_ENV) cmake --build $(SANITIZE_BUILD) -j $(JOBS)
 	cd $(SANITIZE_BUILD) && $(SANITIZE_ENV) ctest --output-on-failure -j $(JOBS)
+
+# The mutation run (tests/mutants/): each listed mutant alone in a scratch copy of the tree
+# (build-mutants/), rebuilt and tested with core_tests and headless_tests. Slow: not in CI.
+test-mutants: deps
+	python3 tests/mutants/run_mutants.py --jobs $(JOBS)
 
 format:
 	git ls-files '*.cpp' '*.hpp' | xargs clang-format -i
