@@ -109,6 +109,62 @@ TEST(RuleBudget, TheBudgetOfEveryOutputIsItsOwnSum) {
     EXPECT_EQ(outcome.complexities, (std::vector<int>{2, 0}));
 }
 
+TEST(RuleBudget, TheBinarySearchFindsTheLeastLevel) {
+    // A and B are quadratics (complexity 3 each, budget 6); the union, y = x^4 on six points,
+    // needs degree 4 exactly: complexity 5, not the budget's 6.
+    std::vector<double> x{-2, -1, 0, 1, 2, 3}, y;
+    for (double v : x) y.push_back(v * v * v * v);
+    const Dataset data = curve(x, y);
+    ASSERT_FALSE(rules::explains(data, rules::range(0, 6), Family{3, {0}}));
+    const auto a = fitted_set(data, {0, 1, 2}, {Family{2, {0}}});
+    const auto b = fitted_set(data, {3, 4, 5}, {Family{2, {0}}});
+    const UnionOutcome outcome = merge(data, a, b);
+    ASSERT_TRUE(outcome.mergeable);
+    EXPECT_EQ(outcome.budgets, std::vector<int>{6});
+    EXPECT_EQ(outcome.complexities, std::vector<int>{5});
+    EXPECT_EQ(outcome.models[0].form.family, (Family{4, {0}}));
+}
+
+TEST(RuleBudget, TheSearchStartsFromTheLargerPartsComplexity) {
+    // A: four points on y = x0, modelled (validly, not minimally) by the cubic in x1 through
+    // them: complexity 4. B: a fifth point on y = x0, off A's cubic. Searching from
+    // max(4, 1), the levels are 4 and up: at level 4 the plane (1, {x0, x1}) is the least
+    // complexity that explains, 3. The line in x0 (complexity 2) sits at a level never searched.
+    const Dataset data =
+        columns({{0, 1, 2, 3, 4}, {0.3, 1.7, -0.8, 2.2, 5.0}}, {{0, 1, 2, 3, 4}}, kPrecision);
+    const auto a = fitted_set(data, {0, 1, 2, 3}, {Family{3, {1}}});
+    const double at_b[] = {4.0, 5.0};
+    ASSERT_GT(std::abs(a.models[0].form.evaluate(at_b) - 4.0), kPrecision);
+    const rules::TestSet b{{4}, singleton_models(data, data.groups[0], 4)};
+    const UnionOutcome outcome = merge(data, a, b);
+    ASSERT_TRUE(outcome.mergeable);
+    EXPECT_EQ(outcome.budgets, std::vector<int>{5});
+    EXPECT_EQ(outcome.complexities, std::vector<int>{3});
+    EXPECT_EQ(outcome.models[0].form.family, (Family{1, {0, 1}}));
+}
+
+TEST(RuleCandidates, AnInputConstantOnTheUnionChangesNothingNotEvenTheWork) {
+    // The same union with and without an extra input that is constant on it: the same model,
+    // found with the same number of fits (the constant input is never a candidate).
+    const std::vector<double> x{0, 1, 2, 3, 4, 5};
+    const std::vector<double> y{0, 1, 8, 27, 64, 125};
+    const Dataset plain = columns({x}, {y}, kPrecision);
+    const Dataset padded = columns({std::vector<double>(6, 7.0), x}, {y}, kPrecision);
+    const auto search = [](const Dataset& data, int dim, FitCounters& counters) {
+        const auto a = fitted_set(data, {0, 1, 2}, {Family{2, {dim}}});
+        const auto b = fitted_set(data, {3, 4, 5}, {Family{2, {dim}}});
+        return merge(data, a, b, rules::glpk(&counters));
+    };
+    FitCounters plain_fits, padded_fits;
+    const UnionOutcome without = search(plain, 0, plain_fits);
+    const UnionOutcome with = search(padded, 1, padded_fits);
+    ASSERT_TRUE(without.mergeable);
+    ASSERT_TRUE(with.mergeable);
+    EXPECT_EQ(with.complexities, without.complexities);
+    EXPECT_EQ(with.models[0].form.family, (Family{3, {1}}));
+    EXPECT_EQ(padded_fits.fits.load(), plain_fits.fits.load());
+}
+
 // Four points at x0 = -2, -1, 2, 3; A = {0, 1} is a line in x0, B = {2, 3} a line in x1, so the
 // union's candidates are subsets of {x0, x1}. Level 2 fails; at level 3, (2, {x0}), (2, {x1})
 // and (1, {x0, x1}) compete.
