@@ -1,0 +1,62 @@
+// The timeline replays a run whose artifact phase dissolves a set: at every step its state is
+// the state of a learner stopped there, total complexity included.
+#include <gtest/gtest.h>
+
+#include <cocotte/learner.hpp>
+#include <cocotte/timeline.hpp>
+#include <cocotte/trace.hpp>
+
+#include "rule_helpers.hpp"
+
+namespace cocotte {
+namespace {
+
+// A step: y = 0 on x = 0, 0.1, ..., 4 and y = 1 on x = 5.05, ..., 9.05; between them a pair at
+// 4.5 (y = 0) and 4.55 (y = 1), closer to each other than to either side. Over the inputs only,
+// the pair merges first into a line, which neither side takes later: an artifact, dissolved
+// into both sides.
+Dataset frontier() {
+    std::vector<double> x, y;
+    for (int i = 0; i <= 40; ++i) x.push_back(i / 10.0), y.push_back(0.0);
+    x.push_back(4.5), y.push_back(0.0);
+    x.push_back(4.55), y.push_back(1.0);
+    for (int i = 0; i <= 40; ++i) x.push_back(5.05 + i / 10.0), y.push_back(1.0);
+    return rules::columns({x}, {y}, 0.05);
+}
+
+LearnOptions inputs_only() {
+    LearnOptions options;
+    options.distance = DistanceOptions{Metric::euclidean, false};
+    options.trees = 5;
+    return options;
+}
+
+TEST(RuleTimeline, EveryStepOfARunThatDissolvesAnArtifactEqualsALearnerStoppedThere) {
+    const Dataset data = frontier();
+    TraceRecorder recorder(data);
+    LearnStats stats;
+    learn(data, inputs_only(), &recorder, &stats);
+    ASSERT_EQ(stats.artifacts_dissolved, 1u);
+    Timeline timeline(data, recorder.take(), 9);
+    for (std::size_t k = 0; k <= timeline.steps(); ++k) {
+        const TimelineState& state = timeline.seek(k);
+        ASSERT_EQ(state.step, k);
+        const Partition expected = partitions_after(data, inputs_only(), k).at(0);
+        const auto& sets = state.groups.at(0).sets;
+        ASSERT_EQ(sets.size(), expected.size()) << "step " << k;
+        for (const auto& [id, set] : expected) {
+            ASSERT_EQ(sets.count(id), 1u) << "step " << k << " set " << id;
+            EXPECT_EQ(sets.at(id).points, set.points) << "step " << k << " set " << id;
+            EXPECT_EQ(sets.at(id).models->at(0).complexity, set.models[0].complexity)
+                << "step " << k << " set " << id;
+            EXPECT_EQ(sets.at(id).models->at(0).form.coefficients, set.models[0].form.coefficients)
+                << "step " << k << " set " << id;
+        }
+        EXPECT_EQ(state.groups[0].total_complexity, total_complexity(expected, 1)) << "step " << k;
+    }
+    // The end: the two sides, complexity 1 each.
+    EXPECT_EQ(timeline.seek(timeline.steps()).groups[0].total_complexity, std::vector<int>{2});
+}
+
+}  // namespace
+}  // namespace cocotte
