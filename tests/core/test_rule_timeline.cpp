@@ -41,6 +41,16 @@ TEST(RuleTimeline, EveryStepOfARunThatDissolvesAnArtifactEqualsALearnerStoppedTh
     for (std::size_t k = 0; k <= timeline.steps(); ++k) {
         const TimelineState& state = timeline.seek(k);
         ASSERT_EQ(state.step, k);
+        // A merge step records the complexities of the two sets it found, and their sum.
+        if (k < timeline.steps() && timeline.trace().steps[k].kind == TraceStep::Kind::merge) {
+            const MergeAttempt& merge = timeline.trace().steps[k].merge;
+            const auto& sets = state.groups.at(0).sets;
+            const int a = sets.at(merge.candidate.a).models->at(0).complexity;
+            const int b = sets.at(merge.candidate.b).models->at(0).complexity;
+            EXPECT_EQ(merge.complexity_a, std::vector<int>{a}) << "step " << k;
+            EXPECT_EQ(merge.complexity_b, std::vector<int>{b}) << "step " << k;
+            EXPECT_EQ(merge.budgets, std::vector<int>{a + b}) << "step " << k;
+        }
         const Partition expected = partitions_after(data, inputs_only(), k).at(0);
         const auto& sets = state.groups.at(0).sets;
         ASSERT_EQ(sets.size(), expected.size()) << "step " << k;
