@@ -6,8 +6,9 @@
 #include <cmath>
 #include <thread>
 
-#include <cocotte/views/fonts.hpp>
+#include <optional>
 
+#include "../support/imgui_frame.hpp"
 #include "interaction.hpp"
 #include "session.hpp"
 
@@ -35,7 +36,7 @@ class LearnedStudio : public ::testing::Test {
         }
         ASSERT_GT(session_.finished_runs(), runs) << "learning did not finish";
         ASSERT_NE(session_.shown(), nullptr);
-        ASSERT_TRUE(session_.shown()->model.has_value()) << session_.error;
+        ASSERT_TRUE(session_.shown()->run.model.has_value()) << session_.error;
     }
     void press(void (*set)(KeyPresses&)) {
         KeyPresses keys;
@@ -50,18 +51,11 @@ class LearnedStudio : public ::testing::Test {
 class PointerTest : public LearnedStudio {
   protected:
     void SetUp() override {
-        ImGui::CreateContext();
-        ImGuiIO& io = ImGui::GetIO();
-        io.IniFilename = nullptr;
-        io.DisplaySize = ImVec2(1280, 720);
-        ASSERT_TRUE(views::add_theme_font(io, std::string(COCOTTE_ASSETS_DIR) + "/fonts"));
-        io.Fonts->Build();
-        ImGui::NewFrame();
+        imgui_.emplace();
+        ASSERT_TRUE(imgui_->theme_font_loaded());
     }
-    void TearDown() override {
-        ImGui::EndFrame();
-        ImGui::DestroyContext();
-    }
+    void TearDown() override { imgui_.reset(); }
+    std::optional<test_support::ImGuiFrame> imgui_;
     views::Layout layout() const { return views::compute_layout("studio", kArea); }
     void move(ImVec2 at, bool down = false, bool clicked = false, bool over_panel = false) {
         MouseState mouse;
@@ -75,7 +69,7 @@ class PointerTest : public LearnedStudio {
     // A point with no other point within 20 pixels, so the hit test cannot pick a neighbour.
     PointIndex lonely_point(PointIndex after = 0) {
         const views::Frame frame = session_.frame(0.0, 0.0);
-        const auto& data = session_.shown()->data;
+        const auto& data = session_.shown()->run.data;
         const auto at = [&](std::size_t p) {
             return views::point_position(frame, session_.view_settings(), *layout().data,
                                          static_cast<PointIndex>(p));
@@ -179,7 +173,7 @@ TEST_F(PointerTest, HoverReadsAPointAndClickReplaysIt) {
     ASSERT_NE(session_.replay(), nullptr);
     EXPECT_FALSE(session_.replay()->frames.empty());
     // The replay is that experiment's: its result is the point's output, up to the noise.
-    EXPECT_NEAR(session_.replay()->result, session_.shown()->data.outputs(p, 0), 0.05);
+    EXPECT_NEAR(session_.replay()->result, session_.shown()->run.data.outputs(p, 0), 0.05);
     const views::Frame frame = session_.frame(0.0, 0.0);
     EXPECT_EQ(frame.selected, p);
     EXPECT_EQ(frame.replay, session_.replay());
@@ -189,7 +183,7 @@ TEST_F(PointerTest, HoverReadsAPointAndClickReplaysIt) {
 TEST_F(PointerTest, TheTooltipNamesTheValuesAndTheSet) {
     learn("pusher-table-1d", 30);
     const PointIndex p = lonely_point(1);
-    const Dataset& data = session_.shown()->data;
+    const Dataset& data = session_.shown()->run.data;
     std::vector<std::string> lines = describe_point(session_, p);
     ASSERT_GE(lines.size(), 4u);
     EXPECT_EQ(lines.front(), "Experiment " + std::to_string(p));
@@ -204,7 +198,7 @@ TEST_F(PointerTest, TheTooltipNamesTheValuesAndTheSet) {
     const std::optional<SetId> set = session_.set_of(p);
     ASSERT_TRUE(set.has_value());
     const std::size_t members =
-        session_.shown()->timeline->state().groups[0].sets.at(*set).points.size();
+        session_.shown()->run.timeline->state().groups[0].sets.at(*set).points.size();
     ASSERT_GT(members, 1u);
     EXPECT_EQ(lines.back(),
               "in set " + std::to_string(*set) + " with " + std::to_string(members) + " points");

@@ -6,7 +6,8 @@
 
 #include <cocotte/dataset.hpp>
 #include <cocotte/fit.hpp>
-#include <cocotte/linkage.hpp>
+#include <cocotte/learn_options.hpp>
+#include <cocotte/learn_stats.hpp>
 #include <cocotte/model.hpp>
 #include <cocotte/observer.hpp>
 #include <cocotte/partition.hpp>
@@ -14,26 +15,6 @@
 #include <vector>
 
 namespace cocotte {
-
-struct LearnOptions {
-    DistanceOptions distance;
-    std::uint64_t seed = 1;
-    int trees = 100;
-    bool reference_fit = false;          // every LP on all points, from scratch (the baseline)
-    bool artifact_filter = true;         // the authors' cheap pre-check before trying to dissolve
-    std::shared_ptr<LpBackend> backend;  // GLPK when empty
-};
-
-struct LearnStats {
-    double seconds = 0.0;
-    std::uint64_t lp_solves = 0;
-    std::uint64_t fits = 0;
-    std::uint64_t failed_fits = 0;
-    std::uint64_t merges_tried = 0;
-    std::uint64_t merges_accepted = 0;
-    std::uint64_t artifacts_tried = 0;
-    std::uint64_t artifacts_dissolved = 0;
-};
 
 class LearnCancelled : public std::runtime_error {
   public:
