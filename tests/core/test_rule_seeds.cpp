@@ -54,7 +54,7 @@ TEST(RuleSeeds, LearningWithAnotherSeedGivesAnotherModelFile) {
         read_dataset(assets + "/examples/step/data.csv", assets + "/examples/step/structure.txt");
     const auto model_file = [&](std::uint64_t seed) {
         LearnOptions options;
-        options.seed = seed;
+        options.forest_seed = seed;
         options.trees = 10;
         return model_to_json(learn(data, options));
     };

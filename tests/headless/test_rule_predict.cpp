@@ -118,16 +118,20 @@ TEST(RulePredict, EachRowNamesTheSkillWhoseFunctionItGets) {
 
 TEST(RuleEvaluate, EveryRowAndOutputIsJudgedByItsOwnPrecisionColumn) {
     // The model predicts y = 1 (c0 = 1, c1 = 0) and z = 2 everywhere. Per row: y's error
-    // against y_prec, z's against z_prec; "=" is exactly at the precision (not an error).
+    // against y_prec, z's against z_prec, by the learner's rule (explained up to 1 + 1e-9 of
+    // the precision): "=" exactly at the precision, "~" an ulp beyond it (both explained), ">"
+    // 1e-8 beyond it or more (an error).
     const ScratchDir scratch("rule-evaluate-columns");
     write_text(scratch / "model.json", hand_model(1.0, 0.0));
     write_text(scratch / "structure.txt", "x\ny y_prec\nz z_prec\n\ny\nz\n");
     std::string csv = "x, y, y_prec, z, z_prec\n";
     csv += "0, 1.5, 0.5, 2.25, 0.25\n";  // y =, z =
-    csv += "1, " + format_double(std::nextafter(1.5, 2.0)) + ", 0.5, " +
-           format_double(std::nextafter(1.75, 0.0)) + ", 0.25\n";  // y >, z >
+    csv += "1, " + format_double(1.0 + 0.5 * (1.0 + 1e-8)) + ", 0.5, " +
+           format_double(2.0 - 0.25 * (1.0 + 1e-8)) + ", 0.25\n";  // y >, z >
     csv += "2, 0.5, 0.5, 2, 0.25\n";                               // y =, z exact
     csv += "3, 1.25, 0.125, 1.5, 0.5\n";                           // y > its own 0.125, z =
+    csv += "4, " + format_double(std::nextafter(1.5, 2.0)) + ", 0.5, " +
+           format_double(std::nextafter(1.75, 0.0)) + ", 0.25\n";  // y ~, z ~
     write_text(scratch / "test.csv", csv);
     const CliResult result = run_cli("evaluate --json --model " + quote(scratch / "model.json") +
                                          " --data " + quote(scratch / "test.csv") +
@@ -137,17 +141,17 @@ TEST(RuleEvaluate, EveryRowAndOutputIsJudgedByItsOwnPrecisionColumn) {
     EXPECT_EQ(result.out,
               "{\"groups\":["
               "{\"outputs\":[\"y\"],\"models\":1,\"dimensions\":[{\"name\":\"y\","
-              "\"total_complexity\":2,\"errors\":2,\"points\":4,\"error_rate\":0.5}]},"
+              "\"total_complexity\":2,\"errors\":2,\"points\":5,\"error_rate\":0.4}]},"
               "{\"outputs\":[\"z\"],\"models\":1,\"dimensions\":[{\"name\":\"z\","
-              "\"total_complexity\":1,\"errors\":1,\"points\":4,\"error_rate\":0.25}]}]}\n");
+              "\"total_complexity\":1,\"errors\":1,\"points\":5,\"error_rate\":0.2}]}]}\n");
 }
 
 TEST(RuleSceneSeed, AnotherSeedGeneratesOtherDataAndTheSameSeedTheSame) {
     const ScratchDir scratch("rule-scene-seed");
     const auto generate = [&](const std::string& scene, int seed, const std::string& folder) {
         const CliResult result =
-            run_cli("generate --scene " + scene + " --points 20 --seed " + std::to_string(seed) +
-                        " -o " + quote(scratch / folder),
+            run_cli("generate --scene " + scene + " --points 20 --scene-seed " +
+                        std::to_string(seed) + " -o " + quote(scratch / folder),
                     scratch);
         EXPECT_EQ(result.exit_code, 0) << result.err;
         return read_text(scratch / folder + "/data.csv");

@@ -51,8 +51,17 @@ def tracked_files():
 
 def sync_tree(tree):
     """Copies the tracked files into `tree`, rewriting only those whose content differs, so that
-    the scratch build stays incremental across runs."""
-    for relative in tracked_files():
+    the scratch build stays incremental across runs; files an earlier run copied that are no
+    longer tracked are removed (the CMake globs would still pick them up)."""
+    files = tracked_files()
+    manifest = os.path.join(tree, ".mutants-manifest")
+    if os.path.isfile(manifest):
+        with open(manifest, encoding="utf-8") as f:
+            stale = set(f.read().split("\0")) - set(files) - {""}
+        for relative in stale:
+            if os.path.isfile(os.path.join(tree, relative)):
+                os.remove(os.path.join(tree, relative))
+    for relative in files:
         source = os.path.join(ROOT, relative)
         target = os.path.join(tree, relative)
         if not os.path.isfile(source):
@@ -67,6 +76,8 @@ def sync_tree(tree):
         with open(target, "wb") as f:
             f.write(content)
         shutil.copymode(source, target)
+    with open(manifest, "w", encoding="utf-8") as f:
+        f.write("\0".join(files))
 
 
 def cmake_env():
