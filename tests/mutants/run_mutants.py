@@ -17,6 +17,7 @@ import os
 import shutil
 import subprocess
 import sys
+import tempfile
 import time
 
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
@@ -110,16 +111,46 @@ def first_failure(output):
     return None
 
 
-def run_suite(build, suite, timeout):
-    """('pass' | 'fail' | 'timeout', detail)."""
+def run_suite(build, suite, timeout, shards):
+    """('pass' | 'fail' | 'timeout', detail). The suite runs as `shards` GoogleTest shards side
+    by side; the first failure stops the others."""
     binary = os.path.join(build, "tests", suite)
-    code, output = run([binary, "--gtest_fail_fast", "--gtest_brief=1"],
-                       os.path.dirname(binary), timeout=timeout)
-    if code is None:
-        return "timeout", suite + " timed out after %d s" % timeout
-    if code == 0:
-        return "pass", ""
-    return "fail", first_failure(output) or (suite + " exited with %d" % code)
+    processes = []
+    for index in range(shards):
+        env = dict(os.environ, GTEST_TOTAL_SHARDS=str(shards), GTEST_SHARD_INDEX=str(index))
+        # A file, not a pipe: a chatty test must never block on a full pipe.
+        log_file = tempfile.TemporaryFile(mode="w+")
+        process = subprocess.Popen(
+            [binary, "--gtest_fail_fast", "--gtest_brief=1"], cwd=os.path.dirname(binary),
+            env=env, stdout=log_file, stderr=subprocess.STDOUT, start_new_session=True)
+        process.log_file = log_file
+        processes.append(process)
+    deadline = time.time() + timeout
+    verdict, detail = "pass", ""
+    try:
+        while processes:
+            for process in list(processes):
+                if process.poll() is None:
+                    continue
+                processes.remove(process)
+                process.log_file.seek(0)
+                output = process.log_file.read()
+                if process.returncode != 0:
+                    verdict = "fail"
+                    detail = first_failure(output) or (
+                        "%s exited with %d" % (suite, process.returncode))
+                    return verdict, detail
+            if processes and time.time() > deadline:
+                return "timeout", suite + " timed out after %d s" % timeout
+            time.sleep(0.2)
+        return verdict, detail
+    finally:
+        for process in processes:
+            try:
+                os.killpg(process.pid, 9)
+            except ProcessLookupError:
+                pass
+            process.wait()
 
 
 def suites_for(path):
@@ -147,7 +178,7 @@ def test_mutant(mutant, tree, build, jobs, timeouts):
             if code != 0:
                 errors = [l for l in output.splitlines() if "error" in l]
                 return "not applicable", "does not compile: " + (errors[0] if errors else "?")[:160]
-            verdict, detail = run_suite(build, suite, timeouts[suite])
+            verdict, detail = run_suite(build, suite, timeouts[suite], jobs)
             if verdict != "pass":
                 return "killed", detail
         return "survived", ""
@@ -198,7 +229,7 @@ def main():
     timeouts = {}
     for suite in (CORE, HEADLESS):
         begin = time.time()
-        verdict, detail = run_suite(build, suite, 1800)
+        verdict, detail = run_suite(build, suite, 1800, arguments.jobs)
         if verdict != "pass":
             sys.exit("the unmutated tree fails %s: %s" % (suite, detail))
         # Generous: a mutant may slow the learner down without breaking it.
