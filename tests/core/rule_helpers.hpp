@@ -89,6 +89,14 @@ inline UnionOutcome merge(const Dataset& data, const TestSet& a, const TestSet& 
                         context);
 }
 
+// A union's complexity per output as the trace file records it: the complexity when explained,
+// 0 when nothing within the budget explains it, -1 when an earlier output had refused.
+inline std::vector<int> recorded(const UnionOutcome& outcome) {
+    std::vector<int> values;
+    for (const UnionComplexity& c : outcome.complexities) values.push_back(c.recorded_value());
+    return values;
+}
+
 inline std::vector<PointIndex> range(PointIndex from, PointIndex to) {
     std::vector<PointIndex> out;
     for (PointIndex p = from; p < to; ++p) out.push_back(p);

@@ -132,7 +132,7 @@ TEST_P(RulePartFunctionBoundary, KeptExactlyUpToTheTolerance) {
     FitCounters counters;
     const UnionOutcome outcome = rules::merge(data, a, b, rules::glpk(&counters));
     ASSERT_TRUE(outcome.mergeable);
-    ASSERT_EQ(outcome.complexities, std::vector<int>{1});
+    ASSERT_EQ(rules::recorded(outcome), std::vector<int>{1});
     const double value = outcome.models[0].form.evaluate(data.inputs.row(0).data());
     if (GetParam().part_function_kept) {
         EXPECT_EQ(counters.fits.load(), 0u);

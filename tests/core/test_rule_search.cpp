@@ -43,7 +43,7 @@ TEST(RuleOneNewDimension, AUnionOnlyTwoNewDimensionsExplainIsRefused) {
     const UnionOutcome outcome = merge(data, a, b);
     EXPECT_FALSE(outcome.mergeable);
     EXPECT_EQ(outcome.budgets, std::vector<int>{4});
-    EXPECT_EQ(outcome.complexities, std::vector<int>{0});
+    EXPECT_EQ(rules::recorded(outcome), std::vector<int>{0});
 }
 
 TEST(RuleOneNewDimension, AUnionOneNewDimensionExplainsIsAccepted) {
@@ -58,7 +58,7 @@ TEST(RuleOneNewDimension, AUnionOneNewDimensionExplainsIsAccepted) {
     const auto b = fitted_set(data, {3, 4, 5}, {Family{1, {0}}});
     const UnionOutcome outcome = merge(data, a, b);
     ASSERT_TRUE(outcome.mergeable);
-    EXPECT_EQ(outcome.complexities, std::vector<int>{2});
+    EXPECT_EQ(rules::recorded(outcome), std::vector<int>{2});
     EXPECT_EQ(outcome.models[0].form.family, (Family{1, {1}}));
     EXPECT_NEAR(outcome.models[0].max_error, 0.0, 1e-9);
 }
@@ -77,7 +77,7 @@ TEST(RuleBudget, AUnionThatNeedsExactlyTheBudgetIsAccepted) {
     const UnionOutcome outcome = merge(data, a, b);
     ASSERT_TRUE(outcome.mergeable);
     EXPECT_EQ(outcome.budgets, std::vector<int>{3});
-    EXPECT_EQ(outcome.complexities, std::vector<int>{3});
+    EXPECT_EQ(rules::recorded(outcome), std::vector<int>{3});
     EXPECT_EQ(outcome.models[0].form.family, (Family{2, {0}}));
 }
 
@@ -92,7 +92,7 @@ TEST(RuleBudget, AUnionThatNeedsOneMoreThanTheBudgetIsRefused) {
     const UnionOutcome outcome = merge(data, a, b);
     EXPECT_FALSE(outcome.mergeable);
     EXPECT_EQ(outcome.budgets, std::vector<int>{3});
-    EXPECT_EQ(outcome.complexities, std::vector<int>{0});
+    EXPECT_EQ(rules::recorded(outcome), std::vector<int>{0});
 }
 
 TEST(RuleBudget, TheBudgetOfEveryOutputIsItsOwnSum) {
@@ -106,7 +106,7 @@ TEST(RuleBudget, TheBudgetOfEveryOutputIsItsOwnSum) {
     // y1 on the union is 1, 1, 1, 2, 4, 6: no quadratic explains it within 0.1.
     ASSERT_FALSE(rules::explains(data, rules::range(0, 6), Family{2, {0}}, 1));
     EXPECT_FALSE(outcome.mergeable);
-    EXPECT_EQ(outcome.complexities, (std::vector<int>{2, 0}));
+    EXPECT_EQ(rules::recorded(outcome), (std::vector<int>{2, 0}));
 }
 
 TEST(RuleBudget, TheBinarySearchFindsTheLeastLevel) {
@@ -121,7 +121,7 @@ TEST(RuleBudget, TheBinarySearchFindsTheLeastLevel) {
     const UnionOutcome outcome = merge(data, a, b);
     ASSERT_TRUE(outcome.mergeable);
     EXPECT_EQ(outcome.budgets, std::vector<int>{6});
-    EXPECT_EQ(outcome.complexities, std::vector<int>{5});
+    EXPECT_EQ(rules::recorded(outcome), std::vector<int>{5});
     EXPECT_EQ(outcome.models[0].form.family, (Family{4, {0}}));
 }
 
@@ -139,7 +139,7 @@ TEST(RuleBudget, TheSearchStartsFromTheLargerPartsComplexity) {
     const UnionOutcome outcome = merge(data, a, b);
     ASSERT_TRUE(outcome.mergeable);
     EXPECT_EQ(outcome.budgets, std::vector<int>{5});
-    EXPECT_EQ(outcome.complexities, std::vector<int>{3});
+    EXPECT_EQ(rules::recorded(outcome), std::vector<int>{3});
     EXPECT_EQ(outcome.models[0].form.family, (Family{1, {0, 1}}));
 }
 
@@ -197,7 +197,7 @@ TEST(RuleTies, FewerDimensionsWinOverASmallerError) {
     ASSERT_FALSE(rules::explains(data, rules::range(0, 4), Family{2, {1}}));
     const UnionOutcome outcome = merge_lines(data);
     ASSERT_TRUE(outcome.mergeable);
-    EXPECT_EQ(outcome.complexities, std::vector<int>{3});
+    EXPECT_EQ(rules::recorded(outcome), std::vector<int>{3});
     EXPECT_EQ(outcome.models[0].form.family, (Family{2, {0}}));
     EXPECT_NEAR(outcome.models[0].max_error, 0.5, 1e-6);
 }
@@ -220,7 +220,7 @@ TEST(RuleTies, TheSmallerMaxErrorWinsAmongEqualComplexityAndDimensions) {
     EXPECT_NEAR(optimum_error(data, Family{2, {1}}), 0.3, 1e-6);
     const UnionOutcome outcome = merge_lines(data);
     ASSERT_TRUE(outcome.mergeable);
-    EXPECT_EQ(outcome.complexities, std::vector<int>{3});
+    EXPECT_EQ(rules::recorded(outcome), std::vector<int>{3});
     EXPECT_EQ(outcome.models[0].form.family, (Family{2, {1}}));
     EXPECT_NEAR(outcome.models[0].max_error, 0.3, 1e-6);
 }
@@ -258,7 +258,7 @@ TEST(RuleTies, TheLeastComplexityWinsOverFewerDimensions) {
     const UnionOutcome outcome = merge(data, a, b);
     ASSERT_TRUE(outcome.mergeable);
     EXPECT_EQ(outcome.budgets, std::vector<int>{6});
-    EXPECT_EQ(outcome.complexities, std::vector<int>{3});
+    EXPECT_EQ(rules::recorded(outcome), std::vector<int>{3});
     EXPECT_EQ(outcome.models[0].form.family, (Family{1, {0, 1}}));
 }
 
@@ -273,11 +273,13 @@ TEST(RuleEveryOutput, TheLastOutputCanRefuseAndTheFirstOneToo) {
     const auto [a1, b1] = singles(same_first);
     const UnionOutcome last_refuses = merge(same_first, a1, b1);
     EXPECT_FALSE(last_refuses.mergeable);
-    EXPECT_EQ(last_refuses.complexities, (std::vector<int>{1, 0}));
+    EXPECT_EQ(last_refuses.complexities,
+              (std::vector{UnionComplexity::explained_at(1), UnionComplexity::unexplained()}));
     const auto [a2, b2] = singles(same_last);
     const UnionOutcome first_refuses = merge(same_last, a2, b2);
     EXPECT_FALSE(first_refuses.mergeable);
-    EXPECT_EQ(first_refuses.complexities, (std::vector<int>{0, kNotSearched}));
+    EXPECT_EQ(first_refuses.complexities[0], UnionComplexity::unexplained());
+    EXPECT_EQ(first_refuses.complexities[1].outcome, UnionComplexity::Outcome::not_searched);
 }
 
 }  // namespace
