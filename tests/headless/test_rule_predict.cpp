@@ -146,6 +146,34 @@ TEST(RuleEvaluate, EveryRowAndOutputIsJudgedByItsOwnPrecisionColumn) {
               "\"total_complexity\":1,\"errors\":1,\"points\":5,\"error_rate\":0.2}]}]}\n");
 }
 
+TEST(RuleEvaluate, TotalComplexityIsCountedPerOutputOfAGroup) {
+    // One group (y, z), one skill: y a line (complexity 2), z a constant (complexity 1).
+    const ScratchDir scratch("rule-evaluate-complexity");
+    write_text(scratch / "model.json", R"({"format": "cocotte-model", "version": 1,
+ "inputs": ["x"], "outputs": ["y", "z"], "training_points": 2, "options": "",
+ "groups": [{"outputs": ["y", "z"], "forest": "", "skills": [{"id": 3, "points": [0, 1],
+  "models": [
+   {"output": "y", "complexity": 2, "max_error": 0.0, "degree": 1, "dims": ["x"],
+    "center": [0.5], "half_range": [0.5], "exponents": [[0], [1]], "coefficients": [1.0, 0.0],
+    "active": [0], "formula": ""},
+   {"output": "z", "complexity": 1, "max_error": 0.0, "degree": 0, "dims": [], "center": [],
+    "half_range": [], "exponents": [[]], "coefficients": [2.0], "active": [0],
+    "formula": ""}]}]}]})");
+    write_text(scratch / "structure.txt", "x\ny 0.5\nz 0.5\n\ny z\n");
+    write_text(scratch / "test.csv", "x, y, z\n0, 1, 2\n1, 1, 3\n");
+    const CliResult result = run_cli("evaluate --json --model " + quote(scratch / "model.json") +
+                                         " --data " + quote(scratch / "test.csv") +
+                                         " --structure " + quote(scratch / "structure.txt"),
+                                     scratch);
+    ASSERT_EQ(result.exit_code, 0) << result.err;
+    EXPECT_EQ(result.out,
+              "{\"groups\":[{\"outputs\":[\"y\",\"z\"],\"models\":1,\"dimensions\":["
+              "{\"name\":\"y\",\"total_complexity\":2,\"errors\":0,\"points\":2,"
+              "\"error_rate\":0.0},"
+              "{\"name\":\"z\",\"total_complexity\":1,\"errors\":1,\"points\":2,"
+              "\"error_rate\":0.5}]}]}\n");
+}
+
 TEST(RuleSceneSeed, AnotherSeedGeneratesOtherDataAndTheSameSeedTheSame) {
     const ScratchDir scratch("rule-scene-seed");
     const auto generate = [&](const std::string& scene, int seed, const std::string& folder) {
