@@ -1,4 +1,5 @@
 // Where the data view puts things: its axes' mapping, a point's pixel, the point under the mouse.
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -52,6 +53,53 @@ ImVec2 point_position(const Frame& frame, const DataViewSettings& settings, Rect
                       PointIndex p) {
     const PlotMapping m = data_view_mapping(frame, settings, rect);
     return detail::point_at(*frame.data, m, frame.group, settings, p);
+}
+
+std::vector<ModelCurve> model_curves(const Frame& frame, const DataViewSettings& settings) {
+    std::vector<ModelCurve> curves;
+    const TimelineGroupState* state = detail::group_state(frame);
+    if (state == nullptr || frame.data == nullptr || frame.data->input_count() == 0 ||
+        frame.group >= frame.data->groups.size() || frame.data->groups[frame.group].outputs.empty())
+        return curves;
+    const Dataset& data = *frame.data;
+    const std::size_t dimension =
+        std::min(settings.output, data.groups[frame.group].outputs.size() - 1);
+    const auto x = static_cast<Eigen::Index>(std::min(settings.input_x, data.input_count() - 1));
+    std::vector<double> inputs(data.input_count());
+    for (const auto& [id, set] : state->sets) {
+        if (set.points.size() < 2 || !set.models || dimension >= set.models->size()) continue;
+        const Form& form = (*set.models)[dimension].form;
+        ModelCurve curve{id, {}};
+        for (PointIndex p : set.points) {
+            const auto row = static_cast<Eigen::Index>(p);
+            for (std::size_t k = 0; k < inputs.size(); ++k)
+                inputs[k] = data.inputs(row, static_cast<Eigen::Index>(k));
+            curve.vertices.push_back({p, data.inputs(row, x), form.evaluate(inputs.data())});
+        }
+        // Ties in x by point, so the order never depends on the sort.
+        std::sort(curve.vertices.begin(), curve.vertices.end(),
+                  [](const ModelCurveVertex& a, const ModelCurveVertex& b) {
+                      return a.x != b.x ? a.x < b.x : a.point < b.point;
+                  });
+        curves.push_back(std::move(curve));
+    }
+    return curves;
+}
+
+std::vector<DomainMark> domain_marks(const Frame& frame, const DataViewSettings& settings,
+                                     Rect rect) {
+    std::vector<DomainMark> marks;
+    const TimelineGroupState* state = detail::group_state(frame);
+    if (state == nullptr || !state->classified || frame.domains == nullptr ||
+        frame.data == nullptr || frame.domains->point_sets.size() != frame.data->size())
+        return marks;
+    const PlotMapping m = data_view_mapping(frame, settings, rect);
+    for (std::size_t i = 0; i < frame.data->size(); ++i) {
+        const auto p = static_cast<PointIndex>(i);
+        marks.push_back({p, detail::point_at(*frame.data, m, frame.group, settings, p),
+                         frame.domains->point_sets[i]});
+    }
+    return marks;
 }
 
 std::optional<PointIndex> hit_test_point(const Frame& frame, const DataViewSettings& settings,

@@ -51,31 +51,25 @@ void draw_domains(ImDrawList* draw, const Frame& frame, const TimelineGroupState
 
 void draw_models(ImDrawList* draw, const Frame& frame, const TimelineGroupState& state,
                  const DataViewSettings& s, const PlotMapping& m) {
-    const Dataset& data = *frame.data;
-    const std::size_t dim = group_dimension(data, frame.group, s);
-    const auto x = static_cast<Eigen::Index>(std::min(s.input_x, data.input_count() - 1));
-    std::vector<ImVec2> curve;
-    for (const auto& [id, set] : state.sets) {
-        if (set.points.size() < 2 || !set.models || dim >= set.models->size()) continue;
-        // The other inputs at the set's median: the slice of the model through its points.
-        std::vector<double> inputs = detail::input_medians(data, set.points);
-        double low = data.inputs(set.points.front(), x);
-        double high = low;
-        for (PointIndex p : set.points) {
-            low = std::min(low, data.inputs(p, x));
-            high = std::max(high, data.inputs(p, x));
-        }
-        const Form& form = (*set.models)[dim].form;
-        curve.clear();
-        constexpr int kSamples = 64;
-        for (int i = 0; i <= kSamples; ++i) {
-            inputs[static_cast<std::size_t>(x)] = low + (high - low) * i / kSamples;
-            curve.push_back(
-                m.to_screen(inputs[static_cast<std::size_t>(x)], form.evaluate(inputs.data())));
-        }
-        const ImU32 colour = detail::set_colour(frame, set);
-        draw->AddPolyline(curve.data(), static_cast<int>(curve.size()), with_alpha(colour, 0.9f), 0,
+    std::vector<ImVec2> line;
+    for (const ModelCurve& curve : model_curves(frame, s)) {
+        line.clear();
+        for (const ModelCurveVertex& v : curve.vertices) line.push_back(m.to_screen(v.x, v.y));
+        const ImU32 colour = detail::set_colour(frame, state.sets.at(curve.set));
+        draw->AddPolyline(line.data(), static_cast<int>(line.size()), with_alpha(colour, 0.9f), 0,
                           2.5f);
+    }
+}
+
+// Each training point ringed in the colour of the skill the classifier picks for it: the
+// domains as they are at the data, whatever inputs the axes leave out.
+void draw_domain_marks(ImDrawList* draw, const Frame& frame, const TimelineGroupState& state,
+                       const DataViewSettings& s, Rect rect) {
+    const float r = theme().point_radius + 2.5f;
+    for (const DomainMark& mark : domain_marks(frame, s, rect)) {
+        const auto it = state.sets.find(mark.set);
+        const std::size_t size = it == state.sets.end() ? 2 : it->second.points.size();
+        draw->AddCircle(mark.at, r, detail::set_colour(frame, mark.set, size), 16, 2.0f);
     }
 }
 
@@ -212,8 +206,23 @@ void draw_point_marks(ImDrawList* draw, const Frame& frame, const TimelineGroupS
     detail::draw_text(draw, pos, t.text, t.tick_scale, label);
 }
 
+// What a set's model depends on, when the x axis is not among its inputs ("degree 2 in q1_4"):
+// its curve then follows inputs the plot does not show. Empty otherwise.
+std::string hidden_inputs_note(const Frame& frame, const TimelineSet& set,
+                               const DataViewSettings& s) {
+    const Dataset& data = *frame.data;
+    const std::size_t dimension = group_dimension(data, frame.group, s);
+    if (!set.models || dimension >= set.models->size()) return {};
+    const Family& family = (*set.models)[dimension].form.family;
+    const int x = static_cast<int>(std::min(s.input_x, data.input_count() - 1));
+    if (family.is_constant() ||
+        std::find(family.dims.begin(), family.dims.end(), x) != family.dims.end())
+        return {};
+    return family.describe(data.input_names);
+}
+
 void draw_legend(ImDrawList* draw, const Frame& frame, const TimelineGroupState& state,
-                 const PlotMapping& m, Rect rect) {
+                 const DataViewSettings& settings, const PlotMapping& m, Rect rect) {
     const Theme& t = theme();
     std::vector<const TimelineSet*> sets;
     std::size_t alone = 0;
@@ -234,26 +243,59 @@ void draw_legend(ImDrawList* draw, const Frame& frame, const TimelineGroupState&
         draw, ImVec2(x, y), t.text, t.label_scale,
         std::to_string(state.sets.size()) + (state.sets.size() == 1 ? " set" : " sets"));
     y += line * 1.2f;
+    const float width = rect.max.x - x - 20;
     const auto entry = [&](ImU32 colour, const std::string& text) {
         draw->AddCircleFilled(ImVec2(x + 6, y + line * 0.4f), 5.5f, colour, 12);
         detail::draw_text(draw, ImVec2(x + 16, y), t.text, t.label_scale,
-                          detail::fit_text(text, t.label_scale, rect.max.x - x - 20));
+                          detail::fit_text(text, t.label_scale, width));
         y += line;
     };
-    const auto fits = [&] { return y + line * 2 < m.plot.max.y; };
+    // Room is kept below for the "+N smaller sets" and singleton lines.
+    const auto fits = [&](float lines) { return y + line * (lines + 2) < m.plot.max.y; };
     std::size_t shown = 0;
     for (const TimelineSet* set : sets) {
-        if (!fits()) break;
+        const std::string note = hidden_inputs_note(frame, *set, settings);
+        if (!fits(note.empty() ? 1.0f : 2.0f)) break;
         entry(detail::set_colour(frame, *set),
               "set " + std::to_string(set->id) + ": " + std::to_string(set->points.size()));
+        if (!note.empty()) {
+            detail::draw_text(draw, ImVec2(x + 16, y), t.text_dim, t.tick_scale,
+                              detail::fit_text(note, t.tick_scale, width));
+            y += line;
+        }
         ++shown;
     }
     if (shown < sets.size()) {
-        detail::draw_text(draw, ImVec2(x + 16, y), t.text_dim, t.label_scale,
-                          std::to_string(sets.size() - shown) + " more");
+        const std::size_t rest = sets.size() - shown;
+        // Appending (not "+" + string) sidesteps a GCC 12 -Wrestrict false positive.
+        std::string text = "+";
+        text += std::to_string(rest);
+        text += rest == 1 ? " smaller set" : " smaller sets";
+        detail::draw_text(draw, ImVec2(x + 16, y), t.text_dim, t.label_scale, text);
         y += line;
     }
-    if (alone > 0) entry(t.singleton, "alone: " + std::to_string(alone));
+    if (alone > 0)
+        entry(t.singleton, std::to_string(alone) + (alone == 1 ? " singleton" : " singletons"));
+}
+
+// Names the values the shading holds the hidden inputs at.
+void draw_slice_note(ImDrawList* draw, const Dataset& data, const DataViewSettings& s,
+                     const PlotMapping& m) {
+    const Theme& t = theme();
+    const std::size_t hidden = data.input_count() - 2;
+    std::string names;
+    for (std::size_t k = 0; k < data.input_count(); ++k) {
+        if (k == s.input_x || k == s.input_y) continue;
+        names += (names.empty() ? "" : ", ") + data.input_names[k];
+    }
+    const std::string note =
+        "shading: the classifier with " +
+        (hidden <= 2 ? names + (hidden == 1 ? " at its median" : " at their medians")
+                     : "the " + std::to_string(hidden) + " other inputs at their medians") +
+        "; rings: its answer at each point";
+    const ImVec2 at(m.plot.min.x + 6, m.plot.min.y + 4);
+    detail::draw_text(draw, at, t.text_dim, t.tick_scale,
+                      detail::fit_text(note, t.tick_scale, m.plot.width() - 12));
 }
 
 }  // namespace
@@ -280,20 +322,26 @@ void draw_data_view(ImDrawList* draw, const Frame& frame, const DataViewSettings
     const bool domains = state && state->classified && settings.show_domains && frame.domains &&
                          frame.domains->projection == settings.projection &&
                          frame.domains->input_x == x && !frame.domains->cells.empty();
+    const bool slice = domain_map_is_slice(data, settings);
+    // A one-input slice says nothing true about the points (the hidden inputs vary): the rings
+    // show the domains there. Two inputs keep the shading, named as the slice it is.
+    const bool shading = domains && (!slice || settings.projection == Projection::two_inputs);
     draw->PushClipRect(m.plot.min, m.plot.max, true);
-    if (domains) draw_domains(draw, frame, *state, m);
+    if (shading) draw_domains(draw, frame, *state, m);
     draw->PopClipRect();
     detail::draw_axes(draw, m, data.input_names[x], y_name);
     if (state == nullptr) return;
     draw->PushClipRect(m.plot.min, ImVec2(m.plot.max.x + 1, m.plot.max.y + 1), true);
     draw_points(draw, frame, *state, settings, m);
+    if (domains) draw_domain_marks(draw, frame, *state, settings, rect);
+    if (shading && slice) draw_slice_note(draw, data, settings, m);
     if (settings.show_models && settings.projection == Projection::result_vs_input)
         draw_models(draw, frame, *state, settings, m);
     const Badge badge = draw_step_highlight(draw, frame, *state, settings, m);
     draw_point_marks(draw, frame, *state, settings, m);
     draw->PopClipRect();
     draw_badge(draw, badge, rect);
-    if (settings.show_legend) draw_legend(draw, frame, *state, m, rect);
+    if (settings.show_legend) draw_legend(draw, frame, *state, settings, m, rect);
 }
 
 }  // namespace cocotte::views

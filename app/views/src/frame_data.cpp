@@ -1,6 +1,8 @@
 // The data a frame needs that costs more than drawing: set colours, complexity history, domains.
 #include <algorithm>
+#include <deque>
 #include <map>
+#include <optional>
 
 #include <cocotte/views/theme.hpp>
 #include <cocotte/views/views.hpp>
@@ -13,38 +15,52 @@ SetColours compute_set_colours(const Trace& trace, std::size_t group) {
     SetColours colours;
     std::map<SetId, std::size_t> sizes;
     for (std::size_t p = 0; p < trace.points; ++p) sizes[static_cast<SetId>(p)] = 1;
-    std::vector<int> used(palette_size(), 0);
-    const auto least_used = [&] {
-        return static_cast<int>(std::min_element(used.begin(), used.end()) - used.begin());
+    // Free entries, the longest free first: a colour that just vanished with its set is not
+    // handed at once to another, which a viewer would take for the same set.
+    std::deque<int> free;
+    for (std::size_t i = 0; i < palette_size(); ++i) free.push_back(static_cast<int>(i));
+    // The colours of the sets alive after the steps so far; `colours` keeps every set's, for
+    // drawing any step.
+    std::map<SetId, int> alive;
+    const auto colour_of = [&](SetId id) {
+        const auto it = alive.find(id);
+        return it == alive.end() ? -1 : it->second;
     };
     const auto forget = [&](SetId id) {
-        const auto it = colours.index.find(id);
-        if (it != colours.index.end()) {
-            --used[static_cast<std::size_t>(it->second)];
-            colours.index.erase(it);
+        const auto it = alive.find(id);
+        if (it != alive.end()) {
+            free.push_back(it->second);
+            alive.erase(it);
         }
         sizes.erase(id);
     };
-    for (const TraceStep& step : trace.steps) {
+    for (std::size_t applied = 1; applied <= trace.steps.size(); ++applied) {
+        const TraceStep& step = trace.steps[applied - 1];
         if (step.group() != group) continue;
         if (step.kind == TraceStep::Kind::merge && step.merge.accepted) {
             const SetId a = step.merge.candidate.a;
             const SetId b = step.merge.candidate.b;
             const std::size_t size_a = sizes[a];
             const std::size_t size_b = sizes[b];
-            // The larger parent passes its colour on; ties go to the older (smaller) id.
-            const SetId heir = size_b > size_a ? b : a;
+            // The larger parent passes its colour on (ties: the smaller id), so the growing set
+            // stays recognisable; the other parent's colour is freed with it.
+            const SetId heir = size_a != size_b ? (size_a > size_b ? a : b) : std::min(a, b);
             const SetId other = heir == a ? b : a;
-            int colour = -1;
-            if (colours.index.count(heir))
-                colour = colours.index[heir];
-            else if (colours.index.count(other))
-                colour = colours.index[other];
-            forget(a);
-            forget(b);
-            if (colour < 0) colour = least_used();
-            colours.index[step.merge.merged] = colour;
-            ++used[static_cast<std::size_t>(colour)];
+            int colour = colour_of(heir) >= 0 ? colour_of(heir) : colour_of(other);
+            for (const SetId parent : {a, b}) {
+                const int own = colour_of(parent);
+                if (own >= 0 && own != colour) free.push_back(own);
+                alive.erase(parent);
+                sizes.erase(parent);
+            }
+            if (colour < 0 && !free.empty()) {
+                colour = free.front();
+                free.pop_front();
+            }
+            if (colour >= 0) {
+                alive[step.merge.merged] = colour;
+                colours.index[step.merge.merged] = colour;
+            }
             sizes[step.merge.merged] = size_a + size_b;
         } else if (step.kind == TraceStep::Kind::artifact && step.artifact.dissolved) {
             for (const auto& [point, target] : step.artifact.moves) {
@@ -52,6 +68,20 @@ SetColours compute_set_colours(const Trace& trace, std::size_t group) {
                 ++sizes[target];
             }
             forget(step.artifact.set);
+        }
+        // A freed entry goes to the largest set still without one (ties: the smaller id), from
+        // this step on: a set is grey only while every entry is taken.
+        while (!free.empty()) {
+            std::optional<SetId> largest;
+            for (const auto& [id, size] : sizes) {
+                if (size > 1 && !alive.count(id) && (!largest || size > sizes[*largest]))
+                    largest = id;
+            }
+            if (!largest) break;
+            alive[*largest] = free.front();
+            colours.index[*largest] = free.front();
+            colours.coloured_from[*largest] = applied;
+            free.pop_front();
         }
     }
     return colours;
@@ -101,7 +131,13 @@ DomainMap compute_domain_map(const Dataset& data, const Model& model, std::size_
         }
     }
     map.cells = model.groups[group].classifier.predict(grid);
+    map.point_sets = model.groups[group].classifier.predict(data.inputs);
     return map;
+}
+
+bool domain_map_is_slice(const Dataset& data, const DataViewSettings& settings) {
+    const std::size_t on_axes = settings.projection == Projection::two_inputs ? 2 : 1;
+    return data.input_count() > on_axes;
 }
 
 }  // namespace cocotte::views

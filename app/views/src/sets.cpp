@@ -15,13 +15,29 @@ const TimelineGroupState* group_state(const Frame& frame) {
     return frame.group < state.groups.size() ? &state.groups[frame.group] : nullptr;
 }
 
+}  // namespace cocotte::views::detail
+
+namespace cocotte::views {
+
+int SetColours::at(SetId id, std::size_t step) const {
+    const auto it = index.find(id);
+    if (it == index.end()) return -1;
+    const auto from = coloured_from.find(id);
+    return from == coloured_from.end() || step >= from->second ? it->second : -1;
+}
+
+}  // namespace cocotte::views
+
+namespace cocotte::views::detail {
+
 ImU32 set_colour(const Frame& frame, SetId id, std::size_t points) {
     if (points <= 1) return theme().singleton;
     if (frame.colours != nullptr) {
-        const auto it = frame.colours->index.find(id);
-        if (it != frame.colours->index.end()) return palette_colour(it->second);
+        const std::size_t step = frame.timeline ? frame.timeline->state().step : 0;
+        const int index = frame.colours->at(id, step);
+        if (index >= 0) return palette_colour(index);
     }
-    return palette_colour(static_cast<int>(id % palette_size()));
+    return theme().uncoloured_set;
 }
 
 ImU32 set_colour(const Frame& frame, const TimelineSet& set) {

@@ -11,12 +11,13 @@ constexpr ImU32 rgb(int r, int g, int b) {
     return IM_COL32(r, g, b, 255);
 }
 
-// Tableau's ten hues without its grey (grey means "alone" here), then three dark ones; the
-// first colours are handed out first, so the usual handful of sets gets the most distinct.
-constexpr std::array<ImU32, 12> kPalette = {
-    rgb(31, 119, 180), rgb(255, 127, 14), rgb(44, 160, 44), rgb(148, 103, 189),
-    rgb(214, 39, 40),  rgb(23, 190, 207), rgb(140, 86, 75), rgb(227, 119, 194),
-    rgb(188, 189, 34), rgb(31, 47, 110),  rgb(120, 20, 80), rgb(40, 40, 40),
+// Paul Tol's "muted" qualitative scheme, designed to stay distinct under the common kinds of
+// colour blindness; none of its nine colours is black or grey (grey means "alone" here), and no
+// two are closer than 22 in CIELAB (CIE76 delta E; at least 21 from either grey).
+constexpr std::array<ImU32, 9> kPalette = {
+    rgb(0xCC, 0x66, 0x77), rgb(0x33, 0x22, 0x88), rgb(0xDD, 0xCC, 0x77),
+    rgb(0x11, 0x77, 0x33), rgb(0x88, 0xCC, 0xEE), rgb(0x88, 0x22, 0x55),
+    rgb(0x44, 0xAA, 0x99), rgb(0x99, 0x99, 0x33), rgb(0xAA, 0x44, 0x99),
 };
 
 }  // namespace
@@ -31,6 +32,7 @@ const Theme& theme() {
         .axis = rgb(60, 60, 66),
         .grid = rgb(232, 231, 226),
         .singleton = rgb(150, 150, 150),
+        .uncoloured_set = rgb(96, 96, 96),
         .accepted = rgb(0, 150, 60),
         .refused = rgb(215, 25, 28),
         .artifact = rgb(120, 60, 160),

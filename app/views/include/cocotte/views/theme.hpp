@@ -15,7 +15,8 @@ struct Theme {
     ImU32 text_dim;
     ImU32 axis;
     ImU32 grid;
-    ImU32 singleton;  // points still alone
+    ImU32 singleton;       // points still alone
+    ImU32 uncoloured_set;  // sets formed while every palette colour was taken
     ImU32 accepted;
     ImU32 refused;
     ImU32 artifact;
@@ -35,7 +36,8 @@ struct Theme {
 
 const Theme& theme();
 
-// A qualitative palette (Tableau's hues plus dark ones), readable on the light background.
+// Paul Tol's muted palette (colour-blind safe), readable on the light background; no visible
+// set shares an entry with another (compute_set_colours).
 std::size_t palette_size();
 ImU32 palette_colour(int index, float alpha = 1.0f);
 

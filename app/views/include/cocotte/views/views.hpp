@@ -59,11 +59,18 @@ struct ViewSettings {
 
 // ---- Data prepared by the caller, outside the draw functions -----------------------------
 
-// Which palette entry each set gets. A set keeps its colour for its whole life, a union takes
-// the colour of its larger parent (so the growing set stays recognisable), and singletons are
-// grey: "alone" is visible at a glance.
+// Which palette entry each set gets, for its whole life. A union takes the colour of its larger
+// parent (ties: the smaller id; the smaller parent's when the larger had none), so the growing
+// set stays recognisable; otherwise it takes a free entry, the one free longest. Two sets alive
+// at the same step never share an entry. While every entry is taken, a new set gets none and is
+// drawn in the theme's `uncoloured_set` grey, until an entry is freed: it goes to the largest
+// grey set, which keeps it from then on. Singletons are grey: "alone" shows at a glance.
 struct SetColours {
-    std::map<SetId, int> index;  // palette index; sets not listed are drawn as singletons
+    std::map<SetId, int> index;  // palette index; sets not listed are drawn grey
+    // Sets coloured after they were made: the step (steps applied) their colour starts at.
+    std::map<SetId, std::size_t> coloured_from;
+    // The palette index of `id` after `step` steps, or -1 (grey).
+    int at(SetId id, std::size_t step) const;
 };
 SetColours compute_set_colours(const Trace& trace, std::size_t group);
 
@@ -74,8 +81,9 @@ struct ComplexityHistory {
 // Seeks through the whole timeline, then back to the step it was at.
 ComplexityHistory compute_complexity_history(Timeline& timeline, std::size_t group);
 
-// The classifier's answer on a grid over the data view's axes, the other inputs held at their
-// median over the dataset. For result_vs_input the grid has one row (bands along x).
+// The classifier's answer for every training point, and on a grid over the data view's axes
+// with the other inputs held at their median over the dataset. The grid is a slice whenever
+// inputs are left off the axes (domain_map_is_slice); for result_vs_input it has one row.
 struct DomainMap {
     Projection projection = Projection::result_vs_input;
     std::size_t input_x = 0;
@@ -83,8 +91,11 @@ struct DomainMap {
     double x_min = 0, x_max = 1, y_min = 0, y_max = 1;
     int columns = 0;
     int rows = 0;
-    std::vector<SetId> cells;  // row-major, row 0 at y_min
+    std::vector<SetId> cells;       // row-major, row 0 at y_min
+    std::vector<SetId> point_sets;  // the classifier's answer per training point, by row
 };
+// True when the grid holds inputs that are not on the view's axes at their medians.
+bool domain_map_is_slice(const Dataset& data, const DataViewSettings& settings);
 DomainMap compute_domain_map(const Dataset& data, const Model& model, std::size_t group,
                              const DataViewSettings& settings, int resolution = 96);
 
@@ -177,6 +188,28 @@ ImVec2 point_position(const Frame& frame, const DataViewSettings& settings, Rect
 // The point nearest `mouse` within `radius` pixels, if any.
 std::optional<PointIndex> hit_test_point(const Frame& frame, const DataViewSettings& settings,
                                          Rect rect, ImVec2 mouse, float radius = 8.0f);
+// A set's model on the shown output, as what it predicts at each of the set's own points (from
+// all their inputs, never a slice), in order of the x-axis input: a curve reads as a curve.
+struct ModelCurveVertex {
+    PointIndex point = 0;
+    double x = 0;  // the point's x-axis input
+    double y = 0;  // the model's prediction at the point
+};
+struct ModelCurve {
+    SetId set = 0;
+    std::vector<ModelCurveVertex> vertices;
+};
+// The curves the result-vs-input projection draws at the frame's step, sets by id.
+std::vector<ModelCurve> model_curves(const Frame& frame, const DataViewSettings& settings);
+// The skill the classifier picks for a training point, drawn as a ring around the point.
+struct DomainMark {
+    PointIndex point = 0;
+    ImVec2 at;  // the point's pixel
+    SetId set = 0;
+};
+// Empty before the classifier is trained or without a domain map.
+std::vector<DomainMark> domain_marks(const Frame& frame, const DataViewSettings& settings,
+                                     Rect rect);
 // The timeline step under a click at `x` (clamped to 0..steps), for scrubbing.
 std::size_t timeline_step_at(const Frame& frame, Rect rect, float x);
 

@@ -1,0 +1,276 @@
+// The data view tells the truth: models drawn as what they predict at their sets' points,
+// domains as the classifier's answer at each point, set colours distinct and lasting.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <iostream>
+#include <map>
+#include <string>
+
+#include <cocotte/run/learned_run.hpp>
+#include <cocotte/views/theme.hpp>
+#include <cocotte/views/views.hpp>
+
+#include "../support/datasets.hpp"
+#include "../support/imgui_frame.hpp"
+
+namespace cocotte::views {
+namespace {
+
+// A prediction within precision * (1 + 1e-9) counts as explained (README, "Tolerance"); the
+// view's double evaluation gets a little more room.
+constexpr double kTolerance = 1e-6;
+
+run::LearnedRun pusher_table_run() {
+    return run::learn_run(run::SceneSource{"pusher-table", {{"points", 300}, {"seed", 1}}},
+                          LearnOptions{}, nullptr);
+}
+
+run::LearnedRun arm_run() {
+    return run::learn_run(run::FileSource{test_support::arm_file("training.csv"),
+                                          test_support::arm_file("structure.txt"),
+                                          std::nullopt,
+                                          {}},
+                          LearnOptions{}, nullptr);
+}
+
+std::size_t input_index(const Dataset& data, const std::string& name) {
+    const auto it = std::find(data.input_names.begin(), data.input_names.end(), name);
+    EXPECT_NE(it, data.input_names.end()) << name;
+    return static_cast<std::size_t>(it - data.input_names.begin());
+}
+
+// The output `name`'s group and its place in the group.
+std::pair<std::size_t, std::size_t> output_place(const Dataset& data, const std::string& name) {
+    const auto it = std::find(data.output_names.begin(), data.output_names.end(), name);
+    const auto column = static_cast<std::size_t>(it - data.output_names.begin());
+    for (std::size_t g = 0; g < data.groups.size(); ++g) {
+        const auto& outputs = data.groups[g].outputs;
+        const auto place = std::find(outputs.begin(), outputs.end(), column);
+        if (place != outputs.end()) return {g, static_cast<std::size_t>(place - outputs.begin())};
+    }
+    ADD_FAILURE() << "output " << name << " is in no group";
+    return {0, 0};
+}
+
+Frame frame_at(run::LearnedRun& run, const ViewCaches& caches, std::size_t step) {
+    FrameMoment moment;
+    moment.step = step;
+    return make_frame(run, caches, "truth", moment);
+}
+
+// Every vertex is the model's prediction at one of its set's points, within the set's
+// precision of that point's value, and the vertices run in x order through every point.
+void expect_curves_follow_points(run::LearnedRun& run, const DataViewSettings& settings,
+                                 std::size_t group, const std::string& label) {
+    const ViewCaches caches = compute_view_caches(run, group, settings);
+    const Dataset& data = run.data;
+    const auto column = static_cast<Eigen::Index>(data.groups[group].outputs[settings.output]);
+    for (std::size_t step : {run.timeline->steps() / 2, run.timeline->steps()}) {
+        const Frame frame = frame_at(run, caches, step);
+        const TimelineGroupState& state = run.timeline->state().groups[group];
+        const std::vector<ModelCurve> curves = model_curves(frame, settings);
+        std::size_t expected = 0;
+        for (const auto& [id, set] : state.sets) expected += set.points.size() > 1 ? 1 : 0;
+        ASSERT_EQ(curves.size(), expected) << label << " step " << step;
+        double worst = 0.0;
+        std::size_t vertices = 0;
+        for (const ModelCurve& curve : curves) {
+            const TimelineSet& set = state.sets.at(curve.set);
+            ASSERT_EQ(curve.vertices.size(), set.points.size());
+            const Form& form = (*set.models)[settings.output].form;
+            for (std::size_t i = 0; i < curve.vertices.size(); ++i) {
+                const ModelCurveVertex& v = curve.vertices[i];
+                ASSERT_TRUE(std::binary_search(set.points.begin(), set.points.end(), v.point));
+                const auto row = static_cast<Eigen::Index>(v.point);
+                const Eigen::MatrixXd inputs = data.inputs.row(row);
+                EXPECT_EQ(v.x, data.inputs(row, static_cast<Eigen::Index>(settings.input_x)));
+                EXPECT_DOUBLE_EQ(v.y, form.evaluate(inputs)(0));
+                const double error =
+                    std::abs(v.y - data.outputs(row, column)) / data.precisions(row, column);
+                EXPECT_LE(error, 1.0 + kTolerance)
+                    << label << " step " << step << " set " << curve.set << " point " << v.point;
+                worst = std::max(worst, error);
+                if (i > 0) {
+                    EXPECT_LE(curve.vertices[i - 1].x, v.x);
+                }
+                ++vertices;
+            }
+        }
+        std::cout << label << " step " << step << ": " << curves.size() << " curves, " << vertices
+                  << " vertices, worst |prediction - value| / precision " << worst << "\n";
+    }
+}
+
+TEST(ModelCurves, FollowTheirSetsPointsOnTheArmsYAgainstQ1_0) {
+    COCOTTE_SKIP_WITHOUT_ARM_DATA();
+    run::LearnedRun run = arm_run();
+    DataViewSettings settings;
+    const auto [group, output] = output_place(run.data, "y");
+    settings.output = output;
+    settings.input_x = input_index(run.data, "q1_0");
+    expect_curves_follow_points(run, settings, group, "arm y/q1_0");
+}
+
+TEST(ModelCurves, FollowTheirSetsPointsOnPusherTablesDefaultProjection) {
+    run::LearnedRun run = pusher_table_run();
+    expect_curves_follow_points(run, DataViewSettings{}, 0, "pusher-table");
+}
+
+TEST(DomainMarks, AreTheClassifiersAnswerAtEachTrainingPoint) {
+    test_support::ImGuiFrame imgui;
+    run::LearnedRun run = pusher_table_run();
+    DataViewSettings settings;  // one input on the axis, two hidden
+    const ViewCaches caches = compute_view_caches(run, 0, settings);
+    const Rect rect{ImVec2(0, 0), ImVec2(900, 600)};
+    EXPECT_TRUE(domain_marks(frame_at(run, caches, 0), settings, rect).empty())
+        << "no domains before the classifier is trained";
+    const Frame frame = frame_at(run, caches, run.timeline->steps());
+    const std::vector<DomainMark> marks = domain_marks(frame, settings, rect);
+    ASSERT_EQ(marks.size(), run.data.size());
+    const Prediction prediction = run.model->predict(run.data.inputs);
+    std::size_t away_from_own_set = 0;
+    for (const DomainMark& mark : marks) {
+        EXPECT_EQ(mark.set, prediction.skills[0][mark.point]) << "point " << mark.point;
+        const ImVec2 at = point_position(frame, settings, rect, mark.point);
+        EXPECT_EQ(mark.at.x, at.x);
+        EXPECT_EQ(mark.at.y, at.y);
+        const auto& sets = run.timeline->state().groups[0].sets;
+        const auto own = std::find_if(sets.begin(), sets.end(), [&](const auto& entry) {
+            return std::binary_search(entry.second.points.begin(), entry.second.points.end(),
+                                      mark.point);
+        });
+        if (own != sets.end() && own->first != mark.set) ++away_from_own_set;
+    }
+    std::cout << marks.size() << " domain marks, " << away_from_own_set
+              << " where the classifier picks another skill than the point's set\n";
+}
+
+// CIELAB (D65) of an sRGB colour, for CIE76 distances.
+std::array<double, 3> lab(ImU32 colour) {
+    const auto linear = [](ImU32 c) {
+        const double v = static_cast<double>(c & 0xFF) / 255.0;
+        return v <= 0.04045 ? v / 12.92 : std::pow((v + 0.055) / 1.055, 2.4);
+    };
+    const double r = linear(colour >> IM_COL32_R_SHIFT);
+    const double g = linear(colour >> IM_COL32_G_SHIFT);
+    const double b = linear(colour >> IM_COL32_B_SHIFT);
+    const double x = (0.4124 * r + 0.3576 * g + 0.1805 * b) / 0.95047;
+    const double y = 0.2126 * r + 0.7152 * g + 0.0722 * b;
+    const double z = (0.0193 * r + 0.1192 * g + 0.9505 * b) / 1.08883;
+    const auto f = [](double t) {
+        return t > 216.0 / 24389.0 ? std::cbrt(t) : (24389.0 / 27.0 * t + 16.0) / 116.0;
+    };
+    return {116.0 * f(y) - 16.0, 500.0 * (f(x) - f(y)), 200.0 * (f(y) - f(z))};
+}
+
+double delta_e(ImU32 a, ImU32 b) {
+    const auto p = lab(a);
+    const auto q = lab(b);
+    return std::hypot(p[0] - q[0], p[1] - q[1], p[2] - q[2]);
+}
+
+// The distance every pair of sets alive at one step keeps, and the greys keep from every entry.
+constexpr double kMinimumDeltaE = 20.0;
+
+TEST(SetColours, PaletteIsFarFromItselfTheGreysAndBlack) {
+    double closest = 1e9;
+    for (std::size_t i = 0; i < palette_size(); ++i) {
+        const ImU32 c = palette_colour(static_cast<int>(i));
+        for (ImU32 grey : {theme().singleton, theme().uncoloured_set}) {
+            EXPECT_GE(delta_e(c, grey), kMinimumDeltaE) << "entry " << i;
+            closest = std::min(closest, delta_e(c, grey));
+        }
+        EXPECT_GE(lab(c)[0], 20.0) << "entry " << i << " is nearly black";
+        for (std::size_t j = 0; j < i; ++j) {
+            const double d = delta_e(c, palette_colour(static_cast<int>(j)));
+            EXPECT_GE(d, kMinimumDeltaE) << "entries " << j << " and " << i;
+            closest = std::min(closest, d);
+        }
+    }
+    EXPECT_GE(delta_e(theme().singleton, theme().uncoloured_set), kMinimumDeltaE);
+    std::cout << palette_size() << " entries, closest pair delta E (CIE76) " << closest << "\n";
+}
+
+// At every step: the coloured sets alive have distinct entries; an accepted merge keeps its
+// larger parent's entry (ties: the smaller id) when that parent had one; a coloured set never
+// changes colour; a set is grey only while every entry is taken.
+void expect_colours_last(run::LearnedRun& run, std::size_t group, const std::string& label) {
+    Timeline& timeline = *run.timeline;
+    const SetColours colours = compute_set_colours(timeline.trace(), group);
+    std::size_t most_sets = 0;
+    std::size_t most_uncoloured = 0;
+    std::size_t merges = 0;
+    std::size_t inherited = 0;
+    std::map<SetId, std::size_t> sizes;  // the sets alive before the step
+    for (std::size_t step = 0; step <= timeline.steps(); ++step) {
+        const TimelineGroupState& state = timeline.seek(step).groups[group];
+        const auto colour_of = [&](SetId id) { return colours.at(id, step); };
+        const auto colour_before = [&](SetId id) { return colours.at(id, step - 1); };
+        if (const TraceStep* last = timeline.last_step();
+            last != nullptr && last->group() == group && last->kind == TraceStep::Kind::merge &&
+            last->merge.accepted) {
+            ++merges;
+            const SetId a = last->merge.candidate.a;
+            const SetId b = last->merge.candidate.b;
+            const SetId larger =
+                sizes.at(a) != sizes.at(b) ? (sizes.at(a) > sizes.at(b) ? a : b) : std::min(a, b);
+            if (colour_before(larger) >= 0) {
+                EXPECT_EQ(colour_of(last->merge.merged), colour_before(larger))
+                    << label << " step " << step;
+                ++inherited;
+            }
+        }
+        std::vector<int> used;
+        std::size_t visible = 0;
+        std::size_t uncoloured = 0;
+        sizes.clear();
+        for (const auto& [id, set] : state.sets) {
+            sizes[id] = set.points.size();
+            if (set.points.size() < 2) continue;
+            ++visible;
+            if (step > 0 && colour_before(id) >= 0) {
+                EXPECT_EQ(colour_of(id), colour_before(id)) << label << " step " << step;
+            }
+            if (colour_of(id) < 0) {
+                ++uncoloured;
+                continue;
+            }
+            for (int other : used) {
+                ASSERT_NE(other, colour_of(id)) << label << " step " << step << " set " << id;
+                EXPECT_GE(delta_e(palette_colour(other), palette_colour(colour_of(id))),
+                          kMinimumDeltaE);
+            }
+            used.push_back(colour_of(id));
+        }
+        // Uncoloured only while every entry is taken.
+        if (uncoloured > 0) {
+            EXPECT_EQ(used.size(), palette_size()) << label << " step " << step;
+        }
+        most_sets = std::max(most_sets, visible);
+        most_uncoloured = std::max(most_uncoloured, uncoloured);
+        if (step == timeline.steps()) {
+            std::cout << label << ": " << timeline.steps() << " steps, at most " << most_sets
+                      << " sets of 2+ points at once, at most " << most_uncoloured
+                      << " of them uncoloured; at the end " << visible << " sets, " << uncoloured
+                      << " uncoloured; " << inherited << " of " << merges
+                      << " merges had a coloured larger parent and kept its colour\n";
+        }
+    }
+}
+
+TEST(SetColours, LastAndNeverCollideOnPusherTable) {
+    run::LearnedRun run = pusher_table_run();
+    expect_colours_last(run, 0, "pusher-table");
+}
+
+TEST(SetColours, LastAndNeverCollideOnTheArm) {
+    COCOTTE_SKIP_WITHOUT_ARM_DATA();
+    run::LearnedRun run = arm_run();
+    expect_colours_last(run, 0, "arm-2016");
+}
+
+}  // namespace
+}  // namespace cocotte::views
