@@ -85,7 +85,8 @@ class ScriptPlayer {
                   << " playing=" << playback.playing() << " panels=" << settings.panels_visible
                   << " learning=" << (session.job() != nullptr)
                   << " selected=" << point(session.selected())
-                  << " hovered=" << point(session.hovered);
+                  << " hovered=" << point(session.hovered) << " output=" << session.output_name()
+                  << " x=" << session.input_x_name();
         if (session.hovered) {
             const auto set = session.set_of(*session.hovered);
             std::cout << " hovered_set=" << (set ? std::to_string(*set) : std::string("none"));

@@ -29,6 +29,9 @@ ParsedOptions parse_options(int argc, char** argv) {
     data->needs(structure);
     structure->needs(data);
     run::add_shared_options(app, o.shared);
+    app.add_option("--output", o.output,
+                   "the output to plot, by name (default: the first); its output group's sets, "
+                   "models and domains are drawn");
     app.add_option("--save-model", o.save_model,
                    "write the model when the first learning run ends (JSON, as cocotte learn)");
     app.add_flag("--play", o.play, "play the timeline as soon as learning ends");

@@ -14,6 +14,7 @@ struct StudioOptions {
     std::string structure;
     // The options schema's learner and scene options (cocotte/run/options.hpp).
     run::SharedOptions shared{run::OptionGroups{.learner = true, .scene = true}};
+    std::string output;      // the output plotted, by name; empty: the first
     std::string save_model;  // written when the first learning run ends
     bool play = false;
     std::string screenshot;      // written after the last frame when set

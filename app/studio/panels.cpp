@@ -210,10 +210,17 @@ void view_panel(Session& session, StudioSettings& settings) {
         };
         input_combo("x axis", view.input_x);
         if (two) input_combo("y axis", view.input_y);
-        int group = static_cast<int>(shown->views.group);
-        const int groups = static_cast<int>(shown->run.data.groups.size());
-        if (groups > 1 && ImGui::SliderInt("output group", &group, 0, groups - 1)) {
-            session.set_group(static_cast<std::size_t>(group));
+        // An output brings its group's sets, models and domains, as `cocotte render --output`.
+        const auto& outputs = shown->run.data.output_names;
+        const std::string current = session.output_name();
+        if (outputs.size() > 1 && ImGui::BeginCombo("output", current.c_str())) {
+            for (std::size_t i = 0; i < outputs.size(); ++i) {
+                if (ImGui::Selectable(outputs[i].c_str(), outputs[i] == current)) {
+                    session.set_output(i);
+                    view = session.view_settings();
+                }
+            }
+            ImGui::EndCombo();
         }
     }
     session.set_view_settings(view);

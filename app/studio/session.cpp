@@ -147,6 +147,22 @@ void Session::adopt(std::unique_ptr<LearnedSession> session, bool learned) {
     hovered.reset();
     selected_.reset();
     replay_.reset();
+    if (!requested_output_.empty()) {
+        const auto& names = shown_->run.data.output_names;
+        const auto it = std::find(names.begin(), names.end(), requested_output_);
+        if (it == names.end()) {
+            std::string list;
+            for (const auto& name : names) list += (list.empty() ? "" : ", ") + name;
+            error = "--output: unknown output '" + requested_output_ + "' (outputs: " + list + ")";
+        } else {
+            set_output(static_cast<std::size_t>(it - names.begin()));
+        }
+    }
+    if (learned && !axis_chosen_ && shown_->run.model) {
+        views::DataViewSettings view = view_settings();
+        view.input_x = views::default_input_x(*shown_->run.model, shown_->views.group, view.output);
+        apply_view_settings(view);
+    }
     // Open on an experiment so the scene view is never empty.
     const run::LearnedRun& run = shown_->run;
     if (run.data.size() > 0 && run.scene && run.scene->can_replay()) select(0);
@@ -174,10 +190,17 @@ views::DataViewSettings Session::view_settings() const {
     };
     view.input_x = clamp(settings_.input_x);
     view.input_y = clamp(settings_.input_y);
+    view.output = output_;
     return view;
 }
 
 void Session::set_view_settings(const views::DataViewSettings& view) {
+    const views::DataViewSettings before = view_settings();
+    if (view.input_x != before.input_x || view.input_y != before.input_y) axis_chosen_ = true;
+    apply_view_settings(view);
+}
+
+void Session::apply_view_settings(const views::DataViewSettings& view) {
     const views::DataViewSettings before = view_settings();
     settings_.two_inputs = view.projection == views::Projection::two_inputs;
     settings_.input_x = static_cast<int>(view.input_x);
@@ -193,7 +216,39 @@ void Session::set_view_settings(const views::DataViewSettings& view) {
 
 void Session::set_group(std::size_t group) {
     if (!shown_ || group == shown_->views.group || group >= shown_->run.data.groups.size()) return;
+    output_ = 0;
     shown_->views = views::compute_view_caches(shown_->run, group, view_settings());
+}
+
+void Session::set_output(std::size_t column) {
+    if (!shown_) return;
+    const auto& groups = shown_->run.data.groups;
+    for (std::size_t g = 0; g < groups.size(); ++g) {
+        const auto place = std::find(groups[g].outputs.begin(), groups[g].outputs.end(), column);
+        if (place == groups[g].outputs.end()) continue;
+        set_group(g);
+        output_ = static_cast<std::size_t>(place - groups[g].outputs.begin());
+        if (!axis_chosen_ && shown_->run.model) {
+            views::DataViewSettings view = view_settings();
+            view.input_x = views::default_input_x(*shown_->run.model, g, output_);
+            apply_view_settings(view);
+        }
+        return;
+    }
+}
+
+std::string Session::output_name() const {
+    if (!shown_) return {};
+    const Dataset& data = shown_->run.data;
+    const std::size_t group = shown_->views.group;
+    if (group >= data.groups.size() || data.groups[group].outputs.empty()) return {};
+    const auto& outputs = data.groups[group].outputs;
+    return data.output_names[outputs[std::min(output_, outputs.size() - 1)]];
+}
+
+std::string Session::input_x_name() const {
+    if (!shown_ || shown_->run.data.input_count() == 0) return {};
+    return shown_->run.data.input_names[view_settings().input_x];
 }
 
 void Session::select(PointIndex point) {

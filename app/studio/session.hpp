@@ -54,8 +54,17 @@ class Session {
     views::Frame frame(double replay_time, double phase);
 
     views::DataViewSettings view_settings() const;
+    // The panel's axes: a change of axis is the user's choice, kept over the default.
     void set_view_settings(const views::DataViewSettings& view);
     void set_group(std::size_t group);
+    // Plots output `column` (an index into the dataset's output names) and draws its group.
+    void set_output(std::size_t column);
+    // The output the command line asked for, by name, applied to every learned result; an
+    // unknown name is shown as an error and the first output is plotted.
+    void request_output(const std::string& name) { requested_output_ = name; }
+    // The name of the plotted output and of the x axis ("" before any data).
+    std::string output_name() const;
+    std::string input_x_name() const;
 
     std::optional<PointIndex> hovered;
     std::optional<PointIndex> selected() const { return selected_; }
@@ -74,6 +83,8 @@ class Session {
 
   private:
     void adopt(std::unique_ptr<LearnedSession> session, bool learned);
+    // Sets the axes, and the domains they need, without counting as the user's choice.
+    void apply_view_settings(const views::DataViewSettings& view);
     void remember_parameters();
     LearnRequest request() const;
 
@@ -94,6 +105,10 @@ class Session {
     std::size_t finished_runs_ = 0;
     std::size_t selections_ = 0;
     bool autoplay_ = false;
+    std::size_t output_ = 0;  // the plotted output's place in the shown group
+    std::string requested_output_;
+    // Until the user picks an axis, the x axis is the default for the learned models.
+    bool axis_chosen_ = false;
 };
 
 }  // namespace cocotte::studio

@@ -42,6 +42,7 @@ void open_first_session(Session& session, StudioSettings& settings, const Studio
     }
     session.apply_scene_options(options.shared);
     session.set_autoplay(options.play);
+    session.request_output(options.output);
     session.learn();
 }
 

@@ -188,6 +188,10 @@ int run_render(const RenderArguments& arguments) {
     std::cerr << "cocotte render: learning " << data.size() << " points\n";
     StderrProgress progress("cocotte render");
     run::LearnedRun learned = run::learn_run(std::move(source), options, &progress);
+    if (arguments.projection.empty()) {
+        job.data_view.input_x =
+            views::default_input_x(*learned.model, job.group, job.data_view.output);
+    }
     if (!arguments.save_model.empty()) save_model(*learned.model, arguments.save_model);
     const render::RenderReport report = render::render_frames(job, learned);
     const double frames = static_cast<double>(std::max<std::size_t>(report.frames, 1));
@@ -221,7 +225,8 @@ Command add_render_command(CLI::App& app) {
     app.add_option("--layout", arguments->layout, "studio, data or presentation")
         ->capture_default_str();
     app.add_option("--projection", arguments->projection,
-                   "data view: result:INPUT (the result against one input; default: the first) "
+                   "data view: result:INPUT (the result against one input; default: the input most "
+                   "final models depend on) "
                    "or inputs:INPUT_X,INPUT_Y (two inputs, the result as colour)");
     app.add_option("--output", arguments->output,
                    "the output to plot, by name (default: the first); its output group's sets, "

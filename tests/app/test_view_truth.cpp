@@ -119,6 +119,60 @@ TEST(ModelCurves, FollowTheirSetsPointsOnPusherTablesDefaultProjection) {
     expect_curves_follow_points(run, DataViewSettings{}, 0, "pusher-table");
 }
 
+// What each final model of `dimension` depends on, for the log.
+std::string model_inputs(const run::LearnedRun& run, std::size_t group, std::size_t dimension) {
+    std::string text;
+    for (const Skill& skill : run.model->groups[group].skills) {
+        text += "  set " + std::to_string(skill.id) + " (" + std::to_string(skill.points.size()) +
+                " points): " + skill.models[dimension].form.family.describe(run.data.input_names);
+    }
+    return text;
+}
+
+TEST(DefaultInputX, IsXActuatorOnPusherTable) {
+    run::LearnedRun run = pusher_table_run();
+    const std::size_t x = default_input_x(*run.model, 0, 0);
+    std::cout << "pusher-table:" << model_inputs(run, 0, 0) << " -> " << run.data.input_names[x]
+              << "\n";
+    EXPECT_EQ(run.data.input_names[x], "x_actuator");
+}
+
+TEST(DefaultInputX, IsQ1_0ForTheArmsY) {
+    COCOTTE_SKIP_WITHOUT_ARM_DATA();
+    run::LearnedRun run = arm_run();
+    const auto [group, output] = output_place(run.data, "y");
+    const std::size_t x = default_input_x(*run.model, group, output);
+    std::cout << "arm y:" << model_inputs(run, group, output) << " -> " << run.data.input_names[x]
+              << "\n";
+    EXPECT_EQ(run.data.input_names[x], "q1_0");
+}
+
+TEST(DefaultInputX, CountsModelsThenComplexityThenPoints) {
+    Model model;
+    model.input_names = {"a", "b", "c"};
+    GroupModel group;
+    const auto skill = [](SetId id, std::size_t points, std::vector<int> dims, int degree = 1) {
+        Skill s;
+        s.id = id;
+        s.points.resize(points);
+        DimensionModel m;
+        m.form.family = Family{degree, std::move(dims)};
+        m.complexity = m.form.family.complexity();
+        s.models.push_back(m);
+        return s;
+    };
+    group.skills = {skill(1, 50, {1}), skill(2, 5, {2}), skill(3, 5, {2}), skill(4, 90, {})};
+    model.groups.push_back(group);
+    EXPECT_EQ(default_input_x(model, 0, 0), 2u) << "two models in c beat one larger in b";
+    model.groups[0].skills.pop_back();
+    model.groups[0].skills.pop_back();
+    EXPECT_EQ(default_input_x(model, 0, 0), 1u) << "a tie goes to the models with more points";
+    model.groups[0].skills = {skill(1, 50, {1}), skill(2, 5, {2}, 3)};
+    EXPECT_EQ(default_input_x(model, 0, 0), 2u) << "a tie goes to the more complex models first";
+    model.groups[0].skills = {skill(1, 5, {}), skill(2, 5, {})};
+    EXPECT_EQ(default_input_x(model, 0, 0), 0u) << "no input used: the first";
+}
+
 TEST(DomainMarks, AreTheClassifiersAnswerAtEachTrainingPoint) {
     test_support::ImGuiFrame imgui;
     run::LearnedRun run = pusher_table_run();

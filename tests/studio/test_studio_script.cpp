@@ -16,6 +16,7 @@
 #include <cocotte/scenes/scene.hpp>
 #include <cocotte/views/views.hpp>
 
+#include "../support/datasets.hpp"
 #include "../support/imgui_frame.hpp"
 #include "../support/process.hpp"
 #include "../support/scratch.hpp"
@@ -366,6 +367,28 @@ TEST_F(StudioScript, ViewsBesideThePanelEqualAHeadlessFrameOfTheirSize) {
     const Difference d = compare(views, headless);
     EXPECT_LE(d.max_channel, 1) << d.describe();
     EXPECT_LT(d.pixels, 500u) << d.describe();
+}
+
+// `--output` picks the output plotted and its group; the x axis opens on the input most final
+// models depend on (the state line names both).
+TEST_F(StudioScript, OutputFlagAndDefaultAxisShowTheStory) {
+    COCOTTE_SKIP_WITHOUT_ARM_DATA();
+    const std::string arm = "--data " + quote(cocotte::test_support::arm_file("training.csv")) +
+                            " --structure " +
+                            quote(cocotte::test_support::arm_file("structure.txt"));
+    const Outcome y = studio(arm + " --output y", "1 state\n1 quit\n");
+    ASSERT_EQ(y.exit_code, 0) << y.out << y.err;
+    const auto on_y = states(y.out);
+    ASSERT_EQ(on_y.size(), 1u) << y.out;
+    EXPECT_EQ(on_y[0].at("output"), "y");
+    EXPECT_EQ(on_y[0].at("x"), "q1_0");
+    const Outcome first = studio(arm, "1 state\n1 quit\n");
+    ASSERT_EQ(first.exit_code, 0) << first.out << first.err;
+    EXPECT_EQ(states(first.out).at(0).at("output"), "x") << "without --output: the first";
+    const Outcome pusher =
+        studio("--scene pusher-table --points 300 --seed 1", "1 state\n1 quit\n");
+    ASSERT_EQ(pusher.exit_code, 0) << pusher.out << pusher.err;
+    EXPECT_EQ(states(pusher.out).at(0).at("x"), "x_actuator");
 }
 
 }  // namespace

@@ -3,6 +3,7 @@
 #include <deque>
 #include <map>
 #include <optional>
+#include <tuple>
 
 #include <cocotte/views/theme.hpp>
 #include <cocotte/views/views.hpp>
@@ -133,6 +134,34 @@ DomainMap compute_domain_map(const Dataset& data, const Model& model, std::size_
     map.cells = model.groups[group].classifier.predict(grid);
     map.point_sets = model.groups[group].classifier.predict(data.inputs);
     return map;
+}
+
+std::size_t default_input_x(const Model& model, std::size_t group, std::size_t dimension) {
+    const std::size_t inputs = model.input_names.size();
+    if (group >= model.groups.size() || inputs == 0) return 0;
+    std::vector<std::size_t> models(inputs, 0);
+    std::vector<int> complexity(inputs, 0);
+    std::vector<std::size_t> points(inputs, 0);
+    for (const Skill& skill : model.groups[group].skills) {
+        if (dimension >= skill.models.size()) continue;
+        const Family& family = skill.models[dimension].form.family;
+        if (family.is_constant()) continue;
+        for (int k : family.dims) {
+            const auto input = static_cast<std::size_t>(k);
+            if (input >= inputs) continue;
+            ++models[input];
+            complexity[input] += skill.models[dimension].complexity;
+            points[input] += skill.points.size();
+        }
+    }
+    std::size_t best = 0;
+    for (std::size_t k = 1; k < inputs; ++k) {
+        const auto key = [&](std::size_t i) {
+            return std::tuple(models[i], complexity[i], points[i]);
+        };
+        if (key(k) > key(best)) best = k;
+    }
+    return best;
 }
 
 bool domain_map_is_slice(const Dataset& data, const DataViewSettings& settings) {

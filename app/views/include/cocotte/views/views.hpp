@@ -49,6 +49,11 @@ struct DataViewSettings {
     bool show_legend = true;
 };
 
+// The x axis that shows the story of output `dimension` of `group`: the input most of the final
+// models depend on; ties go to the input whose models are more complex (more of a curve to see
+// along it), then hold more points, then to the first.
+std::size_t default_input_x(const Model& model, std::size_t group, std::size_t dimension);
+
 struct ViewSettings {
     DataViewSettings data;
     bool captions = true;  // the explanation line, in layouts that have room for it
