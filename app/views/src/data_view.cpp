@@ -216,7 +216,7 @@ std::string hidden_inputs_note(const Frame& frame, const TimelineSet& set,
     const Family& family = (*set.models)[dimension].form.family;
     const int x = static_cast<int>(std::min(s.input_x, data.input_count() - 1));
     if (family.is_constant() ||
-        std::find(family.dims.begin(), family.dims.end(), x) != family.dims.end())
+        std::find(family.inputs.begin(), family.inputs.end(), x) != family.inputs.end())
         return {};
     return family.describe(data.input_names);
 }

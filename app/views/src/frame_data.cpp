@@ -146,7 +146,7 @@ std::size_t default_input_x(const Model& model, std::size_t group, std::size_t d
         if (dimension >= skill.models.size()) continue;
         const Family& family = skill.models[dimension].form.family;
         if (family.is_constant()) continue;
-        for (int k : family.dims) {
+        for (int k : family.inputs) {
             const auto input = static_cast<std::size_t>(k);
             if (input >= inputs) continue;
             ++models[input];
