@@ -22,7 +22,9 @@ frames=$(ls frames | wc -l)
 
 # Where strace can trace, prove the font came from the prefix, not from the source tree.
 if command -v strace >/dev/null 2>&1 && strace -o /dev/null true >/dev/null 2>&1; then
-  strace -f -e trace=openat -o "$scratch/opened.txt" "$scratch/prefix/bin/cocotte" render \
+  # LeakSanitizer cannot run under ptrace: a sanitizer build checks its leaks in the run above.
+  ASAN_OPTIONS=detect_leaks=0 strace -f -e trace=openat -o "$scratch/opened.txt" \
+    "$scratch/prefix/bin/cocotte" render \
     --scene step --points 20 --size 160x120 --every 1000000 --out frames2 >/dev/null 2>&1
   grep -q "\"$scratch/prefix/share/cocotte-studio/fonts/DejaVuSans.ttf\"" "$scratch/opened.txt" ||
     { echo "the installed render read another font:"; grep -i dejavu "$scratch/opened.txt"; exit 1; }
