@@ -2,6 +2,8 @@
 // the state of a learner stopped there, total complexity included.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include <cocotte/learner.hpp>
 #include <cocotte/timeline.hpp>
 #include <cocotte/trace.hpp>
@@ -66,6 +68,46 @@ TEST(RuleTimeline, EveryStepOfARunThatDissolvesAnArtifactEqualsALearnerStoppedTh
     }
     // The end: the two sides, complexity 1 each.
     EXPECT_EQ(timeline.seek(timeline.steps()).groups[0].total_complexity, std::vector<int>{2});
+}
+
+// The same step, but the pair sits 0.07 off its side's level: the point a side takes back is
+// outside that side's old constant, so taking it forces a refit (to 0.035 and 0.965). The filter
+// would keep such a set (no other set explains its points as they stand), so it is off here, as
+// `--no-artifact-filter` sets it. A timeline that kept the receiving sets' old models would show
+// constants 0 and 1 after the dissolution.
+TEST(RuleTimeline, TheSetsThatTakeADissolvedSetsPointsShowTheirRefitModels) {
+    std::vector<double> x, y;
+    for (int i = 0; i <= 40; ++i) x.push_back(i / 10.0), y.push_back(0.0);
+    x.push_back(4.5), y.push_back(0.07);
+    x.push_back(4.55), y.push_back(0.93);
+    for (int i = 0; i <= 40; ++i) x.push_back(5.05 + i / 10.0), y.push_back(1.0);
+    const Dataset data = rules::columns({x}, {y}, 0.05);
+    LearnOptions options = inputs_only();
+    options.artifact_filter = false;
+    TraceRecorder recorder(data);
+    LearnStats stats;
+    learn(data, options, &recorder, &stats);
+    ASSERT_EQ(stats.artifacts_dissolved, 1u);
+    Timeline timeline(data, recorder.take(), 9);
+    const auto& sets = timeline.seek(timeline.steps()).groups.at(0).sets;
+    ASSERT_EQ(sets.size(), 2u);
+    std::vector<double> levels;
+    for (const auto& [id, set] : sets) {
+        ASSERT_EQ(set.models->at(0).complexity, 1) << "set " << id;
+        ASSERT_EQ(set.models->at(0).form.coefficients.size(), 1u) << "set " << id;
+        levels.push_back(set.models->at(0).form.coefficients[0]);
+    }
+    std::sort(levels.begin(), levels.end());
+    // Constants of the minimax fits of {0, ..., 0, 0.07} and {0.93, 1, ..., 1}.
+    EXPECT_NEAR(levels[0], 0.035, 1e-9);
+    EXPECT_NEAR(levels[1], 0.965, 1e-9);
+    // And the learner's own final sets agree with the timeline's.
+    const Partition expected = partitions_after(data, options, timeline.steps()).at(0);
+    for (const auto& [id, set] : expected) {
+        ASSERT_EQ(sets.count(id), 1u) << "set " << id;
+        EXPECT_EQ(sets.at(id).models->at(0).form.coefficients, set.models[0].form.coefficients)
+            << "set " << id;
+    }
 }
 
 }  // namespace
