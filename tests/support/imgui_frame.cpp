@@ -7,13 +7,13 @@
 
 namespace cocotte::test_support {
 
-ImGuiFrame::ImGuiFrame(ImVec2 size) : context_(ImGui::CreateContext()) {
+ImGuiFrame::ImGuiFrame(ImVec2 size, float ui_scale) : context_(ImGui::CreateContext()) {
     ImGui::SetCurrentContext(context_);
     ImGuiIO& io = ImGui::GetIO();
     io.IniFilename = nullptr;
     io.LogFilename = nullptr;
     io.DisplaySize = size;
-    theme_font_loaded_ = views::add_theme_font(io, asset("fonts"));
+    theme_font_loaded_ = views::add_theme_font(io, asset("fonts"), ui_scale);
     io.Fonts->Build();
     ImGui::NewFrame();
 }

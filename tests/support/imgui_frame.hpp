@@ -10,10 +10,11 @@
 namespace cocotte::test_support {
 
 // Created current, with no ini or log file, the display `size`, the theme font from assets/fonts
-// (ImGui's own font when it is missing) and NewFrame() called; ended and destroyed on the way out.
+// at `ui_scale` (ImGui's own font when it is missing) and NewFrame() called; ended and destroyed
+// on the way out.
 class ImGuiFrame {
   public:
-    explicit ImGuiFrame(ImVec2 size = ImVec2(1280, 720));
+    explicit ImGuiFrame(ImVec2 size = ImVec2(1280, 720), float ui_scale = 1.0f);
     ~ImGuiFrame();
     ImGuiFrame(const ImGuiFrame&) = delete;
     ImGuiFrame& operator=(const ImGuiFrame&) = delete;

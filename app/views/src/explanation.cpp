@@ -114,6 +114,20 @@ std::string explain_step(const Trace& trace, std::size_t step) {
     return prefix;
 }
 
+std::string_view step_event(const Trace& trace, std::size_t step) {
+    if (step == 0 || trace.steps.empty()) return "start";
+    const TraceStep& s = trace.steps[std::min(step, trace.steps.size()) - 1];
+    switch (s.kind) {
+        case TraceStep::Kind::merge:
+            return s.merge.accepted ? "merged" : "refused";
+        case TraceStep::Kind::artifact:
+            return s.artifact.dissolved ? "dissolved" : "kept";
+        case TraceStep::Kind::classifier:
+            return "classified";
+    }
+    return "start";
+}
+
 void draw_explanation(ImDrawList* draw, const Frame& frame, Rect rect) {
     if (frame.timeline == nullptr) return;
     const Theme& t = theme();
@@ -122,7 +136,7 @@ void draw_explanation(ImDrawList* draw, const Frame& frame, Rect rect) {
     const std::size_t step = frame.timeline->state().step;
     const std::string head =
         "Step " + std::to_string(step) + " of " + std::to_string(frame.timeline->steps());
-    const float scale = t.title_scale;
+    const float scale = t.caption_scale;
     const float y = (rect.min.y + rect.max.y - detail::font_size(scale)) * 0.5f;
     const float x = rect.min.x + t.padding * 1.5f;
     detail::draw_text(draw, ImVec2(x, y), t.text_dim, scale, head);

@@ -33,18 +33,23 @@ const ImWchar* glyph_ranges() {
     return ranges;
 }
 
-bool add_theme_font(ImGuiIO& io, const std::string& fonts_dir) {
+bool add_theme_font(ImGuiIO& io, const std::string& fonts_dir, float ui_scale) {
     const std::filesystem::path file = std::filesystem::path(fonts_dir) / kThemeFontFile;
     std::error_code error;
     if (std::filesystem::exists(file, error)) {
         ImFontConfig config;
         // Whole-pixel glyph placement keeps frames identical across drivers.
         config.PixelSnapH = true;
-        if (io.Fonts->AddFontFromFileTTF(file.string().c_str(), kThemeFontSize, &config,
+        if (io.Fonts->AddFontFromFileTTF(file.string().c_str(), kThemeFontSize * ui_scale, &config,
                                          glyph_ranges()))
             return true;
     }
-    io.Fonts->AddFontDefault();
+    // What AddFontDefault() sets without a config, at the scaled size.
+    ImFontConfig fallback;
+    fallback.OversampleH = fallback.OversampleV = 1;
+    fallback.PixelSnapH = true;
+    fallback.SizePixels = 13.0f * ui_scale;
+    io.Fonts->AddFontDefault(&fallback);
     return false;
 }
 

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include <cocotte/views/fonts.hpp>
 #include <cocotte/views/theme.hpp>
 #include <cocotte/views/views.hpp>
 
@@ -17,6 +18,17 @@ Rect rect(float x0, float y0, float x1, float y1) {
 }
 
 }  // namespace
+
+float default_ui_scale(int width, int height) {
+    const float by_size =
+        std::min(static_cast<float>(width) / 1280.0f, static_cast<float>(height) / 720.0f);
+    if (by_size <= 1.0f) return 1.0f;
+    return std::min(std::floor(by_size * 4.0f) / 4.0f, kMaxUiScale);
+}
+
+float caption_font_size(float ui_scale) {
+    return kThemeFontSize * ui_scale * theme().caption_scale;
+}
 
 const std::vector<std::string>& layout_names() {
     static const std::vector<std::string> names = {"studio", "data", "presentation"};
@@ -32,10 +44,12 @@ Layout compute_layout(std::string_view name, Rect w, bool captions) {
     if (!is_layout(name)) throw std::invalid_argument("unknown layout '" + std::string(name) + "'");
     const float gap = theme().padding;
     const float line = detail::font_size(theme().title_scale);
+    const float caption = detail::font_size(theme().caption_scale);
     const float header_h = line + gap * 2;
-    const float explain_h = line + gap * 2.5f;
+    const float explain_h = caption + gap * 2.5f;
     const float timeline_h = detail::font_size(theme().tick_scale) * 1.3f + gap * 2 + 28;
     Layout l;
+    l.caption_font_size = caption;
     const float x0 = w.min.x + gap, x1 = w.max.x - gap;
     float top = w.min.y + gap;
     float bottom = w.max.y - gap;

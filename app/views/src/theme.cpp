@@ -43,6 +43,7 @@ const Theme& theme() {
         .kinematic_body = rgb(0, 114, 178),
         .dynamic_body = rgb(230, 159, 0),
         .title_scale = 1.25f,
+        .caption_scale = 1.25f,
         .label_scale = 1.0f,
         .tick_scale = 0.9f,
         .point_radius = 5.0f,

@@ -22,8 +22,9 @@ std::vector<std::filesystem::path> theme_font_dirs();
 std::filesystem::path find_theme_fonts_dir(const std::vector<std::filesystem::path>& dirs);
 
 const ImWchar* glyph_ranges();
-// Adds the theme font from `fonts_dir` (e.g. assets/fonts), or ImGui's default font when the
-// file is missing; returns whether the theme font was found. Call before building the atlas.
-bool add_theme_font(ImGuiIO& io, const std::string& fonts_dir);
+// Adds the theme font from `fonts_dir` (e.g. assets/fonts) at kThemeFontSize * `ui_scale`
+// pixels, or ImGui's default font (13 px at scale 1) when the file is missing; returns whether
+// the theme font was found. Call before building the atlas.
+bool add_theme_font(ImGuiIO& io, const std::string& fonts_dir, float ui_scale = 1.0f);
 
 }  // namespace cocotte::views

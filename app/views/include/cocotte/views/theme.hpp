@@ -26,12 +26,13 @@ struct Theme {
     ImU32 static_body;
     ImU32 kinematic_body;
     ImU32 dynamic_body;
-    float title_scale;   // panel titles, relative to the font's size
-    float label_scale;   // axis labels and legend
-    float tick_scale;    // tick numbers
-    float point_radius;  // pixels
-    float padding;       // pixels around a panel's content
-    float domain_alpha;  // 0..1, the classifier's background
+    float title_scale;    // panel titles, relative to the font's size
+    float caption_scale;  // the explanation line (why this value: views::caption_font_size)
+    float label_scale;    // axis labels and legend
+    float tick_scale;     // tick numbers
+    float point_radius;   // pixels
+    float padding;        // pixels around a panel's content
+    float domain_alpha;   // 0..1, the classifier's background
 };
 
 const Theme& theme();

@@ -177,6 +177,10 @@ void draw_explanation(ImDrawList* draw, const Frame& frame, Rect rect);
 // The current step in plain words, e.g. "sets 12 and 15 (distance 0.031): y needs degree 2 in
 // q1_0, complexity 3 <= 2 + 2 - merged". `step` counts applied steps: 0 is the start.
 std::string explain_step(const Trace& trace, std::size_t step);
+// What the step shown after `step` applied steps did, in one word: "start" (step 0, or a trace
+// without steps), "merged" or "refused" (a merge), "dissolved" or "kept" (an artifact),
+// "classified" (the classifier trained); the words explain_step's sentence ends with.
+std::string_view step_event(const Trace& trace, std::size_t step);
 
 // ---- Geometry shared with callers and tests ----------------------------------------------
 
@@ -221,6 +225,9 @@ std::size_t timeline_step_at(const Frame& frame, Rect rect, float x);
 // ---- Layouts: the same arrangement in the studio and in headless frames -------------------
 
 struct Layout {
+    // The explanation line's text height in pixels, with the current ImGui font: what
+    // caption_font_size gives when the atlas was built at the frame's UI scale.
+    float caption_font_size = 0.0f;
     std::optional<Rect> header;  // title and step counter
     std::optional<Rect> scene;
     std::optional<Rect> data;
@@ -229,6 +236,28 @@ struct Layout {
     std::optional<Rect> timeline;
     std::optional<Rect> explanation;
 };
+
+// ---- Text size: one rule for the studio's and the headless frames' text -------------------
+
+// The font atlas is built at kThemeFontSize * UI scale (fonts.hpp), and every text of the views
+// is that font size times one of the theme's text scales.
+inline constexpr float kMinUiScale = 0.5f;
+inline constexpr float kMaxUiScale = 4.0f;
+// The UI scale of a headless frame of `width` x `height` when none is asked for. 1 up to
+// 1280x720 and for any frame narrower or lower than that, so those frames (and the studio's
+// pixel-equal windows) stay exactly as they were. Larger frames are slides seen from afar: the
+// scale follows the smaller of width / 1280 and height / 720, rounded down to a quarter (sizes
+// in between keep the step below, not an odd font size), at most kMaxUiScale. 1920x1080 gets
+// 1.5, 2560x1440 gets 2, 3840x2160 gets 3.
+float default_ui_scale(int width, int height);
+// The explanation line's text height in pixels at `ui_scale`: kThemeFontSize * ui_scale *
+// Theme::caption_scale. The caption is what a viewer of a slide or a video reads, so it must stay
+// readable from the back of a room: at least 28 px on a 1920x1080 frame. It keeps the panel
+// titles' scale (1.25) rather than a larger one: default_ui_scale already gives 1920x1080
+// 28.1 px, 1280x720 frames keep their 18.75 px caption (as the studio draws it), and a larger
+// caption would be cut short ("...") sooner, where long merge explanations already fill a
+// 1280-wide strip. Raise caption_scale, not this rule, if captions must grow alone.
+float caption_font_size(float ui_scale);
 
 // "studio" (every panel), "data" (data view + explanation), "presentation" (scene and data
 // large, timeline and explanation).
