@@ -29,6 +29,8 @@ find_package(nlohmann_json REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(GTest REQUIRED)
 find_package(Threads REQUIRED)
+# giflib (libgif-dev): `cocotte render --gif` writes with it, its tests read back with it.
+find_package(GIF REQUIRED)
 
 find_path(GLPK_INCLUDE_DIR glpk.h REQUIRED)
 find_library(GLPK_LIBRARY glpk REQUIRED)

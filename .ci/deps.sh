@@ -7,7 +7,7 @@ packages=(
   clang libclang-rt-14-dev
   libbox2d-dev
   xvfb xauth
-  libimgui-dev libglfw3-dev libosmesa6-dev libstb-dev
+  libimgui-dev libglfw3-dev libosmesa6-dev libstb-dev libgif-dev
 )
 missing=()
 for p in "${packages[@]}"; do
