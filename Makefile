@@ -36,7 +36,7 @@ run: build
 	  echo "no display (DISPLAY and WAYLAND_DISPLAY unset): rendering the demo frames headless"; \
 	  $(BUILD)/headless/cocotte render --scene pusher-table --out $(BUILD)/demo-frames \
 	    --every 5 --captions && \
-	  echo "demo frames: $(abspath $(BUILD))/demo-frames/frame_*.png"; \
+	  echo "demo frames: $(abspath $(BUILD))/demo-frames/step_*.png (in order: frames.csv)"; \
 	fi
 
 test: build

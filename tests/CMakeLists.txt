@@ -76,8 +76,9 @@ endif()
 
 file(GLOB VIEWS_TEST_SOURCES CONFIGURE_DEPENDS app/*.cpp)
 add_executable(views_tests ${VIEWS_TEST_SOURCES})
-target_link_libraries(views_tests PRIVATE cocotte_test_support cocotte_views cocotte_scenes
-  cocotte_core GTest::gtest_main)
+# cocotte_render for its GIF palette and CSV quoting; giflib to read the GIFs back.
+target_link_libraries(views_tests PRIVATE cocotte_test_support cocotte_render cocotte_views
+  cocotte_scenes cocotte_core GIF::GIF GTest::gtest_main)
 target_compile_definitions(views_tests PRIVATE
   COCOTTE_SHARED_DIR="${COCOTTE_SHARED_DIR}"
   COCOTTE_ASSETS_DIR="${CMAKE_SOURCE_DIR}/assets"

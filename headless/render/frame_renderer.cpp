@@ -13,7 +13,7 @@
 
 namespace cocotte::render {
 
-FrameRenderer::FrameRenderer(int width, int height, const std::string& fonts_dir)
+FrameRenderer::FrameRenderer(int width, int height, const std::string& fonts_dir, float ui_scale)
     : context_(make_offscreen_context(width, height)) {
     IMGUI_CHECKVERSION();
     imgui_ = ImGui::CreateContext();
@@ -23,7 +23,7 @@ FrameRenderer::FrameRenderer(int width, int height, const std::string& fonts_dir
     io.LogFilename = nullptr;
     io.DisplaySize = ImVec2(static_cast<float>(width), static_cast<float>(height));
     io.DeltaTime = 1.0f / 30.0f;
-    views::add_theme_font(io, fonts_dir);
+    views::add_theme_font(io, fonts_dir, ui_scale);
     if (!ImGui_ImplOpenGL2_Init()) {
         ImGui::DestroyContext(imgui_);
         throw std::runtime_error("the ImGui OpenGL 2 backend did not start");

@@ -13,9 +13,10 @@ namespace cocotte::render {
 
 class FrameRenderer {
   public:
-    // Makes the context, an ImGui context with the theme font from `fonts_dir` and the opengl2
-    // backend. Throws std::runtime_error when the context cannot be made.
-    FrameRenderer(int width, int height, const std::string& fonts_dir);
+    // Makes the context, an ImGui context with the theme font from `fonts_dir` at `ui_scale`
+    // (views::default_ui_scale says which scale a size gets) and the opengl2 backend. Throws
+    // std::runtime_error when the context cannot be made.
+    FrameRenderer(int width, int height, const std::string& fonts_dir, float ui_scale = 1.0f);
     ~FrameRenderer();
     FrameRenderer(const FrameRenderer&) = delete;
     FrameRenderer& operator=(const FrameRenderer&) = delete;

@@ -8,7 +8,9 @@
 #include <cocotte/views/views.hpp>
 
 #include <algorithm>
+#include <cerrno>
 #include <charconv>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -36,6 +38,8 @@ struct RenderArguments {
     std::string projection;  // empty: the result against the first input
     std::string output;      // empty: the first output of the first group
     bool captions = false;
+    float scale = 0.0f;  // 0: views::default_ui_scale of the size
+    std::string gif;
     std::string video;
     std::string save_model;  // empty: the model is not written
 };
@@ -75,6 +79,24 @@ void prepare_output(const std::filesystem::path& out) {
         if (!file) throw std::invalid_argument("--out: cannot write into " + out.string());
     }
     std::filesystem::remove(probe, error);
+}
+
+// Fails before the learning when the GIF could not be written where asked: a file beside it is
+// made and removed (the GIF itself is written through such a temporary file).
+void prepare_gif(const std::filesystem::path& gif) {
+    std::error_code ignored;
+    if (std::filesystem::is_directory(gif, ignored))
+        throw std::invalid_argument("--gif: " + gif.string() + " is a folder, not a file name");
+    std::filesystem::path probe = gif;
+    probe += ".cocotte-render-probe";
+    {
+        std::ofstream file(probe);
+        if (!file) {
+            throw std::invalid_argument("--gif: cannot write " + gif.string() + ": " +
+                                        std::strerror(errno));
+        }
+    }
+    std::filesystem::remove(probe, ignored);
 }
 
 std::string joined(const std::vector<std::string>& names) {
@@ -145,6 +167,26 @@ void select_output(const std::string& name, const Dataset& data, render::RenderJ
     throw std::invalid_argument("--output: output '" + name + "' is in no output group");
 }
 
+// --scale: a plain decimal number in [kMinUiScale, kMaxUiScale]. CLI11's own range check lets
+// "nan" through (no comparison with it is true), so the parser refuses the value here: bad usage,
+// exit 2, as for the studio's --width.
+CLI::Validator ui_scale_validator() {
+    return CLI::Validator(
+        [](std::string& text) -> std::string {
+            float value = 0.0f;
+            const auto [stop, error] = std::from_chars(text.data(), text.data() + text.size(),
+                                                       value, std::chars_format::fixed);
+            if (text.empty() || error != std::errc() || stop != text.data() + text.size() ||
+                !(value >= views::kMinUiScale && value <= views::kMaxUiScale)) {
+                return "must be a number from 0.5 to 4 (1: the text size of a 1280x720 frame), "
+                       "got '" +
+                       text + "'";
+            }
+            return std::string();
+        },
+        "0.5 to 4");
+}
+
 // The scene, or the files: scene options apply to a scene only.
 run::DataSource data_source(const RenderArguments& arguments) {
     const run::SharedOptions& shared = arguments.shared;
@@ -166,6 +208,8 @@ run::DataSource data_source(const RenderArguments& arguments) {
 int run_render(const RenderArguments& arguments) {
     render::RenderJob job;
     parse_size(arguments.size, job.width, job.height);
+    job.ui_scale =
+        arguments.scale > 0.0f ? arguments.scale : views::default_ui_scale(job.width, job.height);
     job.every =
         static_cast<std::size_t>(parse_integer("--every", arguments.every, 1, 1'000'000'000));
     const LearnOptions options = run::learn_options(arguments.shared);
@@ -174,17 +218,30 @@ int run_render(const RenderArguments& arguments) {
                                                                        views::layout_names()));
     }
     job.layout = arguments.layout;
+    const run::DataSource source_spec = data_source(arguments);
+    if (!arguments.video.empty()) {
+        // Before anything is learned or drawn: a video that cannot be made wastes no time.
+        job.ffmpeg = render::find_ffmpeg();
+        if (job.ffmpeg.empty()) {
+            throw std::invalid_argument(
+                "--video " + arguments.video +
+                ": ffmpeg is not on the PATH (apt-get install ffmpeg; --gif needs no ffmpeg); "
+                "nothing was rendered");
+        }
+    }
     job.captions = arguments.captions;
+    job.gif = arguments.gif;
     job.video = arguments.video;
     job.out = arguments.out;
     job.fonts_dir = views::find_theme_fonts_dir(views::theme_font_dirs()).string();
-    run::SourceData source = run::load_source(data_source(arguments));
+    run::SourceData source = run::load_source(source_spec);
     job.title = arguments.scene.empty() ? std::filesystem::path(arguments.data).filename().string()
                                         : arguments.scene;
     const Dataset& data = source.data;
     job.data_view = parse_projection(arguments.projection, data);
     select_output(arguments.output, data, job);
     prepare_output(job.out);
+    if (!job.gif.empty()) prepare_gif(job.gif);
     std::cerr << "cocotte render: learning " << data.size() << " points\n";
     StderrProgress progress("cocotte render");
     run::LearnedRun learned = run::learn_run(std::move(source), options, &progress);
@@ -195,6 +252,8 @@ int run_render(const RenderArguments& arguments) {
     if (!arguments.save_model.empty()) save_model(*learned.model, arguments.save_model);
     const render::RenderReport report = render::render_frames(job, learned);
     const double frames = static_cast<double>(std::max<std::size_t>(report.frames, 1));
+    std::cerr << "cocotte render: UI scale " << job.ui_scale << ", caption font "
+              << report.caption_font_size << " px\n";
     std::cerr << "cocotte render: " << report.frames << " frames at " << job.width << "x"
               << job.height << ": drawing " << report.draw_seconds * 1000 / frames << " ms, PNG "
               << report.encode_seconds * 1000 / frames << " ms per frame, CPU "
@@ -203,7 +262,12 @@ int run_render(const RenderArguments& arguments) {
     std::cout << "wrote " << report.frames << " frames to " << job.out.string() << "\n";
     if (!arguments.save_model.empty())
         std::cout << "model written to " << arguments.save_model << "\n";
-    if (report.video_written) std::cout << "wrote the video " << job.video << "\n";
+    if (report.gif_written) {
+        std::cerr << "cocotte render: GIF " << report.gif_seconds * 1000 / frames
+                  << " ms per frame\n";
+        std::cout << "wrote the GIF " << job.gif.string() << "\n";
+    }
+    if (report.video_written) std::cout << "wrote the video " << job.video.string() << "\n";
     return kExitSuccess;
 }
 
@@ -218,8 +282,15 @@ Command add_render_command(CLI::App& app) {
         app.add_option("--data", arguments->data, "CSV of experiments (instead of --scene)");
     app.add_option("--structure", arguments->structure, "structure file of --data");
     scene->excludes(data);
-    app.add_option("--out", arguments->out, "folder for frame_000000.png, ...")->required();
+    app.add_option("--out", arguments->out,
+                   "folder for the frames, named by the step they show (step_000000.png, ...), "
+                   "and frames.csv (frame,step,event,caption)")
+        ->required();
     app.add_option("--size", arguments->size, "frame size WIDTHxHEIGHT")->capture_default_str();
+    app.add_option("--scale", arguments->scale,
+                   "the text size, as the studio's UI scale (default: 1 up to 1280x720, "
+                   "growing with --size above: 1.5 at 1920x1080)")
+        ->check(ui_scale_validator());
     app.add_option("--every", arguments->every, "draw one frame every K steps")
         ->capture_default_str();
     app.add_option("--layout", arguments->layout, "studio, data or presentation")
@@ -232,7 +303,10 @@ Command add_render_command(CLI::App& app) {
                    "the output to plot, by name (default: the first); its output group's sets, "
                    "models and domains are drawn");
     app.add_flag("--captions", arguments->captions, "draw the explanation line into each frame");
-    app.add_option("--video", arguments->video, "also write this MP4 (needs ffmpeg)");
+    app.add_option("--gif", arguments->gif,
+                   "also write the frames as this animated GIF (10 frames/s, the theme's palette)");
+    app.add_option("--video", arguments->video,
+                   "also write this MP4 (10 frames/s; needs ffmpeg on the PATH)");
     app.add_option("--save-model", arguments->save_model, "also write the learned model (JSON)");
     return [arguments] { return run_render(*arguments); };
 }

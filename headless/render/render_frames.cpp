@@ -1,7 +1,10 @@
-// The render loop over a learned run: one frame per K steps and the final state, as PNG.
+// The render loop over a learned run: one frame per K steps and the final state, as PNG files
+// named by step, frames.csv, and the GIF and the video of the same frames.
 #include "render_frames.hpp"
 
+#include <signal.h>
 #include <sys/resource.h>
+#include <unistd.h>
 
 #include <array>
 #include <chrono>
@@ -10,6 +13,8 @@
 #include <future>
 #include <iostream>
 #include <map>
+#include <memory>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -19,6 +24,7 @@
 #include <cocotte/views/views.hpp>
 
 #include "frame_renderer.hpp"
+#include "gif_writer.hpp"
 
 namespace cocotte::render {
 namespace {
@@ -72,28 +78,103 @@ std::string quote(const std::string& text) {
     return quoted + "'";
 }
 
-bool ffmpeg_installed() {
-    return std::system("command -v ffmpeg >/dev/null 2>&1") == 0;
-}
-
-bool write_video(const RenderJob& job) {
-    if (!ffmpeg_installed()) {
-        std::cerr << "cocotte render: ffmpeg is not installed; skipping --video "
-                  << job.video.string() << "\n";
-        return false;
+// SIGPIPE ignored while it lives, so a writer to a program that died gets an error, not death.
+class SigpipeIgnored {
+  public:
+    SigpipeIgnored() {
+        struct sigaction ignore {};
+        ignore.sa_handler = SIG_IGN;
+        sigemptyset(&ignore.sa_mask);
+        sigaction(SIGPIPE, &ignore, &previous_);
     }
+    ~SigpipeIgnored() { sigaction(SIGPIPE, &previous_, nullptr); }
+    SigpipeIgnored(const SigpipeIgnored&) = delete;
+    SigpipeIgnored& operator=(const SigpipeIgnored&) = delete;
+
+  private:
+    struct sigaction previous_ {};
+};
+
+struct PipeCloser {
+    void operator()(std::FILE* pipe) const {
+        if (pipe != nullptr) pclose(pipe);
+    }
+};
+
+// The frames, in frame order, piped to ffmpeg as one PNG stream: no file-name pattern to get
+// wrong, whatever the steps drawn. ffmpeg writes a temporary file with the video's own
+// extension (its format comes from it), renamed into place once ffmpeg succeeded.
+void write_video(const RenderJob& job, const std::vector<std::string>& frame_files) {
+    const std::filesystem::path& video = job.video;
+    std::filesystem::path temporary = video;
+    temporary.replace_filename(video.stem().string() + ".tmp-" +
+                               std::to_string(static_cast<long>(getpid())) +
+                               video.extension().string());
     // yuv420p (what players accept) needs even sizes: pad by a pixel when odd.
-    const std::string command =
-        "ffmpeg -y -loglevel error -framerate 10 -i " +
-        quote((job.out / "frame_%06d.png").string()) +
-        " -vf 'pad=ceil(iw/2)*2:ceil(ih/2)*2' -c:v libx264 -pix_fmt yuv420p " +
-        quote(job.video.string());
-    if (std::system(command.c_str()) != 0)
-        throw std::runtime_error("ffmpeg failed to write " + job.video.string());
-    return true;
+    const std::string command = quote(job.ffmpeg.string()) +
+                                " -y -loglevel error -f image2pipe -c:v png -framerate " +
+                                std::to_string(kAnimationFramesPerSecond) +
+                                " -i - -vf 'pad=ceil(iw/2)*2:ceil(ih/2)*2' -c:v libx264 "
+                                "-pix_fmt yuv420p " +
+                                quote(temporary.string());
+    const SigpipeIgnored sigpipe_ignored;
+    std::unique_ptr<std::FILE, PipeCloser> pipe(popen(command.c_str(), "w"));
+    if (!pipe) throw std::runtime_error("cannot start ffmpeg to write " + video.string());
+    bool fed = true;
+    for (const std::string& name : frame_files) {
+        const std::string png = read_text_file(job.out / name);
+        if (std::fwrite(png.data(), 1, png.size(), pipe.get()) != png.size()) {
+            fed = false;  // ffmpeg stopped reading: its status says why
+            break;
+        }
+    }
+    const int status = pclose(pipe.release());
+    std::error_code ignored;
+    if (!fed || status != 0) {
+        std::filesystem::remove(temporary, ignored);
+        throw std::runtime_error("ffmpeg failed to write " + video.string());
+    }
+    std::error_code error;
+    std::filesystem::rename(temporary, video, error);
+    if (error) {
+        std::filesystem::remove(temporary, ignored);
+        throw std::runtime_error("cannot write " + video.string() + ": " + error.message());
+    }
 }
 
 }  // namespace
+
+std::string frame_file_name(std::size_t step) {
+    char name[40];
+    std::snprintf(name, sizeof name, "step_%06zu.png", step);
+    return name;
+}
+
+std::string csv_field(std::string_view text) {
+    if (text.find_first_of(",\"\r\n") == std::string_view::npos) return std::string(text);
+    std::string quoted = "\"";
+    for (char c : text) quoted += c == '"' ? std::string("\"\"") : std::string(1, c);
+    return quoted + "\"";
+}
+
+std::filesystem::path find_ffmpeg() {
+    const char* path = std::getenv("PATH");
+    if (path == nullptr) return {};
+    std::string_view folders(path);
+    while (true) {
+        const std::size_t colon = folders.find(':');
+        // An empty entry is the current folder, as the shell reads it.
+        const std::string_view folder = folders.substr(0, colon);
+        const std::filesystem::path candidate =
+            std::filesystem::path(folder.empty() ? "." : std::string(folder)) / "ffmpeg";
+        std::error_code error;
+        if (std::filesystem::is_regular_file(candidate, error) &&
+            access(candidate.c_str(), X_OK) == 0)
+            return candidate;
+        if (colon == std::string_view::npos) return {};
+        folders.remove_prefix(colon + 1);
+    }
+}
 
 RenderReport render_frames(const RenderJob& job, run::LearnedRun& run) {
     const std::size_t group = job.group;
@@ -104,13 +185,20 @@ RenderReport render_frames(const RenderJob& job, run::LearnedRun& run) {
     const Timeline& timeline = *run.timeline;
     std::map<PointIndex, scenes::Replay> replays;
 
-    FrameRenderer renderer(job.width, job.height, job.fonts_dir);
+    FrameRenderer renderer(job.width, job.height, job.fonts_dir, job.ui_scale);
+    // Opened before the first frame: a GIF that cannot be written costs no drawing.
+    std::optional<GifWriter> gif;
+    if (!job.gif.empty()) {
+        gif.emplace(job.gif, job.width, job.height, 100 / kAnimationFramesPerSecond);
+    }
     const views::Rect window{ImVec2(0, 0),
                              ImVec2(static_cast<float>(job.width), static_cast<float>(job.height))};
     const std::vector<std::size_t> steps = frame_steps(timeline.steps(), job.every);
     std::cerr << "cocotte render: " << timeline.steps() << " steps, drawing " << steps.size()
               << " frames\n";
     RenderReport report;
+    std::vector<std::string> frame_files;
+    std::string frames_csv = "frame,step,event,caption\n";
     std::array<Image, 2> images;
     PngEncoder encoder;
     std::future<void> pending;
@@ -137,20 +225,34 @@ RenderReport render_frames(const RenderJob& job, run::LearnedRun& run) {
         Image& image = images[i % 2];
         renderer.render(
             [&](ImDrawList* draw) {
+                // The caption's size as the frames draw it, with the renderer's own font.
+                if (i == 0) {
+                    report.caption_font_size =
+                        views::compute_layout(job.layout, window, settings.captions)
+                            .caption_font_size;
+                }
                 views::draw_layout(draw, frame, settings, job.layout, window);
             },
             image);
         report.draw_seconds += seconds_since(drawing);
         // Encoding runs on a second thread while the next frame is drawn: one frame in flight.
         if (pending.valid()) pending.get();
-        char name[32];
-        std::snprintf(name, sizeof name, "frame_%06zu.png", i);
-        pending =
-            std::async(std::launch::async, [&report, &encoder, &image, path = job.out / name] {
-                const Clock::time_point encoding = Clock::now();
-                write_file_atomically(path, encoder.encode(image));
-                report.encode_seconds += seconds_since(encoding);
-            });
+        frame_files.push_back(frame_file_name(steps[i]));
+        const Trace& trace = timeline.trace();
+        frames_csv += std::to_string(i) + "," + std::to_string(steps[i]) + "," +
+                      csv_field(views::step_event(trace, steps[i])) + "," +
+                      csv_field(views::explain_step(trace, steps[i])) + "\n";
+        pending = std::async(std::launch::async, [&report, &encoder, &image, &gif,
+                                                  path = job.out / frame_files.back()] {
+            const Clock::time_point encoding = Clock::now();
+            write_file_atomically(path, encoder.encode(image));
+            report.encode_seconds += seconds_since(encoding);
+            if (gif) {
+                const Clock::time_point gif_encoding = Clock::now();
+                gif->add_frame(image);
+                report.gif_seconds += seconds_since(gif_encoding);
+            }
+        });
         ++report.frames;
         if (seconds_since(last_note) >= 1.0) {
             std::cerr << "cocotte render: frame " << i + 1 << " of " << steps.size() << "\n";
@@ -160,7 +262,15 @@ RenderReport render_frames(const RenderJob& job, run::LearnedRun& run) {
     if (pending.valid()) pending.get();
     report.wall_seconds = seconds_since(loop_start);
     report.cpu_seconds = cpu_seconds() - cpu_start;
-    if (!job.video.empty()) report.video_written = write_video(job);
+    write_file_atomically(job.out / "frames.csv", frames_csv);
+    if (gif) {
+        gif->finish();
+        report.gif_written = true;
+    }
+    if (!job.video.empty()) {
+        write_video(job, frame_files);
+        report.video_written = true;
+    }
     return report;
 }
 

@@ -71,7 +71,8 @@ TEST(Render, StepFramesHaveTheSizeAndRepeatExactly) {
     StepRun run;
     ASSERT_EQ(a.size(), run.timeline->steps() + 1);  // every step and the start
     ASSERT_EQ(a.size(), b.size());
-    EXPECT_EQ(a.front().filename(), "frame_000000.png");
+    EXPECT_EQ(a.front().filename(), "step_000000.png");
+    EXPECT_EQ(a.back().filename(), frame_name(run.timeline->steps()));
     for (std::size_t i = 0; i < a.size(); ++i) {
         const Pixels image = decode(a[i]);
         EXPECT_EQ(image.width, 640);

@@ -18,8 +18,11 @@ TEST(RenderLarge, ThousandsOfPointsRenderWithoutAborting) {
             quote(out),
         scratch);
     ASSERT_EQ(result.exit_code, 0) << result.err;
-    EXPECT_TRUE(std::filesystem::exists(out + "/frame_000000.png"));
-    EXPECT_TRUE(std::filesystem::exists(out + "/frame_000001.png"));
+    // The start and the classified state, named by their steps.
+    const auto frames = frames_in(out);
+    ASSERT_EQ(frames.size(), 2u);
+    EXPECT_EQ(frames.front().filename(), "step_000000.png");
+    EXPECT_NE(frames.back().filename(), "step_000000.png");
 }
 
 }  // namespace

@@ -49,7 +49,7 @@ TEST(RenderProjection, UnknownInputIsNamedWithTheValidOnes) {
         EXPECT_EQ(r.exit_code, 1) << projection;
         EXPECT_NE(r.err.find("--projection: unknown input 'nope'"), std::string::npos) << r.err;
         EXPECT_NE(r.err.find("inputs: x_initial, x_edge, x_actuator"), std::string::npos) << r.err;
-        EXPECT_FALSE(fs::exists(scratch / "out/frame_000000.png"));
+        EXPECT_FALSE(fs::exists(scratch / "out/step_000000.png"));
     }
 }
 
@@ -101,7 +101,7 @@ TEST(RenderOutput, PicksTheOutputAndItsGroup) {
     EXPECT_NE(bad.err.find("--output: unknown output 'nope' (outputs: step, line)"),
               std::string::npos)
         << bad.err;
-    EXPECT_FALSE(fs::exists(scratch / "bad/frame_000000.png"));
+    EXPECT_FALSE(fs::exists(scratch / "bad/step_000000.png"));
 }
 
 }  // namespace

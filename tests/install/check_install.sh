@@ -17,8 +17,9 @@ mkdir "$scratch/elsewhere"
 cd "$scratch/elsewhere"
 "$scratch/prefix/bin/cocotte" render --scene step --points 20 --size 160x120 --every 1000000 \
   --out frames
-frames=$(ls frames | wc -l)
+frames=$(find frames -name 'step_*.png' | wc -l)
 [ "$frames" -eq 2 ] || { echo "expected 2 frames, found $frames"; exit 1; }
+[ -f frames/frames.csv ] || { echo "no frames/frames.csv beside the frames"; exit 1; }
 
 # Where strace can trace, prove the font came from the prefix, not from the source tree.
 if command -v strace >/dev/null 2>&1 && strace -o /dev/null true >/dev/null 2>&1; then

@@ -35,6 +35,18 @@ fs::path cocotte_cli() {
            "cocotte";
 }
 
+// The frames `cocotte render --every 1000000` wrote into `folder`: the start (step_000000.png)
+// and the classified state (step_<steps>.png), the frames named by the step they show.
+std::vector<fs::path> render_frames_in(const fs::path& folder) {
+    std::vector<fs::path> frames;
+    for (const auto& entry : fs::directory_iterator(folder)) {
+        const std::string name = entry.path().filename().string();
+        if (name.starts_with("step_") && name.ends_with(".png")) frames.push_back(entry.path());
+    }
+    std::sort(frames.begin(), frames.end());
+    return frames;
+}
+
 struct Image {
     int width = 0;
     int height = 0;
@@ -318,16 +330,19 @@ TEST_F(StudioScript, WindowPixelsEqualHeadlessPixels) {
             render(kPusher + " --every 1000000 --layout presentation --captions " + "--size " +
                    size + " --out " + quote((dir_ / "frames").string()));
         ASSERT_EQ(frames.exit_code, 0) << frames.out << frames.err;
-        for (const auto& [studio_png, render_png] : {std::pair{"start.png", "frame_000000.png"},
-                                                     std::pair{"end.png", "frame_000001.png"}}) {
+        const std::vector<fs::path> rendered = render_frames_in(dir_ / "frames");
+        ASSERT_EQ(rendered.size(), 2u) << size;
+        ASSERT_EQ(rendered.front().filename(), "step_000000.png");
+        for (const auto& [studio_png, render_png] :
+             {std::pair{"start.png", rendered.front()}, std::pair{"end.png", rendered.back()}}) {
             const Image window = decode(dir_ / studio_png);
-            const Image headless = decode(dir_ / "frames" / render_png);
+            const Image headless = decode(render_png);
             ASSERT_EQ(window.width, headless.width) << size;
             ASSERT_EQ(window.height, headless.height) << size;
             ASSERT_EQ(window.width, std::stoi(width));
             const Difference d = compare(window, headless);
-            EXPECT_EQ(d.pixels, 0u)
-                << size << " " << studio_png << " vs " << render_png << ": " << d.describe();
+            EXPECT_EQ(d.pixels, 0u) << size << " " << studio_png << " vs " << render_png.filename()
+                                    << ": " << d.describe();
         }
     }
 }
@@ -352,7 +367,9 @@ TEST_F(StudioScript, ViewsBesideThePanelEqualAHeadlessFrameOfTheirSize) {
                                   "--size 980x720 --out " + quote((dir_ / "frames").string()));
     ASSERT_EQ(frames.exit_code, 0) << frames.out << frames.err;
     const Image window = decode(dir_ / "end.png");
-    const Image headless = decode(dir_ / "frames" / "frame_000001.png");
+    const std::vector<fs::path> rendered = render_frames_in(dir_ / "frames");
+    ASSERT_EQ(rendered.size(), 2u);
+    const Image headless = decode(rendered.back());  // the classified state
     ASSERT_EQ(window.width, 1280);
     ASSERT_EQ(headless.width, 980);
     ASSERT_EQ(window.height, headless.height);
