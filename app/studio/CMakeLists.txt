@@ -11,6 +11,8 @@ add_library(cocotte_studio_state STATIC
   session.cpp
   interaction.cpp
   script.cpp
+  import_files.cpp
+  file_browser.cpp
 )
 target_include_directories(cocotte_studio_state PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(cocotte_studio_state

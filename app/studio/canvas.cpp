@@ -3,6 +3,7 @@
 
 #include <imgui.h>
 
+#include <algorithm>
 #include <cocotte/views/theme.hpp>
 #include <cstdio>
 
@@ -20,19 +21,54 @@ void draw_waiting(ImDrawList* draw, views::Rect area, const Session& session) {
                   views::theme().text_dim, text);
 }
 
-void point_tooltip(const Session& session, PointIndex point) {
-    const std::vector<std::string> lines = describe_point(session, point);
-    if (lines.empty()) return;
-    ImGui::BeginTooltip();
-    for (std::size_t i = 0; i < lines.size(); ++i) {
-        // Title, inputs and outputs, set: separated as the reader scans them.
-        const bool last = i + 1 == lines.size();
-        if (last) ImGui::Separator();
-        ImGui::TextUnformatted(lines[i].c_str());
-        if (i == 0) ImGui::Separator();
+// The tooltip's lines for `point`: title, inputs and outputs, set.
+std::vector<std::string> point_lines(const Session& session, PointIndex point) {
+    std::vector<std::string> lines = describe_point(session, point);
+    const LearnedSession* shown = session.shown();
+    if (!lines.empty() && shown->run.scene && shown->run.scene->can_replay())
+        lines.push_back("click to replay it and pin its set");
+    else if (!lines.empty())
+        lines.push_back("click to pin its set in the inspector");
+    return lines;
+}
+
+// The size ImGui's auto-resized tooltip takes for `lines` (text, padding, the separators).
+ImVec2 tooltip_size(const std::vector<std::string>& lines, float wrap) {
+    const ImGuiStyle& style = ImGui::GetStyle();
+    float width = 0.0f;
+    float height = 0.0f;
+    for (const std::string& line : lines) {
+        const ImVec2 size = ImGui::CalcTextSize(line.c_str(), nullptr, false, wrap);
+        width = std::max(width, size.x);
+        height += size.y + style.ItemSpacing.y;
     }
-    const LearnedSession& shown = *session.shown();
-    if (shown.run.scene && shown.run.scene->can_replay()) ImGui::TextDisabled("click to replay it");
+    height += 2.0f * (style.ItemSpacing.y + 1.0f);  // the separators
+    return ImVec2(width + style.WindowPadding.x * 2.0f, height + style.WindowPadding.y * 2.0f);
+}
+
+// A tooltip of `lines` beside the pointer and away from the legend; the first line is its
+// title and, with `sections`, the last one is set apart too. Recorded as "tooltip".
+void show_tooltip(views::DrawRecord& record, const std::vector<std::string>& lines, bool sections,
+                  views::Rect legend, views::Rect area) {
+    const float wrap = ImGui::GetFontSize() * 32.0f;
+    const ImVec2 size = tooltip_size(lines, wrap);
+    ImGui::SetNextWindowPos(tooltip_position(ImGui::GetIO().MousePos, size, legend, area));
+    ImGui::BeginTooltip();
+    ImGui::PushTextWrapPos(wrap);
+    for (std::size_t i = 0; i < lines.size(); ++i) {
+        // Title, inputs and outputs, set, hint: separated as the reader scans them.
+        if (sections && i + 2 == lines.size()) ImGui::Separator();
+        if (sections && i + 1 == lines.size())
+            ImGui::TextDisabled("%s", lines[i].c_str());
+        else
+            ImGui::TextUnformatted(lines[i].c_str());
+        if (sections && i == 0) ImGui::Separator();
+    }
+    ImGui::PopTextWrapPos();
+    const ImVec2 at = ImGui::GetWindowPos();
+    const ImVec2 actual = ImGui::GetWindowSize();
+    record.boxes.push_back(
+        {"tooltip", "overlay", views::Rect{at, ImVec2(at.x + actual.x, at.y + actual.y)}});
     ImGui::EndTooltip();
 }
 
@@ -50,16 +86,46 @@ void Canvas::handle_pointer(Session& session, const CanvasInput& input) {
 }
 
 void Canvas::draw(Session& session, const CanvasInput& input) {
+    record_.clear();
     ImDrawList* draw = ImGui::GetBackgroundDrawList();
     if (!session.shown()) {
         draw_waiting(draw, input.area, session);
         return;
     }
-    views::ViewSettings settings;
-    settings.data = session.view_settings();
-    const views::Frame frame = session.frame(input.replay_time, input.phase);
+    const views::ViewSettings settings = session.frame_settings();
+    views::Frame frame = session.frame(input.replay_time, input.phase);
+    frame.record = &record_;
     views::draw_layout(draw, frame, settings, input.layout, input.area);
-    if (session.hovered) point_tooltip(session, *session.hovered);
+    const views::Layout layout = views::compute_layout(input.layout, input.area, settings.captions);
+    // Nothing to keep clear of without a data view: an empty strip at the window's right edge.
+    const views::Rect legend =
+        layout.data ? views::data_view_legend_rect(frame, settings.data, *layout.data)
+                    : views::Rect{ImVec2(input.area.max.x, input.area.min.y), input.area.max};
+    if (session.hovered) {
+        const std::vector<std::string> lines = point_lines(session, *session.hovered);
+        if (!lines.empty()) show_tooltip(record_, lines, true, legend, input.area);
+        return;
+    }
+    // Text the views had to shorten, read whole under the pointer.
+    const MouseState mouse = imgui_mouse();
+    if (!input.mouse || mouse.over_panel) return;
+    for (const views::ShortenedText& text : record_.shortened) {
+        if (!text.rect.contains(mouse.position)) continue;
+        show_tooltip(record_, {text.full}, false, legend, input.area);
+        return;
+    }
+}
+
+ImVec2 tooltip_position(ImVec2 pointer, ImVec2 size, views::Rect legend, views::Rect area) {
+    const float gap = 16.0f;
+    ImVec2 at(pointer.x + gap, pointer.y + gap);
+    if (at.y + size.y > area.max.y) at.y = std::max(area.min.y, pointer.y - gap - size.y);
+    const bool beside_legend = at.y < legend.max.y && at.y + size.y > legend.min.y;
+    if ((beside_legend && at.x + size.x > legend.min.x) || at.x + size.x > area.max.x) {
+        // To the left of the pointer, and of the legend's edge when the pointer is over it.
+        at.x = std::min(pointer.x, legend.min.x) - gap - size.x;
+    }
+    return at;
 }
 
 MouseState imgui_mouse() {

@@ -1,5 +1,6 @@
 // The views area of the window: the shared layout drawn behind the panels, plus the mouse:
-// hover a point to read it, click it to replay it, click or drag the timeline to seek.
+// hover a point to read it (one tooltip, beside the legend), click it to pin it, click or drag
+// the timeline to seek; hover shortened text to read it whole.
 #pragma once
 
 #include <string>
@@ -22,15 +23,23 @@ struct CanvasInput {
 // The pointer as ImGui's io has it this frame (real, or injected by a script before NewFrame).
 MouseState imgui_mouse();
 
+// Where a tooltip of `size` goes for the pointer at `pointer`: beside it, below it where the
+// window has room, and never over `legend` (to the pointer's left when the right side would
+// reach the legend). Returns the tooltip's top-left corner.
+ImVec2 tooltip_position(ImVec2 pointer, ImVec2 size, views::Rect legend, views::Rect area);
+
 class Canvas {
   public:
     // Hover, select and scrub from this frame's pointer; call before draw(), so a click's
     // experiment is drawn (from its replay's start) in the same frame.
     void handle_pointer(Session& session, const CanvasInput& input);
     void draw(Session& session, const CanvasInput& input);
+    // What the last draw() put where: the views' boxes and the tooltip (parent "overlay").
+    const views::DrawRecord& record() const { return record_; }
 
   private:
     Pointer pointer_;  // remembers a drag on the timeline across frames
+    views::DrawRecord record_;
 };
 
 }  // namespace cocotte::studio

@@ -25,6 +25,7 @@ void apply_keys(const KeyPresses& keys, Session& session, StudioSettings& settin
     if (keys.previous_scene) session.open_neighbour_scene(-1);
     if (keys.next_scene) session.open_neighbour_scene(+1);
     if (keys.toggle_panels) settings.panels_visible = !settings.panels_visible;
+    if (keys.unpin) session.unpin();
 }
 
 void Pointer::update(const MouseState& mouse, Session& session, const views::Frame& frame,
@@ -44,7 +45,11 @@ void Pointer::update(const MouseState& mouse, Session& session, const views::Fra
     if (!free || !layout.data || !layout.data->contains(mouse.position)) return;
     session.hovered =
         views::hit_test_point(frame, data_settings, *layout.data, mouse.position, radius);
-    if (session.hovered && mouse.clicked) session.select(*session.hovered);
+    if (!mouse.clicked) return;
+    if (session.hovered)
+        session.pin(*session.hovered);
+    else
+        session.unpin();
 }
 
 std::vector<std::string> describe_point(const Session& session, PointIndex point) {

@@ -25,6 +25,7 @@ struct KeyPresses {
     bool previous_scene = false;  // [
     bool next_scene = false;      // ]
     bool toggle_panels = false;   // Tab
+    bool unpin = false;           // Escape: the inspector follows the step again
 };
 
 void apply_keys(const KeyPresses& keys, Session& session, StudioSettings& settings);
@@ -37,8 +38,9 @@ struct MouseState {
     bool over_panel = false;          // an ImGui window has the mouse (ImGui's WantCaptureMouse)
 };
 
-// Hover, click to select and replay, click or drag the timeline to seek. Remembers a drag that
-// started on the timeline, across frames.
+// Hover; click a point to pin it (select it, replay it, inspect its set), click empty space in
+// the data view to unpin; click or drag the timeline to seek. Remembers a drag that started on
+// the timeline, across frames.
 class Pointer {
   public:
     // `frame` and `layout` are this frame's; `radius` is the hit radius in pixels.

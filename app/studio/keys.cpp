@@ -22,6 +22,7 @@ KeyPresses read_keys() {
     keys.previous_scene = pressed(GLFW_KEY_LEFT_BRACKET);
     keys.next_scene = pressed(GLFW_KEY_RIGHT_BRACKET);
     keys.toggle_panels = pressed(GLFW_KEY_TAB);
+    keys.unpin = pressed(GLFW_KEY_ESCAPE);
     return keys;
 }
 
@@ -33,10 +34,11 @@ std::optional<int> glfw_key(std::string_view name) {
     static constexpr struct {
         const char* name;
         int key;
-    } kKeys[] = {
-        {"Space", GLFW_KEY_SPACE},    {"Left", GLFW_KEY_LEFT},       {"Right", GLFW_KEY_RIGHT},
-        {"Home", GLFW_KEY_HOME},      {"End", GLFW_KEY_END},         {"R", GLFW_KEY_R},
-        {"[", GLFW_KEY_LEFT_BRACKET}, {"]", GLFW_KEY_RIGHT_BRACKET}, {"Tab", GLFW_KEY_TAB}};
+    } kKeys[] = {{"Space", GLFW_KEY_SPACE},    {"Left", GLFW_KEY_LEFT},
+                 {"Right", GLFW_KEY_RIGHT},    {"Home", GLFW_KEY_HOME},
+                 {"End", GLFW_KEY_END},        {"R", GLFW_KEY_R},
+                 {"[", GLFW_KEY_LEFT_BRACKET}, {"]", GLFW_KEY_RIGHT_BRACKET},
+                 {"Tab", GLFW_KEY_TAB},        {"Escape", GLFW_KEY_ESCAPE}};
     for (const auto& k : kKeys) {
         if (name == k.name) return k.key;
     }
@@ -51,7 +53,9 @@ const char* key_help() {
            "[ / ]   previous / next scene\n"
            "Tab   hide / show the panels\n"
            "Mouse: hover a point to read it,\n"
-           "click it to replay the experiment,\n"
+           "click it to replay the experiment\n"
+           "and pin its set in the inspector;\n"
+           "Esc or a click on empty space unpins;\n"
            "click or drag the timeline to seek.";
 }
 

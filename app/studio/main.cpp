@@ -9,6 +9,7 @@
 
 #include "canvas.hpp"
 #include "frame_stats.hpp"
+#include "import_files.hpp"
 #include "keys.hpp"
 #include "options.hpp"
 #include "panels.hpp"
@@ -52,9 +53,20 @@ class ScriptPlayer {
         io.MouseWheelH = 0.0f;
     }
 
-    // After frame `frame` is rendered: screenshots and state lines; true when it asks to quit.
-    bool after_render(int frame, const studio::Window& window, const studio::Session& session,
-                      const studio::StudioSettings& settings) const {
+    // The files frame `frame` drops on the window, one list per `drop` line.
+    std::vector<std::vector<std::string>> drops(int frame) const {
+        std::vector<std::vector<std::string>> lists;
+        for (const studio::ScriptEvent* event : frame > 0 ? script_.at(frame) : NoEvents{}) {
+            if (event->kind == studio::ScriptEvent::Kind::drop) lists.push_back(event->files);
+        }
+        return lists;
+    }
+
+    // After frame `frame` is rendered: screenshots, state and box lines; true when it asks to
+    // quit. `panel` is the side panel's box (empty when hidden).
+    bool after_render(int frame, const studio::Window& window, studio::Session& session,
+                      const studio::StudioSettings& settings, const studio::Canvas& canvas,
+                      cocotte::views::Rect panel) const {
         bool quit = false;
         for (const studio::ScriptEvent* event : frame > 0 ? script_.at(frame) : NoEvents{}) {
             using Kind = studio::ScriptEvent::Kind;
@@ -63,6 +75,8 @@ class ScriptPlayer {
                 std::cout << "screenshot written to " << event->text << "\n";
             } else if (event->kind == Kind::state) {
                 print_state(frame, session, settings);
+            } else if (event->kind == Kind::boxes) {
+                print_boxes(frame, canvas, panel);
             } else if (event->kind == Kind::quit) {
                 quit = true;
             }
@@ -73,8 +87,24 @@ class ScriptPlayer {
   private:
     using NoEvents = std::vector<const studio::ScriptEvent*>;
 
+    // One `box` line per box on screen: the panel (an ImGui window) and what the views drew.
+    static void print_boxes(int frame, const studio::Canvas& canvas, cocotte::views::Rect panel) {
+        const auto line = [&](const std::string& name, const std::string& parent,
+                              cocotte::views::Rect r) {
+            std::cout << "box frame=" << frame << " name=" << name << " parent=" << parent
+                      << " x0=" << r.min.x << " y0=" << r.min.y << " x1=" << r.max.x
+                      << " y1=" << r.max.y << "\n";
+        };
+        if (panel.width() > 0) line("panel", "", panel);
+        for (const cocotte::views::DrawnBox& box : canvas.record().boxes)
+            line(box.name, box.parent, box.rect);
+        for (const cocotte::views::ShortenedText& text : canvas.record().shortened)
+            line("shortened", "", text.rect);
+        std::cout << std::flush;
+    }
+
     // One line of key=value words, for tests to read.
-    static void print_state(int frame, const studio::Session& session,
+    static void print_state(int frame, studio::Session& session,
                             const studio::StudioSettings& settings) {
         const auto point = [](std::optional<cocotte::PointIndex> p) {
             return p ? std::to_string(*p) : std::string("none");
@@ -91,6 +121,14 @@ class ScriptPlayer {
             const auto set = session.set_of(*session.hovered);
             std::cout << " hovered_set=" << (set ? std::to_string(*set) : std::string("none"));
         }
+        const cocotte::views::InspectedSet inspected = session.inspected_set();
+        std::cout << " pinned=" << point(session.pinned()) << " inspected="
+                  << (inspected.reason == cocotte::views::InspectedSet::Reason::none
+                          ? std::string("none")
+                          : std::to_string(inspected.set))
+                  << " ui_scale=" << settings.ui_scale << " imported=" << session.imported();
+        if (session.imported()) std::cout << " rows=" << session.imported_files().rows;
+        if (!session.error.empty()) std::cout << " error=1";
         std::cout << " replay=" << (session.replay() != nullptr) << "\n" << std::flush;
     }
 
@@ -140,6 +178,14 @@ int run(const studio::StudioOptions& options) {
         });
         stats.started();
 
+        // Files dropped on the window (a script's, in a scripted run) open as an import.
+        std::vector<std::vector<std::string>> drops;
+        if (script) drops = script->drops(frame);
+        if (std::vector<std::string> dropped = window.take_dropped_files();
+            !scripted && !dropped.empty())
+            drops.push_back(std::move(dropped));
+        for (const auto& files : drops) studio::open_dropped_files(session, files);
+
         const double dt = scripted ? cocotte::views::kFrameSeconds : ImGui::GetIO().DeltaTime;
         studio::handle_keys(session, settings);
         session.playback().update(dt);
@@ -174,7 +220,8 @@ int run(const studio::StudioOptions& options) {
         if (learned) ++frames_after_learning;
         const bool done = learned && options.quit_after_frames >= 0 &&
                           frames_after_learning >= options.quit_after_frames;
-        if (script && script->after_render(frame, window, session, settings)) {
+        const cocotte::views::Rect panel_box{ImVec2(0.0f, 0.0f), ImVec2(panel, display.y)};
+        if (script && script->after_render(frame, window, session, settings, canvas, panel_box)) {
             window.request_close();
         }
         if (done || ++frames == options.max_frames) {

@@ -50,6 +50,10 @@ ParsedOptions parse_options(int argc, char** argv) {
     app.add_option("--layout", o.layout, "view layout: studio, data or presentation");
     app.add_option("--width", o.width, "window width")->check(CLI::Range(320, 16384));
     app.add_option("--height", o.height, "window height")->check(CLI::Range(240, 16384));
+    // The range the settings file accepts (0.5x to 3x), in the panel's own unit.
+    app.add_option("--ui-scale", o.ui_scale_percent,
+                   "text and widget size in percent (the panel's UI scale, e.g. 200)")
+        ->check(CLI::Range(50, 300));
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& error) {

@@ -25,6 +25,7 @@ struct StudioOptions {
     std::string layout;  // empty: the remembered one
     std::optional<int> width;
     std::optional<int> height;
+    std::optional<int> ui_scale_percent;  // replaces the remembered UI scale (100: 1x)
 };
 
 struct ParsedOptions {

@@ -9,6 +9,7 @@
 #include <cocotte/run/options.hpp>
 #include <cocotte/views/views.hpp>
 #include <cstdio>
+#include <filesystem>
 
 #include "keys.hpp"
 
@@ -114,13 +115,32 @@ void learner_options(LearnOptions& options) {
     tooltip("seed of the classifier's random forest (--forest-seed)");
 }
 
+// An import in place of a scene's parameters: the files and the size of their data.
+void imported_files(const Session& session) {
+    const Session::ImportedFiles& files = session.imported_files();
+    const auto file_line = [](const char* label, const std::string& path) {
+        ImGui::TextDisabled("%s", label);
+        ImGui::SameLine();
+        ImGui::TextUnformatted(std::filesystem::path(path).filename().string().c_str());
+        if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", path.c_str());
+    };
+    file_line("data", files.csv);
+    file_line("structure", files.structure);
+    ImGui::TextDisabled("%zu rows, %zu inputs, %zu outputs", files.rows, files.inputs,
+                        files.outputs);
+}
+
 void learning(Session& session, StudioSettings& settings) {
     if (!ImGui::CollapsingHeader("Parameters and learning", ImGuiTreeNodeFlags_DefaultOpen)) {
         return;
     }
     ImGui::PushItemWidth(-ImGui::GetFontSize() * 7.0f);
-    for (const auto& parameter : session.scene().parameters()) {
-        parameter_widget(session, parameter);
+    if (session.imported()) {
+        imported_files(session);  // its rows are the data: no points, seed or noise to set
+    } else {
+        for (const auto& parameter : session.scene().parameters()) {
+            parameter_widget(session, parameter);
+        }
     }
     learner_options(settings.learner);
     ImGui::PopItemWidth();
@@ -143,6 +163,39 @@ void learning(Session& session, StudioSettings& settings) {
     }
 }
 
+// A folder's entries: a folder opens, a .csv becomes the CSV, any other file the structure.
+void file_browser(FileBrowser& browser, StudioSettings& settings) {
+    if (ImGui::SmallButton("Up")) browser.up();
+    ImGui::SameLine();
+    if (ImGui::SmallButton("Refresh")) browser.refresh();
+    ImGui::SameLine();
+    ImGui::TextDisabled("%s", browser.folder().filename().string().c_str());
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", browser.folder().string().c_str());
+    if (!browser.error().empty()) {
+        ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(0.75f, 0.08f, 0.08f, 1.0f));
+        ImGui::TextWrapped("%s", browser.error().c_str());
+        ImGui::PopStyleColor();
+    }
+    const float rows = 7.0f;
+    ImGui::BeginChild("files", ImVec2(-1.0f, ImGui::GetTextLineHeightWithSpacing() * rows), true);
+    std::string entered;
+    for (const FileBrowser::Entry& entry : browser.entries()) {
+        const std::string path = (browser.folder() / entry.name).string();
+        const bool picked = path == settings.import_csv || path == settings.import_structure;
+        const std::string label = entry.folder ? entry.name + "/" : entry.name;
+        if (!ImGui::Selectable(label.c_str(), picked)) continue;
+        if (entry.folder) {
+            entered = entry.name;  // after the loop: entering replaces the list being drawn
+        } else if (std::filesystem::path(entry.name).extension() == ".csv") {
+            settings.import_csv = path;
+        } else {
+            settings.import_structure = path;
+        }
+    }
+    ImGui::EndChild();
+    if (!entered.empty()) browser.enter(entered);
+}
+
 void import_panel(Session& session, StudioSettings& settings) {
     if (!ImGui::CollapsingHeader("Import a dataset")) return;
     ImGui::TextWrapped("The authors' format: a CSV with a header row and a structure file.");
@@ -150,11 +203,13 @@ void import_panel(Session& session, StudioSettings& settings) {
     ImGui::InputText("CSV", &settings.import_csv);
     ImGui::InputText("structure", &settings.import_structure);
     ImGui::PopItemWidth();
+    file_browser(session.file_browser(), settings);
     if (ImGui::Button("Import and learn", ImVec2(-1.0f, 0.0f))) {
         const std::string csv = settings.import_csv;
         const std::string structure = settings.import_structure;
         if (session.import_dataset(csv, structure)) session.learn();
     }
+    ImGui::TextDisabled("or drop a CSV (and its structure file) on the window");
 }
 
 void playback_panel(Session& session) {
@@ -262,10 +317,13 @@ float draw_panels(Session& session, StudioSettings& settings, float height) {
         return 0.0f;
     }
     const float scale = settings.ui_scale;
+    // At most a third of the window: a large UI scale must leave the views their room.
+    const float widest = std::max(200.0f, ImGui::GetIO().DisplaySize.x / 3.0f);
     ImGui::SetNextWindowPos(ImVec2(0.0f, 0.0f));
-    ImGui::SetNextWindowSize(ImVec2(settings.panel_width * scale, height), ImGuiCond_Always);
-    ImGui::SetNextWindowSizeConstraints(ImVec2(200.0f * scale, height),
-                                        ImVec2(1200.0f * scale, height));
+    ImGui::SetNextWindowSize(ImVec2(std::min(settings.panel_width * scale, widest), height),
+                             ImGuiCond_Always);
+    ImGui::SetNextWindowSizeConstraints(ImVec2(std::min(200.0f * scale, widest), height),
+                                        ImVec2(std::min(1200.0f * scale, widest), height));
     float width = 0.0f;
     const ImGuiWindowFlags flags = ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoCollapse |
                                    ImGuiWindowFlags_NoBringToFrontOnFocus;

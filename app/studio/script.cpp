@@ -33,7 +33,7 @@ std::string joined_keys() {
 
 const std::vector<std::string>& script_key_names() {
     static const std::vector<std::string> names = {"Space", "Left", "Right", "Home", "End",
-                                                   "R",     "[",    "]",     "Tab"};
+                                                   "R",     "[",    "]",     "Tab",  "Escape"};
     return names;
 }
 
@@ -93,11 +93,19 @@ Script parse_script(std::string_view text, const std::string& name) {
             expect_words(3, "FRAME screenshot FILE");
             event.kind = ScriptEvent::Kind::screenshot;
             event.text = words[2];
+        } else if (command == "boxes") {
+            expect_words(2, "FRAME boxes");
+            event.kind = ScriptEvent::Kind::boxes;
+        } else if (command == "drop") {
+            if (words.size() < 3) fail("expected 'FRAME drop FILE...'");
+            event.kind = ScriptEvent::Kind::drop;
+            event.files.assign(words.begin() + 2, words.end());
         } else if (command == "state" || command == "quit") {
             expect_words(2, command == "state" ? "FRAME state" : "FRAME quit");
             event.kind = command == "state" ? ScriptEvent::Kind::state : ScriptEvent::Kind::quit;
         } else {
-            fail("unknown command '" + command + "' (key, move, click, screenshot, state, quit)");
+            fail("unknown command '" + command +
+                 "' (key, move, click, screenshot, state, boxes, drop, quit)");
         }
         script.events.push_back(std::move(event));
     }

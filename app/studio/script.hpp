@@ -16,12 +16,13 @@ namespace cocotte::studio {
 // way --quit-after-frames does: learning takes a different time on every run, frames after it
 // do not.
 struct ScriptEvent {
-    enum class Kind { key, move, click, screenshot, state, quit };
+    enum class Kind { key, move, click, screenshot, state, boxes, drop, quit };
     int frame = 1;
     Kind kind = Kind::state;
-    std::string text;  // the key's name, or the screenshot's file
-    ImVec2 at{0, 0};   // move and click: window pixels
-    int line = 0;      // in the script file, for messages
+    std::string text;                // the key's name, or the screenshot's file
+    std::vector<std::string> files;  // drop: the files dropped on the window, as given
+    ImVec2 at{0, 0};                 // move and click: window pixels
+    int line = 0;                    // in the script file, for messages
 };
 
 struct Script {
@@ -30,11 +31,13 @@ struct Script {
     std::vector<const ScriptEvent*> at(int frame) const;
 };
 
-// The key names a script may press: Space, Left, Right, Home, End, R, [, ], Tab.
+// The key names a script may press: Space, Left, Right, Home, End, R, [, ], Tab, Escape.
 const std::vector<std::string>& script_key_names();
 
 // Lines `FRAME key NAME`, `FRAME move X Y`, `FRAME click X Y` (move there and press the left
-// button for that frame), `FRAME screenshot FILE`, `FRAME state` (one line on stdout) and
+// button for that frame), `FRAME screenshot FILE`, `FRAME state` (one line on stdout),
+// `FRAME boxes` (a `box` line on stdout per box on screen: the panel, the views' boxes),
+// `FRAME drop FILE...` (the files dropped on the window, as a desktop would) and
 // `FRAME quit`; blank lines and `#` comments are skipped. A key is down for its frame only, so
 // the same key on two consecutive frames counts once: leave a frame between presses. Throws
 // std::invalid_argument naming `name`, the line and what is wrong.

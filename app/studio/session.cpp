@@ -50,18 +50,37 @@ void Session::open_neighbour_scene(int delta) {
 }
 
 bool Session::import_dataset(const std::string& csv, const std::string& structure) {
-    settings_.import_csv = csv;
-    settings_.import_structure = structure;
+    std::unique_ptr<scenes::Scene> scene;
+    ImportedFiles files{csv, structure};
     try {
-        scene_ = scenes::open_dataset_scene(csv, structure);
+        scene = scenes::open_dataset_scene(csv, structure);
+        const Dataset data = scene->generate();
+        files.rows = data.size();
+        files.inputs = data.input_count();
+        files.outputs = data.output_names.size();
     } catch (const std::exception& failure) {
         error = "Cannot import the dataset: " + std::string(failure.what());
         return false;
     }
+    scene_ = std::move(scene);
+    imported_files_ = std::move(files);
+    settings_.import_csv = csv;
+    settings_.import_structure = structure;
     source_name_ = std::filesystem::path(csv).filename().string();
     settings_.imported = true;
     remember_parameters();
     return true;
+}
+
+FileBrowser& Session::file_browser() {
+    if (!file_browser_) {
+        const std::filesystem::path folder =
+            std::filesystem::path(settings_.import_csv).parent_path();
+        std::error_code error;
+        file_browser_.emplace(
+            std::filesystem::is_directory(folder, error) ? folder : std::filesystem::path("."));
+    }
+    return *file_browser_;
 }
 
 void Session::set_parameter(const std::string& name, double value) {
@@ -146,6 +165,7 @@ void Session::adopt(std::unique_ptr<LearnedSession> session, bool learned) {
     playback_.reset(steps, learned && autoplay_);
     hovered.reset();
     selected_.reset();
+    pinned_.reset();
     replay_.reset();
     if (!requested_output_.empty()) {
         const auto& names = shown_->run.data.output_names;
@@ -192,6 +212,13 @@ views::DataViewSettings Session::view_settings() const {
     view.input_y = clamp(settings_.input_y);
     view.output = output_;
     return view;
+}
+
+views::ViewSettings Session::frame_settings() const {
+    views::ViewSettings settings;
+    settings.data = view_settings();
+    settings.pinned_point = pinned_;
+    return settings;
 }
 
 void Session::set_view_settings(const views::DataViewSettings& view) {
@@ -263,6 +290,17 @@ void Session::select(PointIndex point) {
     } catch (const std::exception& failure) {
         error = "Cannot replay experiment " + std::to_string(point) + ": " + failure.what();
     }
+}
+
+void Session::pin(PointIndex point) {
+    if (!shown_ || point >= shown_->run.data.size()) return;
+    select(point);
+    pinned_ = point;
+}
+
+views::InspectedSet Session::inspected_set() {
+    if (!shown_) return {};
+    return views::inspected_set(frame(0.0, 0.0), frame_settings());
 }
 
 std::optional<SetId> Session::set_of(PointIndex point) const {

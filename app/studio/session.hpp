@@ -11,6 +11,7 @@
 #include <cocotte/scenes/scene.hpp>
 #include <cocotte/views/views.hpp>
 
+#include "file_browser.hpp"
 #include "learning_job.hpp"
 #include "playback.hpp"
 #include "settings.hpp"
@@ -27,8 +28,22 @@ class Session {
     bool open_scene(const std::string& name);
     // The scene before or after the current one in the registry's order, wrapping.
     void open_neighbour_scene(int delta);
-    // An imported dataset; on failure shows the error and keeps the current session.
+    // An imported dataset; on failure shows the error and keeps the current session (and the
+    // files the next Learn reads).
     bool import_dataset(const std::string& csv, const std::string& structure);
+    // The imported files and the size of their data, what the panel shows in place of a
+    // scene's parameters. Meaningful while imported().
+    struct ImportedFiles {
+        std::string csv;
+        std::string structure;
+        std::size_t rows = 0;
+        std::size_t inputs = 0;
+        std::size_t outputs = 0;
+    };
+    const ImportedFiles& imported_files() const { return imported_files_; }
+    // The import panel's browser, opened the first time in the folder of the last import
+    // (else the working folder).
+    FileBrowser& file_browser();
     // The UI's editable scene (the worker gets its own copy of the parameters).
     const scenes::Scene& scene() const { return *scene_; }
     const std::string& source_name() const { return source_name_; }
@@ -54,6 +69,8 @@ class Session {
     views::Frame frame(double replay_time, double phase);
 
     views::DataViewSettings view_settings() const;
+    // Everything the views draw with: the data view's settings and the pinned point.
+    views::ViewSettings frame_settings() const;
     // The panel's axes: a change of axis is the user's choice, kept over the default.
     void set_view_settings(const views::DataViewSettings& view);
     void set_group(std::size_t group);
@@ -74,6 +91,14 @@ class Session {
     // Replays that experiment in the scene view; a scene that cannot replay says so.
     void select(PointIndex point);
     const scenes::Replay* replay() const { return replay_ ? &*replay_ : nullptr; }
+    // A click on a point pins it: selected, and the inspector shows its set at every step
+    // (otherwise the inspector follows the step). Escape, a click on empty space in the data
+    // view or a new session unpins; the selection (the scene's replay) stays.
+    void pin(PointIndex point);
+    void unpin() { pinned_.reset(); }
+    std::optional<PointIndex> pinned() const { return pinned_; }
+    // The set the inspector shows at the current step (seeks the shown timeline).
+    views::InspectedSet inspected_set();
 
     // The set holding `point` at the current step of the shown group.
     std::optional<SetId> set_of(PointIndex point) const;
@@ -90,6 +115,8 @@ class Session {
 
     StudioSettings& settings_;
     std::unique_ptr<scenes::Scene> scene_;
+    ImportedFiles imported_files_;
+    std::optional<FileBrowser> file_browser_;
     std::string source_name_;
     std::unique_ptr<LearningJob> job_;
     // Replaced jobs, cancelled, until their threads end: joining one at once could block the
@@ -101,6 +128,7 @@ class Session {
     std::size_t previous_step_ = 0;  // the playback's step in `previous_`
     Playback playback_;
     std::optional<PointIndex> selected_;
+    std::optional<PointIndex> pinned_;
     std::optional<scenes::Replay> replay_;
     std::size_t finished_runs_ = 0;
     std::size_t selections_ = 0;

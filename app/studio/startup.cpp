@@ -16,6 +16,8 @@ constexpr const char* kDefaultScene = "pusher-table";
 void apply_options(const StudioOptions& options, StudioSettings& settings) {
     if (options.width) settings.window_width = *options.width;
     if (options.height) settings.window_height = *options.height;
+    if (options.ui_scale_percent)
+        settings.ui_scale = static_cast<float>(*options.ui_scale_percent) / 100.0f;
     if (!options.layout.empty()) settings.layout = options.layout;
     if (!views::is_layout(settings.layout)) settings.layout = "studio";
     if (!options.scene.empty()) {

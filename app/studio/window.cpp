@@ -16,6 +16,7 @@
 #include <filesystem>
 #include <iostream>
 #include <stdexcept>
+#include <utility>
 #include <vector>
 
 namespace cocotte::studio {
@@ -126,6 +127,16 @@ Window::Window(int width, int height, const std::string& title) {
     glfwSwapInterval(1);
     imgui_ = std::make_unique<ImGuiSetup>(window_.get());
     set_ui_scale(1.0f);
+    // ImGui's GLFW backend sets no user pointer and no drop callback: both are the window's.
+    glfwSetWindowUserPointer(window_.get(), this);
+    glfwSetDropCallback(window_.get(), [](GLFWwindow* window, int count, const char** paths) {
+        auto* self = static_cast<Window*>(glfwGetWindowUserPointer(window));
+        for (int i = 0; i < count; ++i) self->dropped_files_.emplace_back(paths[i]);
+    });
+}
+
+std::vector<std::string> Window::take_dropped_files() {
+    return std::exchange(dropped_files_, {});
 }
 
 Window::~Window() {

@@ -48,6 +48,9 @@ class Window {
     void set_ui_scale(float scale);
     float ui_scale() const { return ui_scale_; }
     GLFWwindow* handle() const { return window_.get(); }
+    // The paths of the files dropped on the window since the last call (GLFW's drop callback,
+    // filled while events are polled).
+    std::vector<std::string> take_dropped_files();
 
   private:
     struct GlfwLibrary {
@@ -66,6 +69,7 @@ class Window {
     std::unique_ptr<GLFWwindow, WindowDeleter> window_;
     std::unique_ptr<ImGuiSetup> imgui_;
     float ui_scale_ = 0.0f;
+    std::vector<std::string> dropped_files_;
     double last_frame_start_ = 0.0;  // glfwGetTime()
 };
 

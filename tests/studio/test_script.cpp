@@ -50,16 +50,31 @@ TEST(Script, EventsComeInFrameOrder) {
 TEST(Script, EveryBoundKeyHasAName) {
     std::string text;
     for (const auto& name : script_key_names()) text += "1 key " + name + "\n";
-    EXPECT_EQ(parse_script(text, "s.txt").events.size(), 9u);
+    EXPECT_EQ(parse_script(text, "s.txt").events.size(), 10u) << "Escape unpins";
+}
+
+TEST(Script, BoxesAndDropAreCommands) {
+    const Script script = parse_script(
+        "2 boxes\n"
+        "1 drop ../shared/datasets/arm-2016/training.csv structure.txt\n",
+        "s.txt");
+    ASSERT_EQ(script.events.size(), 2u);
+    EXPECT_EQ(script.events[0].kind, ScriptEvent::Kind::drop);
+    EXPECT_EQ(script.events[0].files,
+              (std::vector<std::string>{"../shared/datasets/arm-2016/training.csv",
+                                        "structure.txt"}));
+    EXPECT_EQ(script.events[1].kind, ScriptEvent::Kind::boxes);
+    EXPECT_NE(error_of("1 drop").find("expected 'FRAME drop FILE...'"), std::string::npos);
+    EXPECT_NE(error_of("1 boxes all").find("expected 'FRAME boxes'"), std::string::npos);
 }
 
 TEST(Script, ErrorsNameTheFileLineAndProblem) {
     EXPECT_NE(error_of("0 key End").find("s.txt line 1: a line starts with a frame number"),
               std::string::npos);
     EXPECT_NE(error_of("\nx key End").find("line 2"), std::string::npos);
-    EXPECT_NE(error_of("1 key Escape").find("unknown key 'Escape' (keys: Space, Left"),
+    EXPECT_NE(error_of("1 key Enter").find("unknown key 'Enter' (keys: Space, Left"),
               std::string::npos)
-        << error_of("1 key Escape");
+        << error_of("1 key Enter");
     EXPECT_NE(error_of("1 click 3").find("expected 'FRAME click X Y'"), std::string::npos);
     EXPECT_NE(error_of("1 move -1 4").find("whole pixels"), std::string::npos);
     EXPECT_NE(error_of("1 jump").find("unknown command 'jump'"), std::string::npos);

@@ -1,5 +1,6 @@
 // The complexity view: the total complexity of each output over the steps, the current one marked.
 #include <algorithm>
+#include <cmath>
 
 #include <cocotte/views/theme.hpp>
 #include <cocotte/views/views.hpp>
@@ -9,7 +10,7 @@
 namespace cocotte::views {
 
 void draw_complexity_view(ImDrawList* draw, const Frame& frame, Rect rect) {
-    const Rect area = detail::draw_panel(draw, rect, "Total complexity");
+    const Rect area = detail::draw_panel(draw, rect, "Total complexity", &frame, "complexity");
     if (frame.complexity == nullptr || frame.complexity->totals.empty() ||
         frame.timeline == nullptr)
         return;
@@ -20,9 +21,20 @@ void draw_complexity_view(ImDrawList* draw, const Frame& frame, Rect rect) {
     for (const auto& row : totals)
         for (int v : row) high = std::max(high, v);
     const double steps = std::max<double>(1.0, static_cast<double>(totals.size() - 1));
-    const PlotMapping m = detail::plot_mapping(area, 0, steps, 0, high * 1.05, 0.0f);
+    PlotMapping m = detail::plot_mapping(area, 0, steps, 0, high * 1.05, 0.0f);
+    // No y label needs the room plot_mapping keeps above the plot; a short panel (a large UI
+    // scale) gives it to the plot, and then the x label "step" too, before giving up.
+    const float tick = detail::font_size(t.tick_scale);
+    const float label = detail::font_size(t.label_scale);
+    const float enough = tick * 3.0f;
+    bool x_label = true;
+    if (m.plot.height() < enough) m.plot.min.y = std::round(area.min.y + tick * 0.6f);
+    if (m.plot.height() < enough) {
+        m.plot.max.y = std::round(m.plot.max.y + label * 1.5f);
+        x_label = false;
+    }
     if (m.plot.height() < 16 || m.plot.width() < 32) return;  // too small to read: leave it blank
-    detail::draw_axes(draw, m, "step", "");
+    detail::draw_axes(draw, m, x_label ? "step" : "", "", &frame, "complexity");
     std::vector<ImVec2> line;
     for (std::size_t d = 0; d < dims; ++d) {
         line.clear();
@@ -39,18 +51,28 @@ void draw_complexity_view(ImDrawList* draw, const Frame& frame, Rect rect) {
     const ImVec2 c = m.to_screen(static_cast<double>(current), 0);
     draw->AddLine(ImVec2(c.x, m.plot.min.y), ImVec2(c.x, m.plot.max.y), with_alpha(t.refused, 0.8f),
                   1.5f);
-    // The current values, one per output, in the top-right corner.
+    // The current values, one per output, in the top-right corner: a column while the plot is
+    // tall enough, else one row from the right (each in its output's colour).
     const Dataset* data = frame.data;
+    const float line_h = label * 1.3f;
+    const bool column = 4 + line_h * static_cast<float>(dims) <= m.plot.height();
     float y = m.plot.min.y + 4;
-    for (std::size_t d = 0; d < dims; ++d) {
+    float right = m.plot.max.x - 6;
+    for (std::size_t k = 0; k < dims; ++k) {
+        const std::size_t d = column ? k : dims - 1 - k;
         std::string name = "output " + std::to_string(d);
         if (data && frame.group < data->groups.size() &&
             d < data->groups[frame.group].outputs.size())
             name = data->output_names[data->groups[frame.group].outputs[d]];
         const ImU32 colour = d == 0 ? t.axis : palette_colour(static_cast<int>(d) + 4);
-        detail::draw_text(draw, ImVec2(m.plot.max.x - 6, y), colour, t.label_scale,
-                          name + ": " + std::to_string(totals[current][d]), detail::Align::right);
-        y += detail::font_size(t.label_scale) * 1.3f;
+        const Rect box = detail::draw_fitted_text(
+            draw, frame, ImVec2(right, y), colour, t.label_scale,
+            name + ": " + std::to_string(totals[current][d]), right - m.plot.min.x - 6,
+            "complexity.value", "complexity", detail::Align::right);
+        if (column)
+            y += line_h;
+        else
+            right = box.min.x - label;
     }
 }
 

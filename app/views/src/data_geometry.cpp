@@ -24,10 +24,19 @@ PlotMapping data_view_mapping(const Frame& frame, const DataViewSettings& settin
     Rect area{ImVec2(rect.min.x + t.padding,
                      rect.min.y + t.padding + detail::font_size(t.title_scale) + t.padding * 0.5f),
               ImVec2(rect.max.x - t.padding, rect.max.y - t.padding)};
-    const float legend = settings.show_legend ? detail::font_size(t.label_scale) * 9.0f : 0.0f;
+    // Nine labels wide, but never more than a quarter of the view (large UI scales).
+    const float legend = settings.show_legend ? std::min(detail::font_size(t.label_scale) * 9.0f,
+                                                         area.width() * 0.25f)
+                                              : 0.0f;
     if (frame.data == nullptr) return detail::plot_mapping(area, 0, 1, 0, 1, legend);
     const detail::Ranges r = detail::data_ranges(*frame.data, frame.group, settings);
     return detail::plot_mapping(area, r.x_min, r.x_max, r.y_min, r.y_max, legend);
+}
+
+Rect data_view_legend_rect(const Frame& frame, const DataViewSettings& settings, Rect rect) {
+    const PlotMapping m = data_view_mapping(frame, settings, rect);
+    // draw_legend starts 14 pixels right of the plot; the strip takes the gap too.
+    return Rect{ImVec2(m.plot.max.x + 2, m.plot.min.y), ImVec2(rect.max.x, m.plot.max.y)};
 }
 
 namespace detail {

@@ -114,36 +114,44 @@ void ring_points(ImDrawList* draw, const Frame& frame, const DataViewSettings& s
 }
 
 // The step just taken: the pair tested (green when merged, flashing red when refused), or the
-// artifact's points (purple).
+// artifact's points (purple), and a badge in the title row that names it.
 struct Badge {
     std::string text;
     ImU32 colour = 0;
 };
 
-// Returns the badge that names the step, drawn by the caller outside the plot's clip.
-Badge draw_step_highlight(ImDrawList* draw, const Frame& frame, const TimelineGroupState& state,
-                          const DataViewSettings& s, const PlotMapping& m) {
+Badge step_badge(const Frame& frame) {
     const TraceStep* step = frame.timeline->last_step();
     if (step == nullptr || step->group() != frame.group) return {};
+    const Theme& t = theme();
+    switch (step->kind) {
+        case TraceStep::Kind::merge:
+            return step->merge.accepted ? Badge{"merged", t.accepted} : Badge{"refused", t.refused};
+        case TraceStep::Kind::artifact:
+            return {step->artifact.dissolved ? "artifact dissolved" : "artifact kept", t.artifact};
+        case TraceStep::Kind::classifier:
+            return {"classifier trained", t.classifier};
+    }
+    return {};
+}
+
+void draw_step_highlight(ImDrawList* draw, const Frame& frame, const TimelineGroupState& state,
+                         const DataViewSettings& s, const PlotMapping& m) {
+    const TraceStep* step = frame.timeline->last_step();
+    if (step == nullptr || step->group() != frame.group) return;
     const Theme& t = theme();
     const auto points_of = [&](SetId id) {
         const auto it = state.sets.find(id);
         return it == state.sets.end() ? std::vector<PointIndex>{} : it->second.points;
     };
-    std::string badge;
-    ImU32 badge_colour = t.text;
     if (step->kind == TraceStep::Kind::merge) {
         if (step->merge.accepted) {
             ring_points(draw, frame, s, m, points_of(step->merge.merged), t.accepted, 2.0f);
-            badge = "merged";
-            badge_colour = t.accepted;
         } else {
             const double pulse = 0.5 + 0.5 * std::cos(frame.phase * 2.0 * std::numbers::pi * 1.5);
             const ImU32 red = with_alpha(t.refused, static_cast<float>(0.35 + 0.65 * pulse));
             ring_points(draw, frame, s, m, points_of(step->merge.candidate.a), red, 2.5f);
             ring_points(draw, frame, s, m, points_of(step->merge.candidate.b), red, 2.5f);
-            badge = "refused";
-            badge_colour = t.refused;
         }
     } else if (step->kind == TraceStep::Kind::artifact) {
         std::vector<PointIndex> points;
@@ -153,57 +161,35 @@ Badge draw_step_highlight(ImDrawList* draw, const Frame& frame, const TimelineGr
             points = points_of(step->artifact.set);
         }
         ring_points(draw, frame, s, m, points, t.artifact, 2.5f);
-        badge = step->artifact.dissolved ? "artifact dissolved" : "artifact kept";
-        badge_colour = t.artifact;
-    } else {
-        badge = "classifier trained";
-        badge_colour = t.classifier;
     }
-    return {badge, badge_colour};
 }
 
-// In the title row, where it never hides a point.
-void draw_badge(ImDrawList* draw, const Badge& badge, Rect rect) {
-    if (badge.text.empty()) return;
+// The badge's box at the right end of the title row, where it never hides a point.
+Rect badge_rect(const Badge& badge, Rect rect) {
     const Theme& t = theme();
     const ImVec2 size = detail::text_size(badge.text, t.label_scale);
     const ImVec2 at(rect.max.x - t.padding - size.x - 6, rect.min.y + t.padding + 2);
-    draw->AddRectFilled(ImVec2(at.x - 6, at.y - 3), ImVec2(at.x + size.x + 6, at.y + size.y + 3),
-                        badge.colour, 4.0f);
-    detail::draw_text(draw, at, IM_COL32_WHITE, t.label_scale, badge.text);
+    return Rect{ImVec2(at.x - 6, at.y - 3), ImVec2(at.x + size.x + 6, at.y + size.y + 3)};
 }
 
-void draw_point_marks(ImDrawList* draw, const Frame& frame, const TimelineGroupState& state,
-                      const DataViewSettings& s, const PlotMapping& m) {
+void draw_badge(ImDrawList* draw, const Frame& frame, const Badge& badge, Rect box) {
+    if (badge.text.empty()) return;
+    draw->AddRectFilled(box.min, box.max, badge.colour, 4.0f);
+    detail::draw_text(draw, ImVec2(box.min.x + 6, box.min.y + 3), IM_COL32_WHITE,
+                      theme().label_scale, badge.text);
+    detail::record_box(frame, "data.badge", "data", box);
+}
+
+void draw_point_marks(ImDrawList* draw, const Frame& frame, const DataViewSettings& s,
+                      const PlotMapping& m) {
     const Theme& t = theme();
     const Dataset& data = *frame.data;
     if (frame.selected && *frame.selected < data.size()) {
         ring_points(draw, frame, s, m, {*frame.selected}, t.cursor, 3.0f);
     }
     if (!frame.hovered || *frame.hovered >= data.size()) return;
-    const PointIndex p = *frame.hovered;
-    ring_points(draw, frame, s, m, {p}, t.cursor, 1.5f);
-    // Appending (not "#" + string) sidesteps a GCC 12 -Wrestrict false positive.
-    std::string label = "#";
-    label += std::to_string(p);
-    for (std::size_t k = 0; k < data.input_count(); ++k)
-        label += "  " + data.input_names[k] + "=" +
-                 detail::format_3_digits(data.inputs(p, static_cast<Eigen::Index>(k)));
-    for (std::size_t o : data.groups[frame.group].outputs)
-        label += "  " + data.output_names[o] + "=" +
-                 detail::format_3_digits(data.outputs(p, static_cast<Eigen::Index>(o)));
-    if (const TimelineSet* set = detail::set_of(state, p))
-        label += "  (set " + std::to_string(set->id) + ")";
-    const ImVec2 at = detail::point_at(data, m, frame.group, s, p);
-    const ImVec2 size = detail::text_size(label, t.tick_scale);
-    ImVec2 pos(std::min(at.x + 10, m.plot.max.x - size.x - 4), at.y - size.y - 10);
-    if (pos.y < m.plot.min.y) pos.y = at.y + 10;
-    draw->AddRectFilled(ImVec2(pos.x - 4, pos.y - 2),
-                        ImVec2(pos.x + size.x + 4, pos.y + size.y + 2), with_alpha(t.panel, 0.92f),
-                        3.0f);
-    draw->AddRect(ImVec2(pos.x - 4, pos.y - 2), ImVec2(pos.x + size.x + 4, pos.y + size.y + 2),
-                  t.panel_border, 3.0f);
-    detail::draw_text(draw, pos, t.text, t.tick_scale, label);
+    // The ring only: the studio's tooltip reads the point, beside the legend, never over it.
+    ring_points(draw, frame, s, m, {*frame.hovered}, t.cursor, 1.5f);
 }
 
 // What a set's model depends on, when the x axis is not among its inputs ("degree 2 in q1_4"):
@@ -239,15 +225,16 @@ void draw_legend(ImDrawList* draw, const Frame& frame, const TimelineGroupState&
     const float line = detail::font_size(t.label_scale) * 1.35f;
     const float x = m.plot.max.x + 14;
     float y = m.plot.min.y;
-    detail::draw_text(
-        draw, ImVec2(x, y), t.text, t.label_scale,
-        std::to_string(state.sets.size()) + (state.sets.size() == 1 ? " set" : " sets"));
-    y += line * 1.2f;
     const float width = rect.max.x - x - 20;
+    detail::draw_fitted_text(
+        draw, frame, ImVec2(x, y), t.text, t.label_scale,
+        std::to_string(state.sets.size()) + (state.sets.size() == 1 ? " set" : " sets"), width + 16,
+        {}, {});
+    y += line * 1.2f;
     const auto entry = [&](ImU32 colour, const std::string& text) {
         draw->AddCircleFilled(ImVec2(x + 6, y + line * 0.4f), 5.5f, colour, 12);
-        detail::draw_text(draw, ImVec2(x + 16, y), t.text, t.label_scale,
-                          detail::fit_text(text, t.label_scale, width));
+        detail::draw_fitted_text(draw, frame, ImVec2(x + 16, y), t.text, t.label_scale, text, width,
+                                 {}, {});
         y += line;
     };
     // Room is kept below for the "+N smaller sets" and singleton lines.
@@ -259,8 +246,8 @@ void draw_legend(ImDrawList* draw, const Frame& frame, const TimelineGroupState&
         entry(detail::set_colour(frame, *set),
               "set " + std::to_string(set->id) + ": " + std::to_string(set->points.size()));
         if (!note.empty()) {
-            detail::draw_text(draw, ImVec2(x + 16, y), t.text_dim, t.tick_scale,
-                              detail::fit_text(note, t.tick_scale, width));
+            detail::draw_fitted_text(draw, frame, ImVec2(x + 16, y), t.text_dim, t.tick_scale, note,
+                                     width, {}, {});
             y += line;
         }
         ++shown;
@@ -276,6 +263,7 @@ void draw_legend(ImDrawList* draw, const Frame& frame, const TimelineGroupState&
     }
     if (alone > 0)
         entry(t.singleton, std::to_string(alone) + (alone == 1 ? " singleton" : " singletons"));
+    detail::record_box(frame, "data.legend", "data", data_view_legend_rect(frame, settings, rect));
 }
 
 // Names the values the shading holds the hidden inputs at.
@@ -316,7 +304,17 @@ void draw_data_view(ImDrawList* draw, const Frame& frame, const DataViewSettings
             ? "Data: " + y_name + " against " + data.input_names[x] + " (shade: " +
                   data.output_names[detail::output_column(data, frame.group, settings)] + ")"
             : "Data: " + y_name + " against " + data.input_names[x];
-    detail::draw_panel(draw, rect, title);
+    // The title takes the row up to the step's badge, shortened (with its full text recorded)
+    // when the badge or a large UI scale leaves it too little room.
+    detail::draw_panel(draw, rect, "");
+    const Badge badge = frame.timeline != nullptr ? step_badge(frame) : Badge{};
+    const Rect badge_box = badge_rect(badge, rect);
+    const Theme& t = theme();
+    const float title_end =
+        badge.text.empty() ? rect.max.x - t.padding : badge_box.min.x - t.padding;
+    detail::draw_fitted_text(draw, frame, ImVec2(rect.min.x + t.padding, rect.min.y + t.padding),
+                             t.text, t.title_scale, title, title_end - rect.min.x - t.padding,
+                             "data.title", "data");
     const PlotMapping m = data_view_mapping(frame, settings, rect);
     const TimelineGroupState* state = detail::group_state(frame);
     const bool domains = state && state->classified && settings.show_domains && frame.domains &&
@@ -329,7 +327,7 @@ void draw_data_view(ImDrawList* draw, const Frame& frame, const DataViewSettings
     draw->PushClipRect(m.plot.min, m.plot.max, true);
     if (shading) draw_domains(draw, frame, *state, m);
     draw->PopClipRect();
-    detail::draw_axes(draw, m, data.input_names[x], y_name);
+    detail::draw_axes(draw, m, data.input_names[x], y_name, &frame, "data");
     if (state == nullptr) return;
     draw->PushClipRect(m.plot.min, ImVec2(m.plot.max.x + 1, m.plot.max.y + 1), true);
     draw_points(draw, frame, *state, settings, m);
@@ -337,10 +335,10 @@ void draw_data_view(ImDrawList* draw, const Frame& frame, const DataViewSettings
     if (shading && slice) draw_slice_note(draw, data, settings, m);
     if (settings.show_models && settings.projection == Projection::result_vs_input)
         draw_models(draw, frame, *state, settings, m);
-    const Badge badge = draw_step_highlight(draw, frame, *state, settings, m);
-    draw_point_marks(draw, frame, *state, settings, m);
+    draw_step_highlight(draw, frame, *state, settings, m);
+    draw_point_marks(draw, frame, settings, m);
     draw->PopClipRect();
-    draw_badge(draw, badge, rect);
+    draw_badge(draw, frame, badge, badge_box);
     if (settings.show_legend) draw_legend(draw, frame, *state, settings, m, rect);
 }
 

@@ -125,11 +125,12 @@ void draw_explanation(ImDrawList* draw, const Frame& frame, Rect rect) {
     const float scale = t.title_scale;
     const float y = (rect.min.y + rect.max.y - detail::font_size(scale)) * 0.5f;
     const float x = rect.min.x + t.padding * 1.5f;
-    detail::draw_text(draw, ImVec2(x, y), t.text_dim, scale, head);
     const float text_x = x + detail::text_size("Step 00000 of 00000", scale).x + t.padding * 2;
+    detail::draw_fitted_text(draw, frame, ImVec2(x, y), t.text_dim, scale, head,
+                             text_x - x - t.padding, "explanation.step", "explanation");
     const std::string words = explain_step(frame.timeline->trace(), step);
-    detail::draw_text(draw, ImVec2(text_x, y), t.text, scale,
-                      detail::fit_text(words, scale, rect.max.x - text_x - t.padding));
+    detail::draw_fitted_text(draw, frame, ImVec2(text_x, y), t.text, scale, words,
+                             rect.max.x - text_x - t.padding, "explanation.words", "explanation");
 }
 
 }  // namespace cocotte::views

@@ -58,11 +58,17 @@ Layout compute_layout(std::string_view name, Rect w, bool captions) {
         return l;
     }
     // studio: the data view large on the left, a column of scene, complexity and inspector.
-    const float split = x0 + (x1 - x0) * 0.62f;
+    // The column is at least 22 lines of text wide and the complexity plot at least 8 lines
+    // tall (the inspector keeps at least 6), so a large UI scale shrinks the data view and the
+    // scene rather than leaving a panel empty; at 100 % in a 1280 window neither applies.
+    const float font = detail::font_size(1.0f);
+    const float split =
+        x0 + std::max((x1 - x0) * 0.5f, std::min((x1 - x0) * 0.62f, x1 - x0 - font * 22.0f));
     l.data = rect(x0, top, split - gap * 0.5f, bottom);
     const float column = bottom - top;
-    const float a = top + column * 0.36f;
-    const float b = a + column * 0.30f;
+    const float complexity_h = std::max(column * 0.30f, font * 8.0f);
+    const float b = std::min(top + column * 0.36f + complexity_h, bottom - font * 6.0f);
+    const float a = std::max(top + column * 0.2f, b - complexity_h);
     l.scene = rect(split + gap * 0.5f, top, x1, a - gap * 0.5f);
     l.complexity = rect(split + gap * 0.5f, a + gap * 0.5f, x1, b - gap * 0.5f);
     l.inspector = rect(split + gap * 0.5f, b + gap * 0.5f, x1, bottom);
@@ -74,16 +80,32 @@ void draw_layout(ImDrawList* draw, const Frame& frame, const ViewSettings& setti
     const Theme& t = theme();
     draw->AddRectFilled(window.min, window.max, t.background);
     const Layout l = compute_layout(name, window, settings.captions);
+    for (const auto& [box, part] : {std::pair{l.header, "header"},
+                                    {l.scene, "scene"},
+                                    {l.data, "data"},
+                                    {l.complexity, "complexity"},
+                                    {l.inspector, "inspector"},
+                                    {l.timeline, "timeline"},
+                                    {l.explanation, "explanation"}}) {
+        if (box) detail::record_box(frame, part, "", *box);
+    }
     if (l.header) {
         const std::string title =
             "Cocotte Studio" + (frame.title.empty() ? std::string() : "  \u00b7  " + frame.title);
-        detail::draw_text(draw, ImVec2(l.header->min.x + 2, l.header->min.y + t.padding), t.text,
-                          t.title_scale, title);
+        const ImVec2 at(l.header->min.x + 2, l.header->min.y + t.padding);
+        // The count on the right, the title shortened to the room it leaves.
+        float title_end = l.header->max.x - 2;
         if (frame.data) {
             const std::string info = std::to_string(frame.data->size()) + " experiments";
-            detail::draw_text(draw, ImVec2(l.header->max.x - 2, l.header->min.y + t.padding),
-                              t.text_dim, t.title_scale, info, detail::Align::right);
+            title_end =
+                detail::draw_fitted_text(draw, frame, ImVec2(l.header->max.x - 2, at.y), t.text_dim,
+                                         t.title_scale, info, l.header->width() * 0.5f,
+                                         "header.count", "header", detail::Align::right)
+                    .min.x -
+                t.padding * 2;
         }
+        detail::draw_fitted_text(draw, frame, at, t.text, t.title_scale, title, title_end - at.x,
+                                 "header.title", "header");
     }
     if (l.data) draw_data_view(draw, frame, settings.data, *l.data);
     if (l.scene) draw_scene_view(draw, frame, *l.scene);

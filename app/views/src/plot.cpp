@@ -43,7 +43,30 @@ std::string fit_text(std::string_view text, float scale, float width) {
     return shortened + "...";
 }
 
-Rect draw_panel(ImDrawList* draw, Rect rect, std::string_view title) {
+void record_box(const Frame& frame, std::string name, std::string parent, Rect rect) {
+    if (frame.record == nullptr) return;
+    frame.record->boxes.push_back(DrawnBox{std::move(name), std::move(parent), rect});
+}
+
+Rect draw_fitted_text(ImDrawList* draw, const Frame& frame, ImVec2 pos, ImU32 colour, float scale,
+                      std::string_view text, float width, std::string_view name,
+                      std::string_view parent, Align align) {
+    const std::string fitted = fit_text(text, scale, width);
+    draw_text(draw, pos, colour, scale, fitted, align);
+    const ImVec2 size = text_size(fitted, scale);
+    if (align == Align::centre) pos.x -= size.x * 0.5f;
+    if (align == Align::right) pos.x -= size.x;
+    const Rect box{pos, ImVec2(pos.x + size.x, pos.y + size.y)};
+    if (frame.record != nullptr) {
+        if (!name.empty()) record_box(frame, std::string(name), std::string(parent), box);
+        if (fitted.size() != text.size())
+            frame.record->shortened.push_back(ShortenedText{box, std::string(text)});
+    }
+    return box;
+}
+
+Rect draw_panel(ImDrawList* draw, Rect rect, std::string_view title, const Frame* frame,
+                std::string_view name) {
     const Theme& t = theme();
     draw->AddRectFilled(rect.min, rect.max, t.panel, 4.0f);
     draw->AddRect(rect.min, rect.max, t.panel_border, 4.0f);
@@ -51,7 +74,12 @@ Rect draw_panel(ImDrawList* draw, Rect rect, std::string_view title) {
     Rect content{ImVec2(rect.min.x + pad, rect.min.y + pad),
                  ImVec2(rect.max.x - pad, rect.max.y - pad)};
     if (!title.empty()) {
-        draw_text(draw, content.min, t.text, t.title_scale, title);
+        if (frame != nullptr) {
+            draw_fitted_text(draw, *frame, content.min, t.text, t.title_scale, title,
+                             content.width(), std::string(name) + ".title", name);
+        } else {
+            draw_text(draw, content.min, t.text, t.title_scale, title);
+        }
         content.min.y += font_size(t.title_scale) + pad * 0.5f;
     }
     return content;
@@ -62,13 +90,19 @@ std::vector<double> nice_ticks(double low, double high, int target) {
     if (!(high > low) || target < 1) return ticks;
     const double raw = (high - low) / target;
     const double magnitude = std::pow(10.0, std::floor(std::log10(raw)));
-    double step = magnitude;
-    for (double factor : {1.0, 2.0, 2.5, 5.0, 10.0}) {
-        step = factor * magnitude;
-        if (step >= raw) break;
-    }
-    for (double v = std::ceil(low / step) * step; v <= high + step * 1e-9; v += step) {
-        ticks.push_back(std::abs(v) < step * 1e-9 ? 0.0 : v);
+    // The round spacings, finest first; the first at least `raw` is the one wanted.
+    constexpr double kFactors[] = {0.1, 0.2, 0.25, 0.5, 1.0, 2.0, 2.5, 5.0, 10.0};
+    int chosen = 4;
+    while (chosen < 8 && kFactors[chosen] * magnitude < raw) ++chosen;
+    // One tick names no scale: a range that holds only one multiple of the spacing gets the
+    // next finer spacing until it holds two.
+    for (int f = chosen; f >= 0; --f) {
+        const double step = kFactors[f] * magnitude;
+        ticks.clear();
+        for (double v = std::ceil(low / step) * step; v <= high + step * 1e-9; v += step) {
+            ticks.push_back(std::abs(v) < step * 1e-9 ? 0.0 : v);
+        }
+        if (ticks.size() >= 2) break;
     }
     return ticks;
 }
@@ -120,7 +154,7 @@ PlotMapping plot_mapping(Rect area, double x_min, double x_max, double y_min, do
 }
 
 void draw_axes(ImDrawList* draw, const PlotMapping& m, std::string_view x_label,
-               std::string_view y_label) {
+               std::string_view y_label, const Frame* frame, std::string_view name) {
     const Theme& t = theme();
     const Rect& p = m.plot;
     const float tick_h = font_size(t.tick_scale);
@@ -134,23 +168,47 @@ void draw_axes(ImDrawList* draw, const PlotMapping& m, std::string_view x_label,
         const float x = std::round(m.to_screen(v, m.y_min).x) + 0.5f;
         draw->AddLine(ImVec2(x, p.min.y), ImVec2(x, p.max.y), t.grid);
         draw->AddLine(ImVec2(x, p.max.y), ImVec2(x, p.max.y + 4), t.axis);
-        draw_text(draw, ImVec2(x, p.max.y + 5), t.text_dim, t.tick_scale, format_tick(v, x_spacing),
-                  Align::centre);
+        const std::string text = format_tick(v, x_spacing);
+        draw_text(draw, ImVec2(x, p.max.y + 5), t.text_dim, t.tick_scale, text, Align::centre);
+        if (frame != nullptr) {
+            const ImVec2 size = text_size(text, t.tick_scale);
+            record_box(*frame, std::string(name) + ".x_tick", std::string(name),
+                       Rect{ImVec2(x - size.x * 0.5f, p.max.y + 5),
+                            ImVec2(x + size.x * 0.5f, p.max.y + 5 + size.y)});
+        }
     }
     for (double v : y_ticks) {
         const float y = std::round(m.to_screen(m.x_min, v).y) + 0.5f;
         draw->AddLine(ImVec2(p.min.x, y), ImVec2(p.max.x, y), t.grid);
         draw->AddLine(ImVec2(p.min.x - 4, y), ImVec2(p.min.x, y), t.axis);
-        draw_text(draw, ImVec2(p.min.x - 6, y - tick_h * 0.5f), t.text_dim, t.tick_scale,
-                  format_tick(v, y_spacing), Align::right);
+        const std::string text = format_tick(v, y_spacing);
+        draw_text(draw, ImVec2(p.min.x - 6, y - tick_h * 0.5f), t.text_dim, t.tick_scale, text,
+                  Align::right);
+        if (frame != nullptr) {
+            const ImVec2 size = text_size(text, t.tick_scale);
+            record_box(*frame, std::string(name) + ".y_tick", std::string(name),
+                       Rect{ImVec2(p.min.x - 6 - size.x, y - tick_h * 0.5f),
+                            ImVec2(p.min.x - 6, y - tick_h * 0.5f + size.y)});
+        }
     }
+    if (frame != nullptr) record_box(*frame, std::string(name) + ".plot", std::string(name), p);
     draw->AddRect(ImVec2(p.min.x, p.min.y), ImVec2(p.max.x + 1, p.max.y + 1), t.axis);
     const float label_h = font_size(t.label_scale);
-    draw_text(draw, ImVec2((p.min.x + p.max.x) * 0.5f, p.max.y + tick_h * 1.4f + 2), t.text,
-              t.label_scale, x_label, Align::centre);
+    const ImVec2 x_at((p.min.x + p.max.x) * 0.5f, p.max.y + tick_h * 1.4f + 2);
     // ImGui draws no rotated text: the y label sits above the axis, where it reads naturally.
-    draw_text(draw, ImVec2(p.min.x - tick_h * 2.0f, p.min.y - label_h * 1.35f), t.text,
-              t.label_scale, y_label);
+    const ImVec2 y_at(p.min.x - tick_h * 2.0f, p.min.y - label_h * 1.35f);
+    if (frame == nullptr) {
+        draw_text(draw, x_at, t.text, t.label_scale, x_label, Align::centre);
+        draw_text(draw, y_at, t.text, t.label_scale, y_label);
+        return;
+    }
+    const Rect area{ImVec2(p.min.x - tick_h * 3.8f, p.min.y), p.max};
+    if (!x_label.empty())
+        draw_fitted_text(draw, *frame, x_at, t.text, t.label_scale, x_label, p.width(),
+                         std::string(name) + ".x_label", name, Align::centre);
+    if (!y_label.empty())
+        draw_fitted_text(draw, *frame, y_at, t.text, t.label_scale, y_label, area.max.x - y_at.x,
+                         std::string(name) + ".y_label", name);
 }
 
 }  // namespace cocotte::views::detail

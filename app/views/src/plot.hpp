@@ -19,8 +19,18 @@ void draw_text(ImDrawList* draw, ImVec2 pos, ImU32 colour, float scale, std::str
 // Shortens `text` with "..." until it fits in `width` pixels.
 std::string fit_text(std::string_view text, float scale, float width);
 
-// A white panel with a border and a title; returns the area left for the content.
-Rect draw_panel(ImDrawList* draw, Rect rect, std::string_view title);
+// Adds a box to the frame's record, when it keeps one.
+void record_box(const Frame& frame, std::string name, std::string parent, Rect rect);
+// Draws `text` shortened to `width` (fit_text); the box it takes is recorded as `name` in
+// `parent`, and the full text too when it had to be shortened. Returns the box.
+Rect draw_fitted_text(ImDrawList* draw, const Frame& frame, ImVec2 pos, ImU32 colour, float scale,
+                      std::string_view text, float width, std::string_view name,
+                      std::string_view parent, Align align = Align::left);
+
+// A white panel with a border and a title; returns the area left for the content. With a
+// frame, the title is shortened to the panel's width and recorded as "<name>.title".
+Rect draw_panel(ImDrawList* draw, Rect rect, std::string_view title, const Frame* frame = nullptr,
+                std::string_view name = {});
 
 // Round tick values covering [low, high], about `target` of them.
 std::vector<double> nice_ticks(double low, double high, int target);
@@ -35,7 +45,9 @@ void pad_range(double& low, double& high, double fraction);
 // The margins a plot leaves around its axes for ticks and labels.
 PlotMapping plot_mapping(Rect area, double x_min, double x_max, double y_min, double y_max,
                          float right_margin);
+// With a frame, the plot and every tick label are recorded in panel `name` ("<name>.plot",
+// "<name>.x_tick", "<name>.y_tick").
 void draw_axes(ImDrawList* draw, const PlotMapping& mapping, std::string_view x_label,
-               std::string_view y_label);
+               std::string_view y_label, const Frame* frame = nullptr, std::string_view name = {});
 
 }  // namespace cocotte::views::detail

@@ -51,15 +51,15 @@ void draw_scene_view(ImDrawList* draw, const Frame& frame, Rect rect) {
     const Theme& t = theme();
     std::string title = "Scene";
     if (frame.selected) title += ": experiment #" + std::to_string(*frame.selected);
-    const Rect area = detail::draw_panel(draw, rect, title);
+    const Rect area = detail::draw_panel(draw, rect, title, &frame, "scene");
     if (frame.replay == nullptr || frame.replay->frames.empty()) {
         const char* text = !frame.can_replay
                                ? "no physics to replay: this scene is a formula or a file"
                            : frame.selected ? "no replay for this experiment"
                                             : "click a point to replay its experiment";
-        detail::draw_text(
-            draw, ImVec2((area.min.x + area.max.x) * 0.5f, (area.min.y + area.max.y) * 0.5f),
-            t.text_dim, t.label_scale, detail::fit_text(text, t.label_scale, area.width()),
+        detail::draw_fitted_text(
+            draw, frame, ImVec2((area.min.x + area.max.x) * 0.5f, (area.min.y + area.max.y) * 0.5f),
+            t.text_dim, t.label_scale, text, area.width(), "scene.note", "scene",
             detail::Align::centre);
         return;
     }
@@ -120,8 +120,8 @@ void draw_scene_view(ImDrawList* draw, const Frame& frame, Rect rect) {
     draw->PopClipRect();
     const std::string words = "t = " + detail::format_tick(shown.time, 0.01) + " s   result " +
                               detail::format_3_digits(replay.result);
-    detail::draw_text(draw, ImVec2(area.min.x, area.max.y - caption + 4), t.text_dim, t.label_scale,
-                      words);
+    detail::draw_fitted_text(draw, frame, ImVec2(area.min.x, area.max.y - caption + 4), t.text_dim,
+                             t.label_scale, words, area.width(), "scene.caption", "scene");
 }
 
 }  // namespace cocotte::views

@@ -74,22 +74,30 @@ void draw_timeline(ImDrawList* draw, const Frame& frame, Rect rect) {
     draw->AddTriangleFilled(ImVec2(cx - 6, bar.min.y - 7), ImVec2(cx + 6, bar.min.y - 7),
                             ImVec2(cx, bar.min.y), t.cursor);
     draw->AddLine(ImVec2(cx, bar.min.y), ImVec2(cx, bar.max.y), t.cursor, 2.0f);
-    // The key to the markers, on the line above the track.
+    // The key to the markers, on the line above the track, left of the step counter; a key
+    // with no room left (a narrow window, a large UI scale) is left out rather than overlapped.
     float x = rect.min.x + t.padding * 2;
     const float y = rect.min.y + t.padding * 0.6f;
     const float h = detail::font_size(t.tick_scale);
+    const std::string where = "step " + std::to_string(current) + " / " + std::to_string(steps);
+    const Rect counter = detail::draw_fitted_text(
+        draw, frame, ImVec2(rect.max.x - t.padding * 2, y), t.text, t.tick_scale, where,
+        rect.width() - t.padding * 4, "timeline.step", "timeline", detail::Align::right);
+    bool room = true;
     const auto key = [&](ImU32 colour, const char* text) {
+        const float width = detail::text_size(text, t.tick_scale).x;
+        room = room && x + 8 + width + t.padding <= counter.min.x;
+        if (!room) return;
         draw->AddRectFilled(ImVec2(x, y + h * 0.2f), ImVec2(x + 4, y + h * 0.9f), colour);
         detail::draw_text(draw, ImVec2(x + 8, y), t.text_dim, t.tick_scale, text);
-        x += detail::text_size(text, t.tick_scale).x + 22;
+        detail::record_box(frame, "timeline.key", "timeline",
+                           Rect{ImVec2(x, y), ImVec2(x + 8 + width, y + h)});
+        x += width + 22;
     };
     key(t.accepted, "merged");
     key(t.refused, "refused");
     key(t.artifact, "artifact");
     key(t.classifier, "classifier");
-    const std::string where = "step " + std::to_string(current) + " / " + std::to_string(steps);
-    detail::draw_text(draw, ImVec2(rect.max.x - t.padding * 2, y), t.text, t.tick_scale, where,
-                      detail::Align::right);
 }
 
 }  // namespace cocotte::views

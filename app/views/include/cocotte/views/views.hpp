@@ -57,9 +57,34 @@ std::size_t default_input_x(const Model& model, std::size_t group, std::size_t d
 struct ViewSettings {
     DataViewSettings data;
     bool captions = true;  // the explanation line, in layouts that have room for it
-    // Set shown by the inspector; empty: the selected point's set, else the last union, else
-    // the largest set.
-    std::optional<SetId> inspected_set;
+    // The point the user pinned (a click in the studio): the inspector shows its set at every
+    // step until it is unpinned. Empty: the inspector shows the set the step's explanation
+    // names (inspected_set below).
+    std::optional<PointIndex> pinned_point;
+};
+
+// ---- What a frame drew, for the studio and for layout tests -------------------------------
+
+// A box a view drew: its panel (parent empty), or something inside a panel (its title, the step
+// badge, the legend, the plot, a tick label), named "<panel>.<part>" with the panel as parent.
+struct DrawnBox {
+    std::string name;
+    std::string parent;
+    Rect rect;
+};
+// Text shortened with "..." to fit: where it is, and what it says in full (the studio shows it
+// as a tooltip under the pointer).
+struct ShortenedText {
+    Rect rect;
+    std::string full;
+};
+struct DrawRecord {
+    std::vector<DrawnBox> boxes;
+    std::vector<ShortenedText> shortened;
+    void clear() {
+        boxes.clear();
+        shortened.clear();
+    }
 };
 
 // ---- Data prepared by the caller, outside the draw functions -----------------------------
@@ -117,10 +142,11 @@ struct Frame {
     std::optional<PointIndex> hovered;
     std::optional<PointIndex> selected;  // the experiment the scene view replays
     const scenes::Replay* replay = nullptr;
-    double replay_time = 0.0;  // seconds into the replay (wraps around)
-    bool can_replay = true;    // false: the scene view says there is nothing to replay
-    double phase = 0.0;        // seconds of animation, for flashing highlights
-    std::string title;         // e.g. the scene's name, drawn in the layout's header
+    double replay_time = 0.0;      // seconds into the replay (wraps around)
+    bool can_replay = true;        // false: the scene view says there is nothing to replay
+    double phase = 0.0;            // seconds of animation, for flashing highlights
+    std::string title;             // e.g. the scene's name, drawn in the layout's header
+    DrawRecord* record = nullptr;  // when set, the views add what they draw where
 };
 
 // ---- The frame clock ----------------------------------------------------------------------
@@ -178,6 +204,20 @@ void draw_explanation(ImDrawList* draw, const Frame& frame, Rect rect);
 // q1_0, complexity 3 <= 2 + 2 - merged". `step` counts applied steps: 0 is the start.
 std::string explain_step(const Trace& trace, std::size_t step);
 
+// The set the model inspector shows, and why. Unless a point is pinned, the set the step's
+// explanation (explain_step) names: the union a merge made, the first of the two sets a refused
+// merge names, the set an artifact check kept; for a dissolved artifact, the set its first
+// point joined (the dissolved set no longer exists). Otherwise (the start, the classifier, a
+// step of another output group) the largest set, ties to the smaller id.
+struct InspectedSet {
+    enum class Reason { none, pinned, step, largest };
+    Reason reason = Reason::none;  // none: no set to show (no timeline, or no sets)
+    SetId set = 0;
+    std::optional<SetId> dissolved;  // the artifact set whose points `set` took in
+    std::optional<SetId> partner;    // a refused merge: the other set named
+};
+InspectedSet inspected_set(const Frame& frame, const ViewSettings& settings);
+
 // ---- Geometry shared with callers and tests ----------------------------------------------
 
 // Maps data coordinates to pixels inside a data view's plot area.
@@ -215,6 +255,9 @@ struct DomainMark {
 // Empty before the classifier is trained or without a domain map.
 std::vector<DomainMark> domain_marks(const Frame& frame, const DataViewSettings& settings,
                                      Rect rect);
+// The strip right of a data view's plot where its legend of sets is drawn (and which an
+// overlay such as the studio's tooltip must leave uncovered).
+Rect data_view_legend_rect(const Frame& frame, const DataViewSettings& settings, Rect rect);
 // The timeline step under a click at `x` (clamped to 0..steps), for scrubbing.
 std::size_t timeline_step_at(const Frame& frame, Rect rect, float x);
 
