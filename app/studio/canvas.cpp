@@ -116,18 +116,6 @@ void Canvas::draw(Session& session, const CanvasInput& input) {
     }
 }
 
-ImVec2 tooltip_position(ImVec2 pointer, ImVec2 size, views::Rect legend, views::Rect area) {
-    const float gap = 16.0f;
-    ImVec2 at(pointer.x + gap, pointer.y + gap);
-    if (at.y + size.y > area.max.y) at.y = std::max(area.min.y, pointer.y - gap - size.y);
-    const bool beside_legend = at.y < legend.max.y && at.y + size.y > legend.min.y;
-    if ((beside_legend && at.x + size.x > legend.min.x) || at.x + size.x > area.max.x) {
-        // To the left of the pointer, and of the legend's edge when the pointer is over it.
-        at.x = std::min(pointer.x, legend.min.x) - gap - size.x;
-    }
-    return at;
-}
-
 MouseState imgui_mouse() {
     const ImGuiIO& io = ImGui::GetIO();
     MouseState mouse;

@@ -23,11 +23,6 @@ struct CanvasInput {
 // The pointer as ImGui's io has it this frame (real, or injected by a script before NewFrame).
 MouseState imgui_mouse();
 
-// Where a tooltip of `size` goes for the pointer at `pointer`: beside it, below it where the
-// window has room, and never over `legend` (to the pointer's left when the right side would
-// reach the legend). Returns the tooltip's top-left corner.
-ImVec2 tooltip_position(ImVec2 pointer, ImVec2 size, views::Rect legend, views::Rect area);
-
 class Canvas {
   public:
     // Hover, select and scrub from this frame's pointer; call before draw(), so a click's

@@ -53,6 +53,11 @@ class Pointer {
     bool scrubbing_ = false;
 };
 
+// Where a tooltip of `size` goes for the pointer at `pointer`: beside it, below it where the
+// window has room, and never over `legend` (to the pointer's left when the right side would
+// reach the legend). Returns the tooltip's top-left corner.
+ImVec2 tooltip_position(ImVec2 pointer, ImVec2 size, views::Rect legend, views::Rect area);
+
 // What the hover tooltip says about `point` at the current step: a title, its inputs, its
 // outputs with their precision, and its set ("in set 12 with 8 points" or "alone in its own
 // set").

@@ -209,6 +209,75 @@ TEST_F(PointerTest, TheTooltipNamesTheValuesAndTheSet) {
     EXPECT_NE(output->find("(precision "), std::string::npos) << *output;
 }
 
+// The inspector follows the step until a click pins a point; Escape or a click on empty space
+// in the data view unpins (and keeps the selection, whose experiment the scene replays).
+TEST_F(PointerTest, AClickPinsAPointAndEscapeOrEmptySpaceUnpins) {
+    learn("pusher-table-1d", 30);
+    Playback& playback = session_.playback();
+    // A step whose explanation names a set; then a point of another set.
+    std::size_t step = 1;
+    views::InspectedSet followed;
+    PointIndex other = 0;
+    for (; step <= playback.steps(); ++step) {
+        playback.seek(step);
+        followed = session_.inspected_set();
+        if (followed.reason != views::InspectedSet::Reason::step) continue;
+        bool found = false;
+        for (PointIndex p = 0; p < session_.shown()->run.data.size() && !found; ++p) {
+            found = session_.set_of(p) != followed.set && lonely_point(p) == p;
+            if (found) other = p;
+        }
+        if (found) break;
+    }
+    ASSERT_LE(step, playback.steps()) << "no step names a set beside a lonely point of another";
+    EXPECT_FALSE(session_.pinned().has_value()) << "the session opens on point 0, unpinned";
+    EXPECT_EQ(session_.selected(), PointIndex{0});
+
+    move(position(other), true, true);
+    EXPECT_EQ(session_.pinned(), other);
+    EXPECT_EQ(session_.selected(), other);
+    const views::InspectedSet pinned = session_.inspected_set();
+    EXPECT_EQ(pinned.reason, views::InspectedSet::Reason::pinned);
+    EXPECT_EQ(pinned.set, session_.set_of(other));
+    EXPECT_NE(pinned.set, followed.set);
+
+    press([](KeyPresses& k) { k.unpin = true; });
+    EXPECT_FALSE(session_.pinned().has_value());
+    EXPECT_EQ(session_.selected(), other) << "the replayed experiment stays";
+    EXPECT_EQ(session_.inspected_set().set, followed.set) << "back to the step's set";
+
+    move(position(other), true, true);
+    ASSERT_EQ(session_.pinned(), other);
+    const views::Rect data = *layout().data;
+    move(ImVec2(data.min.x + 2, data.max.y - 2), true, true);  // a corner: no point there
+    EXPECT_FALSE(session_.hovered.has_value());
+    EXPECT_FALSE(session_.pinned().has_value()) << "a click on empty space unpins";
+}
+
+// Wherever the pointer is, the tooltip keeps off the legend (and inside the window's width when
+// the pointer leaves it room).
+TEST(TooltipPosition, NeverCoversTheLegend) {
+    const views::Rect area{ImVec2(300, 0), ImVec2(1280, 720)};
+    const views::Rect legend{ImVec2(1000, 80), ImVec2(1100, 600)};
+    const ImVec2 size(260, 180);
+    for (float x = 310; x < 1000; x += 37) {
+        for (float y = 5; y < 715; y += 41) {
+            const ImVec2 at = tooltip_position(ImVec2(x, y), size, legend, area);
+            const bool overlaps = at.x < legend.max.x && at.x + size.x > legend.min.x &&
+                                  at.y < legend.max.y && at.y + size.y > legend.min.y;
+            EXPECT_FALSE(overlaps)
+                << "pointer " << x << "," << y << " tooltip at " << at.x << "," << at.y;
+            EXPECT_LE(at.y + size.y, area.max.y) << "pointer " << x << "," << y;
+            EXPECT_FALSE(at.x <= x && x <= at.x + size.x && at.y <= y && y <= at.y + size.y)
+                << "the tooltip hides the pointed point at " << x << "," << y;
+        }
+    }
+    // Far from the legend it sits below and to the right, as tooltips do.
+    const ImVec2 free = tooltip_position(ImVec2(400, 100), size, legend, area);
+    EXPECT_GT(free.x, 400);
+    EXPECT_GT(free.y, 100);
+}
+
 TEST_F(PointerTest, ClickingTheTimelineSeeksAndDraggingFollows) {
     learn("step", 40);
     ASSERT_TRUE(layout().timeline.has_value());

@@ -60,9 +60,9 @@ TEST(Script, BoxesAndDropAreCommands) {
         "s.txt");
     ASSERT_EQ(script.events.size(), 2u);
     EXPECT_EQ(script.events[0].kind, ScriptEvent::Kind::drop);
-    EXPECT_EQ(script.events[0].files,
-              (std::vector<std::string>{"../shared/datasets/arm-2016/training.csv",
-                                        "structure.txt"}));
+    EXPECT_EQ(
+        script.events[0].files,
+        (std::vector<std::string>{"../shared/datasets/arm-2016/training.csv", "structure.txt"}));
     EXPECT_EQ(script.events[1].kind, ScriptEvent::Kind::boxes);
     EXPECT_NE(error_of("1 drop").find("expected 'FRAME drop FILE...'"), std::string::npos);
     EXPECT_NE(error_of("1 boxes all").find("expected 'FRAME boxes'"), std::string::npos);

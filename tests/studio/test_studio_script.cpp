@@ -125,13 +125,13 @@ class StudioScript : public ::testing::Test {
 
     // The studio on `arguments` with `script`; a private config folder keeps a person's
     // settings out of it (the default panel width and layout).
-    Outcome studio(const std::string& arguments, const std::string& script) const {
+    Outcome studio(const std::string& arguments, const std::string& script,
+                   const std::string& xvfb = cocotte::test_support::kXvfbRun) const {
         const fs::path file = dir_ / "script.txt";
         std::ofstream(file) << script;
         return shell("cd " + quote(dir_.string()) +
-                     " && XDG_CONFIG_HOME=" + quote((dir_ / "config").string()) + " " +
-                     cocotte::test_support::kXvfbRun + " " + quote(COCOTTE_STUDIO) + " " +
-                     arguments + " --script " + quote(file.string()));
+                     " && XDG_CONFIG_HOME=" + quote((dir_ / "config").string()) + " " + xvfb + " " +
+                     quote(COCOTTE_STUDIO) + " " + arguments + " --script " + quote(file.string()));
     }
     Outcome render(const std::string& arguments) const {
         return shell(quote(cocotte_cli().string()) + " render " + arguments);
@@ -389,6 +389,219 @@ TEST_F(StudioScript, OutputFlagAndDefaultAxisShowTheStory) {
         studio("--scene pusher-table --points 300 --seed 1", "1 state\n1 quit\n");
     ASSERT_EQ(pusher.exit_code, 0) << pusher.out << pusher.err;
     EXPECT_EQ(states(pusher.out).at(0).at("x"), "x_actuator");
+}
+
+}  // namespace
+
+namespace {
+
+// A `box` line of `FRAME boxes`: what the studio drew where at that frame.
+struct Box {
+    std::string name;
+    std::string parent;
+    views::Rect rect;
+};
+
+std::map<int, std::vector<Box>> boxes_by_frame(const std::string& out) {
+    std::map<int, std::vector<Box>> frames;
+    std::istringstream lines(out);
+    for (std::string line; std::getline(lines, line);) {
+        if (line.rfind("box ", 0) != 0) continue;
+        std::map<std::string, std::string> words;
+        std::istringstream in(line.substr(4));
+        for (std::string word; in >> word;) {
+            const std::size_t eq = word.find('=');
+            if (eq != std::string::npos) words[word.substr(0, eq)] = word.substr(eq + 1);
+        }
+        frames[std::stoi(words.at("frame"))].push_back(
+            {words.at("name"), words.at("parent"),
+             views::Rect{ImVec2(std::stof(words.at("x0")), std::stof(words.at("y0"))),
+                         ImVec2(std::stof(words.at("x1")), std::stof(words.at("y1")))}});
+    }
+    return frames;
+}
+
+bool overlap(const views::Rect& a, const views::Rect& b) {
+    // Half a pixel of slack: text boxes are measured in fractions of a pixel.
+    return std::min(a.max.x, b.max.x) - std::max(a.min.x, b.min.x) > 0.5f &&
+           std::min(a.max.y, b.max.y) - std::max(a.min.y, b.min.y) > 0.5f;
+}
+
+bool inside(const views::Rect& a, const views::Rect& b, float slack = 1.0f) {
+    return a.min.x >= b.min.x - slack && a.min.y >= b.min.y - slack && a.max.x <= b.max.x + slack &&
+           a.max.y <= b.max.y + slack;
+}
+
+std::string describe(const Box& box) {
+    std::ostringstream text;
+    text << box.name << " [" << box.rect.min.x << "," << box.rect.min.y << " .. " << box.rect.max.x
+         << "," << box.rect.max.y << "]";
+    return text.str();
+}
+
+// Every rule a clean layout keeps, for one frame's boxes in a `window` pixels window: boxes
+// side by side (the panel and the views; the parts of one view) do not overlap, except the
+// annotations a plot carries inside it; each part lies inside its view; the views inside the
+// window; both plots are drawn, each with two x ticks at least.
+void expect_clean_layout(const std::vector<Box>& boxes, views::Rect window,
+                         const std::string& where) {
+    std::map<std::string, const Box*> views_by_name;
+    std::map<std::string, int> x_ticks;
+    for (const Box& box : boxes) {
+        if (box.parent.empty()) views_by_name[box.name] = &box;
+        if (box.name.size() > 7 && box.name.substr(box.name.size() - 7) == ".x_tick")
+            ++x_ticks[box.parent];
+    }
+    for (const char* view :
+         {"panel", "header", "data", "scene", "complexity", "inspector", "timeline", "explanation",
+          "data.plot", "complexity.plot", "data.title", "inspector.title"}) {
+        const bool found = views_by_name.count(view) > 0 ||
+                           std::any_of(boxes.begin(), boxes.end(),
+                                       [&](const Box& box) { return box.name == view; });
+        EXPECT_TRUE(found) << where << ": no " << view;
+    }
+    EXPECT_GE(x_ticks["data"], 2) << where;
+    EXPECT_GE(x_ticks["complexity"], 2) << where;
+    for (std::size_t i = 0; i < boxes.size(); ++i) {
+        const Box& a = boxes[i];
+        // A tooltip lies over the views by design; a shortened text is a box already listed.
+        if (a.parent == "overlay" || a.name == "shortened") continue;
+        if (a.parent.empty()) {
+            EXPECT_TRUE(inside(a.rect, window)) << where << ": " << describe(a);
+        } else if (views_by_name.count(a.parent)) {
+            EXPECT_TRUE(inside(a.rect, views_by_name[a.parent]->rect))
+                << where << ": " << describe(a) << " outside "
+                << describe(*views_by_name[a.parent]);
+        }
+        for (std::size_t j = i + 1; j < boxes.size(); ++j) {
+            const Box& b = boxes[j];
+            if (b.name == "shortened" || b.parent != a.parent || !overlap(a.rect, b.rect)) continue;
+            const auto is_plot = [](const Box& box) {
+                return box.name.size() > 5 && box.name.substr(box.name.size() - 5) == ".plot";
+            };
+            if ((is_plot(a) && inside(b.rect, a.rect, 0.0f)) ||
+                (is_plot(b) && inside(a.rect, b.rect, 0.0f)))
+                continue;  // drawn on the plot, as the complexity view's current values are
+            ADD_FAILURE() << where << ": " << describe(a) << " overlaps " << describe(b);
+        }
+    }
+}
+
+// On a screen larger than the studio's 1600x900 default window.
+constexpr const char* kLargeXvfb = "xvfb-run -a -s '-screen 0 1700x1000x24'";
+
+// The studio's default window at every UI scale the panel offers from 100 %: at the second
+// step (a merge: the badge in the title row) and at the end (the classifier's long badge), no
+// box overlaps another; then the pointer over text the views shortened shows it whole, in a
+// tooltip that keeps off the legend.
+TEST_F(StudioScript, LayoutBoxesDoNotOverlapAtEveryUiScale) {
+    const views::Rect window{ImVec2(0, 0), ImVec2(1600, 900)};
+    for (const auto& [scale, factor] : {std::pair<std::string, std::string>{"100", "1"},
+                                        {"150", "1.5"},
+                                        {"200", "2"},
+                                        {"250", "2.5"}}) {
+        const std::string arguments =
+            "--scene pusher-table --points 100 --seed 1 --width 1600 --height 900 --ui-scale " +
+            scale;
+        const std::string steps =
+            "1 key Home\n2 key Right\n4 key Right\n6 boxes\n6 screenshot merge-" + scale +
+            ".png\n7 key End\n9 boxes\n9 screenshot end-" + scale + ".png\n";
+        const Outcome run = studio(arguments, steps + "9 state\n9 quit\n", kLargeXvfb);
+        ASSERT_EQ(run.exit_code, 0) << run.out << run.err;
+        ASSERT_EQ(states(run.out).at(0).at("ui_scale"), factor) << "--ui-scale " << scale;
+        const auto frames = boxes_by_frame(run.out);
+        ASSERT_EQ(frames.size(), 2u) << run.out;
+        for (const auto& [frame, boxes] : frames) {
+            expect_clean_layout(boxes, window, scale + "% frame " + std::to_string(frame));
+        }
+        // Text shortened at this scale: hovering it shows a tooltip, clear of the legend.
+        const auto shortened = std::find_if(frames.at(9).begin(), frames.at(9).end(),
+                                            [](const Box& box) { return box.name == "shortened"; });
+        if (shortened == frames.at(9).end()) continue;
+        const int x = static_cast<int>((shortened->rect.min.x + shortened->rect.max.x) * 0.5f);
+        const int y = static_cast<int>((shortened->rect.min.y + shortened->rect.max.y) * 0.5f);
+        const Outcome hover = studio(arguments,
+                                     "1 key End\n2 move " + std::to_string(x) + " " +
+                                         std::to_string(y) + "\n4 boxes\n4 quit\n",
+                                     kLargeXvfb);
+        ASSERT_EQ(hover.exit_code, 0) << hover.out << hover.err;
+        const std::vector<Box> shown = boxes_by_frame(hover.out).at(4);
+        const auto tooltip = std::find_if(shown.begin(), shown.end(),
+                                          [](const Box& box) { return box.name == "tooltip"; });
+        ASSERT_NE(tooltip, shown.end()) << scale << "%: no tooltip over " << describe(*shortened);
+        for (const Box& box : shown) {
+            if (box.name != "data.legend") continue;
+            EXPECT_FALSE(overlap(tooltip->rect, box.rect))
+                << scale << "%: " << describe(*tooltip) << " covers " << describe(box);
+        }
+    }
+}
+
+// Hovering the point closest to the legend: the one readout (the studio's tooltip) stays off
+// the legend.
+TEST_F(StudioScript, TheHoverTooltipKeepsOffTheLegend) {
+    const PointPositions points;
+    const std::vector<std::size_t> lonely = points.lonely();
+    ASSERT_FALSE(lonely.empty());
+    const std::size_t p = *std::max_element(lonely.begin(), lonely.end(), [&](auto a, auto b) {
+        return points.at(a).x < points.at(b).x;
+    });
+    const std::string x = std::to_string(static_cast<int>(std::lround(points.at(p).x)));
+    const std::string y = std::to_string(static_cast<int>(std::lround(points.at(p).y)));
+    const Outcome run = studio(kPusher + " --width 1280 --height 720",
+                               "1 key End\n2 move " + x + " " + y +
+                                   "\n4 state\n4 boxes\n4 screenshot hover.png\n4 quit\n");
+    ASSERT_EQ(run.exit_code, 0) << run.out << run.err;
+    ASSERT_EQ(states(run.out).at(0).at("hovered"), std::to_string(p));
+    const std::vector<Box> boxes = boxes_by_frame(run.out).at(4);
+    const auto find = [&](const std::string& name) {
+        return std::find_if(boxes.begin(), boxes.end(),
+                            [&](const Box& box) { return box.name == name; });
+    };
+    ASSERT_NE(find("tooltip"), boxes.end()) << run.out;
+    ASSERT_NE(find("data.legend"), boxes.end()) << run.out;
+    EXPECT_FALSE(overlap(find("tooltip")->rect, find("data.legend")->rect))
+        << describe(*find("tooltip")) << " covers " << describe(*find("data.legend"));
+    EXPECT_EQ(std::count_if(boxes.begin(), boxes.end(),
+                            [](const Box& box) { return box.name == "tooltip"; }),
+              1)
+        << "one hover readout";
+}
+
+// The arm data dropped on the window, as a desktop drops files: imported (structure.txt found
+// beside the CSV), learned, and the scene's points, seed and noise give way to the files.
+TEST_F(StudioScript, DroppedArmDataIsImportedAndLearned) {
+    COCOTTE_SKIP_WITHOUT_ARM_DATA();
+    const Outcome run =
+        studio("--scene step --points 20", "1 state\n2 drop " +
+                                               cocotte::test_support::arm_file("training.csv") +
+                                               "\n3 state\n4 screenshot dropped.png\n4 quit\n");
+    ASSERT_EQ(run.exit_code, 0) << run.out << run.err;
+    const auto s = states(run.out);
+    ASSERT_EQ(s.size(), 2u) << run.out;
+    EXPECT_EQ(s[0].at("scene"), "step");
+    EXPECT_EQ(s[0].at("imported"), "0");
+    EXPECT_EQ(s[1].at("scene"), "training.csv");
+    EXPECT_EQ(s[1].at("imported"), "1");
+    EXPECT_EQ(s[1].at("rows"), "300");
+    EXPECT_EQ(s[1].at("learning"), "1") << "a drop learns at once";
+    EXPECT_EQ(s.back().count("error"), 0u) << run.out;
+}
+
+// A file that is no dataset, dropped: a message, and the step session stays on screen.
+TEST_F(StudioScript, ABadDropKeepsTheSession) {
+    std::ofstream(dir_ / "notes.csv") << "this is not\x01\x02 a table\n";
+    std::ofstream(dir_ / "structure.txt") << "x\ny 0.1\n\ny\n";
+    const Outcome run = studio("--scene step --points 20",
+                               "2 drop " + (dir_ / "notes.csv").string() + "\n3 state\n3 quit\n");
+    ASSERT_EQ(run.exit_code, 0) << run.out << run.err;
+    const auto s = states(run.out);
+    ASSERT_EQ(s.size(), 1u) << run.out;
+    EXPECT_EQ(s[0].at("scene"), "step");
+    EXPECT_EQ(s[0].at("imported"), "0");
+    EXPECT_EQ(s[0].at("error"), "1");
+    EXPECT_EQ(s[0].at("learning"), "0");
+    EXPECT_NE(run.err.find("Cannot import the dataset"), std::string::npos) << run.err;
 }
 
 }  // namespace

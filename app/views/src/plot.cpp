@@ -182,13 +182,13 @@ void draw_axes(ImDrawList* draw, const PlotMapping& m, std::string_view x_label,
         draw->AddLine(ImVec2(p.min.x, y), ImVec2(p.max.x, y), t.grid);
         draw->AddLine(ImVec2(p.min.x - 4, y), ImVec2(p.min.x, y), t.axis);
         const std::string text = format_tick(v, y_spacing);
-        draw_text(draw, ImVec2(p.min.x - 6, y - tick_h * 0.5f), t.text_dim, t.tick_scale, text,
-                  Align::right);
+        const ImVec2 size = text_size(text, t.tick_scale);
+        // Not below the x axis, where the x ticks' labels are (a tick at the corner: "0", "0").
+        const float top = std::min(y - tick_h * 0.5f, p.max.y - size.y);
+        draw_text(draw, ImVec2(p.min.x - 6, top), t.text_dim, t.tick_scale, text, Align::right);
         if (frame != nullptr) {
-            const ImVec2 size = text_size(text, t.tick_scale);
             record_box(*frame, std::string(name) + ".y_tick", std::string(name),
-                       Rect{ImVec2(p.min.x - 6 - size.x, y - tick_h * 0.5f),
-                            ImVec2(p.min.x - 6, y - tick_h * 0.5f + size.y)});
+                       Rect{ImVec2(p.min.x - 6 - size.x, top), ImVec2(p.min.x - 6, top + size.y)});
         }
     }
     if (frame != nullptr) record_box(*frame, std::string(name) + ".plot", std::string(name), p);
