@@ -66,9 +66,12 @@ Layout compute_layout(std::string_view name, Rect w, bool captions) {
         x0 + std::max((x1 - x0) * 0.5f, std::min((x1 - x0) * 0.62f, x1 - x0 - font * 22.0f));
     l.data = rect(x0, top, split - gap * 0.5f, bottom);
     const float column = bottom - top;
-    const float complexity_h = std::max(column * 0.30f, font * 8.0f);
-    const float b = std::min(top + column * 0.36f + complexity_h, bottom - font * 6.0f);
-    const float a = std::max(top + column * 0.2f, b - complexity_h);
+    // A column too short for those minimums (a thumbnail-sized frame) keeps the proportions.
+    const bool roomy = column >= font * 20.0f;
+    const float complexity_h = roomy ? std::max(column * 0.30f, font * 8.0f) : column * 0.30f;
+    const float b = roomy ? std::min(top + column * 0.36f + complexity_h, bottom - font * 6.0f)
+                          : top + column * 0.66f;
+    const float a = roomy ? std::max(top + column * 0.2f, b - complexity_h) : top + column * 0.36f;
     l.scene = rect(split + gap * 0.5f, top, x1, a - gap * 0.5f);
     l.complexity = rect(split + gap * 0.5f, a + gap * 0.5f, x1, b - gap * 0.5f);
     l.inspector = rect(split + gap * 0.5f, b + gap * 0.5f, x1, bottom);
