@@ -445,10 +445,10 @@ std::string describe(const Box& box) {
 // window; both plots are drawn, each with two x ticks at least.
 void expect_clean_layout(const std::vector<Box>& boxes, views::Rect window,
                          const std::string& where) {
-    std::map<std::string, const Box*> views_by_name;
+    std::map<std::string, const Box*> views_by_name;  // the views, and parts holding parts
     std::map<std::string, int> x_ticks;
     for (const Box& box : boxes) {
-        if (box.parent.empty()) views_by_name[box.name] = &box;
+        if (box.parent.empty() || box.name == "data.legend") views_by_name[box.name] = &box;
         if (box.name.size() > 7 && box.name.substr(box.name.size() - 7) == ".x_tick")
             ++x_ticks[box.parent];
     }

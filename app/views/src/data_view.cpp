@@ -229,12 +229,12 @@ void draw_legend(ImDrawList* draw, const Frame& frame, const TimelineGroupState&
     detail::draw_fitted_text(
         draw, frame, ImVec2(x, y), t.text, t.label_scale,
         std::to_string(state.sets.size()) + (state.sets.size() == 1 ? " set" : " sets"), width + 16,
-        {}, {});
+        "data.legend_entry", "data.legend");
     y += line * 1.2f;
     const auto entry = [&](ImU32 colour, const std::string& text) {
         draw->AddCircleFilled(ImVec2(x + 6, y + line * 0.4f), 5.5f, colour, 12);
         detail::draw_fitted_text(draw, frame, ImVec2(x + 16, y), t.text, t.label_scale, text, width,
-                                 {}, {});
+                                 "data.legend_entry", "data.legend");
         y += line;
     };
     // Room is kept below for the "+N smaller sets" and singleton lines.
@@ -247,7 +247,7 @@ void draw_legend(ImDrawList* draw, const Frame& frame, const TimelineGroupState&
               "set " + std::to_string(set->id) + ": " + std::to_string(set->points.size()));
         if (!note.empty()) {
             detail::draw_fitted_text(draw, frame, ImVec2(x + 16, y), t.text_dim, t.tick_scale, note,
-                                     width, {}, {});
+                                     width, "data.legend_entry", "data.legend");
             y += line;
         }
         ++shown;
@@ -258,7 +258,8 @@ void draw_legend(ImDrawList* draw, const Frame& frame, const TimelineGroupState&
         std::string text = "+";
         text += std::to_string(rest);
         text += rest == 1 ? " smaller set" : " smaller sets";
-        detail::draw_text(draw, ImVec2(x + 16, y), t.text_dim, t.label_scale, text);
+        detail::draw_fitted_text(draw, frame, ImVec2(x + 16, y), t.text_dim, t.label_scale, text,
+                                 width, "data.legend_entry", "data.legend");
         y += line;
     }
     if (alone > 0)

@@ -67,7 +67,7 @@ Layout compute_layout(std::string_view name, Rect w, bool captions) {
     l.data = rect(x0, top, split - gap * 0.5f, bottom);
     const float column = bottom - top;
     // A column too short for those minimums (a thumbnail-sized frame) keeps the proportions.
-    const bool roomy = column >= font * 20.0f;
+    const bool roomy = column >= font * 10.0f;
     const float complexity_h = roomy ? std::max(column * 0.30f, font * 8.0f) : column * 0.30f;
     const float b = roomy ? std::min(top + column * 0.36f + complexity_h, bottom - font * 6.0f)
                           : top + column * 0.66f;

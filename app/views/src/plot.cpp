@@ -177,6 +177,7 @@ void draw_axes(ImDrawList* draw, const PlotMapping& m, std::string_view x_label,
                             ImVec2(x + size.x * 0.5f, p.max.y + 5 + size.y)});
         }
     }
+    float free_below = 1e30f;  // labels go bottom up; a label reaching into the last is left out
     for (double v : y_ticks) {
         const float y = std::round(m.to_screen(m.x_min, v).y) + 0.5f;
         draw->AddLine(ImVec2(p.min.x, y), ImVec2(p.max.x, y), t.grid);
@@ -185,6 +186,8 @@ void draw_axes(ImDrawList* draw, const PlotMapping& m, std::string_view x_label,
         const ImVec2 size = text_size(text, t.tick_scale);
         // Not below the x axis, where the x ticks' labels are (a tick at the corner: "0", "0").
         const float top = std::min(y - tick_h * 0.5f, p.max.y - size.y);
+        if (top + size.y > free_below) continue;
+        free_below = top;
         draw_text(draw, ImVec2(p.min.x - 6, top), t.text_dim, t.tick_scale, text, Align::right);
         if (frame != nullptr) {
             record_box(*frame, std::string(name) + ".y_tick", std::string(name),
