@@ -1,5 +1,6 @@
 // The views area of the window: the shared layout drawn behind the panels, plus the mouse:
-// hover a point to read it, click it to replay it, click or drag the timeline to seek.
+// hover a point to read it (one tooltip, beside the legend), click it to pin it, click or drag
+// the timeline to seek; hover shortened text to read it whole.
 #pragma once
 
 #include <string>
@@ -28,9 +29,12 @@ class Canvas {
     // experiment is drawn (from its replay's start) in the same frame.
     void handle_pointer(Session& session, const CanvasInput& input);
     void draw(Session& session, const CanvasInput& input);
+    // What the last draw() put where: the views' boxes and the tooltip (parent "overlay").
+    const views::DrawRecord& record() const { return record_; }
 
   private:
     Pointer pointer_;  // remembers a drag on the timeline across frames
+    views::DrawRecord record_;
 };
 
 }  // namespace cocotte::studio

@@ -1,6 +1,7 @@
 // Input decisions without ImGui's io, so a test can press keys and click points.
 #include "interaction.hpp"
 
+#include <algorithm>
 #include <cstdio>
 
 namespace cocotte::studio {
@@ -25,6 +26,7 @@ void apply_keys(const KeyPresses& keys, Session& session, StudioSettings& settin
     if (keys.previous_scene) session.open_neighbour_scene(-1);
     if (keys.next_scene) session.open_neighbour_scene(+1);
     if (keys.toggle_panels) settings.panels_visible = !settings.panels_visible;
+    if (keys.unpin) session.unpin();
 }
 
 void Pointer::update(const MouseState& mouse, Session& session, const views::Frame& frame,
@@ -44,7 +46,23 @@ void Pointer::update(const MouseState& mouse, Session& session, const views::Fra
     if (!free || !layout.data || !layout.data->contains(mouse.position)) return;
     session.hovered =
         views::hit_test_point(frame, data_settings, *layout.data, mouse.position, radius);
-    if (session.hovered && mouse.clicked) session.select(*session.hovered);
+    if (!mouse.clicked) return;
+    if (session.hovered)
+        session.pin(*session.hovered);
+    else
+        session.unpin();
+}
+
+ImVec2 tooltip_position(ImVec2 pointer, ImVec2 size, views::Rect legend, views::Rect area) {
+    const float gap = 16.0f;
+    ImVec2 at(pointer.x + gap, pointer.y + gap);
+    if (at.y + size.y > area.max.y) at.y = std::max(area.min.y, pointer.y - gap - size.y);
+    const bool beside_legend = at.y < legend.max.y && at.y + size.y > legend.min.y;
+    if ((beside_legend && at.x + size.x > legend.min.x) || at.x + size.x > area.max.x) {
+        // To the left of the pointer, and of the legend's edge when the pointer is over it.
+        at.x = std::min(pointer.x, legend.min.x) - gap - size.x;
+    }
+    return at;
 }
 
 std::vector<std::string> describe_point(const Session& session, PointIndex point) {

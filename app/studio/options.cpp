@@ -42,14 +42,19 @@ ParsedOptions parse_options(int argc, char** argv) {
     app.add_option("--max-frames", o.max_frames,
                    "quit after N frames in all, even while learning (benchmarks)")
         ->check(CLI::Range(1, 100000000));
-    app.add_option("--script", o.script,
-                   "play FILE's lines 'FRAME key NAME|move X Y|click X Y|screenshot FILE|state|"
-                   "quit', frames counted from the end of the first learning run");
+    app.add_option(
+        "--script", o.script,
+        "play FILE's lines 'FRAME key NAME|move X Y|click X Y|screenshot FILE|state|boxes|"
+        "drop FILE...|quit', frames counted from the end of the first learning run");
     app.add_flag("--frame-stats", o.frame_stats,
                  "print frame times (while learning and after) on exit");
     app.add_option("--layout", o.layout, "view layout: studio, data or presentation");
     app.add_option("--width", o.width, "window width")->check(CLI::Range(320, 16384));
     app.add_option("--height", o.height, "window height")->check(CLI::Range(240, 16384));
+    // The range the settings file accepts (0.5x to 3x), in the panel's own unit.
+    app.add_option("--ui-scale", o.ui_scale_percent,
+                   "text and widget size in percent (the panel's UI scale, e.g. 200)")
+        ->check(CLI::Range(50, 300));
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& error) {
