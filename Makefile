@@ -39,8 +39,10 @@ run: build
 	  echo "demo frames: $(abspath $(BUILD))/demo-frames/step_*.png (in order: frames.csv)"; \
 	fi
 
+# A hung test fails after the time-out instead of hanging the run (a learner that never ends is a
+# bug the suite must report, see TESTING.md).
 test: build
-	cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
+	cd $(BUILD) && ctest --output-on-failure --timeout 600 -j $(JOBS)
 
 $(SANITIZE_BUILD)/CMakeCache.txt: | deps
 	cmake -S . -B $(SANITIZE_BUILD) $(SANITIZE_CMAKE_FLAGS)
@@ -48,7 +50,7 @@ $(SANITIZE_BUILD)/CMakeCache.txt: | deps
 # The build runs test binaries too (test discovery): it gets the same sanitizer options.
 test-sanitize: deps $(SANITIZE_BUILD)/CMakeCache.txt
 	$(SANITIZE_ENV) cmake --build $(SANITIZE_BUILD) -j $(JOBS)
-	cd $(SANITIZE_BUILD) && $(SANITIZE_ENV) ctest --output-on-failure -j $(JOBS)
+	cd $(SANITIZE_BUILD) && $(SANITIZE_ENV) ctest --output-on-failure --timeout 1200 -j $(JOBS)
 
 # The mutation run (tests/mutants/): each listed mutant alone in a scratch copy of the tree
 # (build-mutants/), rebuilt and tested with core_tests and headless_tests. Slow: not in CI.
