@@ -6,6 +6,7 @@
 #include <cocotte/model_file.hpp>
 #include <cocotte/run/learned_run.hpp>
 #include <cocotte/run/options.hpp>
+#include <cocotte/run/skills.hpp>
 #include <cocotte/trace.hpp>
 #include <iostream>
 #include <memory>
@@ -54,6 +55,27 @@ void print_skills(const Model& model, std::ostream& out) {
     }
 }
 
+// The skills for people (cocotte/run/skills.hpp), as the studio's table shows them: largest
+// first, formulas at 3 digits, and where each applies.
+void print_skills_table(const Model& model, const Dataset& data, std::ostream& out) {
+    for (std::size_t g = 0; g < model.groups.size(); ++g) {
+        const run::SkillsTable table = run::describe_skills(model, data, g);
+        out << "skills table, group";
+        for (const std::string& output : table.outputs) out << " " << output;
+        out << ": " << table.skills.size() << (table.skills.size() == 1 ? " skill" : " skills")
+            << " by points (each domain " << run::kDomainSource << ")\n";
+        for (const run::SkillDescription& skill : table.skills) {
+            out << "  skill " << skill.id << ", " << skill.points
+                << (skill.points == 1 ? " point\n" : " points\n");
+            for (const run::OutputFormula& formula : skill.formulas) {
+                out << "    " << formula.output << " = " << formula.formula << "  (a "
+                    << formula.words << ")\n";
+            }
+            out << "    domain: " << skill.domain_words << "\n";
+        }
+    }
+}
+
 int run_learn(const LearnArguments& arguments) {
     const LearnOptions options = run::learn_options(arguments.shared);
     const run::FileSource source{
@@ -69,6 +91,7 @@ int run_learn(const LearnArguments& arguments) {
     save_model(model, arguments.output);
     if (learned.trace() != nullptr) save_trace(*learned.trace(), arguments.trace);
     print_skills(model, std::cout);
+    print_skills_table(model, data, std::cout);
     if (arguments.stats) {
         std::cout << "stats: points=" << data.size() << " wall_seconds=" << stats.seconds
                   << " lp_solves=" << stats.lp_solves << " fits=" << stats.fits

@@ -218,17 +218,17 @@ Monomials expand(const Form& form) {
     return total;
 }
 
-std::string format_coefficient(double value) {
+std::string format_coefficient(double value, int significant_digits) {
     std::ostringstream text;
-    text.precision(6);
+    text.precision(significant_digits);
     text << value;
     return text.str();
 }
 
 }  // namespace
 
-std::string Form::formula(const std::vector<std::string>& input_names,
-                          double relative_cutoff) const {
+std::string Form::formula(const std::vector<std::string>& input_names, double relative_cutoff,
+                          int significant_digits) const {
     const Monomials monomials = expand(*this);
     // Lowest degree first; within a degree, higher powers of the family's first dimensions
     // first (x^2, x*y, y^2), the order in which people write polynomials.
@@ -252,7 +252,8 @@ std::string Form::formula(const std::vector<std::string>& input_names,
             if (exps[t] > 1) monomial.append("^").append(std::to_string(exps[t]));
         }
         const bool negative = coef < 0.0;
-        const std::string magnitude = format_coefficient(std::abs(coef));
+        const std::string magnitude =
+            format_coefficient(std::abs(coef), std::max(significant_digits, 1));
         if (text.empty()) {
             if (negative) text.append("-");
         } else {

@@ -367,6 +367,12 @@ TEST(FormulaTest, DropsAConstantBelowTheCutoff) {
     EXPECT_EQ(text, "1*x");
 }
 
+TEST(FormulaTest, SignificantDigitsAreTheCallersChoice) {
+    // 1.23456 - 9.87654 x (center 0, half range 1): six digits by default, three on request.
+    EXPECT_EQ(line_form(1.23456, -9.87654, 0.0, 1.0).formula({"x"}), "1.23456 - 9.87654*x");
+    EXPECT_EQ(line_form(1.23456, -9.87654, 0.0, 1.0).formula({"x"}, 1e-9, 3), "1.23 - 9.88*x");
+}
+
 TEST(FormulaTest, AllZeroIsZero) {
     EXPECT_EQ(line_form(0.0, 0.0, 1.0, 2.0).formula({"x"}), "0");
 }

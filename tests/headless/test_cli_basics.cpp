@@ -68,5 +68,28 @@ TEST(CliBasics, LearnPredictEvaluateOnTheStepFunction) {
         << evaluated.out;
 }
 
+TEST(CliBasics, LearnPrintsTheSkillsTable) {
+    ScratchDir scratch("skills-table");
+    const auto learned = run_cli("learn --data " + quote(kStepData) + " --structure " +
+                                     quote(kStepStructure) + " -o " + quote(scratch / "m.json"),
+                                 scratch);
+    ASSERT_EQ(learned.exit_code, 0) << learned.err;
+    // Both skills hold 20 points, so the smaller id comes first; each domain is the x range of
+    // the skill's own points (0.0125 to 0.4875, and 0.5125 to 0.9875), at 3 digits.
+    const std::string table =
+        "skills table, group y: 2 skills by points (each domain from its points)\n"
+        "  skill 76, 20 points\n"
+        "    y = 0.192  (a constant)\n"
+        "    domain: x in [0.0125, 0.487]\n"
+        "  skill 77, 20 points\n"
+        "    y = 1  (a constant)\n"
+        "    domain: x in [0.512, 0.988]\n";
+    EXPECT_NE(learned.out.find(table), std::string::npos) << learned.out;
+    // The earlier listing stays, in id order with 6 digits, before the table.
+    EXPECT_LT(learned.out.find("  skill 77 (20 points)\n    y: complexity 1, constant: 1.00381"),
+              learned.out.find("skills table"))
+        << learned.out;
+}
+
 }  // namespace
 }  // namespace cocotte::testing

@@ -43,9 +43,11 @@ struct Form {
     double evaluate(const double* inputs) const;  // `inputs`: all inputs of one point
     Eigen::VectorXd evaluate(const Eigen::MatrixXd& inputs) const;  // one value per row
     // The same polynomial expanded into monomials of the raw inputs, e.g.
-    // "0.41 + 1.8*q1_0 - 2.1*q1_0^2"; terms below `relative_cutoff` of the largest are dropped.
-    std::string formula(const std::vector<std::string>& input_names,
-                        double relative_cutoff = 1e-9) const;
+    // "0.41 + 1.8*q1_0 - 2.1*q1_0^2"; terms below `relative_cutoff` of the largest are dropped
+    // and coefficients are written with `significant_digits` digits (the model file's own
+    // "formula" keeps 6; people reading a table want fewer).
+    std::string formula(const std::vector<std::string>& input_names, double relative_cutoff = 1e-9,
+                        int significant_digits = 6) const;
 };
 
 // Basis values of `form`'s family at the given rows of `inputs`: rows x coefficients.
