@@ -12,6 +12,7 @@ add_library(cocotte_views
   src/inspector_view.cpp
   src/timeline_view.cpp
   src/explanation.cpp
+  src/skills_view.cpp
   src/layout.cpp
   src/run_frame.cpp
 )

@@ -36,6 +36,7 @@ struct RenderArguments {
     std::string projection;  // empty: the result against the first input
     std::string output;      // empty: the first output of the first group
     bool captions = false;
+    std::string explain = views::explanation_name(views::ViewSettings{}.explanation);
     std::string video;
     std::string save_model;  // empty: the model is not written
 };
@@ -174,6 +175,13 @@ int run_render(const RenderArguments& arguments) {
                                                                        views::layout_names()));
     }
     job.layout = arguments.layout;
+    const auto explanation = views::parse_explanation(arguments.explain);
+    if (!explanation) {
+        throw run::UsageError("--explain: " +
+                              run::unknown_name_message("explanation", arguments.explain,
+                                                        views::explanation_names()));
+    }
+    job.explanation = *explanation;
     job.captions = arguments.captions;
     job.video = arguments.video;
     job.out = arguments.out;
@@ -232,6 +240,9 @@ Command add_render_command(CLI::App& app) {
                    "the output to plot, by name (default: the first); its output group's sets, "
                    "models and domains are drawn");
     app.add_flag("--captions", arguments->captions, "draw the explanation line into each frame");
+    app.add_option("--explain", arguments->explain,
+                   "the captions' words: class (plain words) or detail (the numbers compared)")
+        ->capture_default_str();
     app.add_option("--video", arguments->video, "also write this MP4 (needs ffmpeg)");
     app.add_option("--save-model", arguments->save_model, "also write the learned model (JSON)");
     return [arguments] { return run_render(*arguments); };

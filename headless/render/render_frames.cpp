@@ -99,6 +99,7 @@ RenderReport render_frames(const RenderJob& job, run::LearnedRun& run) {
     const std::size_t group = job.group;
     views::ViewSettings settings;
     settings.captions = job.captions;
+    settings.explanation = job.explanation;
     settings.data = job.data_view;
     const views::ViewCaches caches = views::compute_view_caches(run, group, settings.data);
     const Timeline& timeline = *run.timeline;

@@ -20,7 +20,8 @@ struct RenderJob {
     views::DataViewSettings data_view;  // the data view's projection and output
     std::size_t group = 0;              // the output group drawn
     bool captions = false;
-    std::filesystem::path video;  // empty: none
+    views::Explanation explanation = views::ViewSettings{}.explanation;  // the captions' words
+    std::filesystem::path video;                                         // empty: none
     std::string fonts_dir;
 };
 

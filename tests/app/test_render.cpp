@@ -88,6 +88,27 @@ TEST(Render, StepFramesHaveTheSizeAndRepeatExactly) {
     EXPECT_NE(read_text(a[k - 1]), read_text(a[k]));
 }
 
+TEST(Render, ExplainChoosesTheCaptionsWords) {
+    ScratchDir scratch("render-explain");
+    const std::string args =
+        "render --scene step --points 40 --seed 1 --size 640x400 --every "
+        "1000 --captions --out ";
+    ASSERT_EQ(run_cli(args + quote(scratch / "default"), scratch).exit_code, 0);
+    ASSERT_EQ(run_cli(args + quote(scratch / "class") + " --explain class", scratch).exit_code, 0);
+    ASSERT_EQ(run_cli(args + quote(scratch / "detail") + " --explain detail", scratch).exit_code,
+              0);
+    const auto plain = frames_in(scratch / "class");
+    const auto detail = frames_in(scratch / "detail");
+    const auto fallback = frames_in(scratch / "default");
+    ASSERT_EQ(plain.size(), 2u);
+    ASSERT_EQ(detail.size(), 2u);
+    ASSERT_EQ(fallback.size(), 2u);
+    for (std::size_t i = 0; i < plain.size(); ++i) {
+        EXPECT_EQ(read_text(fallback[i]), read_text(plain[i])) << "class is the default";
+        EXPECT_NE(read_text(plain[i]), read_text(detail[i])) << "the captions' words differ";
+    }
+}
+
 TEST_F(ImGuiFixture, PointPixelHasItsSetsColour) {
     ScratchDir scratch("render-pixel");
     ASSERT_EQ(run_cli("render --scene step --points 40 --seed 1 --every 1000 --out " +

@@ -2,6 +2,8 @@
 // a name outside a fixed list (bad usage).
 #include <gtest/gtest.h>
 
+#include <filesystem>
+
 #include "../headless/cli_runner.hpp"
 
 namespace cocotte::testing {
@@ -48,6 +50,16 @@ TEST(RenderErrors, SourceAndLayoutAreChecked) {
     r = run_cli("render --scene step --points 0 --out " + quote(scratch / "out"), scratch);
     EXPECT_EQ(r.exit_code, 1);
     EXPECT_NE(r.err.find("--points"), std::string::npos) << r.err;
+}
+
+TEST(RenderErrors, UnknownExplanationIsBadUsageNamingTheOption) {
+    ScratchDir scratch("render-bad-explain");
+    const CliResult r =
+        run_cli("render --scene step --explain clas --out " + quote(scratch / "out"), scratch);
+    EXPECT_EQ(r.exit_code, 2) << r.err;
+    EXPECT_NE(r.err.find("--explain: unknown explanation 'clas'"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("did you mean class?"), std::string::npos) << r.err;
+    EXPECT_FALSE(std::filesystem::exists(scratch / "out")) << "refused before any frame";
 }
 
 }  // namespace

@@ -85,6 +85,68 @@ TEST_F(ViewsTest, LayoutsPlaceTheirViewsInsideTheWindow) {
     EXPECT_THROW(compute_layout("poster", window_), std::invalid_argument);
 }
 
+bool overlap(const Rect& a, const Rect& b) {
+    return a.min.x < b.max.x && b.min.x < a.max.x && a.min.y < b.max.y && b.min.y < a.max.y;
+}
+
+TEST_F(ViewsTest, PresentationGivesTheSkillsTableItsOwnRoom) {
+    for (const ImVec2 size : {ImVec2(1280, 720), ImVec2(1920, 1080)}) {
+        const Rect window{ImVec2(0, 0), size};
+        for (const bool captions : {true, false}) {
+            for (const bool replays : {true, false}) {
+                const Layout l = compute_layout("presentation", window, captions, replays);
+                ASSERT_TRUE(l.skills.has_value());
+                EXPECT_EQ(l.scene.has_value(), replays) << "without a replay the table has it";
+                // Room for a few skills: the title, a note and three rows of three lines.
+                EXPECT_GE(l.skills->width(), 0.3f * size.x);
+                EXPECT_GE(l.skills->height(), replays ? 0.3f * size.y : 0.6f * size.y);
+                EXPECT_GE(l.skills->min.x, 0);
+                EXPECT_GE(l.skills->min.y, 0);
+                EXPECT_LE(l.skills->max.x, size.x);
+                EXPECT_LE(l.skills->max.y, size.y);
+                std::vector<Rect> others;
+                for (const auto& r : {l.header, l.scene, l.data, l.complexity, l.inspector,
+                                      l.timeline, l.explanation}) {
+                    if (r) others.push_back(*r);
+                }
+                for (std::size_t i = 0; i < others.size(); ++i) {
+                    EXPECT_FALSE(overlap(*l.skills, others[i])) << size.x << " view " << i;
+                    for (std::size_t j = i + 1; j < others.size(); ++j)
+                        EXPECT_FALSE(overlap(others[i], others[j])) << i << " and " << j;
+                }
+            }
+        }
+    }
+    // The studio layout keeps its scene while there is one to replay; else the table takes it.
+    const Layout replaying = compute_layout("studio", window_, true, true);
+    const Layout formula = compute_layout("studio", window_, true, false);
+    EXPECT_FALSE(replaying.skills.has_value());
+    ASSERT_TRUE(formula.skills.has_value());
+    EXPECT_FALSE(formula.scene.has_value());
+    EXPECT_EQ(formula.skills->min.x, replaying.scene->min.x);
+    EXPECT_EQ(formula.skills->max.y, replaying.scene->max.y);
+}
+
+TEST_F(ViewsTest, SkillsTableDrawsAtEveryStageAndInPlaceOfTheScene) {
+    const run::SkillNames names = {{model_.groups[0].skills.front().id, "pushed"}};
+    frame_.skill_names = &names;
+    for (const bool replays : {true, false}) {
+        frame_.can_replay = replays;
+        for (std::size_t step : {std::size_t{0}, timeline_->steps() / 2, timeline_->steps()}) {
+            timeline_->seek(step);
+            ImDrawList* draw = ImGui::GetBackgroundDrawList();
+            int before = draw->VtxBuffer.Size;
+            draw_skills_table(draw, frame_, Rect{ImVec2(0, 0), ImVec2(420, 300)});
+            EXPECT_GT(draw->VtxBuffer.Size, before) << step;
+            before = draw->VtxBuffer.Size;
+            draw_layout(draw, frame_, ViewSettings{}, "presentation", window_);
+            EXPECT_GT(draw->VtxBuffer.Size, before);
+        }
+    }
+    // Too small for a single row: the panel and its note, no crash.
+    draw_skills_table(ImGui::GetBackgroundDrawList(), frame_, Rect{ImVec2(0, 0), ImVec2(80, 30)});
+}
+
 TEST_F(ViewsTest, EveryViewDrawsForBothProjections) {
     for (Projection projection : {Projection::result_vs_input, Projection::two_inputs}) {
         ViewSettings settings;

@@ -53,9 +53,10 @@ void draw_inspector(ImDrawList* draw, const Frame& frame, const ViewSettings& se
     };
     draw->AddCircleFilled(ImVec2(at.x + 6, at.y + line * 0.4f), 6.0f,
                           detail::set_colour(frame, *set), 12);
+    const std::string name = run::skill_name(frame.skill_names, set->id);
     write(t.text,
-          "Set " + std::to_string(set->id) + ": " + std::to_string(set->points.size()) +
-              (set->points.size() == 1 ? " point" : " points"),
+          "Set " + std::to_string(set->id) + (name.empty() ? "" : " (" + name + ")") + ": " +
+              std::to_string(set->points.size()) + (set->points.size() == 1 ? " point" : " points"),
           18.0f);
     if (!set->models) return;
     const auto& outputs = data.groups[frame.group].outputs;
@@ -64,7 +65,7 @@ void draw_inspector(ImDrawList* draw, const Frame& frame, const ViewSettings& se
         write(t.text, data.output_names[outputs[d]] + ": complexity " +
                           std::to_string(model.complexity) + ", " +
                           model.form.family.describe(data.input_names));
-        write(t.text_dim, "= " + model.form.formula(data.input_names, 1e-3), 12.0f);
+        write(t.text_dim, "= " + run::readable_formula(model.form, data.input_names), 12.0f);
         // The learner measures errors in units of each point's precision.
         write(t.text_dim,
               "largest error: " + detail::format_3_digits(model.max_error) + " of the precision",

@@ -28,7 +28,7 @@ bool is_layout(std::string_view name) {
     return std::find(names.begin(), names.end(), name) != names.end();
 }
 
-Layout compute_layout(std::string_view name, Rect w, bool captions) {
+Layout compute_layout(std::string_view name, Rect w, bool captions, bool replays) {
     if (!is_layout(name)) throw std::invalid_argument("unknown layout '" + std::string(name) + "'");
     const float gap = theme().padding;
     const float line = detail::font_size(theme().title_scale);
@@ -53,8 +53,16 @@ Layout compute_layout(std::string_view name, Rect w, bool captions) {
     bottom -= timeline_h + gap;
     if (name == "presentation") {
         const float split = x0 + (x1 - x0) * 0.34f;
-        l.scene = rect(x0, top, split - gap * 0.5f, bottom);
         l.data = rect(split + gap * 0.5f, top, x1, bottom);
+        // The scene above, the skills table below: the table answers what the frames show
+        // (the formulas and where each applies); without a replay it takes the whole column.
+        if (!replays) {
+            l.skills = rect(x0, top, split - gap * 0.5f, bottom);
+            return l;
+        }
+        const float scene_bottom = top + (bottom - top) * 0.42f;
+        l.scene = rect(x0, top, split - gap * 0.5f, scene_bottom - gap * 0.5f);
+        l.skills = rect(x0, scene_bottom + gap * 0.5f, split - gap * 0.5f, bottom);
         return l;
     }
     // studio: the data view large on the left, a column of scene, complexity and inspector.
@@ -63,7 +71,8 @@ Layout compute_layout(std::string_view name, Rect w, bool captions) {
     const float column = bottom - top;
     const float a = top + column * 0.36f;
     const float b = a + column * 0.30f;
-    l.scene = rect(split + gap * 0.5f, top, x1, a - gap * 0.5f);
+    // Nothing to replay: the skills table says more in the scene's room than "no physics".
+    (replays ? l.scene : l.skills) = rect(split + gap * 0.5f, top, x1, a - gap * 0.5f);
     l.complexity = rect(split + gap * 0.5f, a + gap * 0.5f, x1, b - gap * 0.5f);
     l.inspector = rect(split + gap * 0.5f, b + gap * 0.5f, x1, bottom);
     return l;
@@ -73,7 +82,7 @@ void draw_layout(ImDrawList* draw, const Frame& frame, const ViewSettings& setti
                  std::string_view name, Rect window) {
     const Theme& t = theme();
     draw->AddRectFilled(window.min, window.max, t.background);
-    const Layout l = compute_layout(name, window, settings.captions);
+    const Layout l = compute_layout(name, window, settings.captions, frame.can_replay);
     if (l.header) {
         const std::string title =
             "Cocotte Studio" + (frame.title.empty() ? std::string() : "  \u00b7  " + frame.title);
@@ -87,10 +96,11 @@ void draw_layout(ImDrawList* draw, const Frame& frame, const ViewSettings& setti
     }
     if (l.data) draw_data_view(draw, frame, settings.data, *l.data);
     if (l.scene) draw_scene_view(draw, frame, *l.scene);
+    if (l.skills) draw_skills_table(draw, frame, *l.skills);
     if (l.complexity) draw_complexity_view(draw, frame, *l.complexity);
     if (l.inspector) draw_inspector(draw, frame, settings, *l.inspector);
     if (l.timeline) draw_timeline(draw, frame, *l.timeline);
-    if (l.explanation) draw_explanation(draw, frame, *l.explanation);
+    if (l.explanation) draw_explanation(draw, frame, settings, *l.explanation);
 }
 
 }  // namespace cocotte::views

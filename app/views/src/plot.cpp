@@ -86,9 +86,7 @@ std::string format_tick(double value, double spacing) {
 }
 
 std::string format_3_digits(double value) {
-    char text[32];
-    std::snprintf(text, sizeof text, "%.3g", value);
-    return text;
+    return run::format_3_digits(value);  // one owner: the skills table's words
 }
 
 void pad_range(double& low, double& high, double fraction) {

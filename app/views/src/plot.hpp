@@ -26,7 +26,7 @@ Rect draw_panel(ImDrawList* draw, Rect rect, std::string_view title);
 std::vector<double> nice_ticks(double low, double high, int target);
 // A tick value with as many decimals as the tick spacing needs ("0.25", "1200", "-3").
 std::string format_tick(double value, double spacing);
-// A value for prose: 3 significant digits ("0.031", "12.5", "1.2e+04").
+// A value for prose: 3 significant digits ("0.031", "12.5", "1.2e+04"), as run::format_3_digits.
 std::string format_3_digits(double value);
 
 // Grows [low, high] by `fraction` on each side (and gives an empty range some width).

@@ -15,6 +15,7 @@
 #include <cocotte/ids.hpp>
 #include <cocotte/model.hpp>
 #include <cocotte/run/learned_run.hpp>
+#include <cocotte/run/skills.hpp>
 #include <cocotte/scenes/scene.hpp>
 #include <cocotte/timeline.hpp>
 #include <cocotte/trace.hpp>
@@ -54,9 +55,22 @@ struct DataViewSettings {
 // along it), then hold more points, then to the first.
 std::size_t default_input_x(const Model& model, std::size_t group, std::size_t dimension);
 
+// How the captions explain a step. `plain` ("class" on command lines and in settings): plain
+// words for a class ("Sets of 5 and 3 points still fit one straight line in x_actuator
+// together, so they merge"); `detail`: the numbers the learner compared (distance, complexities
+// and budgets per output).
+enum class Explanation { plain, detail };
+// "class", "detail": the names command lines and settings use, in that order.
+const std::vector<std::string>& explanation_names();
+std::optional<Explanation> parse_explanation(std::string_view name);
+const std::string& explanation_name(Explanation explanation);
+
 struct ViewSettings {
     DataViewSettings data;
     bool captions = true;  // the explanation line, in layouts that have room for it
+    // Plain words by default: the captions are read by a class; the detail line is for people
+    // who know the algorithm, and one option away.
+    Explanation explanation = Explanation::plain;
     // Set shown by the inspector; empty: the selected point's set, else the last union, else
     // the largest set.
     std::optional<SetId> inspected_set;
@@ -121,6 +135,9 @@ struct Frame {
     bool can_replay = true;    // false: the scene view says there is nothing to replay
     double phase = 0.0;        // seconds of animation, for flashing highlights
     std::string title;         // e.g. the scene's name, drawn in the layout's header
+    // The names the user gave the final model's skills (the studio's), shown wherever a set
+    // with that id is named; null or empty: none.
+    const run::SkillNames* skill_names = nullptr;
 };
 
 // ---- The frame clock ----------------------------------------------------------------------
@@ -172,11 +189,19 @@ void draw_data_view(ImDrawList* draw, const Frame& frame, const DataViewSettings
 void draw_complexity_view(ImDrawList* draw, const Frame& frame, Rect rect);
 void draw_inspector(ImDrawList* draw, const Frame& frame, const ViewSettings& settings, Rect rect);
 void draw_timeline(ImDrawList* draw, const Frame& frame, Rect rect);
-void draw_explanation(ImDrawList* draw, const Frame& frame, Rect rect);
+void draw_explanation(ImDrawList* draw, const Frame& frame, const ViewSettings& settings,
+                      Rect rect);
+// The skills of the frame's group: the final model's once the classifier is trained, before
+// that the sets of the step that have grown (they have models, and are not skills yet); per
+// skill its name, points, formula per output and its domain from its points.
+void draw_skills_table(ImDrawList* draw, const Frame& frame, Rect rect);
 
-// The current step in plain words, e.g. "sets 12 and 15 (distance 0.031): y needs degree 2 in
-// q1_0, complexity 3 <= 2 + 2 - merged". `step` counts applied steps: 0 is the start.
-std::string explain_step(const Trace& trace, std::size_t step);
+// The current step in words. `step` counts applied steps: 0 is the start. Detail: "sets 12 and
+// 15 (distance 0.031): y needs degree 2 in q1_0, complexity 3 <= 2 + 2 - merged into set 21".
+// Plain: "Sets of 5 and 3 points still fit one curve of degree 2 in q1_0 together, so they
+// merge". A set with a name in `names` is called by it as well.
+std::string explain_step(const Trace& trace, std::size_t step, Explanation explanation,
+                         const run::SkillNames* names = nullptr);
 
 // ---- Geometry shared with callers and tests ----------------------------------------------
 
@@ -228,15 +253,18 @@ struct Layout {
     std::optional<Rect> inspector;
     std::optional<Rect> timeline;
     std::optional<Rect> explanation;
+    std::optional<Rect> skills;  // the skills table
 };
 
-// "studio" (every panel), "data" (data view + explanation), "presentation" (scene and data
-// large, timeline and explanation).
+// "studio" (every panel), "data" (data view + explanation), "presentation" (scene above the
+// skills table, the data large, timeline and explanation).
 const std::vector<std::string>& layout_names();
 bool is_layout(std::string_view name);
 // Throws std::invalid_argument for an unknown name. Without captions the explanation strip is
-// left out and the other views take its room.
-Layout compute_layout(std::string_view name, Rect window, bool captions = true);
+// left out and the other views take its room. Without a scene to replay (`replays` false:
+// Frame::can_replay) the skills table takes the scene's room.
+Layout compute_layout(std::string_view name, Rect window, bool captions = true,
+                      bool replays = true);
 // Fills `window` with the background and draws every view of the layout.
 void draw_layout(ImDrawList* draw, const Frame& frame, const ViewSettings& settings,
                  std::string_view name, Rect window);
