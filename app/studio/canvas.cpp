@@ -44,7 +44,8 @@ void Canvas::handle_pointer(Session& session, const CanvasInput& input) {
         return;
     }
     const views::Frame frame = session.frame(input.replay_time, input.phase);
-    const views::Layout layout = views::compute_layout(input.layout, input.area);
+    const views::Layout layout =
+        views::compute_layout(input.layout, input.area, true, frame.can_replay);
     pointer_.update(imgui_mouse(), session, frame, layout, session.view_settings(),
                     8.0f * ImGui::GetFontSize() / 16.0f);
 }
@@ -57,6 +58,7 @@ void Canvas::draw(Session& session, const CanvasInput& input) {
     }
     views::ViewSettings settings;
     settings.data = session.view_settings();
+    settings.explanation = input.explanation;
     const views::Frame frame = session.frame(input.replay_time, input.phase);
     views::draw_layout(draw, frame, settings, input.layout, input.area);
     if (session.hovered) point_tooltip(session, *session.hovered);

@@ -17,6 +17,7 @@ struct CanvasInput {
     double replay_time = 0.0;
     double phase = 0.0;
     bool mouse = true;  // false in scripted runs without a script: the pointer must not count
+    views::Explanation explanation = views::ViewSettings{}.explanation;  // the captions' words
 };
 
 // The pointer as ImGui's io has it this frame (real, or injected by a script before NewFrame).

@@ -158,6 +158,7 @@ int run(const studio::StudioOptions& options) {
         input.layout = settings.panels_visible ? settings.layout : "presentation";
         input.area = {ImVec2(panel, 0.0f), display};
         input.mouse = !scripted || script.has_value();
+        input.explanation = settings.explanation;
         canvas.handle_pointer(session, input);
         // A newly selected experiment is replayed from its start.
         if (session.selections() != selections_seen) {

@@ -48,6 +48,10 @@ ParsedOptions parse_options(int argc, char** argv) {
     app.add_flag("--frame-stats", o.frame_stats,
                  "print frame times (while learning and after) on exit");
     app.add_option("--layout", o.layout, "view layout: studio, data or presentation");
+    app.add_option("--explain", o.explain,
+                   "captions in plain words for a class, or the numbers compared: class or "
+                   "detail (default: the remembered choice, else " +
+                       views::explanation_name(views::ViewSettings{}.explanation) + ")");
     app.add_option("--width", o.width, "window width")->check(CLI::Range(320, 16384));
     app.add_option("--height", o.height, "window height")->check(CLI::Range(240, 16384));
     try {
@@ -72,6 +76,11 @@ ParsedOptions parse_options(int argc, char** argv) {
     } else if (!o.layout.empty() && !views::is_layout(o.layout)) {
         std::cerr << "cocotte-studio: error: --layout: "
                   << run::unknown_name_message("layout", o.layout, views::layout_names()) << "\n";
+        parsed.exit_code = run::kExitUsage;
+    } else if (!o.explain.empty() && !views::parse_explanation(o.explain)) {
+        std::cerr << "cocotte-studio: error: --explain: "
+                  << run::unknown_name_message("explanation", o.explain, views::explanation_names())
+                  << "\n";
         parsed.exit_code = run::kExitUsage;
     } else if (!o.screenshot.empty() && o.quit_after_frames < 0) {
         o.quit_after_frames = 1;  // a screenshot needs an end: the first learned frame

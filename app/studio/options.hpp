@@ -21,8 +21,9 @@ struct StudioOptions {
     int quit_after_frames = -1;  // frames after the first learning ends; -1: run until closed
     int max_frames = -1;         // quit after N frames in all, learned or not; -1: no cap
     bool frame_stats = false;
-    std::string script;  // a file of timed key presses, pointer moves, clicks and screenshots
-    std::string layout;  // empty: the remembered one
+    std::string script;   // a file of timed key presses, pointer moves, clicks and screenshots
+    std::string layout;   // empty: the remembered one
+    std::string explain;  // the captions' words, "class" or "detail"; empty: the remembered one
     std::optional<int> width;
     std::optional<int> height;
 };

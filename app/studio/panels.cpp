@@ -224,6 +224,15 @@ void view_panel(Session& session, StudioSettings& settings) {
         }
     }
     session.set_view_settings(view);
+    const std::string& explanation = views::explanation_name(settings.explanation);
+    if (ImGui::BeginCombo("captions", explanation.c_str())) {
+        for (const std::string& name : views::explanation_names()) {
+            if (ImGui::Selectable(name.c_str(), name == explanation))
+                settings.explanation = *views::parse_explanation(name);
+        }
+        ImGui::EndCombo();
+    }
+    tooltip("class: the steps in plain words; detail: the numbers compared (--explain)");
     char scale_text[16];
     std::snprintf(scale_text, sizeof scale_text, "%.0f%%", settings.ui_scale * 100.0f);
     if (ImGui::BeginCombo("UI scale", scale_text)) {
@@ -235,6 +244,34 @@ void view_panel(Session& session, StudioSettings& settings) {
         ImGui::EndCombo();
     }
     ImGui::PopItemWidth();
+}
+
+// The final skills with their formulas and domains, each with a name the user may give it
+// ("untouched", "pushed", "fallen"), saved with the session for this data.
+void skills_panel(Session& session) {
+    if (!ImGui::CollapsingHeader("Skills", ImGuiTreeNodeFlags_DefaultOpen)) return;
+    const run::SkillsTable& table = session.skills();
+    if (table.skills.empty()) {
+        ImGui::TextDisabled(session.job() ? "The skills appear when learning ends."
+                                          : "No learned model yet.");
+        return;
+    }
+    ImGui::TextDisabled("each domain %s", run::kDomainSource);
+    for (const run::SkillDescription& skill : table.skills) {
+        ImGui::PushID(static_cast<int>(skill.id));
+        std::string name = skill.name;
+        ImGui::SetNextItemWidth(-1.0f);
+        if (ImGui::InputTextWithHint("##name", "name it (e.g. pushed)", &name))
+            session.rename_skill(skill.id, name);
+        ImGui::TextDisabled("skill %u, %zu %s", skill.id, skill.points,
+                            skill.points == 1 ? "point" : "points");
+        for (const run::OutputFormula& formula : skill.formulas) {
+            ImGui::TextWrapped("%s = %s", formula.output.c_str(), formula.formula.c_str());
+        }
+        ImGui::TextWrapped("where %s", skill.domain_words.c_str());
+        ImGui::PopID();
+        ImGui::Separator();
+    }
 }
 
 // While the panels are hidden a running job still shows its progress in a corner.
@@ -275,6 +312,7 @@ float draw_panels(Session& session, StudioSettings& settings, float height) {
         learning(session, settings);
         import_panel(session, settings);
         playback_panel(session);
+        skills_panel(session);
         view_panel(session, settings);
         if (ImGui::CollapsingHeader("Keys")) ImGui::TextUnformatted(key_help());
     }

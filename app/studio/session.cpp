@@ -163,6 +163,7 @@ void Session::adopt(std::unique_ptr<LearnedSession> session, bool learned) {
         view.input_x = views::default_input_x(*shown_->run.model, shown_->views.group, view.output);
         apply_view_settings(view);
     }
+    refresh_skills();
     // Open on an experiment so the scene view is never empty.
     const run::LearnedRun& run = shown_->run;
     if (run.data.size() > 0 && run.scene && run.scene->can_replay()) select(0);
@@ -177,7 +178,9 @@ views::Frame Session::frame(double replay_time, double phase) {
     moment.hovered = hovered;
     moment.selected = selected_;
     moment.replay = replay();
-    return views::make_frame(shown_->run, shown_->views, shown_->title, moment);
+    views::Frame frame = views::make_frame(shown_->run, shown_->views, shown_->title, moment);
+    frame.skill_names = &skill_names_;
+    return frame;
 }
 
 views::DataViewSettings Session::view_settings() const {
@@ -218,6 +221,7 @@ void Session::set_group(std::size_t group) {
     if (!shown_ || group == shown_->views.group || group >= shown_->run.data.groups.size()) return;
     output_ = 0;
     shown_->views = views::compute_view_caches(shown_->run, group, view_settings());
+    refresh_skills();
 }
 
 void Session::set_output(std::size_t column) {
@@ -273,6 +277,41 @@ std::optional<SetId> Session::set_of(PointIndex point) const {
         if (std::binary_search(set.points.begin(), set.points.end(), point)) return id;
     }
     return std::nullopt;
+}
+
+}  // namespace cocotte::studio
+
+namespace cocotte::studio {
+
+void Session::refresh_skills() {
+    skill_names_.clear();
+    skills_ = {};
+    if (!shown_ || !shown_->run.model) return;
+    const run::LearnedRun& run = shown_->run;
+    const std::size_t group = shown_->views.group;
+    // The source is the one the shown run was learned from (its title), not the one being
+    // edited. The ids and digests first (no names), then the names that belong to exactly those.
+    const run::SkillsTable unnamed = run::describe_skills(*run.model, run.data, group);
+    for (const run::SkillDescription& skill : unnamed.skills) {
+        for (const SkillNameEntry& entry : settings_.skill_names) {
+            if (entry.source == shown_->title && entry.skill == skill.id &&
+                entry.digest == skill.digest)
+                skill_names_[skill.id] = entry.name;
+        }
+    }
+    skills_ = run::describe_skills(*run.model, run.data, group, &skill_names_);
+}
+
+void Session::rename_skill(SetId id, const std::string& name) {
+    const auto skill = std::find_if(skills_.skills.begin(), skills_.skills.end(),
+                                    [&](const run::SkillDescription& s) { return s.id == id; });
+    if (skill == skills_.skills.end()) return;
+    const std::string digest = skill->digest;
+    std::erase_if(settings_.skill_names, [&](const SkillNameEntry& entry) {
+        return entry.source == shown_->title && entry.skill == id && entry.digest == digest;
+    });
+    if (!name.empty()) settings_.skill_names.push_back({shown_->title, id, digest, name});
+    refresh_skills();
 }
 
 }  // namespace cocotte::studio

@@ -78,6 +78,13 @@ class Session {
     // The set holding `point` at the current step of the shown group.
     std::optional<SetId> set_of(PointIndex point) const;
 
+    // The final model's skills of the shown group with the user's names; empty before a model.
+    const run::SkillsTable& skills() const { return skills_; }
+    const run::SkillNames& skill_names() const { return skill_names_; }
+    // Names skill `id` of the shown model (an empty name removes it); remembered in the
+    // settings for this source and this very set of points.
+    void rename_skill(SetId id, const std::string& name);
+
     std::string error;   // last failure, shown until dismissed
     std::string notice;  // e.g. the damaged settings file
 
@@ -87,6 +94,8 @@ class Session {
     void apply_view_settings(const views::DataViewSettings& view);
     void remember_parameters();
     LearnRequest request() const;
+    // The names of the shown model's skills from the settings, and its table with them.
+    void refresh_skills();
 
     StudioSettings& settings_;
     std::unique_ptr<scenes::Scene> scene_;
@@ -109,6 +118,8 @@ class Session {
     std::string requested_output_;
     // Until the user picks an axis, the x axis is the default for the learned models.
     bool axis_chosen_ = false;
+    run::SkillNames skill_names_;
+    run::SkillsTable skills_;
 };
 
 }  // namespace cocotte::studio

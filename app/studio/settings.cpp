@@ -5,6 +5,7 @@
 #include <cocotte/io.hpp>
 #include <cocotte/run/options.hpp>
 #include <cstdlib>
+#include <limits>
 #include <nlohmann/json.hpp>
 #include <system_error>
 
@@ -44,6 +45,56 @@ void read_learner(const nlohmann::json& object, LearnOptions& o) {
     read(object, "forest_seed", o.forest_seed);
 }
 
+nlohmann::json skill_names_to_json(const std::vector<SkillNameEntry>& names) {
+    nlohmann::json list = nlohmann::json::array();
+    for (const SkillNameEntry& entry : names) {
+        list.push_back({{"source", entry.source},
+                        {"skill", entry.skill},
+                        {"digest", entry.digest},
+                        {"name", entry.name}});
+    }
+    return list;
+}
+
+// Entries that are not what save_settings writes are skipped and described, not fatal.
+std::vector<SkillNameEntry> read_skill_names(const nlohmann::json& json, std::string* skipped) {
+    std::vector<SkillNameEntry> names;
+    const auto found = json.find("skill_names");
+    if (found == json.end()) return names;
+    if (!found->is_array()) throw std::runtime_error("skill_names is not a list");
+    std::vector<std::string> problems;
+    for (std::size_t i = 0; i < found->size(); ++i) {
+        const nlohmann::json& item = (*found)[i];
+        const auto string_field = [&](const char* key) {
+            return item.contains(key) && item.at(key).is_string();
+        };
+        std::string problem;
+        if (!item.is_object()) {
+            problem = "not an object";
+        } else if (!string_field("source") || !string_field("digest") || !string_field("name")) {
+            problem = "\"source\", \"digest\" and \"name\" must be strings";
+        } else if (!item.contains("skill") || !item.at("skill").is_number_unsigned() ||
+                   item.at("skill").get<std::uint64_t>() > std::numeric_limits<SetId>::max()) {
+            problem = "\"skill\" must be a set id (a whole number >= 0)";
+        }
+        if (!problem.empty()) {
+            problems.push_back("entry " + std::to_string(i + 1) + ": " + problem);
+            continue;
+        }
+        names.push_back(SkillNameEntry{
+            item.at("source").get<std::string>(), item.at("skill").get<SetId>(),
+            item.at("digest").get<std::string>(), item.at("name").get<std::string>()});
+    }
+    if (skipped != nullptr && !problems.empty()) {
+        *skipped = std::to_string(problems.size()) +
+                   (problems.size() == 1 ? " skill name was" : " skill names were") + " left out (";
+        for (std::size_t i = 0; i < problems.size(); ++i)
+            *skipped += (i > 0 ? "; " : "") + problems[i];
+        *skipped += ") and will not be saved again";
+    }
+    return names;
+}
+
 void clamp_ranges(StudioSettings& s) {
     s.window_width = std::clamp(s.window_width, 320, 16384);
     s.window_height = std::clamp(s.window_height, 240, 16384);
@@ -80,7 +131,8 @@ std::string settings_to_json(const StudioSettings& s) {
          {{"name", s.layout},
           {"panels_visible", s.panels_visible},
           {"ui_scale", s.ui_scale},
-          {"panel_width", s.panel_width}}},
+          {"panel_width", s.panel_width},
+          {"explanation", views::explanation_name(s.explanation)}}},
         {"playback", {{"speed", s.speed}}},
         {"session",
          {{"scene", s.scene},
@@ -91,11 +143,12 @@ std::string settings_to_json(const StudioSettings& s) {
         {"learner", learner_to_json(s.learner)},
         {"data_view",
          {{"two_inputs", s.two_inputs}, {"input_x", s.input_x}, {"input_y", s.input_y}}},
+        {"skill_names", skill_names_to_json(s.skill_names)},
     };
     return json.dump(2) + "\n";
 }
 
-StudioSettings settings_from_json(const std::string& text) {
+StudioSettings settings_from_json(const std::string& text, std::string* skipped) {
     const nlohmann::json json = nlohmann::json::parse(text);
     if (!json.is_object()) throw std::runtime_error("the settings are not a JSON object");
     if (json.value("format", std::string()) != kFormat) {
@@ -117,6 +170,11 @@ StudioSettings settings_from_json(const std::string& text) {
     read(layout, "panels_visible", s.panels_visible);
     read(layout, "ui_scale", s.ui_scale);
     read(layout, "panel_width", s.panel_width);
+    std::string explanation = views::explanation_name(s.explanation);
+    read(layout, "explanation", explanation);
+    const auto parsed = views::parse_explanation(explanation);
+    if (!parsed) throw std::runtime_error("unknown explanation '" + explanation + "'");
+    s.explanation = *parsed;
     read(section("playback"), "speed", s.speed);
     const nlohmann::json& session = section("session");
     read(session, "scene", s.scene);
@@ -131,6 +189,7 @@ StudioSettings settings_from_json(const std::string& text) {
     read(data_view, "two_inputs", s.two_inputs);
     read(data_view, "input_x", s.input_x);
     read(data_view, "input_y", s.input_y);
+    s.skill_names = read_skill_names(json, skipped);
     clamp_ranges(s);
     return s;
 }
@@ -139,7 +198,10 @@ LoadedSettings load_settings(const std::filesystem::path& path) {
     std::error_code error;
     if (!std::filesystem::exists(path, error)) return {};
     try {
-        return {settings_from_json(read_text_file(path)), ""};
+        std::string skipped;
+        StudioSettings settings = settings_from_json(read_text_file(path), &skipped);
+        return {std::move(settings),
+                skipped.empty() ? "" : "The settings file " + path.string() + ": " + skipped + "."};
     } catch (const std::exception& damage) {
         std::filesystem::path aside = path;
         aside += ".bad";

@@ -5,10 +5,24 @@
 #include <filesystem>
 #include <map>
 #include <string>
+#include <vector>
 
+#include <cocotte/ids.hpp>
 #include <cocotte/learn_options.hpp>
+#include <cocotte/views/views.hpp>
 
 namespace cocotte::studio {
+
+// A name the user gave a skill. It belongs to the data it was given for: the source (the scene's
+// name or the imported file's) and the skill's id and points (run::points_digest), so another
+// seed, option or file that reuses the id for another set does not inherit it.
+struct SkillNameEntry {
+    std::string source;
+    SetId skill = 0;
+    std::string digest;
+    std::string name;
+    bool operator==(const SkillNameEntry&) const = default;
+};
 
 struct StudioSettings {
     int window_width = 1600;
@@ -31,6 +45,10 @@ struct StudioSettings {
     bool two_inputs = false;
     int input_x = 0;
     int input_y = 1;
+
+    // The captions' words; the views' default.
+    views::Explanation explanation = views::ViewSettings{}.explanation;
+    std::vector<SkillNameEntry> skill_names;  // in the order given
 };
 
 struct LoadedSettings {
@@ -57,6 +75,9 @@ void save_settings(const std::filesystem::path& path, const StudioSettings& sett
 
 std::string settings_to_json(const StudioSettings& settings);
 // Throws on malformed text or a wrong type; missing fields keep their defaults.
-StudioSettings settings_from_json(const std::string& text);
+// A skill name entry that is not an object with a string "source", "digest" and "name" and a
+// whole "skill" id is left out (it would be dropped at the next save) and described in
+// `skipped`, when given: one bad name does not cost the rest of the settings.
+StudioSettings settings_from_json(const std::string& text, std::string* skipped = nullptr);
 
 }  // namespace cocotte::studio

@@ -18,6 +18,8 @@ void apply_options(const StudioOptions& options, StudioSettings& settings) {
     if (options.height) settings.window_height = *options.height;
     if (!options.layout.empty()) settings.layout = options.layout;
     if (!views::is_layout(settings.layout)) settings.layout = "studio";
+    if (const auto explanation = views::parse_explanation(options.explain))
+        settings.explanation = *explanation;  // checked by parse_options
     if (!options.scene.empty()) {
         if (options.scene != settings.scene || settings.imported) settings.parameters.clear();
         settings.scene = options.scene;

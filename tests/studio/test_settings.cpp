@@ -129,6 +129,56 @@ TEST_F(SettingsFile, MissingFieldsKeepDefaults) {
     EXPECT_EQ(loaded.settings.window_width, StudioSettings{}.window_width);
 }
 
+TEST_F(SettingsFile, SkillNamesAndTheExplanationRoundTrip) {
+    StudioSettings s;
+    s.explanation = views::Explanation::detail;
+    s.skill_names = {{"pusher-table", 596, "0123456789abcdef", "pushed"},
+                     {"pusher-table", 582, "fedcba9876543210", "untouched"},
+                     {"training.csv", 590, "00000000000000ff", "reach up, q1_4"}};
+    save_settings(file(), s);
+    const LoadedSettings loaded = load_settings(file());
+    EXPECT_TRUE(loaded.notice.empty()) << loaded.notice;
+    EXPECT_EQ(loaded.settings.skill_names, s.skill_names);
+    EXPECT_EQ(loaded.settings.explanation, views::Explanation::detail);
+    // The default is the views' own.
+    EXPECT_EQ(StudioSettings{}.explanation, views::ViewSettings{}.explanation);
+    EXPECT_TRUE(StudioSettings{}.skill_names.empty());
+}
+
+TEST_F(SettingsFile, ABadSkillNameIsLeftOutWithAMessageAndTheRestKept) {
+    write(R"({"format": "cocotte-studio-settings", "session": {"scene": "step"},
+              "skill_names": [
+                {"source": "step", "skill": 76, "digest": "00000000000000aa", "name": "low"},
+                {"source": "step", "skill": "seventy-seven", "digest": "b", "name": "high"},
+                {"source": "step", "skill": -3, "digest": "c", "name": "negative"},
+                {"source": "step", "skill": 78, "name": "no digest"},
+                "just a string",
+                {"source": "step", "skill": 79, "digest": "d", "name": "fine too"}]})");
+    const LoadedSettings loaded = load_settings(file());
+    EXPECT_EQ(loaded.settings.scene, "step") << "the rest of the file counts";
+    ASSERT_EQ(loaded.settings.skill_names.size(), 2u);
+    EXPECT_EQ(loaded.settings.skill_names[0].name, "low");
+    EXPECT_EQ(loaded.settings.skill_names[1].name, "fine too");
+    EXPECT_NE(loaded.notice.find("4 skill names were left out"), std::string::npos)
+        << loaded.notice;
+    EXPECT_NE(loaded.notice.find("entry 2: \"skill\" must be a set id"), std::string::npos)
+        << loaded.notice;
+    EXPECT_NE(loaded.notice.find("entry 5: not an object"), std::string::npos) << loaded.notice;
+    EXPECT_NE(loaded.notice.find(file().string()), std::string::npos) << loaded.notice;
+    EXPECT_TRUE(fs::exists(file())) << "not damage: the file is not set aside";
+    EXPECT_TRUE(loaded.writable);
+}
+
+TEST_F(SettingsFile, SkillNamesThatAreNoListAndUnknownExplanationsAreDamage) {
+    write(R"({"format": "cocotte-studio-settings", "skill_names": {"596": "pushed"}})");
+    EXPECT_NE(load_settings(file()).notice.find("skill_names is not a list"), std::string::npos);
+    write(R"({"format": "cocotte-studio-settings", "layout": {"explanation": "poetry"}})");
+    const LoadedSettings loaded = load_settings(file());
+    EXPECT_NE(loaded.notice.find("unknown explanation 'poetry'"), std::string::npos)
+        << loaded.notice;
+    EXPECT_EQ(loaded.settings.explanation, views::ViewSettings{}.explanation);
+}
+
 TEST(SettingsPath, FollowsXdgConfigHome) {
     const char* old = std::getenv("XDG_CONFIG_HOME");
     const std::string saved = old ? old : "";

@@ -62,6 +62,14 @@ TEST_F(StudioRun, AnUnknownLayoutIsBadUsage) {
     EXPECT_NE(result.err.find("did you mean presentation?"), std::string::npos) << result.err;
 }
 
+TEST_F(StudioRun, AnUnknownExplanationIsBadUsage) {
+    const StudioResult result = run("--explain detial", false);
+    EXPECT_EQ(result.exit_code, 2) << result.err;
+    EXPECT_NE(result.err.find("--explain: unknown explanation 'detial'"), std::string::npos)
+        << result.err;
+    EXPECT_NE(result.err.find("did you mean detail?"), std::string::npos) << result.err;
+}
+
 TEST_F(StudioRun, HelpExitsZero) {
     const StudioResult result = run("--help", false);
     EXPECT_EQ(result.exit_code, 0) << result.err;
