@@ -259,12 +259,12 @@ void skills_panel(Session& session) {
     ImGui::TextDisabled("each domain %s", run::kDomainSource);
     for (const run::SkillDescription& skill : table.skills) {
         ImGui::PushID(static_cast<int>(skill.id));
+        ImGui::TextDisabled("skill %u, %zu %s", skill.id, skill.points,
+                            skill.points == 1 ? "point" : "points");
         std::string name = skill.name;
         ImGui::SetNextItemWidth(-1.0f);
         if (ImGui::InputTextWithHint("##name", "name it (e.g. pushed)", &name))
             session.rename_skill(skill.id, name);
-        ImGui::TextDisabled("skill %u, %zu %s", skill.id, skill.points,
-                            skill.points == 1 ? "point" : "points");
         for (const run::OutputFormula& formula : skill.formulas) {
             ImGui::TextWrapped("%s = %s", formula.output.c_str(), formula.formula.c_str());
         }

@@ -257,9 +257,10 @@ void draw_legend(ImDrawList* draw, const Frame& frame, const TimelineGroupState&
         const std::string note = hidden_inputs_note(frame, *set, settings);
         if (!fits(note.empty() ? 1.0f : 2.0f)) break;
         const std::string name = run::skill_name(frame.skill_names, set->id);
-        entry(detail::set_colour(frame, *set), (name.empty() ? "" : name + ", ") + "set " +
-                                                   std::to_string(set->id) + ": " +
-                                                   std::to_string(set->points.size()));
+        // A name says more than an id in the legend's narrow column; the table has both.
+        entry(detail::set_colour(frame, *set),
+              (name.empty() ? "set " + std::to_string(set->id) : name) + ": " +
+                  std::to_string(set->points.size()));
         if (!note.empty()) {
             detail::draw_text(draw, ImVec2(x + 16, y), t.text_dim, t.tick_scale,
                               detail::fit_text(note, t.tick_scale, width));
