@@ -80,7 +80,8 @@ void Canvas::handle_pointer(Session& session, const CanvasInput& input) {
         return;
     }
     const views::Frame frame = session.frame(input.replay_time, input.phase);
-    const views::Layout layout = views::compute_layout(input.layout, input.area);
+    const views::Layout layout =
+        views::compute_layout(input.layout, input.area, true, frame.can_replay);
     pointer_.update(imgui_mouse(), session, frame, layout, session.view_settings(),
                     8.0f * ImGui::GetFontSize() / 16.0f);
 }
@@ -92,11 +93,13 @@ void Canvas::draw(Session& session, const CanvasInput& input) {
         draw_waiting(draw, input.area, session);
         return;
     }
-    const views::ViewSettings settings = session.frame_settings();
+    views::ViewSettings settings = session.frame_settings();
+    settings.explanation = input.explanation;
     views::Frame frame = session.frame(input.replay_time, input.phase);
     frame.record = &record_;
     views::draw_layout(draw, frame, settings, input.layout, input.area);
-    const views::Layout layout = views::compute_layout(input.layout, input.area, settings.captions);
+    const views::Layout layout =
+        views::compute_layout(input.layout, input.area, settings.captions, frame.can_replay);
     // Nothing to keep clear of without a data view: an empty strip at the window's right edge.
     const views::Rect legend =
         layout.data ? views::data_view_legend_rect(frame, settings.data, *layout.data)

@@ -40,6 +40,7 @@ struct RenderArguments {
     bool captions = false;
     float scale = 0.0f;  // 0: views::default_ui_scale of the size
     std::string gif;
+    std::string explain = views::explanation_name(views::ViewSettings{}.explanation);
     std::string video;
     std::string save_model;  // empty: the model is not written
 };
@@ -229,6 +230,13 @@ int run_render(const RenderArguments& arguments) {
                 "nothing was rendered");
         }
     }
+    const auto explanation = views::parse_explanation(arguments.explain);
+    if (!explanation) {
+        throw run::UsageError("--explain: " +
+                              run::unknown_name_message("explanation", arguments.explain,
+                                                        views::explanation_names()));
+    }
+    job.explanation = *explanation;
     job.captions = arguments.captions;
     job.gif = arguments.gif;
     job.video = arguments.video;
@@ -303,6 +311,9 @@ Command add_render_command(CLI::App& app) {
                    "the output to plot, by name (default: the first); its output group's sets, "
                    "models and domains are drawn");
     app.add_flag("--captions", arguments->captions, "draw the explanation line into each frame");
+    app.add_option("--explain", arguments->explain,
+                   "the captions' words: class (plain words) or detail (the numbers compared)")
+        ->capture_default_str();
     app.add_option("--gif", arguments->gif,
                    "also write the frames as this animated GIF (10 frames/s, the theme's palette)");
     app.add_option("--video", arguments->video,

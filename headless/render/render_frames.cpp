@@ -180,6 +180,7 @@ RenderReport render_frames(const RenderJob& job, run::LearnedRun& run) {
     const std::size_t group = job.group;
     views::ViewSettings settings;
     settings.captions = job.captions;
+    settings.explanation = job.explanation;
     settings.data = job.data_view;
     const views::ViewCaches caches = views::compute_view_caches(run, group, settings.data);
     const Timeline& timeline = *run.timeline;
@@ -241,7 +242,7 @@ RenderReport render_frames(const RenderJob& job, run::LearnedRun& run) {
         const Trace& trace = timeline.trace();
         frames_csv += std::to_string(i) + "," + std::to_string(steps[i]) + "," +
                       csv_field(views::step_event(trace, steps[i])) + "," +
-                      csv_field(views::explain_step(trace, steps[i])) + "\n";
+                      csv_field(views::explain_step(trace, steps[i], job.explanation)) + "\n";
         pending = std::async(std::launch::async, [&report, &encoder, &image, &gif,
                                                   path = job.out / frame_files.back()] {
             const Clock::time_point encoding = Clock::now();

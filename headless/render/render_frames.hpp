@@ -26,6 +26,7 @@ struct RenderJob {
     std::filesystem::path gif;     // empty: none
     std::filesystem::path video;   // empty: none
     std::filesystem::path ffmpeg;  // the program writing `video` (find_ffmpeg)
+    views::Explanation explanation = views::ViewSettings{}.explanation;  // the captions' words
     std::string fonts_dir;
 };
 

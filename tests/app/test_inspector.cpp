@@ -62,7 +62,7 @@ TEST_F(InspectorTest, ShowsTheSetTheExplanationNamesAtEveryStep) {
         timeline_->seek(step);
         const TraceStep& s = trace.steps[step - 1];
         const InspectedSet chosen = inspected_set(frame_, ViewSettings{});
-        const std::string words = explain_step(trace, step);
+        const std::string words = explain_step(trace, step, Explanation::detail);
         if (s.kind == TraceStep::Kind::merge && s.merge.accepted) {
             ++merges;
             EXPECT_EQ(chosen.reason, InspectedSet::Reason::step) << words;

@@ -149,7 +149,8 @@ TEST(RenderFramesCsv, OneRowPerFrameNamedByItsStepWithTheStepsExplanation) {
         EXPECT_EQ(row[1], std::to_string(step)) << "row " << i;
         EXPECT_EQ(frames[i].filename(), frame_name(step)) << "row " << i;
         EXPECT_EQ(row[2], views::step_event(trace, step)) << "row " << i;
-        EXPECT_EQ(row[3], views::explain_step(trace, step)) << "row " << i;
+        EXPECT_EQ(row[3], views::explain_step(trace, step, views::ViewSettings{}.explanation))
+            << "row " << i;
         events.insert(row[2]);
         comma_seen |= row[3].find(',') != std::string::npos;
     }

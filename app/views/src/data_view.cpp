@@ -243,8 +243,11 @@ void draw_legend(ImDrawList* draw, const Frame& frame, const TimelineGroupState&
     for (const TimelineSet* set : sets) {
         const std::string note = hidden_inputs_note(frame, *set, settings);
         if (!fits(note.empty() ? 1.0f : 2.0f)) break;
+        const std::string name = run::skill_name(frame.skill_names, set->id);
+        // A name says more than an id in the legend's narrow column; the table has both.
         entry(detail::set_colour(frame, *set),
-              "set " + std::to_string(set->id) + ": " + std::to_string(set->points.size()));
+              (name.empty() ? "set " + std::to_string(set->id) : name) + ": " +
+                  std::to_string(set->points.size()));
         if (!note.empty()) {
             detail::draw_fitted_text(draw, frame, ImVec2(x + 16, y), t.text_dim, t.tick_scale, note,
                                      width, "data.legend_entry", "data.legend");

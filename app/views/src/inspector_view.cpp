@@ -147,8 +147,10 @@ void draw_inspector(ImDrawList* draw, const Frame& frame, const ViewSettings& se
         for (std::string& piece : wrap(text, t.label_scale, area.width() - indent))
             lines.push_back({colour, indent, std::move(piece)});
     };
+    const std::string name = run::skill_name(frame.skill_names, set.id);
     paragraph(t.text,
-              "Set " + std::to_string(set.id) + ": " + std::to_string(set.points.size()) +
+              "Set " + std::to_string(set.id) + (name.empty() ? "" : " (" + name + ")") + ": " +
+                  std::to_string(set.points.size()) +
                   (set.points.size() == 1 ? " point" : " points"),
               disc);
     paragraph(t.text_dim,
@@ -163,7 +165,7 @@ void draw_inspector(ImDrawList* draw, const Frame& frame, const ViewSettings& se
                           std::to_string(model.complexity) + ", " +
                           model.form.family.describe(data.input_names),
                       0.0f);
-            paragraph(t.text_dim, "= " + model.form.formula(data.input_names, 1e-3), 12.0f);
+            paragraph(t.text_dim, "= " + run::readable_formula(model.form, data.input_names), 12.0f);
             // The learner measures errors in units of each point's precision.
             paragraph(
                 t.text_dim,
