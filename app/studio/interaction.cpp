@@ -1,6 +1,8 @@
 // Input decisions without ImGui's io, so a test can press keys and click points.
 #include "interaction.hpp"
 
+#include <cocotte/run/skills.hpp>
+
 #include <algorithm>
 #include <cstdio>
 
@@ -93,6 +95,18 @@ std::vector<std::string> describe_point(const Session& session, PointIndex point
     } else {
         lines.push_back("in set " + std::to_string(*set) + " with " + std::to_string(members) +
                         " points");
+        // The formula one hover away: what the set's model says, per output of the shown group,
+        // in the words the skills table uses.
+        const TimelineSet& members_set =
+            shown->run.timeline->state().groups[shown->views.group].sets.at(*set);
+        const auto& outputs = data.groups[shown->views.group].outputs;
+        if (members_set.models) {
+            for (std::size_t d = 0; d < members_set.models->size() && d < outputs.size(); ++d) {
+                lines.push_back(
+                    "model: " + data.output_names[outputs[d]] + " = " +
+                    run::readable_formula((*members_set.models)[d].form, data.input_names));
+            }
+        }
     }
     return lines;
 }

@@ -2,6 +2,8 @@
 // functions keys.cpp and canvas.cpp feed from ImGui's io, called with hand-made input.
 #include <gtest/gtest.h>
 
+#include <cocotte/run/skills.hpp>
+
 #include <chrono>
 #include <cmath>
 #include <thread>
@@ -200,8 +202,14 @@ TEST_F(PointerTest, TheTooltipNamesTheValuesAndTheSet) {
     const std::size_t members =
         session_.shown()->run.timeline->state().groups[0].sets.at(*set).points.size();
     ASSERT_GT(members, 1u);
+    const std::string set_line =
+        "in set " + std::to_string(*set) + " with " + std::to_string(members) + " points";
+    EXPECT_EQ(std::count(lines.begin(), lines.end(), set_line), 1) << set_line;
+    // The set's formula follows its line, as the skills table writes it.
+    const auto& model = session_.shown()->run.timeline->state().groups[0].sets.at(*set).models;
+    ASSERT_TRUE(model);
     EXPECT_EQ(lines.back(),
-              "in set " + std::to_string(*set) + " with " + std::to_string(members) + " points");
+              "model: x_object = " + run::readable_formula(model->at(0).form, data.input_names));
     const auto output = std::find_if(lines.begin(), lines.end(), [](const std::string& line) {
         return line.rfind("x_object = ", 0) == 0;
     });
