@@ -6,6 +6,7 @@ add_executable(cocotte
   evaluate_command.cpp
   scenes_command.cpp
   generate_command.cpp
+  sweep_command.cpp
 )
 target_link_libraries(cocotte PRIVATE cocotte_run cocotte_core cocotte_scenes CLI11::CLI11
                       nlohmann_json::nlohmann_json)

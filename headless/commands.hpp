@@ -20,5 +20,6 @@ Command add_evaluate_command(CLI::App& app);
 Command add_scenes_command(CLI::App& app);
 Command add_generate_command(CLI::App& app);
 Command add_render_command(CLI::App& app);
+Command add_sweep_command(CLI::App& app);
 
 }  // namespace cocotte::cli

@@ -10,11 +10,15 @@
 #include <memory>
 #include <nlohmann/json.hpp>
 
+#include <cocotte/run/evaluation.hpp>
 #include "arguments.hpp"
 #include "commands.hpp"
 
 namespace cocotte::cli {
 namespace {
+
+using run::GroupScore;
+using run::MissedValue;
 
 struct EvaluateArguments {
     std::string model;
@@ -22,56 +26,49 @@ struct EvaluateArguments {
     std::string structure;
     std::string points;  // empty: all rows
     bool json = false;
+    std::string list_errors;  // CSV of the missed values, when given
 };
 
-struct DimensionScore {
-    std::string name;
-    int total_complexity = 0;
-    std::size_t errors = 0;
-    std::size_t points = 0;
-    double error_rate() const { return points ? static_cast<double>(errors) / points : 0.0; }
+// Per output of the model, in the model's order: its classifier misses and model misses.
+struct MissCounts {
+    std::string output;
+    std::size_t classifier = 0;
+    std::size_t model = 0;
 };
 
-struct GroupScore {
-    std::vector<std::string> outputs;
-    std::size_t models = 0;
-    std::vector<DimensionScore> dimensions;
-};
-
-std::vector<GroupScore> score(const Model& model, const Dataset& data,
-                              const Eigen::MatrixXd& inputs, const std::string& structure_file) {
-    const Prediction prediction = model.predict(inputs);
-    std::vector<GroupScore> groups;
-    for (const auto& group : model.groups) {
-        GroupScore result;
-        result.models = group.skills.size();
-        for (std::size_t t = 0; t < group.outputs.size(); ++t) {
-            const std::size_t model_output = group.outputs[t];
-            const std::string& name = model.output_names[model_output];
-            const auto found = std::find(data.output_names.begin(), data.output_names.end(), name);
-            if (found == data.output_names.end()) {
-                throw InputError(structure_file, 0, "output '" + name + "'",
-                                 "the model predicts it but the structure file does not declare "
-                                 "it in an output group");
-            }
-            const auto column = static_cast<Eigen::Index>(found - data.output_names.begin());
-            DimensionScore dimension{name, group.total_complexity(t), 0, data.size()};
-            // The learner's own rule, so a training point it called explained is no error here.
-            for (Eigen::Index i = 0; i < inputs.rows(); ++i) {
-                const double error =
-                    normalised_error(prediction.outputs(i, static_cast<Eigen::Index>(model_output)),
-                                     data.outputs(i, column), data.precisions(i, column));
-                if (!explains(error)) ++dimension.errors;
-            }
-            result.outputs.push_back(name);
-            result.dimensions.push_back(dimension);
-        }
-        groups.push_back(std::move(result));
+std::vector<MissCounts> count_misses(const Model& model, const std::vector<MissedValue>& missed) {
+    std::vector<MissCounts> counts;
+    for (const GroupModel& group : model.groups) {
+        for (std::size_t output : group.outputs) counts.push_back({model.output_names[output]});
     }
-    return groups;
+    for (const MissedValue& miss : missed) {
+        for (MissCounts& count : counts) {
+            if (count.output != miss.output) continue;
+            ++(miss.classifier_miss() ? count.classifier : count.model);
+        }
+    }
+    return counts;
 }
 
-void print_json(const std::vector<GroupScore>& groups) {
+// line: the value's line in the test CSV; point: its 0-based row; miss: "classifier" when
+// another skill explains the value, else "model".
+std::string format_missed_values(const std::vector<MissedValue>& missed,
+                                 const std::vector<std::size_t>& lines) {
+    std::string text =
+        "line,point,output,skill,prediction,value,precision,normalised_error,explained_by,miss\n";
+    for (const MissedValue& miss : missed) {
+        text += std::to_string(lines.at(miss.point)) + "," + std::to_string(miss.point) + "," +
+                miss.output + "," + std::to_string(miss.skill) + "," +
+                format_double(miss.prediction) + "," + format_double(miss.value) + "," +
+                format_double(miss.precision) + "," +
+                format_double(normalised_error(miss.prediction, miss.value, miss.precision)) + "," +
+                (miss.explained_by ? std::to_string(*miss.explained_by) : "") + "," +
+                (miss.classifier_miss() ? "classifier" : "model") + "\n";
+    }
+    return text;
+}
+
+void print_json(const std::vector<GroupScore>& groups, const std::vector<MissCounts>& misses) {
     nlohmann::ordered_json document;
     document["groups"] = nlohmann::ordered_json::array();
     for (const auto& group : groups) {
@@ -86,6 +83,11 @@ void print_json(const std::vector<GroupScore>& groups) {
             dimension["errors"] = d.errors;
             dimension["points"] = d.points;
             dimension["error_rate"] = d.error_rate();
+            for (const MissCounts& count : misses) {
+                if (count.output != d.name) continue;
+                dimension["classifier_misses"] = count.classifier;
+                dimension["model_misses"] = count.model;
+            }
             entry["dimensions"].push_back(dimension);
         }
         document["groups"].push_back(entry);
@@ -114,11 +116,23 @@ int run_evaluate(const EvaluateArguments& arguments) {
     const CsvTable table = read_csv(arguments.data, rows);
     const Dataset data = make_dataset(structure, table);
     const Eigen::MatrixXd inputs = select_columns(table, model.input_names);
-    const auto groups = score(model, data, inputs, structure.file);
+    const auto groups = run::score_model(model, data, inputs, structure.file);
+    std::vector<MissCounts> misses;
+    if (!arguments.list_errors.empty()) {
+        const std::vector<MissedValue> missed =
+            run::list_missed_values(model, data, inputs, structure.file);
+        write_file_atomically(arguments.list_errors, format_missed_values(missed, table.row_lines));
+        misses = count_misses(model, missed);
+    }
     if (arguments.json) {
-        print_json(groups);
-    } else {
-        print_table(groups);
+        print_json(groups, misses);
+        return kExitSuccess;
+    }
+    print_table(groups);
+    for (const MissCounts& count : misses) {
+        std::printf("misses of %s: %zu classifier, %zu model (written to %s)\n",
+                    count.output.c_str(), count.classifier, count.model,
+                    arguments.list_errors.c_str());
     }
     return kExitSuccess;
 }
@@ -135,6 +149,9 @@ Command add_evaluate_command(CLI::App& app) {
         ->required();
     app.add_option("--points", arguments->points, "use the first N data rows");
     app.add_flag("--json", arguments->json, "print the result as one JSON object");
+    app.add_option("--list-errors", arguments->list_errors,
+                   "write every test value outside its precision to this CSV, with the skill "
+                   "chosen and whether another skill explains it (a classifier miss)");
     return [arguments] { return run_evaluate(*arguments); };
 }
 

@@ -1,4 +1,4 @@
-// `cocotte`: learn, predict, evaluate, list scenes, generate data and render frames.
+// `cocotte`: learn, predict, evaluate, list scenes, generate data, render frames and sweep.
 #include <cocotte/io.hpp>
 #include <iostream>
 #include <map>
@@ -21,6 +21,8 @@ int main(int argc, char** argv) {
     add(add_scenes_command, "scenes", "list the scenes and their parameters");
     add(add_generate_command, "generate", "write a scene's dataset as data.csv and structure.txt");
     add(add_render_command, "render", "draw the learning as PNG frames, without a display");
+    add(add_sweep_command, "sweep",
+        "learning curves: learn subsets of every size, score them on a test file");
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& error) {

@@ -201,6 +201,27 @@ void check_forest_document(const std::string& text, std::size_t class_count, std
     }
 }
 
+// The one forest setup of the classifier and the regression baseline; `data`'s response type
+// (categorical or ordered) makes it a classifier or a regressor.
+cv::Ptr<cv::ml::RTrees> train_forest(const Eigen::MatrixXd& inputs,
+                                     const cv::Ptr<cv::ml::TrainData>& data,
+                                     const ForestOptions& options) {
+    auto trees = cv::ml::RTrees::create();
+    const int depth = options.max_depth > 0 ? options.max_depth
+                                            : std::max(2, 2 * static_cast<int>(inputs.cols()));
+    trees->setMaxDepth(depth);
+    trees->setMinSampleCount(options.min_sample_count);
+    trees->setActiveVarCount(static_cast<int>(inputs.cols()));  // all variables at each split
+    trees->setCalculateVarImportance(false);
+    trees->setTermCriteria(
+        cv::TermCriteria(cv::TermCriteria::MAX_ITER, options.trees, 0.0));  // a fixed count
+    // OpenCV's generator is per thread; seeding it here makes the forest the same on any thread.
+    cv::theRNG().state = options.seed == 0 ? 0x9e3779b97f4a7c15ULL : options.seed;
+    if (!trees->train(data))
+        throw std::runtime_error("classifier: the random forest did not train");
+    return trees;
+}
+
 }  // namespace
 
 Classifier::Classifier() = default;
@@ -225,21 +246,9 @@ Classifier Classifier::train(const Eigen::MatrixXd& inputs, const std::vector<Se
         responses.at<int>(static_cast<int>(i)) =
             static_cast<int>(position - classifier.classes_.begin());
     }
-    auto trees = cv::ml::RTrees::create();
-    const int depth = options.max_depth > 0 ? options.max_depth
-                                            : std::max(2, 2 * static_cast<int>(inputs.cols()));
-    trees->setMaxDepth(depth);
-    trees->setMinSampleCount(options.min_sample_count);
-    trees->setActiveVarCount(static_cast<int>(inputs.cols()));  // all variables at each split
-    trees->setCalculateVarImportance(false);
-    trees->setTermCriteria(
-        cv::TermCriteria(cv::TermCriteria::MAX_ITER, options.trees, 0.0));  // a fixed count
     auto data = cv::ml::TrainData::create(to_float_rows(inputs), cv::ml::ROW_SAMPLE, responses);
-    // OpenCV's generator is per thread; seeding it here makes the forest the same on any thread.
-    cv::theRNG().state = options.seed == 0 ? 0x9e3779b97f4a7c15ULL : options.seed;
-    if (!trees->train(data))
-        throw std::runtime_error("classifier: the random forest did not train");
-    classifier.forest_ = std::make_shared<const Forest>(Forest{trees});
+    classifier.forest_ =
+        std::make_shared<const Forest>(Forest{train_forest(inputs, data, options)});
     return classifier;
 }
 
@@ -336,6 +345,55 @@ Classifier Classifier::restore(std::vector<SetId> classes, const std::string& fo
                                     error.what());
     }
     return classifier;
+}
+
+struct RegressionForest::Forest {
+    cv::Ptr<cv::ml::RTrees> trees;
+};
+
+RegressionForest RegressionForest::train(const Eigen::MatrixXd& inputs,
+                                         const Eigen::VectorXd& values,
+                                         const ForestOptions& options) {
+    if (inputs.rows() != values.size() || values.size() == 0 || inputs.cols() == 0) {
+        throw std::invalid_argument("regression forest: one value per training point is needed");
+    }
+    if (options.trees < 1) {
+        throw std::invalid_argument("regression forest: at least one tree is needed");
+    }
+    cv::Mat responses(static_cast<int>(values.size()), 1, CV_32F);
+    for (Eigen::Index i = 0; i < values.size(); ++i) {
+        responses.at<float>(static_cast<int>(i)) = static_cast<float>(values[i]);
+    }
+    // Every input ordered and the response too: OpenCV then grows regression trees.
+    cv::Mat types(static_cast<int>(inputs.cols()) + 1, 1, CV_8U, cv::Scalar(cv::ml::VAR_ORDERED));
+    auto data = cv::ml::TrainData::create(to_float_rows(inputs), cv::ml::ROW_SAMPLE, responses,
+                                          cv::noArray(), cv::noArray(), cv::noArray(), types);
+    RegressionForest forest;
+    forest.forest_ = std::make_shared<const Forest>(Forest{train_forest(inputs, data, options)});
+    return forest;
+}
+
+Eigen::VectorXd RegressionForest::predict(const Eigen::MatrixXd& inputs) const {
+    if (!forest_) throw std::logic_error("regression forest: not trained");
+    const cv::Mat samples = to_float_rows(inputs);
+    Eigen::VectorXd out(inputs.rows());
+    for (int i = 0; i < samples.rows; ++i) {
+        out[i] = static_cast<double>(forest_->trees->predict(samples.row(i)));
+    }
+    return out;
+}
+
+std::size_t RegressionForest::leaves() const {
+    if (!forest_) return 0;
+    std::size_t count = 0;
+    for (const auto& node : forest_->trees->getNodes()) {
+        if (node.split < 0) ++count;
+    }
+    return count;
+}
+
+int RegressionForest::trees() const {
+    return forest_ ? static_cast<int>(forest_->trees->getRoots().size()) : 0;
 }
 
 }  // namespace cocotte

@@ -348,7 +348,9 @@ FitResult fit_family(const Dataset& data, std::size_t output, const std::vector<
             return result;
         }
         const double subset_optimum = solution.objective;
-        if (subset_optimum > 1.0 + kRejectMargin) {
+        // A subset that already fails decides "cannot"; the best fit goes on to the optimum.
+        const bool stop_at_refusal = goal != FitGoal::best;
+        if (subset_optimum > 1.0 + kRejectMargin && stop_at_refusal) {
             result.status = FitResult::Status::cannot_explain;
             result.max_error = subset_optimum;
             for (std::size_t k : active) result.active.push_back(points[k]);
@@ -375,7 +377,7 @@ FitResult fit_family(const Dataset& data, std::size_t output, const std::vector<
             result.status =
                 explained ? FitResult::Status::explains : FitResult::Status::cannot_explain;
             result.max_error = worst;
-            if (explained) {
+            if (explained || goal == FitGoal::best) {
                 form.coefficients.assign(m, 0.0);
                 for (std::size_t k = 0; k < lp_columns; ++k) {
                     form.coefficients[columns[k]] = solution.coefficients[k] * scale;

@@ -43,4 +43,21 @@ class Classifier {
     std::shared_ptr<const Forest> forest_;
 };
 
+// A random forest regressor of one output (OpenCV RTrees in regression mode) with the
+// classifier's settings and seeding: the `forest-regression` baseline of `cocotte sweep`.
+class RegressionForest {
+  public:
+    // Deterministic for a given seed, on whichever thread it runs.
+    static RegressionForest train(const Eigen::MatrixXd& inputs, const Eigen::VectorXd& values,
+                                  const ForestOptions& options);
+    Eigen::VectorXd predict(const Eigen::MatrixXd& inputs) const;
+    // The leaves of every tree, summed: the forest's size as a number of constant pieces.
+    std::size_t leaves() const;
+    int trees() const;
+
+  private:
+    struct Forest;
+    std::shared_ptr<const Forest> forest_;
+};
+
 }  // namespace cocotte

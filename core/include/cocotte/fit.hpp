@@ -59,13 +59,17 @@ struct FitContext {
 enum class FitGoal {
     decide,   // stop as soon as the answer to "does it explain?" is known
     optimum,  // the Chebyshev optimum: the least max normalised error
+    // The Chebyshev optimum even when it does not explain the points (status cannot_explain,
+    // `form` and `max_error` set all the same): what a baseline falls back on.
+    best,
 };
 
 struct FitResult {
     enum class Status { explains, cannot_explain, failed };
     Status status = Status::failed;
     // explains: the max normalised error of `form` (the optimum with FitGoal::optimum);
-    // cannot_explain: a lower bound (the optimum on a subset that already fails).
+    // cannot_explain: a lower bound (the optimum on a subset that already fails), or with
+    // FitGoal::best the optimum over all points, whose `form` is then set too.
     double max_error = 0.0;
     Form form;
     std::vector<PointIndex> active;  // the binding points, or the subset that fails

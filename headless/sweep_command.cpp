@@ -1,0 +1,552 @@
+// `cocotte sweep`: learning curves. Every (variant or baseline, n, repeat) run learns from a
+// seeded subset of n training rows and is scored on the test file; runs go to DIR/runs.csv as
+// they finish (so Ctrl-C keeps them and a rerun skips them), and DIR/summary.csv gives the mean
+// and standard deviation per variant and n.
+#include <csignal>
+
+#include <atomic>
+#include <chrono>
+#include <cocotte/errors.hpp>
+#include <cocotte/io.hpp>
+#include <cocotte/learner.hpp>
+#include <cocotte/run/evaluation.hpp>
+#include <cocotte/run/learned_run.hpp>
+#include <cocotte/run/options.hpp>
+#include <cocotte/run/sweep.hpp>
+#include <cocotte/run/usage.hpp>
+#include <cstdio>
+#include <exception>
+#include <filesystem>
+#include <iostream>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <set>
+#include <sstream>
+#include <stdexcept>
+#include <thread>
+#include <tuple>
+#include <vector>
+
+#include "commands.hpp"
+
+namespace cocotte::cli {
+namespace {
+
+namespace fs = std::filesystem;
+
+constexpr std::int64_t kMaxRepeats = 100000;
+constexpr std::int64_t kMaxJobs = 1024;
+constexpr std::int64_t kMaxSweepSeed = std::numeric_limits<std::int64_t>::max();
+constexpr const char* kDefaultVariant = "default";
+constexpr const char* kOptionsFile = "sweep.txt";
+constexpr const char* kRunsFile = "runs.csv";
+constexpr const char* kSummaryFile = "summary.csv";
+
+struct SweepArguments {
+    std::string data;
+    std::string structure;
+    std::string test;
+    std::string test_structure;
+    std::string points;
+    std::string repeats = "10";
+    std::string seed = "1";
+    std::vector<std::string> variants;   // NAME=LEARN OPTIONS
+    std::vector<std::string> baselines;  // names
+    std::string jobs;                    // empty: the hardware's threads
+    std::string output;
+};
+
+// A named set of learner options, or a baseline.
+struct Variant {
+    std::string name;
+    std::string options_text;  // the learn options as given, words joined by one space
+    LearnOptions options;
+    std::optional<run::Baseline> baseline;
+};
+
+struct Task {
+    std::size_t variant = 0;  // index into the sweep's variants
+    std::size_t n = 0;
+    std::size_t repeat = 0;  // 1-based
+};
+
+// Set by SIGINT: no new run starts, the running learners stop, finished runs stay on disk.
+std::atomic<bool> interrupted{false};
+static_assert(std::atomic<bool>::is_always_lock_free, "set from a signal handler");
+
+extern "C" void on_interrupt(int) {
+    interrupted.store(true);
+}
+
+// Installs the handler for the sweep's lifetime and restores the previous one after.
+class InterruptGuard {
+  public:
+    InterruptGuard() {
+        interrupted.store(false);
+        struct sigaction action {};
+        action.sa_handler = on_interrupt;
+        sigemptyset(&action.sa_mask);
+        sigaction(SIGINT, &action, &previous_);
+    }
+    ~InterruptGuard() { sigaction(SIGINT, &previous_, nullptr); }
+    InterruptGuard(const InterruptGuard&) = delete;
+    InterruptGuard& operator=(const InterruptGuard&) = delete;
+
+  private:
+    struct sigaction previous_ {};
+};
+
+class CancelOnInterrupt final : public LearnObserver {
+  public:
+    bool cancel_requested() override { return interrupted.load(); }
+};
+
+std::vector<std::string> split_words(const std::string& text) {
+    std::istringstream in(text);
+    std::vector<std::string> words;
+    for (std::string word; in >> word;) words.push_back(word);
+    return words;
+}
+
+std::string join_words(const std::vector<std::string>& words) {
+    std::string text;
+    for (const std::string& word : words) text += (text.empty() ? "" : " ") + word;
+    return text;
+}
+
+bool valid_variant_name(const std::string& name) {
+    if (name.empty()) return false;
+    for (char c : name) {
+        const bool ok = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') ||
+                        (c >= '0' && c <= '9') || c == '-' || c == '_' || c == '.';
+        if (!ok) return false;
+    }
+    return true;
+}
+
+// The variant's learn options, read by the learn command's own schema.
+LearnOptions parse_variant_options(const std::string& name, const std::vector<std::string>& words) {
+    CLI::App parser{"the learn options of a sweep variant", "--variant " + name};
+    run::SharedOptions shared{run::OptionGroups{.learner = true}};
+    run::add_shared_options(parser, shared);
+    std::vector<std::string> reversed(words.rbegin(), words.rend());
+    try {
+        parser.parse(reversed);
+    } catch (const CLI::ParseError& error) {
+        throw run::UsageError("--variant " + name + ": " + run::usage_message(parser, error));
+    }
+    if (!shared.points.empty()) {
+        throw run::UsageError("--variant " + name +
+                              ": --points is the sweep's own (the subset sizes), not a variant's");
+    }
+    try {
+        return run::learn_options(shared);
+    } catch (const std::invalid_argument& error) {
+        throw std::invalid_argument("--variant " + name + ": " + error.what());
+    }
+}
+
+// `default` first (replaced in place by a --variant of that name), then the --variant ones,
+// then the baselines, each in the order given.
+std::vector<Variant> parse_variants(const SweepArguments& arguments) {
+    std::vector<Variant> variants{Variant{kDefaultVariant, "", LearnOptions{}, std::nullopt}};
+    std::set<std::string> given;
+    for (const std::string& text : arguments.variants) {
+        const std::size_t equals = text.find('=');
+        const std::string name = text.substr(0, equals);
+        if (equals == std::string::npos || !valid_variant_name(name)) {
+            throw run::UsageError(
+                "--variant expects NAME=\"LEARN OPTIONS\" with NAME made of "
+                "letters, digits, '-', '_' and '.', got '" +
+                text + "'");
+        }
+        if (run::parse_baseline(name)) {
+            throw run::UsageError("--variant " + name + ": the name of a baseline");
+        }
+        if (!given.insert(name).second) {
+            throw run::UsageError("--variant " + name + " is given twice");
+        }
+        const std::vector<std::string> words = split_words(text.substr(equals + 1));
+        Variant variant{name, join_words(words), parse_variant_options(name, words), std::nullopt};
+        if (name == kDefaultVariant) {
+            variants.front() = std::move(variant);
+        } else {
+            variants.push_back(std::move(variant));
+        }
+    }
+    for (const std::string& name : arguments.baselines) {
+        const std::optional<run::Baseline> baseline = run::parse_baseline(name);
+        if (!baseline) {
+            throw run::UsageError("--baseline: " + run::unknown_name_message(
+                                                       "baseline", name, run::baseline_names()));
+        }
+        if (!given.insert(name).second) {
+            throw run::UsageError("--baseline " + name + " is given twice");
+        }
+        variants.push_back(Variant{name, "", LearnOptions{}, baseline});
+    }
+    return variants;
+}
+
+std::vector<std::size_t> parse_points(const std::string& text) {
+    std::vector<std::size_t> points;
+    std::size_t start = 0;
+    while (true) {
+        const std::size_t comma = text.find(',', start);
+        const std::string item = text.substr(start, comma - start);
+        const auto n =
+            static_cast<std::size_t>(run::parse_integer("--points", item, 1, 1'000'000'000));
+        if (std::find(points.begin(), points.end(), n) != points.end()) {
+            throw std::invalid_argument("--points lists " + item + " twice");
+        }
+        points.push_back(n);
+        if (comma == std::string::npos) return points;
+        start = comma + 1;
+    }
+}
+
+std::string absolute_text(const std::string& path) {
+    return fs::weakly_canonical(fs::absolute(path)).string();
+}
+
+// What makes two sweeps the same: the options that change any run's row. `--jobs` and the
+// folder are not among them. One line per option, "NAME VALUE".
+std::vector<std::pair<std::string, std::string>> sweep_identity(
+    const SweepArguments& arguments, const std::vector<Variant>& variants) {
+    std::vector<std::pair<std::string, std::string>> lines = {
+        {"--data", absolute_text(arguments.data)},
+        {"--structure", absolute_text(arguments.structure)},
+        {"--test", absolute_text(arguments.test)},
+        {"--test-structure", absolute_text(arguments.test_structure)},
+        {"--points", arguments.points},
+        {"--repeats", arguments.repeats},
+        {"--seed", arguments.seed},
+    };
+    for (const Variant& variant : variants) {
+        if (variant.baseline) {
+            lines.emplace_back("--baseline", variant.name);
+        } else {
+            lines.emplace_back("--variant", variant.name + "=" + variant.options_text);
+        }
+    }
+    return lines;
+}
+
+std::string format_identity(const std::vector<std::pair<std::string, std::string>>& lines) {
+    std::string text = "cocotte-sweep 1\n";
+    for (const auto& [name, value] : lines) text += name + " " + value + "\n";
+    return text;
+}
+
+// Refuses a folder swept with other options, naming the first that differs.
+void check_same_sweep(const fs::path& file,
+                      const std::vector<std::pair<std::string, std::string>>& ours) {
+    const std::string text = read_text_file(file);
+    if (text == format_identity(ours)) return;
+    std::vector<std::pair<std::string, std::string>> theirs;
+    std::istringstream in(text);
+    std::string line;
+    std::getline(in, line);
+    if (line != "cocotte-sweep 1") {
+        throw InputError(file.string(), 1, "format", "not a cocotte sweep's options file");
+    }
+    while (std::getline(in, line)) {
+        const std::size_t space = line.find(' ');
+        theirs.emplace_back(line.substr(0, space),
+                            space == std::string::npos ? "" : line.substr(space + 1));
+    }
+    const std::string folder = file.parent_path().string();
+    for (std::size_t k = 0; k < std::max(ours.size(), theirs.size()); ++k) {
+        if (k < ours.size() && k < theirs.size() && ours[k] == theirs[k]) continue;
+        const auto& differing = k < ours.size() ? ours[k] : theirs[k];
+        const std::string there = k < theirs.size() ? "'" + theirs[k].second + "'" : "not given";
+        const std::string here = k < ours.size() ? "'" + ours[k].second + "'" : "not given";
+        throw InputError(file.string(), k + 2, differing.first,
+                         folder + " was swept with other options: " + differing.first + " was " +
+                             there + " there and is " + here +
+                             " now (use another -o folder, or the same options)");
+    }
+}
+
+// The test file must describe the same inputs and outputs as the training file.
+void check_same_columns(const Dataset& training, const Dataset& test, const std::string& test_file,
+                        const std::string& training_file) {
+    const auto list = [](const std::vector<std::string>& names) {
+        std::string text;
+        for (const std::string& name : names) text += (text.empty() ? "" : ", ") + name;
+        return text;
+    };
+    if (test.input_names != training.input_names) {
+        throw InputError(test_file, 1, "inputs",
+                         "the test inputs (" + list(test.input_names) + ") differ from " +
+                             training_file + "'s (" + list(training.input_names) + ")");
+    }
+    if (test.output_names != training.output_names) {
+        throw InputError(test_file, 1, "outputs",
+                         "the test outputs (" + list(test.output_names) + ") differ from " +
+                             training_file + "'s (" + list(training.output_names) + ")");
+    }
+}
+
+// One run: the subset, the learner or baseline, its score on the test data.
+run::RunRow run_one(const Task& task, const Variant& variant, std::uint64_t sweep_seed,
+                    const Dataset& training, const Dataset& test,
+                    const Eigen::MatrixXd& test_inputs, const std::string& test_structure) {
+    const auto start = std::chrono::steady_clock::now();
+    run::RunRow row;
+    row.variant = variant.name;
+    row.n = task.n;
+    row.repeat = task.repeat;
+    row.seed = run::subset_seed(sweep_seed, task.n, task.repeat);
+    const Dataset subset = training.subset(run::subset_rows(row.seed, task.n, training.size()));
+    const auto points = static_cast<double>(test.size());
+    if (variant.baseline) {
+        const run::BaselineFit fit = run::fit_baseline(*variant.baseline, subset, test_inputs);
+        row.models = fit.models;
+        row.complexity = fit.complexity;
+        row.lp_solves = fit.lp_solves;
+        for (Eigen::Index column = 0; column < test.outputs.cols(); ++column) {
+            row.error_rate.push_back(
+                static_cast<double>(run::count_errors(fit.predictions.col(column), test, column)) /
+                points);
+        }
+    } else {
+        CancelOnInterrupt cancel;
+        const run::LearnedRun learned =
+            run::learn_run(run::SourceData{subset, nullptr, std::nullopt}, variant.options, &cancel,
+                           run::TraceRecording::skip);
+        const auto groups = run::score_model(*learned.model, test, test_inputs, test_structure);
+        row.lp_solves = learned.stats.lp_solves;
+        row.complexity.assign(test.output_names.size(), 0);
+        row.error_rate.assign(test.output_names.size(), 0.0);
+        for (const run::GroupScore& group : groups) {
+            row.models += group.models;
+            for (const run::DimensionScore& dimension : group.dimensions) {
+                const auto column = static_cast<std::size_t>(
+                    run::output_column(test, dimension.name, test_structure));
+                row.complexity[column] = dimension.total_complexity;
+                row.error_rate[column] = dimension.error_rate();
+            }
+        }
+    }
+    row.wall_seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    return row;
+}
+
+// Runs done, runs to do and the time left, on stderr: a line per second at most, and the last.
+class SweepProgress {
+  public:
+    SweepProgress(std::size_t to_do) : to_do_(to_do) {}
+
+    void run_finished() {
+        ++done_;
+        const auto now = Clock::now();
+        if (done_ < to_do_ && now - last_ < std::chrono::seconds(1)) return;
+        last_ = now;
+        const double elapsed = std::chrono::duration<double>(now - start_).count();
+        const double left =
+            elapsed / static_cast<double>(done_) * static_cast<double>(to_do_ - done_);
+        std::fprintf(stderr, "cocotte sweep: %zu/%zu runs done (%.1f s), about %.0f s left\n",
+                     done_, to_do_, elapsed, left);
+    }
+
+  private:
+    using Clock = std::chrono::steady_clock;
+    std::size_t to_do_;
+    std::size_t done_ = 0;
+    Clock::time_point start_ = Clock::now();
+    Clock::time_point last_ = start_;
+};
+
+// Appends each finished run's row to the runs file, flushed at once, from any worker.
+class RunsAppender {
+  public:
+    RunsAppender(const fs::path& path, bool write_header, const std::vector<std::string>& outputs)
+        : file_(std::fopen(path.c_str(), "ab")), path_(path) {
+        if (file_ == nullptr) {
+            throw InputError(path.string(), 0, "file", "cannot be opened for writing");
+        }
+        if (write_header) append(run::runs_header(outputs));
+    }
+    ~RunsAppender() { std::fclose(file_); }
+    RunsAppender(const RunsAppender&) = delete;
+    RunsAppender& operator=(const RunsAppender&) = delete;
+
+    // One fwrite per line: a kill can cut only the last line, which a resume leaves out.
+    void append(const std::string& line) {
+        if (std::fwrite(line.data(), 1, line.size(), file_) != line.size() ||
+            std::fflush(file_) != 0) {
+            throw InputError(path_.string(), 0, "file", "cannot be written");
+        }
+    }
+
+  private:
+    std::FILE* file_;
+    fs::path path_;
+};
+
+int run_sweep(const SweepArguments& arguments) {
+    const std::vector<Variant> variants = parse_variants(arguments);
+    const std::vector<std::size_t> sizes = parse_points(arguments.points);
+    const auto repeats = static_cast<std::size_t>(
+        run::parse_integer("--repeats", arguments.repeats, 1, kMaxRepeats));
+    const auto sweep_seed =
+        static_cast<std::uint64_t>(run::parse_integer("--seed", arguments.seed, 0, kMaxSweepSeed));
+    const unsigned hardware = std::max(1u, std::thread::hardware_concurrency());
+    const auto jobs =
+        arguments.jobs.empty()
+            ? static_cast<std::size_t>(hardware)
+            : static_cast<std::size_t>(run::parse_integer("--jobs", arguments.jobs, 1, kMaxJobs));
+
+    const Dataset training = read_dataset(arguments.data, arguments.structure);
+    training.validate();
+    const Structure test_structure = read_structure(arguments.test_structure);
+    const CsvTable test_table = read_csv(arguments.test);
+    const Dataset test = make_dataset(test_structure, test_table);
+    check_same_columns(training, test, arguments.test, arguments.data);
+    const Eigen::MatrixXd test_inputs = select_columns(test_table, training.input_names);
+    for (std::size_t n : sizes) {
+        if (n > training.size()) {
+            throw std::invalid_argument("--points " + std::to_string(n) + " is more than the " +
+                                        std::to_string(training.size()) + " rows of " +
+                                        arguments.data);
+        }
+    }
+
+    const fs::path folder = arguments.output;
+    fs::create_directories(folder);
+    const auto identity = sweep_identity(arguments, variants);
+    const fs::path options_file = folder / kOptionsFile;
+    const fs::path runs_file = folder / kRunsFile;
+    run::RunsTable finished{training.output_names, {}};
+    if (fs::exists(options_file)) {
+        check_same_sweep(options_file, identity);
+        if (fs::exists(runs_file)) {
+            finished = run::parse_runs_file(read_text_file(runs_file), runs_file.string());
+            if (finished.outputs != training.output_names) {
+                throw InputError(runs_file.string(), 1, "header",
+                                 "its outputs differ from " + arguments.data + "'s");
+            }
+        }
+    } else if (fs::exists(runs_file)) {
+        throw InputError(runs_file.string(), 0, "file",
+                         "a runs file without its sweep's options (" + std::string(kOptionsFile) +
+                             "): move it away or choose another -o folder");
+    } else {
+        write_file_atomically(options_file, format_identity(identity));
+    }
+
+    // The runs in the file's order: variant as given, then n, then repeat.
+    std::vector<Task> tasks;
+    for (std::size_t v = 0; v < variants.size(); ++v) {
+        for (std::size_t n : sizes) {
+            for (std::size_t r = 1; r <= repeats; ++r) tasks.push_back(Task{v, n, r});
+        }
+    }
+    using Key = std::tuple<std::string, std::size_t, std::size_t>;
+    std::map<Key, run::RunRow> rows;
+    for (const run::RunRow& row : finished.rows) rows[{row.variant, row.n, row.repeat}] = row;
+    std::vector<Task> to_do;
+    for (const Task& task : tasks) {
+        if (!rows.contains({variants[task.variant].name, task.n, task.repeat}))
+            to_do.push_back(task);
+    }
+    const std::size_t workers = std::min(jobs, to_do.size());
+    std::fprintf(stderr, "cocotte sweep: %zu runs, %zu already done, %zu to do (%zu jobs)\n",
+                 tasks.size(), tasks.size() - to_do.size(), to_do.size(), workers);
+
+    const InterruptGuard guard;
+    {
+        RunsAppender appender(runs_file, !fs::exists(runs_file), training.output_names);
+        SweepProgress progress(to_do.size());
+        std::mutex mutex;  // guards rows, appender, progress and failure
+        std::exception_ptr failure;
+        std::atomic<std::size_t> next{0};
+        {
+            std::vector<std::jthread> pool;
+            for (std::size_t w = 0; w < workers; ++w) {
+                pool.emplace_back([&] {
+                    while (!interrupted.load()) {
+                        const std::size_t index = next.fetch_add(1);
+                        if (index >= to_do.size()) return;
+                        const Task& task = to_do[index];
+                        try {
+                            run::RunRow row =
+                                run_one(task, variants[task.variant], sweep_seed, training, test,
+                                        test_inputs, test_structure.file);
+                            const std::lock_guard lock(mutex);
+                            appender.append(run::format_run_row(row));
+                            rows[{row.variant, row.n, row.repeat}] = std::move(row);
+                            progress.run_finished();
+                        } catch (const LearnCancelled&) {
+                            return;
+                        } catch (...) {
+                            const std::lock_guard lock(mutex);
+                            if (!failure) failure = std::current_exception();
+                            interrupted.store(true);  // the other workers stop too
+                            return;
+                        }
+                    }
+                });
+            }
+        }  // the workers join here
+        if (failure) std::rethrow_exception(failure);
+    }
+
+    // The runs file again, in the fixed order whatever order the runs finished in.
+    run::RunsTable ordered{training.output_names, {}};
+    for (const Task& task : tasks) {
+        const auto found = rows.find({variants[task.variant].name, task.n, task.repeat});
+        if (found != rows.end()) ordered.rows.push_back(found->second);
+    }
+    std::string text = run::runs_header(ordered.outputs);
+    for (const run::RunRow& row : ordered.rows) text += run::format_run_row(row);
+    write_file_atomically(runs_file, text);
+    write_file_atomically(folder / kSummaryFile, run::format_summary(ordered));
+    if (interrupted.load()) {
+        std::fprintf(stderr,
+                     "cocotte sweep: interrupted: %zu of %zu runs done and kept in %s; run the "
+                     "same command again to finish\n",
+                     ordered.rows.size(), tasks.size(), runs_file.c_str());
+        return 130;  // the shell's code for a SIGINT
+    }
+    std::cout << "sweep of " << tasks.size() << " runs written to " << runs_file.string() << " and "
+              << (folder / kSummaryFile).string() << "\n";
+    return kExitSuccess;
+}
+
+}  // namespace
+
+Command add_sweep_command(CLI::App& app) {
+    auto arguments = std::make_shared<SweepArguments>();
+    app.add_option("--data", arguments->data, "training CSV (header row)")->required();
+    app.add_option("--structure", arguments->structure, "structure file of the training CSV")
+        ->required();
+    app.add_option("--test", arguments->test, "test CSV with the same inputs and outputs")
+        ->required();
+    app.add_option("--test-structure", arguments->test_structure,
+                   "structure file of the test CSV (precisions as columns or constants)")
+        ->required();
+    app.add_option("--points", arguments->points,
+                   "the subset sizes, comma separated (e.g. 50,100,150)")
+        ->required();
+    app.add_option("--repeats", arguments->repeats, "runs per variant and size (default 10)");
+    app.add_option("--seed", arguments->seed,
+                   "seed of the subsets: run (n, repeat) draws its rows from it (default 1)");
+    app.add_option("--variant", arguments->variants,
+                   "NAME=\"LEARN OPTIONS\": learn with these options too (any option of "
+                   "`cocotte learn`'s learner options); `default` is always swept")
+        ->allow_extra_args(false);
+    app.add_option("--baseline", arguments->baselines,
+                   "nearest-neighbour, global-polynomial or forest-regression")
+        ->allow_extra_args(false);
+    app.add_option("--jobs", arguments->jobs,
+                   "runs learned at once (default: the hardware's threads)");
+    app.add_option("-o,--output", arguments->output, "folder for runs.csv and summary.csv")
+        ->required();
+    return [arguments] { return run_sweep(*arguments); };
+}
+
+}  // namespace cocotte::cli
