@@ -142,10 +142,11 @@ RunsTable parse_runs_file(const std::string& text, const std::string& file_name)
         const std::size_t line = k + 1;
         const std::vector<std::string> fields = split_fields(lines[k]);
         if (fields.size() != header.size()) {
-            throw InputError(file_name, line,
-                             fields.size() < header.size() ? header[fields.size()] : "line",
-                             "expected " + std::to_string(header.size()) + " fields, found " +
-                                 std::to_string(fields.size()));
+            throw InputError(
+                file_name, line,
+                fields.size() < header.size() ? header[fields.size()] : "after " + header.back(),
+                "expected " + std::to_string(header.size()) + " fields, found " +
+                    std::to_string(fields.size()));
         }
         const RowReader reader(file_name, line, header, fields);
         RunRow row;

@@ -68,3 +68,7 @@ cocotte_fuzz_target(fuzz_trace
   "${CORE}/src/trace.cpp" "${CORE}/src/json_io.cpp" "${CORE}/src/polynomial.cpp"
   "${CORE}/src/learn_record.cpp" "${CORE}/src/distance_options.cpp")
 target_link_libraries(fuzz_trace PRIVATE nlohmann_json::nlohmann_json)
+
+# A sweep folder's runs file (run/src/runs_file.cpp): core's error type and number format only.
+cocotte_fuzz_target(fuzz_runs "${COCOTTE_SOURCE_DIR}/run/src/runs_file.cpp")
+target_include_directories(fuzz_runs PRIVATE "${COCOTTE_SOURCE_DIR}/run/include")
