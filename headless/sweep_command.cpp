@@ -505,7 +505,8 @@ int run_sweep(const SweepArguments& arguments) {
     for (const run::RunRow& row : ordered.rows) text += run::format_run_row(row);
     write_file_atomically(runs_file, text);
     write_file_atomically(folder / kSummaryFile, run::format_summary(ordered));
-    if (interrupted.load()) {
+    // A Ctrl-C after the last run finished loses nothing: the sweep is complete.
+    if (interrupted.load() && ordered.rows.size() < tasks.size()) {
         std::fprintf(stderr,
                      "cocotte sweep: interrupted: %zu of %zu runs done and kept in %s; run the "
                      "same command again to finish\n",
