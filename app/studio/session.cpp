@@ -311,10 +311,8 @@ std::optional<SetId> Session::set_of(PointIndex point) const {
     if (!shown_) return std::nullopt;
     const TimelineState& state = shown_->run.timeline->state();
     if (shown_->views.group >= state.groups.size()) return std::nullopt;
-    for (const auto& [id, set] : state.groups[shown_->views.group].sets) {
-        if (std::binary_search(set.points.begin(), set.points.end(), point)) return id;
-    }
-    return std::nullopt;
+    const TimelineSet* set = set_holding(state.groups[shown_->views.group], point);
+    return set ? std::optional<SetId>(set->id) : std::nullopt;
 }
 
 }  // namespace cocotte::studio

@@ -64,6 +64,18 @@ Timeline::Timeline(const Dataset& data, Trace trace, std::size_t keyframe_interv
     current_ = keyframes_.front();
 }
 
+const TimelineSet* set_holding(const TimelineGroupState& state, PointIndex p) {
+    for (SetId id : state.grouped) {
+        const TimelineSet& set = state.sets.at(id);
+        if (std::binary_search(set.points.begin(), set.points.end(), p)) return &set;
+    }
+    // In no union: alone, in the set named after it.
+    const auto it = state.sets.find(p);
+    return it != state.sets.end() && it->second.points.size() == 1 && it->second.points[0] == p
+               ? &it->second
+               : nullptr;
+}
+
 TimelineState Timeline::initial_state(const Dataset& data) const {
     TimelineState state;
     for (const OutputGroup& group : data.groups) {
@@ -105,6 +117,9 @@ void Timeline::apply(TimelineState& state) const {
             add_complexity(group.total_complexity, *merged.models, +1);
             group.sets.erase(merge.candidate.a);
             group.sets.erase(merge.candidate.b);
+            group.grouped.erase(merge.candidate.a);
+            group.grouped.erase(merge.candidate.b);
+            group.grouped.insert(merged.id);
             group.sets.emplace(merged.id, std::move(merged));
             break;
         }
@@ -118,6 +133,7 @@ void Timeline::apply(TimelineState& state) const {
             add_complexity(group.total_complexity, *removed.models, -1);
             const std::vector<PointIndex> moved = removed.points;
             group.sets.erase(artifact.set);
+            group.grouped.erase(artifact.set);
             for (const auto& [point, target_id] : artifact.moves) {
                 if (!std::binary_search(moved.begin(), moved.end(), point)) {
                     inconsistent(index, "a moved point was not in the dissolved set");
@@ -125,6 +141,7 @@ void Timeline::apply(TimelineState& state) const {
                 TimelineSet& target = find_set(group, target_id, index);
                 target.points.insert(
                     std::upper_bound(target.points.begin(), target.points.end(), point), point);
+                group.grouped.insert(target_id);
             }
             for (std::size_t u = 0; u < artifact.updated.size(); ++u) {
                 TimelineSet& target = find_set(group, artifact.updated[u].first, index);

@@ -167,13 +167,11 @@ SkillsTable describe_skills(const Model& model, const Dataset& data, std::size_t
 SkillsTable describe_sets(const TimelineGroupState& state, const Dataset& data, std::size_t group,
                           const SkillNames* names, std::size_t limit) {
     std::vector<SetToDescribe> sets;
-    std::size_t singletons = 0;
-    for (const auto& [id, set] : state.sets) {
-        if (set.points.size() > 1)
-            sets.push_back({id, &set.points, set.models.get()});
-        else
-            ++singletons;
+    for (SetId id : state.grouped) {
+        const TimelineSet& set = state.sets.at(id);
+        sets.push_back({id, &set.points, set.models.get()});
     }
+    const std::size_t singletons = state.sets.size() - sets.size();
     SkillsTable table = describe(std::move(sets), data, group, names, limit);
     table.singletons = singletons;
     return table;

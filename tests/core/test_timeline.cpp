@@ -4,6 +4,7 @@
 
 #include <filesystem>
 #include <random>
+#include <set>
 
 #include <cocotte/io.hpp>
 #include <cocotte/learner.hpp>
@@ -51,6 +52,10 @@ void expect_state_matches(const TimelineState& state, const std::vector<Partitio
             for (std::size_t t = 0; t < totals.size(); ++t) totals[t] += set.models[t].complexity;
         }
         EXPECT_EQ(state.groups[g].total_complexity, totals) << "step " << state.step;
+        std::set<SetId> grouped;
+        for (const auto& [id, set] : partitions[g])
+            if (set.points.size() > 1) grouped.insert(id);
+        EXPECT_EQ(state.groups[g].grouped, grouped) << "step " << state.step;
     }
 }
 

@@ -114,6 +114,7 @@ TEST(SkillsTable, StepSetsListGrownSetsAndCountSingletons) {
         std::vector<DimensionModel>{constant_model(1.0)});
     state.sets[20] = TimelineSet{20, {0, 1, 2, 3, 4, 5}, everywhere};
     state.sets[6] = TimelineSet{6, {6}, everywhere};
+    state.grouped = {20};
     const SkillsTable table = describe_sets(state, data, 0);
     EXPECT_FALSE(table.final);
     ASSERT_EQ(table.skills.size(), 1u);

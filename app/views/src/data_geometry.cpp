@@ -13,7 +13,11 @@ namespace cocotte::views {
 
 ImVec2 PlotMapping::to_screen(double x, double y) const {
     const double fx = x_max > x_min ? (x - x_min) / (x_max - x_min) : 0.5;
-    const double fy = y_max > y_min ? (y - y_min) / (y_max - y_min) : 0.5;
+    double fy = 0.5;
+    if (log_y && y_min > 0 && y_max > y_min)
+        fy = std::log(std::max(y, y_min) / y_min) / std::log(y_max / y_min);
+    else if (!log_y && y_max > y_min)
+        fy = (y - y_min) / (y_max - y_min);
     return ImVec2(plot.min.x + static_cast<float>(fx) * plot.width(),
                   plot.max.y - static_cast<float>(fy) * plot.height());
 }
@@ -75,8 +79,9 @@ std::vector<ModelCurve> model_curves(const Frame& frame, const DataViewSettings&
         std::min(settings.output, data.groups[frame.group].outputs.size() - 1);
     const auto x = static_cast<Eigen::Index>(std::min(settings.input_x, data.input_count() - 1));
     std::vector<double> inputs(data.input_count());
-    for (const auto& [id, set] : state->sets) {
-        if (set.points.size() < 2 || !set.models || dimension >= set.models->size()) continue;
+    for (SetId id : state->grouped) {
+        const TimelineSet& set = state->sets.at(id);
+        if (!set.models || dimension >= set.models->size()) continue;
         const Form& form = (*set.models)[dimension].form;
         ModelCurve curve{id, {}};
         for (PointIndex p : set.points) {

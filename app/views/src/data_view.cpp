@@ -49,12 +49,36 @@ void draw_domains(ImDrawList* draw, const Frame& frame, const TimelineGroupState
     }
 }
 
+// A polyline ordered in x, reduced to at most four vertices per pixel column (the first, the
+// lowest, the highest and the last): the same pixels for a curve of thousands of points.
+std::vector<ImVec2> envelope_per_column(const std::vector<ImVec2>& line) {
+    std::vector<ImVec2> reduced;
+    std::size_t start = 0;
+    while (start < line.size()) {
+        const float column = std::floor(line[start].x);
+        std::size_t end = start;
+        std::size_t low = start, high = start;
+        while (end < line.size() && std::floor(line[end].x) == column) {
+            if (line[end].y > line[low].y) low = end;  // screen y grows downwards
+            if (line[end].y < line[high].y) high = end;
+            ++end;
+        }
+        std::size_t picks[] = {start, std::min(low, high), std::max(low, high), end - 1};
+        for (std::size_t k = 0; k < 4; ++k)
+            if (k == 0 || picks[k] != picks[k - 1]) reduced.push_back(line[picks[k]]);
+        start = end;
+    }
+    return reduced;
+}
+
 void draw_models(ImDrawList* draw, const Frame& frame, const TimelineGroupState& state,
                  const DataViewSettings& s, const PlotMapping& m) {
     std::vector<ImVec2> line;
     for (const ModelCurve& curve : model_curves(frame, s)) {
         line.clear();
         for (const ModelCurveVertex& v : curve.vertices) line.push_back(m.to_screen(v.x, v.y));
+        if (line.size() > 4 * static_cast<std::size_t>(std::max(1.0f, m.plot.width())))
+            line = envelope_per_column(line);
         const ImU32 colour = detail::set_colour(frame, state.sets.at(curve.set));
         draw->AddPolyline(line.data(), static_cast<int>(line.size()), with_alpha(colour, 0.9f), 0,
                           2.5f);
@@ -63,13 +87,95 @@ void draw_models(ImDrawList* draw, const Frame& frame, const TimelineGroupState&
 
 // Each training point ringed in the colour of the skill the classifier picks for it: the
 // domains as they are at the data, whatever inputs the axes leave out.
+ImU32 domain_colour(const Frame& frame, const TimelineGroupState& state, SetId set) {
+    const auto it = state.sets.find(set);
+    const std::size_t size = it == state.sets.end() ? 2 : it->second.points.size();
+    return detail::set_colour(frame, set, size);
+}
+
 void draw_domain_marks(ImDrawList* draw, const Frame& frame, const TimelineGroupState& state,
                        const DataViewSettings& s, Rect rect) {
     const float r = theme().point_radius + 2.5f;
-    for (const DomainMark& mark : domain_marks(frame, s, rect)) {
-        const auto it = state.sets.find(mark.set);
-        const std::size_t size = it == state.sets.end() ? 2 : it->second.points.size();
-        draw->AddCircle(mark.at, r, detail::set_colour(frame, mark.set, size), 16, 2.0f);
+    for (const DomainMark& mark : domain_marks(frame, s, rect))
+        draw->AddCircle(mark.at, r, domain_colour(frame, state, mark.set), 16, 2.0f);
+}
+
+bool crowded(const Frame& frame) {
+    return frame.data->size() > kCrowdedPoints;
+}
+
+// In the two-inputs projection the result is shown as lightness: light for low values, the
+// set's full colour for high.
+struct LightnessScale {
+    bool active = false;
+    Eigen::Index column = 0;
+    double low = 0, high = 1;
+    ImU32 fill(const Dataset& data, ImU32 colour, PointIndex p) const {
+        if (!active) return colour;
+        const double t = (data.outputs(static_cast<Eigen::Index>(p), column) - low) / (high - low);
+        return lighten(colour, static_cast<float>(0.6 * (1.0 - t)));
+    }
+};
+
+LightnessScale lightness_scale(const Frame& frame, const DataViewSettings& s) {
+    const Dataset& data = *frame.data;
+    LightnessScale scale;
+    scale.column = static_cast<Eigen::Index>(detail::output_column(data, frame.group, s));
+    if (s.projection == Projection::two_inputs && data.outputs.cols() > 0) {
+        scale.active = true;
+        scale.low = data.outputs.col(scale.column).minCoeff();
+        scale.high = std::max(data.outputs.col(scale.column).maxCoeff(), scale.low + 1e-12);
+    }
+    return scale;
+}
+
+// The crowded picture: each visible point a square of the point's size in its set's colour.
+// Where domains are shown, a point's own colour already is its domain's wherever the classifier
+// agrees with its set; the points where it does not get their ring, as a square outline on top.
+// Squares take 4 vertices where an anti-aliased disc and ring take about 90.
+void draw_crowded_points(ImDrawList* draw, const Frame& frame, const TimelineGroupState& state,
+                         const DataViewSettings& s, const PlotMapping& m, bool domains) {
+    const Dataset& data = *frame.data;
+    const float r = theme().point_radius;
+    const float cell = std::max(2.0f, r);
+    const bool rings = domains && frame.domains->point_sets.size() == data.size();
+    std::vector<ImVec2> at;
+    std::vector<ImU32> fill;
+    std::vector<ImVec2> ring_at;
+    std::vector<SetId> ring_set;
+    at.reserve(data.size());
+    fill.reserve(data.size());
+    const LightnessScale lightness = lightness_scale(frame, s);
+    const auto add = [&](SetId id, PointIndex p, ImU32 colour) {
+        at.push_back(detail::point_at(data, m, frame.group, s, p));
+        fill.push_back(lightness.fill(data, colour, p));
+        if (rings && frame.domains->point_sets[p] != id) {
+            ring_at.push_back(at.back());
+            ring_set.push_back(frame.domains->point_sets[p]);
+        }
+    };
+    // In the sets' id order, as draw_points: the points alone first (a singleton's id is its
+    // point, below every union's), then the unions; walking only the unions keeps this cheap
+    // while tens of thousands of points are still alone.
+    std::vector<bool> in_union(data.size(), false);
+    for (SetId id : state.grouped)
+        for (PointIndex p : state.sets.at(id).points) in_union[p] = true;
+    for (PointIndex p = 0; p < data.size(); ++p)
+        if (!in_union[p]) add(p, p, theme().singleton);
+    for (SetId id : state.grouped) {
+        const TimelineSet& set = state.sets.at(id);
+        const ImU32 colour = detail::set_colour(frame, set);
+        for (PointIndex p : set.points) add(id, p, colour);
+    }
+    for (std::size_t i : topmost_in_cells(at, m.plot, cell)) {
+        const ImVec2 c(std::round(at[i].x), std::round(at[i].y));
+        draw->AddRectFilled(ImVec2(c.x - r, c.y - r), ImVec2(c.x + r, c.y + r), fill[i]);
+    }
+    const float ring = r + 2.0f;
+    for (std::size_t i : topmost_in_cells(ring_at, m.plot, cell)) {
+        const ImVec2 c(std::round(ring_at[i].x), std::round(ring_at[i].y));
+        draw->AddRect(ImVec2(c.x - ring, c.y - ring), ImVec2(c.x + ring, c.y + ring),
+                      domain_colour(frame, state, ring_set[i]), 0.0f, 0, 2.0f);
     }
 }
 
@@ -77,28 +183,13 @@ void draw_points(ImDrawList* draw, const Frame& frame, const TimelineGroupState&
                  const DataViewSettings& s, const PlotMapping& m) {
     const Dataset& data = *frame.data;
     const float r = theme().point_radius;
-    double low = 0, high = 1;
-    const auto out = static_cast<Eigen::Index>(detail::output_column(data, frame.group, s));
-    if (s.projection == Projection::two_inputs && data.outputs.cols() > 0) {
-        low = data.outputs.col(out).minCoeff();
-        high = std::max(data.outputs.col(out).maxCoeff(), low + 1e-12);
-    }
-    // Software GL (llvmpipe under Xvfb or OSMesa) spends its time per vertex: thousands of
-    // points get coarser discs and no white rim (about a third of the vertices).
-    const bool crowded = data.size() > 1000;
-    const int segments = crowded ? 8 : 12;
+    const LightnessScale lightness = lightness_scale(frame, s);
     for (const auto& [id, set] : state.sets) {
         const ImU32 colour = detail::set_colour(frame, set);
         for (PointIndex p : set.points) {
             const ImVec2 at = detail::point_at(data, m, frame.group, s, p);
-            ImU32 fill = colour;
-            if (s.projection == Projection::two_inputs) {
-                // The result as lightness: light for low values, the set's full colour for high.
-                const double t = (data.outputs(p, out) - low) / (high - low);
-                fill = lighten(colour, static_cast<float>(0.6 * (1.0 - t)));
-            }
-            draw->AddCircleFilled(at, r, fill, segments);
-            if (!crowded) draw->AddCircle(at, r, IM_COL32(255, 255, 255, 200), segments, 1.0f);
+            draw->AddCircleFilled(at, r, lightness.fill(data, colour, p), 12);
+            draw->AddCircle(at, r, IM_COL32(255, 255, 255, 200), 12, 1.0f);
         }
     }
 }
@@ -107,6 +198,18 @@ void ring_points(ImDrawList* draw, const Frame& frame, const DataViewSettings& s
                  const PlotMapping& m, const std::vector<PointIndex>& points, ImU32 colour,
                  float thickness) {
     const float r = theme().point_radius + 3.0f;
+    if (points.size() > kCrowdedPoints) {
+        // Rings on thousands of points: one per visible cell, as a square outline.
+        std::vector<ImVec2> at;
+        for (PointIndex p : points)
+            at.push_back(detail::point_at(*frame.data, m, frame.group, s, p));
+        for (std::size_t i : topmost_in_cells(at, m.plot, std::max(2.0f, theme().point_radius))) {
+            const ImVec2 c(std::round(at[i].x), std::round(at[i].y));
+            draw->AddRect(ImVec2(c.x - r, c.y - r), ImVec2(c.x + r, c.y + r), colour, 0.0f, 0,
+                          thickness);
+        }
+        return;
+    }
     for (PointIndex p : points) {
         draw->AddCircle(detail::point_at(*frame.data, m, frame.group, s, p), r, colour, 16,
                         thickness);
@@ -211,13 +314,8 @@ void draw_legend(ImDrawList* draw, const Frame& frame, const TimelineGroupState&
                  const DataViewSettings& settings, const PlotMapping& m, Rect rect) {
     const Theme& t = theme();
     std::vector<const TimelineSet*> sets;
-    std::size_t alone = 0;
-    for (const auto& [id, set] : state.sets) {
-        if (set.points.size() > 1)
-            sets.push_back(&set);
-        else
-            ++alone;
-    }
+    for (SetId id : state.grouped) sets.push_back(&state.sets.at(id));
+    const std::size_t alone = state.sets.size() - sets.size();
     // Largest first: the sets a viewer is watching grow; ties by id keep the order stable.
     std::stable_sort(sets.begin(), sets.end(), [](const TimelineSet* a, const TimelineSet* b) {
         return a->points.size() > b->points.size();
@@ -292,6 +390,26 @@ void draw_slice_note(ImDrawList* draw, const Dataset& data, const DataViewSettin
 
 }  // namespace
 
+std::vector<std::size_t> topmost_in_cells(const std::vector<ImVec2>& at, Rect plot, float cell) {
+    const int columns = std::max(1, static_cast<int>(std::ceil(plot.width() / cell)) + 1);
+    const int rows = std::max(1, static_cast<int>(std::ceil(plot.height() / cell)) + 1);
+    const auto cell_of = [&](ImVec2 p) {
+        const int c =
+            std::clamp(static_cast<int>(std::floor((p.x - plot.min.x) / cell)), 0, columns - 1);
+        const int r =
+            std::clamp(static_cast<int>(std::floor((p.y - plot.min.y) / cell)), 0, rows - 1);
+        return static_cast<std::size_t>(r) * static_cast<std::size_t>(columns) +
+               static_cast<std::size_t>(c);
+    };
+    std::vector<std::size_t> top(static_cast<std::size_t>(columns) * static_cast<std::size_t>(rows),
+                                 at.size());
+    for (std::size_t i = 0; i < at.size(); ++i) top[cell_of(at[i])] = i;
+    std::vector<std::size_t> kept;
+    for (std::size_t i = 0; i < at.size(); ++i)
+        if (top[cell_of(at[i])] == i) kept.push_back(i);
+    return kept;
+}
+
 void draw_data_view(ImDrawList* draw, const Frame& frame, const DataViewSettings& settings,
                     Rect rect) {
     if (frame.data == nullptr || frame.data->input_count() == 0) return;
@@ -334,8 +452,12 @@ void draw_data_view(ImDrawList* draw, const Frame& frame, const DataViewSettings
     detail::draw_axes(draw, m, data.input_names[x], y_name, &frame, "data");
     if (state == nullptr) return;
     draw->PushClipRect(m.plot.min, ImVec2(m.plot.max.x + 1, m.plot.max.y + 1), true);
-    draw_points(draw, frame, *state, settings, m);
-    if (domains) draw_domain_marks(draw, frame, *state, settings, rect);
+    if (crowded(frame)) {
+        draw_crowded_points(draw, frame, *state, settings, m, domains);
+    } else {
+        draw_points(draw, frame, *state, settings, m);
+        if (domains) draw_domain_marks(draw, frame, *state, settings, rect);
+    }
     if (shading && slice) draw_slice_note(draw, data, settings, m);
     if (settings.show_models && settings.projection == Projection::result_vs_input)
         draw_models(draw, frame, *state, settings, m);

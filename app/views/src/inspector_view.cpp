@@ -112,9 +112,11 @@ InspectedSet inspected_set(const Frame& frame, const ViewSettings& settings) {
         chosen = step_named_set(*step, *state);
         if (chosen.reason != InspectedSet::Reason::none) return chosen;
     }
-    // The map is in id order: the first of the largest has the smallest id.
-    const TimelineSet* largest = nullptr;
-    for (const auto& [id, set] : state->sets) {
+    // In id order the first of the largest has the smallest id; with no union yet, that is the
+    // first set.
+    const TimelineSet* largest = state->grouped.empty() ? &state->sets.begin()->second : nullptr;
+    for (SetId id : state->grouped) {
+        const TimelineSet& set = state->sets.at(id);
         if (largest == nullptr || set.points.size() > largest->points.size()) largest = &set;
     }
     chosen = {};
@@ -165,7 +167,8 @@ void draw_inspector(ImDrawList* draw, const Frame& frame, const ViewSettings& se
                           std::to_string(model.complexity) + ", " +
                           model.form.family.describe(data.input_names),
                       0.0f);
-            paragraph(t.text_dim, "= " + run::readable_formula(model.form, data.input_names), 12.0f);
+            paragraph(t.text_dim, "= " + run::readable_formula(model.form, data.input_names),
+                      12.0f);
             // The learner measures errors in units of each point's precision.
             paragraph(
                 t.text_dim,

@@ -107,6 +107,25 @@ std::vector<double> nice_ticks(double low, double high, int target) {
     return ticks;
 }
 
+std::vector<double> log_ticks(double low, double high, int target) {
+    std::vector<double> ticks;
+    if (!(low > 0) || !(high > low) || target < 1) return ticks;
+    // 1-2-5 in each decade while they fit, then 1-10 only, then every other decade.
+    const double decades = std::log10(high / low);
+    const std::vector<double> mantissas = decades * 3 <= target   ? std::vector<double>{1, 2, 5}
+                                          : decades * 2 <= target ? std::vector<double>{1, 3}
+                                                                  : std::vector<double>{1};
+    const int every = decades <= target + 1.5 ? 1 : 2;
+    for (int e = static_cast<int>(std::floor(std::log10(low))); e <= std::ceil(std::log10(high));
+         e += every) {
+        for (double m : mantissas) {
+            const double v = m * std::pow(10.0, e);
+            if (v >= low * (1 - 1e-9) && v <= high * (1 + 1e-9)) ticks.push_back(v);
+        }
+    }
+    return ticks;
+}
+
 std::string format_tick(double value, double spacing) {
     int decimals = 0;
     if (spacing > 0 && spacing < 1)
@@ -159,9 +178,13 @@ void draw_axes(ImDrawList* draw, const PlotMapping& m, std::string_view x_label,
     const int x_target = std::max(2, static_cast<int>(p.width() / (tick_h * 6.0f)));
     const int y_target = std::max(2, static_cast<int>(p.height() / (tick_h * 3.0f)));
     const auto x_ticks = nice_ticks(m.x_min, m.x_max, x_target);
-    const auto y_ticks = nice_ticks(m.y_min, m.y_max, y_target);
+    const auto y_ticks =
+        m.log_y ? log_ticks(m.y_min, m.y_max, y_target) : nice_ticks(m.y_min, m.y_max, y_target);
     const double x_spacing = x_ticks.size() > 1 ? x_ticks[1] - x_ticks[0] : 1.0;
-    const double y_spacing = y_ticks.size() > 1 ? y_ticks[1] - y_ticks[0] : 1.0;
+    // Logarithmic ticks are 1-2-5 multiples of powers of ten: whole numbers from 1 up.
+    const double y_spacing = m.log_y              ? std::max(1.0, m.y_min)
+                             : y_ticks.size() > 1 ? y_ticks[1] - y_ticks[0]
+                                                  : 1.0;
     for (double v : x_ticks) {
         const float x = std::round(m.to_screen(v, m.y_min).x) + 0.5f;
         draw->AddLine(ImVec2(x, p.min.y), ImVec2(x, p.max.y), t.grid);

@@ -34,6 +34,9 @@ Rect draw_panel(ImDrawList* draw, Rect rect, std::string_view title, const Frame
 
 // Round tick values covering [low, high], about `target` of them.
 std::vector<double> nice_ticks(double low, double high, int target);
+// Ticks for a logarithmic axis over [low, high] (low > 0): 1-2-5 multiples of powers of ten,
+// fewer per decade when more than about `target` would not fit.
+std::vector<double> log_ticks(double low, double high, int target);
 // A tick value with as many decimals as the tick spacing needs ("0.25", "1200", "-3").
 std::string format_tick(double value, double spacing);
 // A value for prose: 3 significant digits ("0.031", "12.5", "1.2e+04"), as run::format_3_digits.

@@ -94,10 +94,7 @@ std::vector<double> input_medians(const Dataset& data, const std::vector<PointIn
 }
 
 const TimelineSet* set_of(const TimelineGroupState& state, PointIndex p) {
-    for (const auto& [id, set] : state.sets) {
-        if (std::binary_search(set.points.begin(), set.points.end(), p)) return &set;
-    }
-    return nullptr;
+    return set_holding(state, p);
 }
 
 }  // namespace cocotte::views::detail

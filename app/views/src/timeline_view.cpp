@@ -1,6 +1,7 @@
 // The timeline bar: a marker per step by kind, the current step, and click-to-step for scrubbing.
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 
 #include <cocotte/views/theme.hpp>
 #include <cocotte/views/views.hpp>
@@ -16,6 +17,19 @@ Rect track(Rect rect) {
     const float label = detail::font_size(t.tick_scale);
     return Rect{ImVec2(rect.min.x + t.padding * 2, rect.min.y + t.padding + label * 1.3f),
                 ImVec2(rect.max.x - t.padding * 2, rect.max.y - t.padding)};
+}
+
+// The four kinds of marker: accepted merge, refusal, artifact, classifier.
+std::size_t marker_kind(const TraceStep& s) {
+    switch (s.kind) {
+        case TraceStep::Kind::merge:
+            return s.merge.accepted ? 0 : 1;
+        case TraceStep::Kind::artifact:
+            return 2;
+        case TraceStep::Kind::classifier:
+            return 3;
+    }
+    return 0;
 }
 
 float step_x(Rect bar, std::size_t step, std::size_t steps) {
@@ -43,12 +57,20 @@ void draw_timeline(ImDrawList* draw, const Frame& frame, Rect rect) {
     draw->AddRectFilled(ImVec2(bar.min.x, mid - 1), ImVec2(bar.max.x, mid + 1), t.grid);
     const auto& trace = frame.timeline->trace().steps;
     // Refusals first and short, so the rarer accepted merges and artifacts stay visible on top.
+    // One marker per pixel column and kind: tens of thousands of steps draw as the same bar.
+    const auto columns = static_cast<std::size_t>(std::max(1.0f, bar.width() + 2.0f));
+    std::vector<std::uint8_t> drawn(columns * 4, 0);
     for (int pass = 0; pass < 2; ++pass) {
         for (std::size_t i = 0; i < trace.size(); ++i) {
             const TraceStep& s = trace[i];
             const bool refused = s.kind == TraceStep::Kind::merge && !s.merge.accepted;
             if ((pass == 0) != refused) continue;
             const float x = step_x(bar, i + 1, steps) + 0.5f;
+            const auto column = std::min(
+                columns - 1, static_cast<std::size_t>(std::max(0.0f, std::floor(x - bar.min.x))));
+            std::uint8_t& seen = drawn[column * 4 + marker_kind(s)];
+            if (seen) continue;
+            seen = 1;
             ImU32 colour = t.accepted;
             float top = bar.min.y + bar.height() * 0.2f;
             float bottom = mid;

@@ -3,6 +3,7 @@
 
 #include <map>
 #include <memory>
+#include <set>
 #include <vector>
 
 #include <cocotte/dataset.hpp>
@@ -19,9 +20,15 @@ struct TimelineSet {
 
 struct TimelineGroupState {
     std::map<SetId, TimelineSet> sets;
+    // The ids of the sets of two points or more, in id order. At the start every point is a set
+    // of its own: views of tens of thousands of points walk these instead of every set.
+    std::set<SetId> grouped;
     std::vector<int> total_complexity;  // per output of the group
     bool classified = false;
 };
+
+// The set that holds point `p`, or null when no set does.
+const TimelineSet* set_holding(const TimelineGroupState& state, PointIndex p);
 
 struct TimelineState {
     std::size_t step = 0;  // steps applied: 0 is every point alone

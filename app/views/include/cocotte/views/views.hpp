@@ -253,9 +253,14 @@ InspectedSet inspected_set(const Frame& frame, const ViewSettings& settings);
 struct PlotMapping {
     Rect plot;  // the area inside the axes
     double x_min = 0, x_max = 1, y_min = 0, y_max = 1;
+    // A logarithmic y axis (y_min > 0): values below y_min are drawn at it.
+    bool log_y = false;
     ImVec2 to_screen(double x, double y) const;
 };
 PlotMapping data_view_mapping(const Frame& frame, const DataViewSettings& settings, Rect rect);
+// The complexity view's axes: a logarithmic y axis from 1 to above the largest total, so the end
+// of learning (a handful of models, refusals, artifacts) takes as much height as its start.
+PlotMapping complexity_view_mapping(const Frame& frame, Rect rect);
 // Where point `p` is drawn in a data view occupying `rect`.
 ImVec2 point_position(const Frame& frame, const DataViewSettings& settings, Rect rect,
                       PointIndex p);
@@ -273,6 +278,14 @@ struct ModelCurve {
     SetId set = 0;
     std::vector<ModelCurveVertex> vertices;
 };
+// Above this many points the data view draws its level of detail: each visible point a square
+// (4 vertices, where an anti-aliased disc and its ring take about 90), the points hidden under
+// others left out. Software GL (llvmpipe under Xvfb or OSMesa) spends its time per vertex.
+constexpr std::size_t kCrowdedPoints = 1000;
+// Of points drawn at `at` in that order (later on top), the ones a viewer can see: in each cell
+// of a grid of `cell`-pixel squares over `plot`, only the last drawn there, in drawing order. A
+// point left out shares its cell with one drawn over it, so it loses at most a sliver of its disc.
+std::vector<std::size_t> topmost_in_cells(const std::vector<ImVec2>& at, Rect plot, float cell);
 // The curves the result-vs-input projection draws at the frame's step, sets by id.
 std::vector<ModelCurve> model_curves(const Frame& frame, const DataViewSettings& settings);
 // The skill the classifier picks for a training point, drawn as a ring around the point.
