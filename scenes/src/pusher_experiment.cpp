@@ -184,4 +184,14 @@ Outcome run(const Setup& setup, std::vector<ReplayFrame>* frames) {
     return {cube->GetWorldCenter().x, step * kTimeStep, false};
 }
 
+Replay replay(const Setup& setup) {
+    Replay replay;
+    replay.result = run(setup, &replay.frames).x_final;
+    replay.marks = {{"x_initial", setup.x_initial},
+                    {"x_edge", setup.x_edge},
+                    {"x_actuator", setup.x_actuator},
+                    {"x_object", replay.result}};
+    return replay;
+}
+
 }  // namespace cocotte::scenes::pusher

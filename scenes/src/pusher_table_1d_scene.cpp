@@ -82,9 +82,8 @@ class PusherTable1dScene final : public Scene {
         // Inside the range this is the dataset's own start, so the replay gives its result.
         const double x_start =
             std::min(start(), pusher::start_position(settings_.x_initial, inputs[0]));
-        Replay replay;
-        replay.result = pusher::run(setup(inputs[0], x_start), &replay.frames).x_final;
-        return replay;
+        // The fixed context is marked too: the ruler shows where the edge is whatever varies.
+        return pusher::replay(setup(inputs[0], x_start));
     }
 
   private:

@@ -93,10 +93,7 @@ class PusherTableScene final : public Scene {
         pusher::require_cube_on_table(inputs[0], inputs[1]);
         // Inside the ranges this is the dataset's own start, so the replay gives its result.
         const double x_start = std::min(start(), pusher::start_position(inputs[0], inputs[2]));
-        Replay replay;
-        replay.result =
-            pusher::run({inputs[0], inputs[1], inputs[2], x_start}, &replay.frames).x_final;
-        return replay;
+        return pusher::replay({inputs[0], inputs[1], inputs[2], x_start});
     }
 
   private:

@@ -156,5 +156,23 @@ TEST(PusherTable1d, ReplayGivesTheDatasetsResultAndPosesAtAFixedStep) {
     EXPECT_THROW(find_scene("step")->create()->replay({0.5}), std::logic_error);
 }
 
+// The fixed context is marked as well as the varying stop: the ruler shows the edge the cube
+// falls from, whatever the experiment.
+TEST(PusherTable1d, ReplayMarksTheFixedContextTheStopAndTheResult) {
+    auto scene = find_scene("pusher-table-1d")->create();
+    scene->set_parameter("x_edge", 6.1);
+    const Replay replay = scene->replay({7.5});
+    ASSERT_EQ(replay.marks.size(), 4u);
+    EXPECT_EQ(replay.marks[0].name, "x_initial");
+    EXPECT_DOUBLE_EQ(replay.marks[0].x, 1.5);
+    EXPECT_EQ(replay.marks[1].name, "x_edge");
+    EXPECT_DOUBLE_EQ(replay.marks[1].x, 6.1);
+    EXPECT_EQ(replay.marks[2].name, "x_actuator");
+    EXPECT_DOUBLE_EQ(replay.marks[2].x, 7.5);
+    EXPECT_EQ(replay.marks[3].name, "x_object");
+    EXPECT_DOUBLE_EQ(replay.marks[3].x, replay.result);
+    EXPECT_NEAR(replay.result, 6.1 + kBinNotchOffset, 0.05) << "pushed off into the bin's notch";
+}
+
 }  // namespace
 }  // namespace cocotte::scenes

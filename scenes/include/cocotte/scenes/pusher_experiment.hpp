@@ -72,4 +72,8 @@ void require_cube_on_table(double highest_x_initial, double lowest_x_edge);
 // Runs one experiment; when `frames` is given, appends the poses after every step.
 Outcome run(const Setup& setup, std::vector<ReplayFrame>* frames = nullptr);
 
+// The experiment run and recorded for a replay, with its marks: x_initial, x_edge and
+// x_actuator as the setup gives them, and x_object, the cube's final centre (the result).
+Replay replay(const Setup& setup);
+
 }  // namespace cocotte::scenes::pusher

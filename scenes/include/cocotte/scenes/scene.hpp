@@ -34,9 +34,18 @@ struct ReplayFrame {
     std::vector<BodyPose> bodies;
 };
 
+// A place on the ground worth pointing at, in world x (metres): an input of the experiment
+// (where the cube started, where the table ends) or its result (where the cube came to rest).
+// Named as the dataset names the value, so the scene view and the data view say the same word.
+struct ReplayMark {
+    std::string name;
+    double x;
+};
+
 struct Replay {
     std::vector<ReplayFrame> frames;
-    double result;  // the experiment's outcome, without added noise
+    double result;                  // the experiment's outcome, without added noise
+    std::vector<ReplayMark> marks;  // inputs first, in the dataset's order, then the result
 };
 
 class Scene {
