@@ -65,22 +65,30 @@ Rect draw_fitted_text(ImDrawList* draw, const Frame& frame, ImVec2 pos, ImU32 co
     return box;
 }
 
+Rect panel_content(Rect rect, bool titled) {
+    const Theme& t = theme();
+    const float pad = t.padding;
+    Rect content{ImVec2(rect.min.x + pad, rect.min.y + pad),
+                 ImVec2(rect.max.x - pad, rect.max.y - pad)};
+    if (titled) content.min.y += font_size(t.title_scale) + pad * 0.5f;
+    return content;
+}
+
 Rect draw_panel(ImDrawList* draw, Rect rect, std::string_view title, const Frame* frame,
                 std::string_view name) {
     const Theme& t = theme();
     draw->AddRectFilled(rect.min, rect.max, t.panel, 4.0f);
     draw->AddRect(rect.min, rect.max, t.panel_border, 4.0f);
-    const float pad = t.padding;
-    Rect content{ImVec2(rect.min.x + pad, rect.min.y + pad),
-                 ImVec2(rect.max.x - pad, rect.max.y - pad)};
+    const Rect content = panel_content(rect, !title.empty());
     if (!title.empty()) {
         if (frame != nullptr) {
-            draw_fitted_text(draw, *frame, content.min, t.text, t.title_scale, title,
-                             content.width(), std::string(name) + ".title", name);
+            draw_fitted_text(draw, *frame, ImVec2(content.min.x, rect.min.y + t.padding), t.text,
+                             t.title_scale, title, content.width(), std::string(name) + ".title",
+                             name);
         } else {
-            draw_text(draw, content.min, t.text, t.title_scale, title);
+            draw_text(draw, ImVec2(content.min.x, rect.min.y + t.padding), t.text, t.title_scale,
+                      title);
         }
-        content.min.y += font_size(t.title_scale) + pad * 0.5f;
     }
     return content;
 }

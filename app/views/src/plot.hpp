@@ -27,6 +27,8 @@ Rect draw_fitted_text(ImDrawList* draw, const Frame& frame, ImVec2 pos, ImU32 co
                       std::string_view text, float width, std::string_view name,
                       std::string_view parent, Align align = Align::left);
 
+// The area draw_panel leaves for the content of a panel over `rect`, with a title or without.
+Rect panel_content(Rect rect, bool titled);
 // A white panel with a border and a title; returns the area left for the content. With a
 // frame, the title is shortened to the panel's width and recorded as "<name>.title".
 Rect draw_panel(ImDrawList* draw, Rect rect, std::string_view title, const Frame* frame = nullptr,

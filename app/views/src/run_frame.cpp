@@ -46,6 +46,7 @@ Frame make_frame(run::LearnedRun& run, const ViewCaches& caches, const std::stri
     // A formula or a file has no physics to replay: the scene view says so.
     frame.can_replay = run.scene && run.scene->can_replay();
     frame.replay_time = moment.replay_time;
+    frame.replay_speed = moment.replay_speed;
     frame.phase = moment.phase;
     frame.title = title;
     return frame;

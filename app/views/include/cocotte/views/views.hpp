@@ -77,6 +77,29 @@ struct ViewSettings {
     Explanation explanation = Explanation::plain;
 };
 
+// ---- Replays ----------------------------------------------------------------------------
+
+// The experiment's last pose stays on screen this long before the replay starts again: the
+// result is what the viewer came to see, and a loop that jumps back at once hides it.
+inline constexpr double kReplayHoldSeconds = 1.0;
+// The frame shown `time` seconds into the replay on its own clock: the frames play, the last
+// holds for kReplayHoldSeconds, and the replay loops. A negative time shows the first frame;
+// null when the replay has no frames.
+const scenes::ReplayFrame* replay_pose_at(const scenes::Replay& replay, double time);
+
+// The replay speeds offered (the studio's combo, `--replay-speed` of the studio and of `cocotte
+// render`): slower ones to watch the push and the fall, 2x to skim many experiments.
+const std::vector<double>& replay_speeds();
+// The experiment at the speed Box2D simulated it.
+inline constexpr double kDefaultReplaySpeed = 1.0;
+bool is_replay_speed(double speed);
+// "0.25x", "0.5x", "1x", "2x".
+std::string replay_speed_name(double speed);
+// Every offered speed's name, for messages: "0.25x, 0.5x, 1x, 2x".
+std::string replay_speed_list();
+// An offered speed from a command line: "0.5" or "0.5x"; empty for anything else.
+std::optional<double> parse_replay_speed(std::string_view text);
+
 // ---- What a frame drew, for the studio and for layout tests -------------------------------
 
 // A box a view drew: its panel (parent empty), or something inside a panel (its title, the step
@@ -156,7 +179,9 @@ struct Frame {
     std::optional<PointIndex> hovered;
     std::optional<PointIndex> selected;  // the experiment the scene view replays
     const scenes::Replay* replay = nullptr;
-    double replay_time = 0.0;      // seconds into the replay (wraps around)
+    double replay_time = 0.0;  // seconds on the replay's own clock (replay_pose_at loops it)
+    // Only named in the scene's caption: the callers' replay_time already runs at this speed.
+    double replay_speed = kDefaultReplaySpeed;
     bool can_replay = true;        // false: the scene view says there is nothing to replay
     double phase = 0.0;            // seconds of animation, for flashing highlights
     std::string title;             // e.g. the scene's name, drawn in the layout's header
@@ -196,7 +221,8 @@ ViewCaches compute_view_caches(run::LearnedRun& run, std::size_t group,
 struct FrameMoment {
     std::size_t step = 0;      // steps applied
     double phase = 0.0;        // seconds on the frame clock
-    double replay_time = 0.0;  // seconds into the replayed experiment
+    double replay_time = 0.0;  // seconds into the replayed experiment, on its own clock
+    double replay_speed = kDefaultReplaySpeed;  // how fast that clock runs (for the caption)
     std::optional<PointIndex> hovered;
     std::optional<PointIndex> selected;
     const scenes::Replay* replay = nullptr;
@@ -287,6 +313,16 @@ std::vector<DomainMark> domain_marks(const Frame& frame, const DataViewSettings&
 // The strip right of a data view's plot where its legend of sets is drawn (and which an
 // overlay such as the studio's tooltip must leave uncovered).
 Rect data_view_legend_rect(const Frame& frame, const DataViewSettings& settings, Rect rect);
+// Maps world coordinates (metres) of the replayed experiment to pixels in a scene view: one
+// scale for both axes, the camera fixed over every frame of the replay.
+struct SceneMapping {
+    Rect view;           // where the bodies are drawn: above the ruler and the caption
+    double scale = 1.0;  // pixels per metre
+    double centre_x = 0.0, centre_y = 0.0;  // the world point at the view's centre
+    ImVec2 to_screen(double x, double y) const;
+};
+// Empty when the frame has no replay to draw (or one without extent).
+std::optional<SceneMapping> scene_view_mapping(const Frame& frame, Rect rect);
 // The timeline step under a click at `x` (clamped to 0..steps), for scrubbing.
 std::size_t timeline_step_at(const Frame& frame, Rect rect, float x);
 
