@@ -96,6 +96,7 @@ void Canvas::draw(Session& session, const CanvasInput& input) {
     views::ViewSettings settings = session.frame_settings();
     settings.explanation = input.explanation;
     views::Frame frame = session.frame(input.replay_time, input.phase);
+    frame.replay_speed = input.replay_speed;
     frame.record = &record_;
     views::draw_layout(draw, frame, settings, input.layout, input.area);
     const views::Layout layout =

@@ -15,7 +15,8 @@ namespace cocotte::studio {
 struct CanvasInput {
     std::string layout;
     views::Rect area;
-    double replay_time = 0.0;
+    double replay_time = 0.0;                          // on the replay's own clock
+    double replay_speed = views::kDefaultReplaySpeed;  // named in the scene's caption
     double phase = 0.0;
     bool mouse = true;  // false in scripted runs without a script: the pointer must not count
     views::Explanation explanation = views::ViewSettings{}.explanation;  // the captions' words

@@ -13,6 +13,7 @@
 #include "keys.hpp"
 #include "options.hpp"
 #include "panels.hpp"
+#include "playback.hpp"
 #include "screenshot.hpp"
 #include "script.hpp"
 #include "session.hpp"
@@ -66,7 +67,7 @@ class ScriptPlayer {
     // quit. `panel` is the side panel's box (empty when hidden).
     bool after_render(int frame, const studio::Window& window, studio::Session& session,
                       const studio::StudioSettings& settings, const studio::Canvas& canvas,
-                      cocotte::views::Rect panel) const {
+                      cocotte::views::Rect panel, double replay_seconds) const {
         bool quit = false;
         for (const studio::ScriptEvent* event : frame > 0 ? script_.at(frame) : NoEvents{}) {
             using Kind = studio::ScriptEvent::Kind;
@@ -74,7 +75,7 @@ class ScriptPlayer {
                 studio::write_png(event->text, window.read_pixels());
                 std::cout << "screenshot written to " << event->text << "\n";
             } else if (event->kind == Kind::state) {
-                print_state(frame, session, settings);
+                print_state(frame, session, settings, replay_seconds);
             } else if (event->kind == Kind::boxes) {
                 print_boxes(frame, canvas, panel);
             } else if (event->kind == Kind::quit) {
@@ -105,7 +106,7 @@ class ScriptPlayer {
 
     // One line of key=value words, for tests to read.
     static void print_state(int frame, studio::Session& session,
-                            const studio::StudioSettings& settings) {
+                            const studio::StudioSettings& settings, double replay_seconds) {
         const auto point = [](std::optional<cocotte::PointIndex> p) {
             return p ? std::to_string(*p) : std::string("none");
         };
@@ -129,7 +130,10 @@ class ScriptPlayer {
                   << " ui_scale=" << settings.ui_scale << " imported=" << session.imported();
         if (session.imported()) std::cout << " rows=" << session.imported_files().rows;
         if (!session.error.empty()) std::cout << " error=1";
-        std::cout << " replay=" << (session.replay() != nullptr) << "\n" << std::flush;
+        std::cout << " replay=" << (session.replay() != nullptr)
+                  << " replay_speed=" << settings.replay_speed << " replay_time=" << replay_seconds
+                  << "\n"
+                  << std::flush;
     }
 
     studio::Script script_;
@@ -159,7 +163,7 @@ int run(const studio::StudioOptions& options) {
     int frames_after_learning = 0;
     std::size_t runs_seen = 0;
     std::size_t selections_seen = 0;
-    double replay_time = 0.0;
+    studio::ReplayClock replay_clock;
     double phase = 0.0;
     bool model_saved = false;
     while (!window.should_close()) {
@@ -189,7 +193,7 @@ int run(const studio::StudioOptions& options) {
         const double dt = scripted ? cocotte::views::kFrameSeconds : ImGui::GetIO().DeltaTime;
         studio::handle_keys(session, settings);
         session.playback().update(dt);
-        replay_time += dt;
+        replay_clock.update(dt, settings.replay_speed);
         phase += dt;
         // A finished run's highlights start their flashing afresh: frames counted from the end
         // of learning are then the same on every run (and match `cocotte render`'s).
@@ -209,9 +213,10 @@ int run(const studio::StudioOptions& options) {
         // A newly selected experiment is replayed from its start.
         if (session.selections() != selections_seen) {
             selections_seen = session.selections();
-            replay_time = 0.0;
+            replay_clock.restart();
         }
-        input.replay_time = replay_time;
+        input.replay_time = replay_clock.seconds();
+        input.replay_speed = settings.replay_speed;
         input.phase = phase;
         canvas.draw(session, input);
         stats.built();
@@ -222,7 +227,8 @@ int run(const studio::StudioOptions& options) {
         const bool done = learned && options.quit_after_frames >= 0 &&
                           frames_after_learning >= options.quit_after_frames;
         const cocotte::views::Rect panel_box{ImVec2(0.0f, 0.0f), ImVec2(panel, display.y)};
-        if (script && script->after_render(frame, window, session, settings, canvas, panel_box)) {
+        if (script && script->after_render(frame, window, session, settings, canvas, panel_box,
+                                           replay_clock.seconds())) {
             window.request_close();
         }
         if (done || ++frames == options.max_frames) {

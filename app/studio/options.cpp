@@ -59,6 +59,10 @@ ParsedOptions parse_options(int argc, char** argv) {
     app.add_option("--ui-scale", o.ui_scale_percent,
                    "text and widget size in percent (the panel's UI scale, e.g. 200)")
         ->check(CLI::Range(50, 300));
+    app.add_option("--replay-speed", o.replay_speed,
+                   "how fast the scene view replays the experiment: " + views::replay_speed_list() +
+                       " (default: the remembered choice, else " +
+                       views::replay_speed_name(views::kDefaultReplaySpeed) + ")");
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& error) {
@@ -86,6 +90,10 @@ ParsedOptions parse_options(int argc, char** argv) {
         std::cerr << "cocotte-studio: error: --explain: "
                   << run::unknown_name_message("explanation", o.explain, views::explanation_names())
                   << "\n";
+        parsed.exit_code = run::kExitUsage;
+    } else if (!o.replay_speed.empty() && !views::parse_replay_speed(o.replay_speed)) {
+        std::cerr << "cocotte-studio: error: --replay-speed must be one of "
+                  << views::replay_speed_list() << ", got '" << o.replay_speed << "'\n";
         parsed.exit_code = run::kExitUsage;
     } else if (!o.screenshot.empty() && o.quit_after_frames < 0) {
         o.quit_after_frames = 1;  // a screenshot needs an end: the first learned frame

@@ -27,6 +27,7 @@ struct StudioOptions {
     std::optional<int> width;
     std::optional<int> height;
     std::optional<int> ui_scale_percent;  // replaces the remembered UI scale (100: 1x)
+    std::string replay_speed;             // e.g. "0.5" or "0.5x"; empty: the remembered one
 };
 
 struct ParsedOptions {

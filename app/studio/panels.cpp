@@ -288,6 +288,16 @@ void view_panel(Session& session, StudioSettings& settings) {
         ImGui::EndCombo();
     }
     tooltip("class: the steps in plain words; detail: the numbers compared (--explain)");
+    const std::string replay = views::replay_speed_name(settings.replay_speed);
+    if (ImGui::BeginCombo("replay speed", replay.c_str())) {
+        for (const double speed : views::replay_speeds()) {
+            if (ImGui::Selectable(views::replay_speed_name(speed).c_str(),
+                                  speed == settings.replay_speed))
+                settings.replay_speed = speed;
+        }
+        ImGui::EndCombo();
+    }
+    tooltip("how fast the scene view replays the experiment (--replay-speed)");
     char scale_text[16];
     std::snprintf(scale_text, sizeof scale_text, "%.0f%%", settings.ui_scale * 100.0f);
     if (ImGui::BeginCombo("UI scale", scale_text)) {

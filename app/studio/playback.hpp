@@ -44,4 +44,18 @@ class Playback {
     double pending_ = 0.0;  // fraction of a step accumulated between frames
 };
 
+// The scene view's replay clock: seconds into the replayed experiment, on its own clock. It
+// advances by the frame's duration times the replay speed, so a change of speed takes effect
+// from the next frame on without a jump in the replay.
+class ReplayClock {
+  public:
+    // A newly selected experiment starts from its first frame.
+    void restart() { seconds_ = 0.0; }
+    void update(double frame_seconds, double speed) { seconds_ += frame_seconds * speed; }
+    double seconds() const { return seconds_; }
+
+  private:
+    double seconds_ = 0.0;
+};
+
 }  // namespace cocotte::studio

@@ -101,6 +101,8 @@ void clamp_ranges(StudioSettings& s) {
     s.ui_scale = std::clamp(s.ui_scale, 0.5f, 3.0f);
     s.panel_width = std::clamp(s.panel_width, 200.0f, 1200.0f);
     s.speed = std::clamp(s.speed, 0.25, 500.0);
+    // A speed the studio does not offer (a hand-edited file) would show in no combo entry.
+    if (!views::is_replay_speed(s.replay_speed)) s.replay_speed = views::kDefaultReplaySpeed;
     s.input_x = std::clamp(s.input_x, 0, 1000);
     s.input_y = std::clamp(s.input_y, 0, 1000);
     s.learner.trees = std::clamp(s.learner.trees, 1, run::kMaxTrees);
@@ -133,7 +135,7 @@ std::string settings_to_json(const StudioSettings& s) {
           {"ui_scale", s.ui_scale},
           {"panel_width", s.panel_width},
           {"explanation", views::explanation_name(s.explanation)}}},
-        {"playback", {{"speed", s.speed}}},
+        {"playback", {{"speed", s.speed}, {"replay_speed", s.replay_speed}}},
         {"session",
          {{"scene", s.scene},
           {"parameters", parameters},
@@ -176,6 +178,7 @@ StudioSettings settings_from_json(const std::string& text, std::string* skipped)
     if (!parsed) throw std::runtime_error("unknown explanation '" + explanation + "'");
     s.explanation = *parsed;
     read(section("playback"), "speed", s.speed);
+    read(section("playback"), "replay_speed", s.replay_speed);
     const nlohmann::json& session = section("session");
     read(session, "scene", s.scene);
     read(session, "parameters", s.parameters);

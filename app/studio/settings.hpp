@@ -32,6 +32,7 @@ struct StudioSettings {
     float ui_scale = 1.0f;
     float panel_width = 300.0f;  // pixels at scale 1: leaves the views most of a 1280 screen
     double speed = 8.0;          // steps per second
+    double replay_speed = views::kDefaultReplaySpeed;  // the scene view's (views::replay_speeds)
 
     // The last session: a registered scene, or an imported dataset when `imported`.
     std::string scene = "pusher-table";

@@ -22,6 +22,8 @@ void apply_options(const StudioOptions& options, StudioSettings& settings) {
     if (!views::is_layout(settings.layout)) settings.layout = "studio";
     if (const auto explanation = views::parse_explanation(options.explain))
         settings.explanation = *explanation;  // checked by parse_options
+    if (const auto speed = views::parse_replay_speed(options.replay_speed))
+        settings.replay_speed = *speed;  // checked by parse_options
     if (!options.scene.empty()) {
         if (options.scene != settings.scene || settings.imported) settings.parameters.clear();
         settings.scene = options.scene;

@@ -8,6 +8,18 @@
 namespace cocotte::studio {
 namespace {
 
+// The replay's clock runs at the replay speed; a change of speed neither jumps nor restarts it.
+TEST(ReplayClock, RunsAtTheReplaySpeedAndRestartsOnANewExperiment) {
+    ReplayClock clock;
+    EXPECT_EQ(clock.seconds(), 0.0);
+    for (int frame = 0; frame < 60; ++frame) clock.update(1.0 / 60, 0.5);
+    EXPECT_NEAR(clock.seconds(), 0.5, 1e-9) << "a second of frames at 0.5x";
+    for (int frame = 0; frame < 30; ++frame) clock.update(1.0 / 60, 2.0);
+    EXPECT_NEAR(clock.seconds(), 1.5, 1e-9) << "then half a second at 2x";
+    clock.restart();
+    EXPECT_EQ(clock.seconds(), 0.0);
+}
+
 TEST(Playback, StartsPausedAtStepZero) {
     Playback p;
     p.reset(10);

@@ -121,6 +121,19 @@ TEST_F(SettingsFile, OutOfRangeValuesAreClampedNotDamage) {
     EXPECT_FLOAT_EQ(loaded.settings.ui_scale, 3.0f);
 }
 
+TEST_F(SettingsFile, TheReplaySpeedRoundTripsAndAnUnofferedOneFallsBackToTheDefault) {
+    StudioSettings s;
+    EXPECT_EQ(s.replay_speed, views::kDefaultReplaySpeed);
+    s.replay_speed = 0.25;
+    save_settings(file(), s);
+    EXPECT_DOUBLE_EQ(load_settings(file()).settings.replay_speed, 0.25);
+    // A hand-edited speed the combo does not offer would be selected in none of its entries.
+    write(R"({"format": "cocotte-studio-settings", "playback": {"replay_speed": 3}})");
+    const LoadedSettings loaded = load_settings(file());
+    EXPECT_TRUE(loaded.notice.empty()) << loaded.notice;
+    EXPECT_DOUBLE_EQ(loaded.settings.replay_speed, views::kDefaultReplaySpeed);
+}
+
 TEST_F(SettingsFile, MissingFieldsKeepDefaults) {
     write(R"({"format": "cocotte-studio-settings", "session": {"scene": "step"}})");
     const LoadedSettings loaded = load_settings(file());

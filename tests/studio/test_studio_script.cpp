@@ -504,6 +504,28 @@ void expect_clean_layout(const std::vector<Box>& boxes, views::Rect window,
     }
 }
 
+// --replay-speed sets the scene view's clock: 60 frames at 0.5x are half a second of the
+// experiment, and the scene view draws the ruler's marks and says the speed in its caption.
+TEST_F(StudioScript, TheReplaySpeedScalesTheReplaysClock) {
+    const Outcome run = studio(kPusher + " --width 1280 --height 720 --replay-speed 0.5x",
+                               "1 state\n61 state\n61 boxes\n61 quit\n");
+    ASSERT_EQ(run.exit_code, 0) << run.out << run.err;
+    const auto s = states(run.out);
+    ASSERT_EQ(s.size(), 2u) << run.out;
+    EXPECT_EQ(s[0].at("replay"), "1");
+    EXPECT_EQ(s[0].at("replay_speed"), "0.5");
+    EXPECT_NEAR(std::stod(s[1].at("replay_time")) - std::stod(s[0].at("replay_time")), 0.5, 1e-6);
+    const std::vector<Box> boxes = boxes_by_frame(run.out).at(61);
+    EXPECT_EQ(std::count_if(boxes.begin(), boxes.end(),
+                            [](const Box& box) { return box.name == "scene.mark"; }),
+              4)
+        << run.out;
+    // Without the option, the experiment runs at the speed it was simulated.
+    const Outcome plain = studio(kPusher + " --width 1280 --height 720", "1 state\n1 quit\n");
+    ASSERT_EQ(plain.exit_code, 0) << plain.out << plain.err;
+    EXPECT_EQ(states(plain.out).at(0).at("replay_speed"), "1");
+}
+
 // On a screen larger than the studio's 1600x900 default window.
 constexpr const char* kLargeXvfb = "xvfb-run -a -s '-screen 0 1700x1000x24'";
 

@@ -70,6 +70,14 @@ TEST_F(StudioRun, AnUnknownExplanationIsBadUsage) {
     EXPECT_NE(result.err.find("did you mean detail?"), std::string::npos) << result.err;
 }
 
+TEST_F(StudioRun, AReplaySpeedNotOfferedIsBadUsage) {
+    const StudioResult result = run("--replay-speed 3", false);
+    EXPECT_EQ(result.exit_code, 2) << result.err;
+    EXPECT_NE(result.err.find("--replay-speed must be one of 0.25x, 0.5x, 1x, 2x, got '3'"),
+              std::string::npos)
+        << result.err;
+}
+
 TEST_F(StudioRun, HelpExitsZero) {
     const StudioResult result = run("--help", false);
     EXPECT_EQ(result.exit_code, 0) << result.err;
