@@ -43,6 +43,7 @@ struct RenderArguments {
     std::string explain = views::explanation_name(views::ViewSettings{}.explanation);
     std::string video;
     std::string save_model;  // empty: the model is not written
+    std::string replay_speed = views::replay_speed_name(views::kDefaultReplaySpeed);
 };
 
 void parse_size(const std::string& text, int& width, int& height) {
@@ -237,6 +238,12 @@ int run_render(const RenderArguments& arguments) {
                                                         views::explanation_names()));
     }
     job.explanation = *explanation;
+    const auto replay_speed = views::parse_replay_speed(arguments.replay_speed);
+    if (!replay_speed) {
+        throw run::UsageError("--replay-speed must be one of " + views::replay_speed_list() +
+                              ", got '" + arguments.replay_speed + "'");
+    }
+    job.replay_speed = *replay_speed;
     job.captions = arguments.captions;
     job.gif = arguments.gif;
     job.video = arguments.video;
@@ -311,6 +318,10 @@ Command add_render_command(CLI::App& app) {
                    "the output to plot, by name (default: the first); its output group's sets, "
                    "models and domains are drawn");
     app.add_flag("--captions", arguments->captions, "draw the explanation line into each frame");
+    app.add_option("--replay-speed", arguments->replay_speed,
+                   "how fast the scene view replays the experiment over the frames: " +
+                       views::replay_speed_list())
+        ->capture_default_str();
     app.add_option("--explain", arguments->explain,
                    "the captions' words: class (plain words) or detail (the numbers compared)")
         ->capture_default_str();

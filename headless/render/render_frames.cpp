@@ -176,6 +176,10 @@ std::filesystem::path find_ffmpeg() {
     }
 }
 
+double replay_time_of_frame(std::size_t frame, double speed) {
+    return views::clock_seconds(frame * kTicksPerRenderedFrame) * speed;
+}
+
 RenderReport render_frames(const RenderJob& job, run::LearnedRun& run) {
     const std::size_t group = job.group;
     views::ViewSettings settings;
@@ -210,7 +214,8 @@ RenderReport render_frames(const RenderJob& job, run::LearnedRun& run) {
         views::FrameMoment moment;
         moment.step = steps[i];
         moment.phase = views::clock_seconds(i * kTicksPerRenderedFrame);
-        moment.replay_time = moment.phase;
+        moment.replay_time = replay_time_of_frame(i, job.replay_speed);
+        moment.replay_speed = job.replay_speed;
         if (run.scene && run.scene->can_replay()) {
             // The subject is the step's own: read from the state at this step.
             run.timeline->seek(steps[i]);

@@ -28,6 +28,7 @@ struct RenderJob {
     std::filesystem::path ffmpeg;  // the program writing `video` (find_ffmpeg)
     views::Explanation explanation = views::ViewSettings{}.explanation;  // the captions' words
     std::string fonts_dir;
+    double replay_speed = views::kDefaultReplaySpeed;  // the scene view's replay over the frames
 };
 
 struct RenderReport {
@@ -48,6 +49,10 @@ inline constexpr std::size_t kTicksPerRenderedFrame = 2;
 
 // The frame rate of the GIF and of the video: ten rendered frames per second.
 inline constexpr int kAnimationFramesPerSecond = 10;
+
+// Seconds into the scene view's replay in rendered frame `frame` (counted from 0) at `speed`:
+// the frame clock's time, sped up or slowed down, as the studio's replay at that speed.
+double replay_time_of_frame(std::size_t frame, double speed);
 
 // The frame showing the state after `step` applied steps: "step_000150.png" (at least six
 // digits; frames.csv, not the names' order, is the frame order beyond 999999 steps).

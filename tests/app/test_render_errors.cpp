@@ -62,5 +62,16 @@ TEST(RenderErrors, UnknownExplanationIsBadUsageNamingTheOption) {
     EXPECT_FALSE(std::filesystem::exists(scratch / "out")) << "refused before any frame";
 }
 
+TEST(RenderErrors, AReplaySpeedNotOfferedIsBadUsage) {
+    ScratchDir scratch("render-bad-replay-speed");
+    const CliResult r = run_cli(
+        "render --scene pusher-table --replay-speed 4x --out " + quote(scratch / "out"), scratch);
+    EXPECT_EQ(r.exit_code, 2) << r.err;
+    EXPECT_NE(r.err.find("--replay-speed must be one of 0.25x, 0.5x, 1x, 2x, got '4x'"),
+              std::string::npos)
+        << r.err;
+    EXPECT_FALSE(std::filesystem::exists(scratch / "out")) << "refused before any frame";
+}
+
 }  // namespace
 }  // namespace cocotte::testing

@@ -124,6 +124,15 @@ GifFile read_gif(const fs::path& path) {
     return gif;
 }
 
+// The scene view's replay over the rendered frames runs on the frame clock times the speed,
+// as the studio's does: at 2x, frame 15 (half a second of frames) is a second into the replay.
+TEST(RenderReplay, TheReplaySpeedScalesTheReplaysTimeOverTheFrames) {
+    EXPECT_DOUBLE_EQ(render::replay_time_of_frame(0, 2.0), 0.0);
+    EXPECT_DOUBLE_EQ(render::replay_time_of_frame(15, 1.0), 0.5);
+    EXPECT_DOUBLE_EQ(render::replay_time_of_frame(15, 2.0), 1.0);
+    EXPECT_DOUBLE_EQ(render::replay_time_of_frame(15, 0.25), 0.125);
+}
+
 TEST(RenderFramesCsv, OneRowPerFrameNamedByItsStepWithTheStepsExplanation) {
     ScratchDir scratch("render-frames-csv");
     const CliResult r = run_cli(kRender + " --out " + quote(scratch / "f"), scratch);
