@@ -67,12 +67,11 @@ bool inside(const Rect& inner, const Rect& outer) {
            inner.max.y <= outer.max.y;
 }
 
-Rect grown(const Rect& r, float by) {
-    return Rect{ImVec2(r.min.x - by, r.min.y - by), ImVec2(r.max.x + by, r.max.y + by)};
-}
-
+// A gap of kLabelGap to the side, of a pixel above and below: rows of labels kLabelGap apart
+// (less a pixel of rounding to whole pixels) still count as clear of each other.
 bool clear_of(const Rect& box, const std::vector<Rect>& taken) {
-    const Rect padded = grown(box, kLabelGap);
+    const Rect padded{ImVec2(box.min.x - kLabelGap, box.min.y - 1),
+                      ImVec2(box.max.x + kLabelGap, box.max.y + 1)};
     return std::none_of(taken.begin(), taken.end(),
                         [&](const Rect& other) { return overlaps(padded, other); });
 }
