@@ -78,6 +78,10 @@ ArtifactAttempt try_dissolve(PhaseContext& context, Partition& partition, SetId 
     const std::vector<int> before = total_complexity(partition, output_count);
     partition.erase(set_id);
     std::map<SetId, PointSet> originals;  // sets changed so far, as they were
+    // Per changed set and output: its model is a function kept from before the set's last new
+    // point, not yet the Chebyshev fit over its points. Fitted only once the dissolution
+    // stands: a rolled-back one changes nothing.
+    std::map<SetId, std::vector<bool>> kept;
     auto roll_back = [&] {
         for (auto& [id, original] : originals) partition[id] = std::move(original);
         partition.emplace(set_id, removed);
@@ -96,6 +100,8 @@ ArtifactAttempt try_dissolve(PhaseContext& context, Partition& partition, SetId 
             originals.try_emplace(target_id, target);
             target.points = std::move(union_points);
             target.models = std::move(outcome.models);
+            // An LP choice is the Chebyshev fit over the new points; a kept function is not.
+            kept[target_id] = outcome.kept_part_function;
             attempt.moves.emplace_back(p, target_id);
             homed = true;
             break;
@@ -115,7 +121,12 @@ ArtifactAttempt try_dissolve(PhaseContext& context, Partition& partition, SetId 
     }
     attempt.dissolved = true;
     for (const auto& [id, original] : originals) {
-        attempt.updated.emplace_back(id, partition.at(id).models);
+        PointSet& target = partition.at(id);
+        // A failed fit is in the run's counters already; the kept function stays, it explains.
+        std::size_t failed_fits = 0;
+        store_chebyshev_models(context.data, context.group, target.points, target.models,
+                               kept.at(id), context.fit, failed_fits);
+        attempt.updated.emplace_back(id, target.models);
     }
     return attempt;
 }

@@ -214,6 +214,7 @@ UnionOutcome search_union(const Dataset& data, const OutputGroup& group, const S
     UnionOutcome outcome;
     const std::size_t output_count = group.outputs.size();
     outcome.models.resize(output_count);
+    outcome.kept_part_function.assign(output_count, false);
     outcome.complexities.assign(output_count, UnionComplexity{});
     outcome.budgets.assign(output_count, 0);
     std::vector<PendingDimension> pending;
@@ -245,9 +246,11 @@ UnionOutcome search_union(const Dataset& data, const OutputGroup& group, const S
             }
         }
         if (part_model && part_model->complexity <= low) {
-            // No family can do better than max(comp A, comp B): keep the part's function.
+            // No family can do better than max(comp A, comp B): the part's function decides
+            // the union without an LP (an accepted one then stores its family's Chebyshev fit).
             outcome.complexities[t] = UnionComplexity::explained_at(part_model->complexity);
             outcome.models[t] = std::move(*part_model);
+            outcome.kept_part_function[t] = true;
             continue;
         }
         std::vector<PointIndex> seed = ma.active;
@@ -288,6 +291,33 @@ UnionOutcome search_union(const Dataset& data, const OutputGroup& group, const S
     }
     outcome.mergeable = true;
     return outcome;
+}
+
+DimensionModel chebyshev_model(const Dataset& data, std::size_t output,
+                               const std::vector<PointIndex>& points, const DimensionModel& model,
+                               const FitContext& context, std::size_t& failed_fits) {
+    // `best`, not `optimum`: an optimum that rounds a hair above 1 must still come back, to be
+    // compared with the kept function rather than lost.
+    const FitResult fit =
+        fit_family(data, output, points, model.form.family, model.active, FitGoal::best, context);
+    if (fit.status == FitResult::Status::failed) {
+        ++failed_fits;
+        return model;
+    }
+    if (fit.max_error > model.max_error) return model;
+    return DimensionModel{fit.form, model.complexity, fit.max_error, fit.active};
+}
+
+void store_chebyshev_models(const Dataset& data, const OutputGroup& group,
+                            const std::vector<PointIndex>& points,
+                            std::vector<DimensionModel>& models, const std::vector<bool>& kept,
+                            const FitContext& context, std::size_t& failed_fits) {
+    for (std::size_t t = 0; t < models.size(); ++t) {
+        if (kept[t]) {
+            models[t] =
+                chebyshev_model(data, group.outputs[t], points, models[t], context, failed_fits);
+        }
+    }
 }
 
 }  // namespace cocotte

@@ -43,6 +43,9 @@ void run_merge_phase(PhaseContext& context, Partition& partition) {
         attempt.complexity_union = outcome.complexities;
         attempt.budgets = outcome.budgets;
         if (outcome.mergeable) {
+            // Only on acceptance: most unions tried are refused, and a refused one needs no fit.
+            store_chebyshev_models(context.data, context.group, union_points, outcome.models,
+                                   outcome.kept_part_function, context.fit, attempt.failed_fits);
             const SetId id = context.next_id++;
             attempt.models = outcome.models;
             attempt.merged = id;

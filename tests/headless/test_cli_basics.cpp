@@ -75,18 +75,20 @@ TEST(CliBasics, LearnPrintsTheSkillsTable) {
                                  scratch);
     ASSERT_EQ(learned.exit_code, 0) << learned.err;
     // Both skills hold 20 points, so the smaller id comes first; each domain is the x range of
-    // the skill's own points (0.0125 to 0.4875, and 0.5125 to 0.9875), at 3 digits.
+    // the skill's own points (0.0125 to 0.4875, and 0.5125 to 0.9875), at 3 digits. Each
+    // constant is the Chebyshev fit of its side, the midrange of its 20 values (0.19976 and
+    // 1.00085).
     const std::string table =
         "skills table, group y: 2 skills by points (each domain from its points)\n"
         "  skill 76, 20 points\n"
-        "    y = 0.192  (a constant)\n"
+        "    y = 0.2  (a constant)\n"
         "    domain: x in [0.0125, 0.487]\n"
         "  skill 77, 20 points\n"
         "    y = 1  (a constant)\n"
         "    domain: x in [0.512, 0.988]\n";
     EXPECT_NE(learned.out.find(table), std::string::npos) << learned.out;
     // The earlier listing stays, in id order with 6 digits, before the table.
-    EXPECT_LT(learned.out.find("  skill 77 (20 points)\n    y: complexity 1, constant: 1.00381"),
+    EXPECT_LT(learned.out.find("  skill 77 (20 points)\n    y: complexity 1, constant: 1.00085"),
               learned.out.find("skills table"))
         << learned.out;
 }

@@ -128,8 +128,9 @@ TEST(SkillsTable, StepSetsListGrownSetsAndCountSingletons) {
 }
 
 TEST(SkillsTable, StepExampleHasTwoConstantsSplitAtTheStep) {
-    // The step example (Fig. 4): y about 0.19 for x < 0.5, about 1 above; 20 points each, x
-    // from 0.0125 by 0.025.
+    // The step example (Fig. 4): y about 0.2 for x < 0.5, about 1 above; 20 points each, x
+    // from 0.0125 by 0.025. Each constant is the midrange of its side's values (its Chebyshev
+    // fit): 0.19976 and 1.00085.
     LearnedRun learned = learn_run(
         FileSource{test_support::step_data_file(), test_support::step_structure_file(), {}, {}},
         LearnOptions{}, nullptr, TraceRecording::skip);
@@ -138,7 +139,7 @@ TEST(SkillsTable, StepExampleHasTwoConstantsSplitAtTheStep) {
     EXPECT_EQ(table.skills[0].points, 20u);
     EXPECT_EQ(table.skills[1].points, 20u);
     EXPECT_LT(table.skills[0].id, table.skills[1].id);
-    EXPECT_EQ(table.skills[0].formulas[0].formula, "0.192");
+    EXPECT_EQ(table.skills[0].formulas[0].formula, "0.2");
     EXPECT_EQ(table.skills[1].formulas[0].formula, "1");
     EXPECT_EQ(table.skills[0].formulas[0].words, "constant");
     EXPECT_DOUBLE_EQ(table.skills[0].domain.at(0).min, 0.0125);

@@ -66,6 +66,10 @@ struct UnionComplexity {
 struct UnionOutcome {
     bool mergeable = false;
     std::vector<DimensionModel> models;  // the union's, when mergeable
+    // Per output, when mergeable: true when models[t] is a part's function kept without an LP.
+    // It explains the union, so it decides the merge, but it is not the union's Chebyshev fit:
+    // a set stores that one (chebyshev_model) once the union is accepted.
+    std::vector<bool> kept_part_function;
     // Per output of the group: the budget, and what the search found within it.
     std::vector<UnionComplexity> complexities;
     std::vector<int> budgets;
@@ -78,5 +82,21 @@ struct UnionOutcome {
 UnionOutcome search_union(const Dataset& data, const OutputGroup& group, const SetView& a,
                           const SetView& b, const std::vector<PointIndex>& union_points,
                           const FitContext& context);
+
+// The model a set stores on output `output`: the Chebyshev (minimax) fit of `model`'s family
+// over `points`, the least max normalised error that family allows there. `model` must explain
+// `points` (a part's function the search kept): a kept function can sit at the edge of the
+// precision band, where values between the training points fall outside it. When the solver
+// fails, or its optimum comes out above `model`'s error by rounding, `model` is kept (it
+// explains the points all the same) and a failure adds one to `failed_fits`.
+DimensionModel chebyshev_model(const Dataset& data, std::size_t output,
+                               const std::vector<PointIndex>& points, const DimensionModel& model,
+                               const FitContext& context, std::size_t& failed_fits);
+
+// Replaces every models[t] with kept[t] by its chebyshev_model over `points`.
+void store_chebyshev_models(const Dataset& data, const OutputGroup& group,
+                            const std::vector<PointIndex>& points,
+                            std::vector<DimensionModel>& models, const std::vector<bool>& kept,
+                            const FitContext& context, std::size_t& failed_fits);
 
 }  // namespace cocotte
