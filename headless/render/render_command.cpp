@@ -21,6 +21,7 @@
 #include "../arguments.hpp"
 #include "../commands.hpp"
 #include "../progress.hpp"
+#include "frame_renderer.hpp"
 #include "render_frames.hpp"
 
 namespace cocotte::cli {
@@ -45,27 +46,6 @@ struct RenderArguments {
     std::string save_model;  // empty: the model is not written
     std::string replay_speed = views::replay_speed_name(views::kDefaultReplaySpeed);
 };
-
-void parse_size(const std::string& text, int& width, int& height) {
-    const std::size_t x = text.find('x');
-    const auto fail = [&] {
-        throw std::invalid_argument(
-            "--size must be WIDTHxHEIGHT with each from 64 to 8192, e.g. 1280x720, got '" + text +
-            "'");
-    };
-    if (x == std::string::npos) fail();
-    const auto part = [&](const std::string& digits) {
-        int value = 0;
-        const auto [stop, error] =
-            std::from_chars(digits.data(), digits.data() + digits.size(), value);
-        if (digits.empty() || error != std::errc() || stop != digits.data() + digits.size() ||
-            value < 64 || value > 8192)
-            fail();
-        return value;
-    };
-    width = part(text.substr(0, x));
-    height = part(text.substr(x + 1));
-}
 
 // Fails before the (possibly long) learning when no frame could be written.
 void prepare_output(const std::filesystem::path& out) {
@@ -209,7 +189,7 @@ run::DataSource data_source(const RenderArguments& arguments) {
 
 int run_render(const RenderArguments& arguments) {
     render::RenderJob job;
-    parse_size(arguments.size, job.width, job.height);
+    render::parse_frame_size("--size", arguments.size, job.width, job.height);
     job.ui_scale =
         arguments.scale > 0.0f ? arguments.scale : views::default_ui_scale(job.width, job.height);
     job.every =
