@@ -29,6 +29,7 @@
 #include <vector>
 
 #include "commands.hpp"
+#include "render/curves_picture.hpp"
 
 namespace cocotte::cli {
 namespace {
@@ -55,6 +56,7 @@ struct SweepArguments {
     std::vector<std::string> baselines;  // names
     std::string jobs;                    // empty: the hardware's threads
     std::string output;
+    std::string curves_size = render::kDefaultCurvesSize;
 };
 
 // A named set of learner options, or a baseline.
@@ -505,6 +507,8 @@ int run_sweep(const SweepArguments& arguments) {
     for (const run::RunRow& row : ordered.rows) text += run::format_run_row(row);
     write_file_atomically(runs_file, text);
     write_file_atomically(folder / kSummaryFile, run::format_summary(ordered));
+    render::write_curves_png(folder / "curves.png", views::make_curves_data(ordered),
+                             arguments.curves_size);
     // A Ctrl-C after the last run finished loses nothing: the sweep is complete.
     if (interrupted.load() && ordered.rows.size() < tasks.size()) {
         std::fprintf(stderr,
@@ -547,6 +551,10 @@ Command add_sweep_command(CLI::App& app) {
                    "runs learned at once (default: the hardware's threads)");
     app.add_option("-o,--output", arguments->output, "folder for runs.csv and summary.csv")
         ->required();
+    app.add_option("--curves-size", arguments->curves_size,
+                   "size WIDTHxHEIGHT of DIR/curves.png, the learning curves")
+        ->capture_default_str()
+        ->check(render::frame_size_validator());
     return [arguments] { return run_sweep(*arguments); };
 }
 

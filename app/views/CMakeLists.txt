@@ -9,6 +9,7 @@ add_library(cocotte_views
   src/data_view.cpp
   src/scene_view.cpp
   src/complexity_view.cpp
+  src/curves_view.cpp
   src/inspector_view.cpp
   src/timeline_view.cpp
   src/explanation.cpp

@@ -7,6 +7,7 @@ add_library(cocotte_render
   render_frames.cpp
   gif_writer.cpp
   render_command.cpp
+  curves_picture.cpp
 )
 target_include_directories(cocotte_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 # OSMesa also provides the gl* entry points the opengl2 backend in libimgui.a calls.

@@ -189,8 +189,9 @@ void draw_axes(ImDrawList* draw, const PlotMapping& m, std::string_view x_label,
     const auto y_ticks =
         m.log_y ? log_ticks(m.y_min, m.y_max, y_target) : nice_ticks(m.y_min, m.y_max, y_target);
     const double x_spacing = x_ticks.size() > 1 ? x_ticks[1] - x_ticks[0] : 1.0;
-    // Logarithmic ticks are 1-2-5 multiples of powers of ten: whole numbers from 1 up.
-    const double y_spacing = m.log_y              ? std::max(1.0, m.y_min)
+    // Logarithmic ticks are 1-2-5 multiples of powers of ten: whole numbers from 1 up, and as
+    // many decimals as the smallest tick needs below 1 (an axis from 3.7 still reads "10").
+    const double y_spacing = m.log_y ? std::min(1.0, y_ticks.empty() ? 1.0 : y_ticks.front())
                              : y_ticks.size() > 1 ? y_ticks[1] - y_ticks[0]
                                                   : 1.0;
     for (double v : x_ticks) {
