@@ -7,6 +7,7 @@ packages=(
   clang libclang-rt-14-dev
   libbox2d-dev
   xvfb xauth
+  parallel
   libimgui-dev libglfw3-dev libosmesa6-dev libstb-dev libgif-dev
 )
 missing=()

@@ -21,5 +21,6 @@ Command add_scenes_command(CLI::App& app);
 Command add_generate_command(CLI::App& app);
 Command add_render_command(CLI::App& app);
 Command add_sweep_command(CLI::App& app);
+Command add_sweep_run_command(CLI::App& app);
 
 }  // namespace cocotte::cli

@@ -23,6 +23,8 @@ int main(int argc, char** argv) {
     add(add_render_command, "render", "draw the learning as PNG frames, without a display");
     add(add_sweep_command, "sweep",
         "learning curves: learn subsets of every size, score them on a test file");
+    add(add_sweep_run_command, "sweep-run",
+        "one run of a sweep emitted with `sweep --emit-jobs`, into DIR/runs/K.csv");
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& error) {

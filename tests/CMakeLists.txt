@@ -31,7 +31,8 @@ target_link_libraries(headless_tests PRIVATE cocotte_test_support cocotte_run co
 target_compile_definitions(headless_tests PRIVATE
   COCOTTE_SHARED_DIR="${COCOTTE_SHARED_DIR}"
   COCOTTE_ASSETS_DIR="${CMAKE_SOURCE_DIR}/assets"
-  COCOTTE_CLI="$<TARGET_FILE:cocotte>")
+  COCOTTE_CLI="$<TARGET_FILE:cocotte>"
+  COCOTTE_TOOLS_DIR="${CMAKE_SOURCE_DIR}/tools")
 add_dependencies(headless_tests cocotte)
 gtest_discover_tests(headless_tests DISCOVERY_TIMEOUT 60)
 

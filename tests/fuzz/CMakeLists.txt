@@ -72,3 +72,7 @@ target_link_libraries(fuzz_trace PRIVATE nlohmann_json::nlohmann_json)
 # A sweep folder's runs file (run/src/runs_file.cpp): core's error type and number format only.
 cocotte_fuzz_target(fuzz_runs "${COCOTTE_SOURCE_DIR}/run/src/runs_file.cpp")
 target_include_directories(fuzz_runs PRIVATE "${COCOTTE_SOURCE_DIR}/run/include")
+
+# A sweep folder's options file (run/src/sweep_manifest.cpp): core's error type only.
+cocotte_fuzz_target(fuzz_manifest "${COCOTTE_SOURCE_DIR}/run/src/sweep_manifest.cpp")
+target_include_directories(fuzz_manifest PRIVATE "${COCOTTE_SOURCE_DIR}/run/include")

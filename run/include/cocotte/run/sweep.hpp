@@ -88,3 +88,31 @@ RunsTable parse_runs_file(const std::string& text, const std::string& file_name)
 std::string format_summary(const RunsTable& runs);
 
 }  // namespace cocotte::run
+
+namespace cocotte::run {
+
+// A sweep folder's sweep.txt: the options that decide every run's row, as `cocotte sweep`
+// wrote them. `sweep-run DIR K` and `sweep --collect DIR` read the sweep from it alone, so a
+// job needs nothing but the folder. Values are kept as text; the sweep command checks them.
+struct SweepManifest {
+    std::string data;  // absolute paths
+    std::string structure;
+    std::string test;
+    std::string test_structure;
+    std::string points;
+    std::string repeats;
+    std::string seed;
+    std::vector<std::string> variants;   // NAME=LEARN OPTIONS, in the sweep's order
+    std::vector<std::string> baselines;  // names, in the sweep's order
+};
+
+// `cocotte-sweep 1`, then one `--NAME VALUE` line per option: the seven single ones in the
+// order above, then the variants, then the baselines.
+std::string format_sweep_manifest(const SweepManifest& manifest);
+
+// A manifest as format_sweep_manifest writes it (LF or CRLF). Throws InputError naming
+// `file_name`, the line and the option for a wrong first line, an unknown or repeated option, an
+// empty value, or a single option missing (line 0).
+SweepManifest parse_sweep_manifest(const std::string& text, const std::string& file_name);
+
+}  // namespace cocotte::run
