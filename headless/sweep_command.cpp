@@ -856,10 +856,12 @@ Command add_sweep_command(CLI::App& app) {
                    "folder for runs.csv and summary.csv (required)");
     app.add_option("--emit-jobs", arguments->emit_jobs,
                    "write FILE, one `cocotte sweep-run DIR K` command per run, instead of "
-                   "running them (for GNU parallel or a Slurm array; then --collect DIR)");
+                   "running them (for GNU parallel or a Slurm array; then --collect DIR)")
+        ->type_name("FILE");
     app.add_option("--collect", arguments->collect,
                    "gather DIR/runs/K.csv of an emitted sweep into DIR/runs.csv and "
-                   "DIR/summary.csv (the options come from DIR/sweep.txt)");
+                   "DIR/summary.csv (the options come from DIR/sweep.txt)")
+        ->type_name("DIR");
     return [arguments, &app] {
         for (const CLI::Option* option : app.get_options()) {
             if (option->count() > 0 && !option->get_lnames().empty()) {
