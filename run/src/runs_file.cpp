@@ -73,7 +73,8 @@ class RowReader {
     const std::vector<std::string>& fields_;
 };
 
-// The sample mean and standard deviation (n - 1 in the denominator; 0 for one value).
+}  // namespace
+
 std::pair<double, double> mean_and_sd(const std::vector<double>& values) {
     double sum = 0.0;
     for (double value : values) sum += value;
@@ -83,8 +84,6 @@ std::pair<double, double> mean_and_sd(const std::vector<double>& values) {
     for (double value : values) squares += (value - mean) * (value - mean);
     return {mean, std::sqrt(squares / static_cast<double>(values.size() - 1))};
 }
-
-}  // namespace
 
 std::string runs_header(const std::vector<std::string>& outputs) {
     std::string header;

@@ -15,13 +15,8 @@ namespace cocotte::views {
 namespace {
 
 CurveStat mean_and_sd(const std::vector<double>& values) {
-    double sum = 0.0;
-    for (double value : values) sum += value;
-    const double mean = sum / static_cast<double>(values.size());
-    if (values.size() < 2) return {mean, 0.0};
-    double squares = 0.0;
-    for (double value : values) squares += (value - mean) * (value - mean);
-    return {mean, std::sqrt(squares / static_cast<double>(values.size() - 1))};
+    const auto [mean, sd] = run::mean_and_sd(values);  // one owner: summary.csv's numbers
+    return {mean, sd};
 }
 
 const CurveStat& stat_of(const CurveSample& sample, std::size_t output, CurveMetric metric) {

@@ -10,6 +10,7 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace cocotte::run {
@@ -86,6 +87,9 @@ RunsTable parse_runs_file(const std::string& text, const std::string& file_name)
 // mean and the sample standard deviation (0 for one run) of models, each output's complexity
 // and error rate, LP solves and wall seconds.
 std::string format_summary(const RunsTable& runs);
+// The sample mean and standard deviation (n - 1 in the denominator; 0 for one value), as
+// summary.csv and the learning curves give them.
+std::pair<double, double> mean_and_sd(const std::vector<double>& values);
 
 }  // namespace cocotte::run
 
