@@ -3,6 +3,7 @@
 #include <array>
 #include <cocotte/errors.hpp>
 #include <cocotte/run/sweep.hpp>
+#include <string>
 
 namespace cocotte::run {
 namespace {
@@ -45,6 +46,16 @@ SweepManifest parse_sweep_manifest(const std::string& text, const std::string& f
         start = end + 1;
         ++line_number;
         if (!line.empty() && line.back() == '\r') line.pop_back();
+        // A value with a line break or another control character would not read back the same
+        // once written (the one '\r' before a line's end is a CRLF file's and is dropped).
+        for (const char c : line) {
+            const auto byte = static_cast<unsigned char>(c);
+            if ((byte < 0x20 && c != '\t') || byte == 0x7F) {
+                const std::string name = line.substr(0, line.find(' '));
+                throw InputError(file_name, line_number, name.empty() ? "option" : name,
+                                 "holds a control character (byte " + std::to_string(byte) + ")");
+            }
+        }
         if (line_number == 1) {
             if (line != kFirstLine) {
                 throw InputError(file_name, 1, "format",
