@@ -101,3 +101,16 @@ endforeach()
 # installed beside it (needs cocotte and cocotte-studio built: it runs `cmake --install`).
 add_test(NAME install.render_finds_installed_fonts
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install/check_install.sh ${CMAKE_BINARY_DIR})
+
+# tools/slurm-sweep.sh on a real, private one-node Slurm (slurm-wlm and munge, as root): the
+# array's runs.csv and summary.csv equal the in-process sweep's, in about 10 s. Exit 77 (not root,
+# Slurm not installed or unable to start here, the arm data absent) counts as skipped. Not in the
+# sanitizer build: there one arm run takes about 30 s under load, and the C++ the jobs run
+# (sweep-run, sweep --collect) is checked under the sanitizers by the SweepJobs tests.
+if(NOT COCOTTE_SANITIZE)
+  add_test(NAME slurm.sweep_array_on_a_private_one_node_slurm
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/headless/check_slurm_sweep.sh $<TARGET_FILE:cocotte>
+            ${COCOTTE_SHARED_DIR} ${CMAKE_SOURCE_DIR}/tools)
+  set_tests_properties(slurm.sweep_array_on_a_private_one_node_slurm PROPERTIES
+    SKIP_RETURN_CODE 77 TIMEOUT 120)
+endif()
