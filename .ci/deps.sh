@@ -8,6 +8,7 @@ packages=(
   libbox2d-dev
   xvfb xauth
   parallel
+  slurm-wlm munge
   libimgui-dev libglfw3-dev libosmesa6-dev libstb-dev libgif-dev
 )
 missing=()
