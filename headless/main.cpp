@@ -1,12 +1,23 @@
 // `cocotte`: learn, predict, evaluate, list scenes, generate data, render frames and sweep.
-#include <cocotte/io.hpp>
+// `render` runs in the renderer program (renderer_process.hpp), so that the other commands
+// start without loading OSMesa and LLVM.
 #include <iostream>
 #include <map>
+#include <string_view>
 
 #include "commands.hpp"
+#include "renderer_process.hpp"
 
 int main(int argc, char** argv) {
     using namespace cocotte::cli;
+    if (argc >= 2 && std::string_view(argv[1]) == "render") {
+        try {
+            exec_renderer(argc, argv);
+        } catch (const std::exception& error) {
+            std::cerr << "cocotte render: error: " << error.what() << "\n";
+            return kExitFailure;
+        }
+    }
     CLI::App app{"cocotte: discover skills (COCOTTE, ICDL-EPIROB 2016) in experiment data",
                  "cocotte"};
     app.require_subcommand(1);
@@ -20,30 +31,12 @@ int main(int argc, char** argv) {
     add(add_evaluate_command, "evaluate", "measure a model's complexity and error on a test file");
     add(add_scenes_command, "scenes", "list the scenes and their parameters");
     add(add_generate_command, "generate", "write a scene's dataset as data.csv and structure.txt");
-    add(add_render_command, "render", "draw the learning as PNG frames, without a display");
+    // Listed in the help only: `cocotte render ...` is handed to the renderer program above.
+    app.add_subcommand("render", "draw the learning as PNG frames, without a display")
+        ->allow_extras();
     add(add_sweep_command, "sweep",
         "learning curves: learn subsets of every size, score them on a test file");
     add(add_sweep_run_command, "sweep-run",
         "one run of a sweep emitted with `sweep --emit-jobs`, into DIR/runs/K.csv");
-    try {
-        app.parse(argc, argv);
-    } catch (const CLI::ParseError& error) {
-        return cocotte::run::report_parse_error(app, error);
-    }
-    for (auto& [sub, command] : commands) {
-        if (!sub->parsed()) continue;
-        try {
-            return command();
-        } catch (const cocotte::run::UsageError& error) {
-            std::cerr << "cocotte " << sub->get_name() << ": error: " << error.what() << "\n";
-            return kExitUsage;
-        } catch (const cocotte::InputError& error) {
-            std::cerr << "cocotte " << sub->get_name() << ": error: " << error.what() << "\n";
-            return kExitFailure;
-        } catch (const std::exception& error) {
-            std::cerr << "cocotte " << sub->get_name() << ": error: " << error.what() << "\n";
-            return kExitFailure;
-        }
-    }
-    return kExitUsage;
+    return run_command_line(app, commands, argc, argv);
 }

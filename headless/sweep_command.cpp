@@ -29,7 +29,8 @@
 #include <vector>
 
 #include "commands.hpp"
-#include "render/curves_picture.hpp"
+#include "render/frame_size.hpp"
+#include "renderer_process.hpp"
 
 namespace cocotte::cli {
 namespace {
@@ -709,8 +710,7 @@ int run_sweep(const SweepArguments& arguments) {
     for (const run::RunRow& row : ordered.rows) text += run::format_run_row(row);
     write_file_atomically(runs_file, text);
     write_file_atomically(folder / kSummaryFile, run::format_summary(ordered));
-    render::write_curves_png(folder / "curves.png", views::make_curves_data(ordered),
-                             arguments.curves_size);
+    draw_curves_png(runs_file, folder / "curves.png", arguments.curves_size);
     // A Ctrl-C after the last run finished loses nothing: the sweep is complete.
     if (interrupted.load() && ordered.rows.size() < tasks.size()) {
         std::fprintf(stderr,
@@ -789,8 +789,7 @@ int run_collect(const std::string& folder_text) {
     write_file_atomically(folder / kRunsFile, text);
     write_file_atomically(folder / kSummaryFile, run::format_summary(table));
     // The picture the sweep in-process draws, at its default size (--collect takes no option).
-    render::write_curves_png(folder / "curves.png", views::make_curves_data(table),
-                             render::kDefaultCurvesSize);
+    draw_curves_png(folder / kRunsFile, folder / "curves.png", render::kDefaultCurvesSize);
     std::cout << plan.tasks.size() << " runs collected into " << (folder / kRunsFile).string()
               << ", " << (folder / kSummaryFile).string() << " and "
               << (folder / "curves.png").string() << "\n";

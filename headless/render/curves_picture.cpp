@@ -4,25 +4,12 @@
 #include <stdexcept>
 
 #include <cocotte/io.hpp>
+#include <cocotte/run/sweep.hpp>
 #include <cocotte/views/fonts.hpp>
 
 #include "frame_renderer.hpp"
 
 namespace cocotte::render {
-
-CLI::Validator frame_size_validator() {
-    return CLI::Validator(
-        [](std::string& text) -> std::string {
-            int width = 0, height = 0;
-            try {
-                parse_frame_size("the size", text, width, height);
-            } catch (const std::invalid_argument& error) {
-                return error.what();
-            }
-            return std::string();
-        },
-        "WIDTHxHEIGHT");
-}
 
 void write_curves_png(const std::filesystem::path& file, const views::CurvesData& data,
                       const std::string& size) {
@@ -37,6 +24,31 @@ void write_curves_png(const std::filesystem::path& file, const views::CurvesData
                     image);
     PngEncoder encoder;
     write_file_atomically(file, encoder.encode(image));
+}
+
+namespace {
+
+struct CurvesArguments {
+    std::string runs;
+    std::string size = kDefaultCurvesSize;
+    std::string out;
+};
+
+}  // namespace
+
+cli::Command add_curves_command(CLI::App& app) {
+    auto arguments = std::make_shared<CurvesArguments>();
+    app.add_option("--runs", arguments->runs, "a sweep's runs.csv")->required();
+    app.add_option("--size", arguments->size, "size WIDTHxHEIGHT")
+        ->capture_default_str()
+        ->check(frame_size_validator());
+    app.add_option("--out", arguments->out, "the PNG to write")->required();
+    return [arguments] {
+        const run::RunsTable runs =
+            run::parse_runs_file(read_text_file(arguments->runs), arguments->runs);
+        write_curves_png(arguments->out, views::make_curves_data(runs), arguments->size);
+        return cli::kExitSuccess;
+    };
 }
 
 }  // namespace cocotte::render

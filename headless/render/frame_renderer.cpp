@@ -5,7 +5,6 @@
 #include <backends/imgui_impl_opengl2.h>
 #include <stb_image_write.h>
 
-#include <charconv>
 #include <mutex>
 #include <stdexcept>
 
@@ -13,28 +12,6 @@
 #include <cocotte/views/fonts.hpp>
 
 namespace cocotte::render {
-
-void parse_frame_size(std::string_view option, const std::string& text, int& width, int& height) {
-    const std::size_t x = text.find('x');
-    const auto fail = [&] {
-        throw std::invalid_argument(std::string(option) +
-                                    " must be WIDTHxHEIGHT with each from 64 to 8192, e.g. "
-                                    "1280x720, got '" +
-                                    text + "'");
-    };
-    if (x == std::string::npos) fail();
-    const auto part = [&](const std::string& digits) {
-        int value = 0;
-        const auto [stop, error] =
-            std::from_chars(digits.data(), digits.data() + digits.size(), value);
-        if (digits.empty() || error != std::errc() || stop != digits.data() + digits.size() ||
-            value < 64 || value > 8192)
-            fail();
-        return value;
-    };
-    width = part(text.substr(0, x));
-    height = part(text.substr(x + 1));
-}
 
 FrameRenderer::FrameRenderer(int width, int height, const std::string& fonts_dir, float ui_scale)
     : context_(make_offscreen_context(width, height)) {

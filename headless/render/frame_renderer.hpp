@@ -8,13 +8,10 @@
 
 #include <imgui.h>
 
+#include "frame_size.hpp"
 #include "offscreen_context.hpp"
 
 namespace cocotte::render {
-
-// A frame size "WIDTHxHEIGHT", each from 64 to 8192, into width and height; throws
-// std::invalid_argument naming `option` otherwise.
-void parse_frame_size(std::string_view option, const std::string& text, int& width, int& height);
 
 class FrameRenderer {
   public:

@@ -9,7 +9,7 @@ trap 'rm -rf "$scratch"' EXIT
 
 cmake --install "$build" --prefix "$scratch/prefix" >"$scratch/install.log" 2>&1 ||
   { cat "$scratch/install.log"; exit 1; }
-for file in bin/cocotte bin/cocotte-studio share/cocotte-studio/fonts/DejaVuSans.ttf; do
+for file in bin/cocotte bin/cocotte-render bin/cocotte-studio share/cocotte-studio/fonts/DejaVuSans.ttf; do
   [ -e "$scratch/prefix/$file" ] || { echo "not installed: $file"; exit 1; }
 done
 
