@@ -285,6 +285,7 @@ std::shared_ptr<LpBackend> make_glpk_backend() {
 FitResult fit_family(const Dataset& data, std::size_t output, const std::vector<PointIndex>& points,
                      const Family& family, const std::vector<PointIndex>& seed, FitGoal goal,
                      const FitContext& context) {
+    if (context.cancel_requested && context.cancel_requested()) throw LearnCancelled();
     FitResult result;
     if (context.counters) ++context.counters->fits;
     Form form = prepare_form(data, points, family);

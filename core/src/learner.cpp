@@ -38,8 +38,9 @@ Run run_pipeline(const Dataset& data, const LearnOptions& options, LearnObserver
     if (data.size() == 0) throw std::invalid_argument("learn: the dataset has no points");
     if (options.trees < 1) throw std::invalid_argument("learn: --trees must be at least 1");
     FitCounters counters;
-    const FitContext fit{options.backend ? options.backend : make_glpk_backend(),
-                         options.reference_fit, &counters};
+    FitContext fit{options.backend ? options.backend : make_glpk_backend(), options.reference_fit,
+                   &counters, nullptr};
+    if (observer) fit.cancel_requested = [observer] { return observer->cancel_requested(); };
     std::size_t steps_taken = 0;
     Run run;
     for (std::size_t g = 0; g < data.groups.size(); ++g) {

@@ -1,8 +1,11 @@
 // The weighted Chebyshev (L-infinity) fit of a family to a set, as linear programs.
 #pragma once
 
+#include <cocotte/cancelled.hpp>
+
 #include <atomic>
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -54,6 +57,10 @@ struct FitContext {
     // Solve every LP on all points from scratch (the baseline) instead of on an active set.
     bool reference = false;
     FitCounters* counters = nullptr;
+    // Polled before every fit, when set: one merge attempt on sets of thousands of points runs
+    // hundreds of fits for many seconds, and a user who cancels must not wait for its end.
+    // True makes the fit throw LearnCancelled.
+    std::function<bool()> cancel_requested;
 };
 
 enum class FitGoal {

@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <memory>
 
+#include <cocotte/cancelled.hpp>
 #include <cocotte/dataset.hpp>
 #include <cocotte/fit.hpp>
 #include <cocotte/learn_options.hpp>
@@ -15,11 +16,6 @@
 #include <vector>
 
 namespace cocotte {
-
-class LearnCancelled : public std::runtime_error {
-  public:
-    LearnCancelled() : std::runtime_error("learning was cancelled") {}
-};
 
 // Throws std::invalid_argument for an invalid dataset or options, LearnCancelled when the
 // observer asked to stop.
