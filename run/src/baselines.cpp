@@ -42,6 +42,12 @@ BaselineFit nearest_neighbour(const Dataset& training, const Eigen::MatrixXd& te
 // points explain them all (core's fit, the learner's rule), up to kGlobalPolynomialDegreeCap and
 // below as many coefficients as points; when none does, the best L-infinity fit of the last
 // degree tried.
+//
+// The last degree is fitted once, with FitGoal::best: it decides "explains" as FitGoal::optimum
+// does (the same LPs up to where the optimum one stops at a subset that already fails, whose
+// optimum bounds the best fit's from below) and keeps the fit when it does not explain, so it is
+// the fallback itself; seeking the optimum first and then the best fit solved that degree's
+// first LPs twice.
 BaselineFit global_polynomial(const Dataset& training, const Eigen::MatrixXd& test_inputs) {
     std::vector<PointIndex> points(training.size());
     std::iota(points.begin(), points.end(), PointIndex{0});
@@ -51,34 +57,38 @@ BaselineFit global_polynomial(const Dataset& training, const Eigen::MatrixXd& te
             varying.push_back(static_cast<int>(j));
         }
     }
+    // As many coefficients as points interpolate them: no longer a global model (and such LPs
+    // send GLPK to its slow exact retries). With no input varying every degree is the constant.
+    int last_degree = 0;
+    if (!varying.empty()) {
+        while (last_degree < kGlobalPolynomialDegreeCap &&
+               Family{last_degree + 1, varying}.coefficient_count() < points.size()) {
+            ++last_degree;
+        }
+    }
     FitCounters counters;
     const FitContext context{make_glpk_backend(), false, &counters};
     BaselineFit fit;
     fit.models = 1;
     fit.predictions.resize(test_inputs.rows(), training.outputs.cols());
     for (std::size_t output = 0; output < training.output_names.size(); ++output) {
-        std::optional<FitResult> chosen;
-        Family family;
-        for (int degree = 0; degree <= kGlobalPolynomialDegreeCap && !chosen; ++degree) {
-            const Family next{degree, degree == 0 ? std::vector<int>{} : varying};
-            // As many coefficients as points interpolate them: no longer a global model (and
-            // such LPs send GLPK to its slow exact retries).
-            if (degree > 0 && next.coefficient_count() >= points.size()) break;
-            family = next;
-            FitResult result =
-                fit_family(training, output, points, family, {}, FitGoal::optimum, context);
-            if (result.status == FitResult::Status::explains) chosen = std::move(result);
-            if (varying.empty()) break;  // every degree is the constant
-        }
-        if (!chosen) {
-            chosen = fit_family(training, output, points, family, {}, FitGoal::best, context);
-            if (chosen->status == FitResult::Status::failed) {
-                throw std::runtime_error("global-polynomial: the solver failed on output '" +
-                                         training.output_names[output] + "': " + chosen->failure);
+        for (int degree = 0; degree <= last_degree; ++degree) {
+            const Family family{degree, degree == 0 ? std::vector<int>{} : varying};
+            const FitGoal goal = degree == last_degree ? FitGoal::best : FitGoal::optimum;
+            const FitResult result =
+                fit_family(training, output, points, family, {}, goal, context);
+            if (result.status == FitResult::Status::explains || degree == last_degree) {
+                if (result.status == FitResult::Status::failed) {
+                    throw std::runtime_error("global-polynomial: the solver failed on output '" +
+                                             training.output_names[output] +
+                                             "': " + result.failure);
+                }
+                fit.complexity.push_back(family.complexity());
+                fit.predictions.col(static_cast<Eigen::Index>(output)) =
+                    result.form.evaluate(test_inputs);
+                break;
             }
         }
-        fit.complexity.push_back(family.complexity());
-        fit.predictions.col(static_cast<Eigen::Index>(output)) = chosen->form.evaluate(test_inputs);
     }
     fit.lp_solves = counters.lp_solves;
     return fit;

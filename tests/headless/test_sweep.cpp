@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cocotte/fit.hpp>
 #include <cocotte/io.hpp>
 #include <cocotte/run/sweep.hpp>
 #include <filesystem>
@@ -130,6 +131,40 @@ TEST(SweepBaseline, GlobalPolynomialOnExactQuadraticDataHasItsComplexityAndNoErr
     EXPECT_GT(fit.lp_solves, 0u);
     for (Eigen::Index i = 0; i < training.inputs.rows(); ++i) {
         EXPECT_NEAR(fit.predictions(i, 0), training.outputs(i, 0), 0.01) << "row " << i;
+    }
+}
+
+// No polynomial of degree 2 or less follows a sine within 0.01: the fallback is the best
+// L-infinity fit of degree 2, found by one fit of that degree (its LPs counted once), after the
+// optimum fits of degrees 0 and 1 that refused.
+TEST(SweepBaseline, GlobalPolynomialFitsItsLastDegreeOnceWhenNoDegreeExplains) {
+    std::vector<std::pair<double, double>> rows;
+    for (int i = 0; i < 40; ++i) {
+        const double x = -1.0 + 0.05 * i;
+        rows.emplace_back(x, std::sin(6.0 * x));
+    }
+    const Dataset training = one_output(rows);
+    std::vector<PointIndex> points(training.size());
+    for (std::size_t i = 0; i < points.size(); ++i) points[i] = static_cast<PointIndex>(i);
+    FitCounters counters;
+    const FitContext context{make_glpk_backend(), false, &counters};
+    for (int degree = 0; degree < 2; ++degree) {
+        const Family family{degree, degree == 0 ? std::vector<int>{} : std::vector<int>{0}};
+        const FitResult refused =
+            fit_family(training, 0, points, family, {}, FitGoal::optimum, context);
+        ASSERT_EQ(refused.status, FitResult::Status::cannot_explain) << "degree " << degree;
+    }
+    const FitResult best =
+        fit_family(training, 0, points, Family{2, {0}}, {}, FitGoal::best, context);
+    ASSERT_EQ(best.status, FitResult::Status::cannot_explain);
+
+    const run::BaselineFit fit =
+        run::fit_baseline(run::Baseline::global_polynomial, training, training.inputs);
+    EXPECT_EQ(fit.complexity, std::vector<std::int64_t>{3});  // degree 2 in one input
+    EXPECT_EQ(fit.lp_solves, counters.lp_solves.load());
+    const Eigen::VectorXd expected = best.form.evaluate(training.inputs);
+    for (Eigen::Index i = 0; i < training.inputs.rows(); ++i) {
+        EXPECT_EQ(fit.predictions(i, 0), expected[i]) << "row " << i;
     }
 }
 
