@@ -4,6 +4,7 @@
 // and standard deviation per variant and n.
 #include <csignal>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cocotte/errors.hpp>
@@ -632,6 +633,11 @@ int run_sweep(const SweepArguments& arguments) {
             to_do.push_back(task);
         }
     }
+    // The largest subsets first: every learner's and baseline's time grows with n, so the runs
+    // left when the queue empties are short ones and no long run ends last alone. Only the order
+    // of learning changes: runs.csv is rewritten in the plan's order when the sweep ends.
+    std::stable_sort(to_do.begin(), to_do.end(),
+                     [](const Task& a, const Task& b) { return a.n > b.n; });
     const std::size_t workers = std::min(jobs, to_do.size());
     std::fprintf(stderr, "cocotte sweep: %zu runs, %zu already done, %zu to do (%zu jobs)\n",
                  tasks.size(), tasks.size() - to_do.size() - copies, to_do.size() + copies,
