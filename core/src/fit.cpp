@@ -14,6 +14,14 @@ namespace cocotte {
 namespace {
 
 constexpr int kIterationLimit = 200000;
+// A simplex run gets this many iterations per row and column of its LP (at least
+// kMinSimplexIterations), then the next attempt starts. Solves that succeed take far fewer: at
+// most 48 in learning arm-2016, 118 on the 52-row LPs of the sweep's global polynomial. A dual
+// simplex that stalls (on a nearly singular LP it stays primal infeasible without end) otherwise
+// ran to kIterationLimit, 4 CPU seconds per attempt, or to its wall-clock limit on a loaded
+// machine, before the retry that solves it in milliseconds.
+constexpr int kSimplexIterationsPerRowAndColumn = 20;
+constexpr int kMinSimplexIterations = 1000;
 constexpr int kSimplexTimeLimitMs = 20000;
 // Exact arithmetic took 8-40 s on a 600-row LP here: a last resort with a short leash.
 constexpr int kExactTimeLimitMs = 10000;
@@ -138,7 +146,9 @@ class GlpkChebyshevProblem final : public ChebyshevProblem {
         parameters.msg_lev = GLP_MSG_OFF;
         parameters.meth = method;
         parameters.presolve = GLP_OFF;
-        parameters.it_lim = kIterationLimit;
+        const int size = glp_get_num_rows(problem_.get()) + glp_get_num_cols(problem_.get());
+        parameters.it_lim = std::clamp(kSimplexIterationsPerRowAndColumn * size,
+                                       kMinSimplexIterations, kIterationLimit);
         parameters.tm_lim = kSimplexTimeLimitMs;
         const int code = glp_simplex(problem_.get(), &parameters);
         if (code != 0) return "glp_simplex returned code " + std::to_string(code);

@@ -7,6 +7,7 @@
 #include <cocotte/fit.hpp>
 #include <cocotte/io.hpp>
 #include <cocotte/run/sweep.hpp>
+#include <ctime>
 #include <filesystem>
 #include <map>
 #include <set>
@@ -166,6 +167,37 @@ TEST(SweepBaseline, GlobalPolynomialFitsItsLastDegreeOnceWhenNoDegreeExplains) {
     for (Eigen::Index i = 0; i < training.inputs.rows(); ++i) {
         EXPECT_EQ(fit.predictions(i, 0), expected[i]) << "row " << i;
     }
+}
+
+// On arm-2016's subset n = 200, repeat 4 (seed 1), the first LP of z's degree-2 fit (the 26
+// spread points of the active set on 25 nearly dependent columns) stalls GLPK's dual simplex;
+// the primal simplex from a fresh basis solves it. Before the simplex's iterations were bounded
+// by the LP's size, the two dual attempts ran 200 000 iterations each, seconds of CPU time.
+TEST(SweepBaseline, GlobalPolynomialOnANearlySingularFirstLpTakesUnderACpuSecond) {
+    COCOTTE_SKIP_WITHOUT_ARM_DATA();
+    const Dataset all = test_support::arm_dataset();
+    const Dataset training =
+        all.subset(run::subset_rows(run::subset_seed(1, 200, 4), 200, all.size()));
+    std::vector<PointIndex> points(training.size());
+    for (std::size_t i = 0; i < points.size(); ++i) points[i] = static_cast<PointIndex>(i);
+    std::vector<int> varying;
+    for (Eigen::Index j = 0; j < training.inputs.cols(); ++j) {
+        if (training.inputs.col(j).maxCoeff() > training.inputs.col(j).minCoeff()) {
+            varying.push_back(static_cast<int>(j));
+        }
+    }
+    ASSERT_EQ(varying.size(), 6u);
+    const std::size_t z = 2;
+    ASSERT_EQ(training.output_names[z], "z");
+    FitCounters counters;
+    const FitContext context{make_glpk_backend(), false, &counters};
+    const std::clock_t start = std::clock();
+    const FitResult result =
+        fit_family(training, z, points, Family{2, varying}, {}, FitGoal::best, context);
+    const double cpu_seconds = static_cast<double>(std::clock() - start) / CLOCKS_PER_SEC;
+    EXPECT_EQ(result.status, FitResult::Status::cannot_explain);
+    EXPECT_NEAR(result.max_error, 2.63027, 1e-5);
+    EXPECT_LT(cpu_seconds, 1.0);
 }
 
 TEST(SweepBaseline, ForestRegressionOnConstantDataHasNoError) {
