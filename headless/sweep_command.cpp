@@ -13,6 +13,7 @@
 #include <cocotte/run/learned_run.hpp>
 #include <cocotte/run/options.hpp>
 #include <cocotte/run/sweep.hpp>
+#include <cocotte/run/sweep_runner.hpp>
 #include <cocotte/run/usage.hpp>
 #include <cstdio>
 #include <exception>
@@ -39,7 +40,6 @@ namespace fs = std::filesystem;
 constexpr std::int64_t kMaxRepeats = 100000;
 constexpr std::int64_t kMaxJobs = 1024;
 constexpr std::int64_t kMaxSweepSeed = std::numeric_limits<std::int64_t>::max();
-constexpr const char* kDefaultVariant = "default";
 constexpr const char* kOptionsFile = "sweep.txt";
 constexpr const char* kRunsFile = "runs.csv";
 constexpr const char* kSummaryFile = "summary.csv";
@@ -63,19 +63,9 @@ struct SweepArguments {
     std::vector<std::string> given;  // the options on the command line, by their long names
 };
 
-// A named set of learner options, or a baseline.
-struct Variant {
-    std::string name;
-    std::string options_text;  // the learn options as given, words joined by one space
-    LearnOptions options;
-    std::optional<run::Baseline> baseline;
-};
-
-struct Task {
-    std::size_t variant = 0;  // index into the sweep's variants
-    std::size_t n = 0;
-    std::size_t repeat = 0;  // 1-based
-};
+using run::kDefaultVariant;
+using Variant = run::Variant;
+using Task = run::SweepTask;
 
 // Set by SIGINT: no new run starts, the running learners stop, finished runs stay on disk.
 std::atomic<bool> interrupted{false};
@@ -102,115 +92,6 @@ class InterruptGuard {
   private:
     struct sigaction previous_ {};
 };
-
-class CancelOnInterrupt final : public LearnObserver {
-  public:
-    bool cancel_requested() override { return interrupted.load(); }
-};
-
-std::vector<std::string> split_words(const std::string& text) {
-    std::istringstream in(text);
-    std::vector<std::string> words;
-    for (std::string word; in >> word;) words.push_back(word);
-    return words;
-}
-
-std::string join_words(const std::vector<std::string>& words) {
-    std::string text;
-    for (const std::string& word : words) text += (text.empty() ? "" : " ") + word;
-    return text;
-}
-
-bool valid_variant_name(const std::string& name) {
-    if (name.empty()) return false;
-    for (char c : name) {
-        const bool ok = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') ||
-                        (c >= '0' && c <= '9') || c == '-' || c == '_' || c == '.';
-        if (!ok) return false;
-    }
-    return true;
-}
-
-// The variant's learn options, read by the learn command's own schema.
-LearnOptions parse_variant_options(const std::string& name, const std::vector<std::string>& words) {
-    CLI::App parser{"the learn options of a sweep variant", "--variant " + name};
-    run::SharedOptions shared{run::OptionGroups{.learner = true}};
-    run::add_shared_options(parser, shared);
-    std::vector<std::string> reversed(words.rbegin(), words.rend());
-    try {
-        parser.parse(reversed);
-    } catch (const CLI::ParseError& error) {
-        throw run::UsageError("--variant " + name + ": " + run::usage_message(parser, error));
-    }
-    if (!shared.points.empty()) {
-        throw run::UsageError("--variant " + name +
-                              ": --points is the sweep's own (the subset sizes), not a variant's");
-    }
-    try {
-        return run::learn_options(shared);
-    } catch (const std::invalid_argument& error) {
-        throw std::invalid_argument("--variant " + name + ": " + error.what());
-    }
-}
-
-// `default` first (replaced in place by a --variant of that name), then the --variant ones,
-// then the baselines, each in the order given.
-std::vector<Variant> parse_variants(const SweepArguments& arguments) {
-    std::vector<Variant> variants{Variant{kDefaultVariant, "", LearnOptions{}, std::nullopt}};
-    std::set<std::string> given;
-    for (const std::string& text : arguments.variants) {
-        const std::size_t equals = text.find('=');
-        const std::string name = text.substr(0, equals);
-        if (equals == std::string::npos || !valid_variant_name(name)) {
-            throw run::UsageError(
-                "--variant expects NAME=\"LEARN OPTIONS\" with NAME made of "
-                "letters, digits, '-', '_' and '.', got '" +
-                text + "'");
-        }
-        if (run::parse_baseline(name)) {
-            throw run::UsageError("--variant " + name + ": the name of a baseline");
-        }
-        if (!given.insert(name).second) {
-            throw run::UsageError("--variant " + name + " is given twice");
-        }
-        const std::vector<std::string> words = split_words(text.substr(equals + 1));
-        Variant variant{name, join_words(words), parse_variant_options(name, words), std::nullopt};
-        if (name == kDefaultVariant) {
-            variants.front() = std::move(variant);
-        } else {
-            variants.push_back(std::move(variant));
-        }
-    }
-    for (const std::string& name : arguments.baselines) {
-        const std::optional<run::Baseline> baseline = run::parse_baseline(name);
-        if (!baseline) {
-            throw run::UsageError("--baseline: " + run::unknown_name_message(
-                                                       "baseline", name, run::baseline_names()));
-        }
-        if (!given.insert(name).second) {
-            throw run::UsageError("--baseline " + name + " is given twice");
-        }
-        variants.push_back(Variant{name, "", LearnOptions{}, baseline});
-    }
-    return variants;
-}
-
-std::vector<std::size_t> parse_points(const std::string& text) {
-    std::vector<std::size_t> points;
-    std::size_t start = 0;
-    while (true) {
-        const std::size_t comma = text.find(',', start);
-        const std::string item = text.substr(start, comma - start);
-        const auto n =
-            static_cast<std::size_t>(run::parse_integer("--points", item, 1, 1'000'000'000));
-        if (std::find(points.begin(), points.end(), n) != points.end()) {
-            throw std::invalid_argument("--points lists " + item + " twice");
-        }
-        points.push_back(n);
-        if (comma == std::string::npos) return points;
-        start = comma + 1;
-    }
-}
 
 std::string absolute_text(const std::string& path) {
     return fs::weakly_canonical(fs::absolute(path)).string();
@@ -273,72 +154,6 @@ void check_same_sweep(const fs::path& file,
                              there + " there and is " + here +
                              " now (use another -o folder, or the same options)");
     }
-}
-
-// The test file must describe the same inputs and outputs as the training file.
-void check_same_columns(const Dataset& training, const Dataset& test, const std::string& test_file,
-                        const std::string& training_file) {
-    const auto list = [](const std::vector<std::string>& names) {
-        std::string text;
-        for (const std::string& name : names) text += (text.empty() ? "" : ", ") + name;
-        return text;
-    };
-    if (test.input_names != training.input_names) {
-        throw InputError(test_file, 1, "inputs",
-                         "the test inputs (" + list(test.input_names) + ") differ from " +
-                             training_file + "'s (" + list(training.input_names) + ")");
-    }
-    if (test.output_names != training.output_names) {
-        throw InputError(test_file, 1, "outputs",
-                         "the test outputs (" + list(test.output_names) + ") differ from " +
-                             training_file + "'s (" + list(training.output_names) + ")");
-    }
-}
-
-// One run: the subset, the learner or baseline, its score on the test data.
-run::RunRow run_one(const Task& task, const Variant& variant, std::uint64_t sweep_seed,
-                    const Dataset& training, const Dataset& test,
-                    const Eigen::MatrixXd& test_inputs, const std::string& test_structure) {
-    const auto start = std::chrono::steady_clock::now();
-    run::RunRow row;
-    row.variant = variant.name;
-    row.n = task.n;
-    row.repeat = task.repeat;
-    row.seed = run::subset_seed(sweep_seed, task.n, task.repeat);
-    const Dataset subset = training.subset(run::subset_rows(row.seed, task.n, training.size()));
-    const auto points = static_cast<double>(test.size());
-    if (variant.baseline) {
-        const run::BaselineFit fit = run::fit_baseline(*variant.baseline, subset, test_inputs);
-        row.models = fit.models;
-        row.complexity = fit.complexity;
-        row.lp_solves = fit.lp_solves;
-        for (Eigen::Index column = 0; column < test.outputs.cols(); ++column) {
-            row.error_rate.push_back(
-                static_cast<double>(run::count_errors(fit.predictions.col(column), test, column)) /
-                points);
-        }
-    } else {
-        CancelOnInterrupt cancel;
-        const run::LearnedRun learned =
-            run::learn_run(run::SourceData{subset, nullptr, std::nullopt}, variant.options, &cancel,
-                           run::TraceRecording::skip);
-        const auto groups = run::score_model(*learned.model, test, test_inputs, test_structure);
-        row.lp_solves = learned.stats.lp_solves;
-        row.complexity.assign(test.output_names.size(), 0);
-        row.error_rate.assign(test.output_names.size(), 0.0);
-        for (const run::GroupScore& group : groups) {
-            row.models += group.models;
-            for (const run::DimensionScore& dimension : group.dimensions) {
-                const auto column = static_cast<std::size_t>(
-                    run::output_column(test, dimension.name, test_structure));
-                row.complexity[column] = dimension.total_complexity;
-                row.error_rate[column] = dimension.error_rate();
-            }
-        }
-    }
-    row.wall_seconds =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    return row;
 }
 
 // Runs done, runs to do and the time left, on stderr: a line per second at most, and the last.
@@ -404,37 +219,28 @@ struct SweepPlan {
 
 SweepPlan make_plan(const SweepArguments& arguments) {
     SweepPlan plan;
-    plan.variants = parse_variants(arguments);
-    plan.sizes = parse_points(arguments.points);
+    plan.variants = run::parse_variants(arguments.variants, arguments.baselines);
+    plan.sizes = run::parse_points(arguments.points);
     plan.repeats = static_cast<std::size_t>(
         run::parse_integer("--repeats", arguments.repeats, 1, kMaxRepeats));
     plan.seed =
         static_cast<std::uint64_t>(run::parse_integer("--seed", arguments.seed, 0, kMaxSweepSeed));
-    for (std::size_t v = 0; v < plan.variants.size(); ++v) {
-        for (std::size_t n : plan.sizes) {
-            for (std::size_t r = 1; r <= plan.repeats; ++r) plan.tasks.push_back(Task{v, n, r});
-        }
-    }
+    plan.tasks = run::plan_tasks(plan.variants.size(), plan.sizes, plan.repeats);
     return plan;
 }
 
 // The training and test data of a sweep, checked against each other and the sizes.
 struct SweepData {
     Dataset training;
-    Structure test_structure;
-    Dataset test;
-    Eigen::MatrixXd test_inputs;
+    run::SweepTest test;
 };
 
 SweepData load_data(const SweepArguments& arguments, const std::vector<std::size_t>& sizes) {
     SweepData data;
     data.training = read_dataset(arguments.data, arguments.structure);
     data.training.validate();
-    data.test_structure = read_structure(arguments.test_structure);
-    const CsvTable test_table = read_csv(arguments.test);
-    data.test = make_dataset(data.test_structure, test_table);
-    check_same_columns(data.training, data.test, arguments.test, arguments.data);
-    data.test_inputs = select_columns(test_table, data.training.input_names);
+    data.test = run::read_sweep_test(data.training, arguments.test, arguments.test_structure,
+                                     arguments.data);
     for (std::size_t n : sizes) {
         if (n > data.training.size()) {
             throw std::invalid_argument("--points " + std::to_string(n) + " is more than the " +
@@ -599,9 +405,7 @@ int run_sweep(const SweepArguments& arguments) {
 
     const SweepData data = load_data(arguments, plan.sizes);
     const Dataset& training = data.training;
-    const Dataset& test = data.test;
-    const Eigen::MatrixXd& test_inputs = data.test_inputs;
-    const Structure& test_structure = data.test_structure;
+    const run::SweepTest& test = data.test;
 
     const fs::path folder = arguments.output;
     claim_folder(folder, sweep_identity(arguments, variants));
@@ -647,7 +451,6 @@ int run_sweep(const SweepArguments& arguments) {
     {
         RunsAppender appender(runs_file, !fs::exists(runs_file), training.output_names);
         SweepProgress progress(to_do.size() + copies);
-        std::mutex mutex;  // guards rows, appender, progress and failure
         const auto keep = [&](run::RunRow row, const Task& task) {
             appender.append(run::format_run_row(row));
             rows[key_of(task)] = std::move(row);
@@ -667,36 +470,14 @@ int run_sweep(const SweepArguments& arguments) {
         for (const Task& task : tasks) {
             if (rows.contains(key_of(task))) make_copies(task);
         }
-        std::exception_ptr failure;
-        std::atomic<std::size_t> next{0};
-        {
-            std::vector<std::jthread> pool;
-            for (std::size_t w = 0; w < workers; ++w) {
-                pool.emplace_back([&] {
-                    while (!interrupted.load()) {
-                        const std::size_t index = next.fetch_add(1);
-                        if (index >= to_do.size()) return;
-                        const Task& task = to_do[index];
-                        try {
-                            run::RunRow row =
-                                run_one(task, variants[task.variant], sweep_seed, training, test,
-                                        test_inputs, test_structure.file);
-                            const std::lock_guard lock(mutex);
-                            keep(std::move(row), task);
-                            make_copies(task);
-                        } catch (const LearnCancelled&) {
-                            return;
-                        } catch (...) {
-                            const std::lock_guard lock(mutex);
-                            if (!failure) failure = std::current_exception();
-                            interrupted.store(true);  // the other workers stop too
-                            return;
-                        }
-                    }
-                });
-            }
-        }  // the workers join here
-        if (failure) std::rethrow_exception(failure);
+        // Each run's row is kept as it finishes (the runner calls back under its lock).
+        (void)run::run_sweep_tasks(to_do, variants, sweep_seed, training, test, workers,
+                                   interrupted,
+                                   [&](std::size_t index, const run::RunRow& row, std::size_t) {
+                                       const Task& task = to_do[index];
+                                       keep(row, task);
+                                       make_copies(task);
+                                   });
     }
 
     // The runs file again, in the fixed order whatever order the runs finished in.
@@ -824,8 +605,8 @@ int run_sweep_run(const SweepRunArguments& arguments) {
         }
     }
     const SweepData data = load_data(sweep.arguments, plan.sizes);
-    const run::RunRow row = run_one(task, plan.variants[task.variant], plan.seed, data.training,
-                                    data.test, data.test_inputs, data.test_structure.file);
+    const run::RunRow row = run::run_one(task, plan.variants[task.variant], plan.seed,
+                                         data.training, data.test, nullptr);
     fs::create_directories(file.parent_path());
     write_file_atomically(file,
                           run::runs_header(data.training.output_names) + run::format_run_row(row));
