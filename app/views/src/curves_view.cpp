@@ -222,6 +222,33 @@ CurvesGeometry learning_curves_geometry(const CurvesData& data, Rect rect) {
     return g;
 }
 
+std::optional<CurvePointHit> curve_point_at(const CurvesData& data, const CurvesGeometry& geometry,
+                                            ImVec2 pointer, float radius) {
+    const auto inside = [](const Rect& r, ImVec2 p) {
+        return p.x >= r.min.x && p.x <= r.max.x && p.y >= r.min.y && p.y <= r.max.y;
+    };
+    std::optional<CurvePointHit> best;
+    float best_distance = radius;
+    for (const CurvePlot& plot : geometry.plots) {
+        if (!inside(plot.mapping.plot, pointer)) continue;
+        for (const CurveLine& line : geometry.lines) {
+            if (line.output != plot.output || line.metric != plot.metric) continue;
+            for (std::size_t k = 0; k < line.mean.size(); ++k) {
+                const ImVec2 at = line.mean[k];
+                if (!inside(plot.mapping.plot, at)) continue;  // clipped: not drawn
+                const float distance = std::hypot(at.x - pointer.x, at.y - pointer.y);
+                // Strictly nearer: of two markers at the same place, the first series wins.
+                if (distance > best_distance || (best && distance == best_distance)) continue;
+                best_distance = distance;
+                best =
+                    CurvePointHit{line.series, k,           data.series[line.series].samples[k].n,
+                                  line.output, line.metric, at};
+            }
+        }
+    }
+    return best;
+}
+
 void draw_learning_curves(ImDrawList* draw, const CurvesData& data, Rect rect) {
     const Theme& t = theme();
     const CurvesGeometry g = learning_curves_geometry(data, rect);

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <cstddef>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -84,6 +85,26 @@ CurvesGeometry learning_curves_geometry(const CurvesData& data, Rect rect);
 
 // The colour of series `index`: the theme's palette, one entry each while there are enough.
 ImU32 curve_colour(std::size_t index);
+
+// A mean marker of the learning curves: series `series` at its sample `sample` (size n) in the
+// plot of `output` and `metric`, drawn at `at`.
+struct CurvePointHit {
+    std::size_t series = 0;
+    std::size_t sample = 0;  // index into the series' samples
+    std::size_t n = 0;
+    std::size_t output = 0;
+    CurveMetric metric = CurveMetric::complexity;
+    ImVec2 at{0, 0};
+};
+
+// How far from a marker's centre a pointer still picks it: a little more than the marker's own
+// radius, so a click need not land on its exact pixels.
+inline constexpr float kCurvePointPickRadius = 8.0f;
+
+// The marker under `pointer`: the nearest mean marker within `radius` pixels, in the plot the
+// pointer is in (a marker clipped off its plot is not there to pick); none elsewhere.
+std::optional<CurvePointHit> curve_point_at(const CurvesData& data, const CurvesGeometry& geometry,
+                                            ImVec2 pointer, float radius = kCurvePointPickRadius);
 
 // Fills `rect` with the background and draws the legend and every plot of the geometry.
 void draw_learning_curves(ImDrawList* draw, const CurvesData& data, Rect rect);
