@@ -13,10 +13,11 @@ add_library(cocotte_studio_state STATIC
   script.cpp
   import_files.cpp
   file_browser.cpp
+  analysis.cpp
 )
 target_include_directories(cocotte_studio_state PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(cocotte_studio_state
-  PUBLIC cocotte_views cocotte_core Threads::Threads
+  PUBLIC cocotte_views cocotte_run cocotte_core Threads::Threads
   PRIVATE nlohmann_json::nlohmann_json)
 target_include_directories(cocotte_studio_state PUBLIC
   $<TARGET_PROPERTY:cocotte_scenes,INTERFACE_INCLUDE_DIRECTORIES>)
@@ -31,6 +32,7 @@ add_executable(cocotte-studio
   panels.cpp
   keys.cpp
   frame_stats.cpp
+  analysis_panel.cpp
 )
 # The scene objects (and their registrations) belong to the executable that links them.
 target_link_libraries(cocotte-studio PRIVATE

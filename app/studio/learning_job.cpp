@@ -54,6 +54,7 @@ void LearningJob::run(const LearnRequest& request) {
     try {
         set_phase("generating", 0.0);
         run::SourceData source = run::load_source(request.source);
+        if (request.subset) source.data = source.data.subset(*request.subset);
         if (cancel_.load(std::memory_order_relaxed)) throw LearnCancelled();
 
         auto preview = std::make_unique<LearnedSession>();

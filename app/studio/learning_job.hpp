@@ -8,6 +8,7 @@
 #include <optional>
 #include <string>
 #include <thread>
+#include <vector>
 
 #include <cocotte/learner.hpp>
 #include <cocotte/run/learned_run.hpp>
@@ -29,6 +30,9 @@ struct LearnRequest {
     run::DataSource source;
     LearnOptions options;
     views::DataViewSettings view_settings;
+    // Learns these rows of the source's points alone when set (a run of the Analysis panel's
+    // sweep, opened in the timeline).
+    std::optional<std::vector<PointIndex>> subset;
 };
 
 // One run; the destructor cancels it and joins the thread (RAII: no thread outlives it).

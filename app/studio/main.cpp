@@ -5,8 +5,12 @@
 #include <exception>
 #include <iostream>
 #include <optional>
+#include <stdexcept>
+#include <string>
 #include <vector>
 
+#include "analysis.hpp"
+#include "analysis_panel.hpp"
 #include "canvas.hpp"
 #include "frame_stats.hpp"
 #include "import_files.hpp"
@@ -67,7 +71,8 @@ class ScriptPlayer {
     // quit. `panel` is the side panel's box (empty when hidden).
     bool after_render(int frame, const studio::Window& window, studio::Session& session,
                       const studio::StudioSettings& settings, const studio::Canvas& canvas,
-                      cocotte::views::Rect panel, double replay_seconds) const {
+                      cocotte::views::Rect panel, double replay_seconds,
+                      studio::Analysis& analysis) {
         bool quit = false;
         for (const studio::ScriptEvent* event : frame > 0 ? script_.at(frame) : NoEvents{}) {
             using Kind = studio::ScriptEvent::Kind;
@@ -75,9 +80,11 @@ class ScriptPlayer {
                 studio::write_png(event->text, window.read_pixels());
                 std::cout << "screenshot written to " << event->text << "\n";
             } else if (event->kind == Kind::state) {
-                print_state(frame, session, settings, replay_seconds);
+                print_state(frame, session, settings, replay_seconds, analysis);
             } else if (event->kind == Kind::boxes) {
-                print_boxes(frame, canvas, panel);
+                print_boxes(frame, canvas, panel, analysis);
+            } else if (event->kind == Kind::wait) {
+                waiting_ = true;
             } else if (event->kind == Kind::quit) {
                 quit = true;
             }
@@ -85,11 +92,28 @@ class ScriptPlayer {
         return quit;
     }
 
+    // After a `wait` line: true (no frame counts) while the studio is `busy` learning or
+    // sweeping, then false for good.
+    bool holding(bool busy) {
+        if (waiting_ && !busy) waiting_ = false;
+        return waiting_;
+    }
+
   private:
     using NoEvents = std::vector<const studio::ScriptEvent*>;
 
+    // "6,2,4": numbers joined by commas, one word of a state line.
+    template <typename Number>
+    static std::string joined(const std::vector<Number>& numbers) {
+        std::string text;
+        for (const Number number : numbers)
+            text += (text.empty() ? "" : ",") + std::to_string(number);
+        return text;
+    }
+
     // One `box` line per box on screen: the panel (an ImGui window) and what the views drew.
-    static void print_boxes(int frame, const studio::Canvas& canvas, cocotte::views::Rect panel) {
+    static void print_boxes(int frame, const studio::Canvas& canvas, cocotte::views::Rect panel,
+                            studio::Analysis& analysis) {
         const auto line = [&](const std::string& name, const std::string& parent,
                               cocotte::views::Rect r) {
             std::cout << "box frame=" << frame << " name=" << name << " parent=" << parent
@@ -101,12 +125,35 @@ class ScriptPlayer {
             line(box.name, box.parent, box.rect);
         for (const cocotte::views::ShortenedText& text : canvas.record().shortened)
             line("shortened", "", text.rect);
+        // The Analysis window's curve points, 2 pick radii wide: curve:SERIES:N:OUTPUT:METRIC.
+        if (analysis.drawn_rect) {
+            const cocotte::views::CurvesData& data = analysis.curves();
+            const auto geometry =
+                cocotte::views::learning_curves_geometry(data, *analysis.drawn_rect);
+            line("curves", "analysis", *analysis.drawn_rect);
+            const float r = cocotte::views::kCurvePointPickRadius;
+            for (const cocotte::views::CurveLine& curve : geometry.lines) {
+                for (std::size_t k = 0; k < curve.mean.size(); ++k) {
+                    const ImVec2 at = curve.mean[k];
+                    line("curve:" + data.series[curve.series].name + ":" +
+                             std::to_string(data.series[curve.series].samples[k].n) + ":" +
+                             data.outputs[curve.output] + ":" +
+                             (curve.metric == cocotte::views::CurveMetric::complexity
+                                  ? "complexity"
+                                  : "error_rate"),
+                         "curves",
+                         cocotte::views::Rect{ImVec2(at.x - r, at.y - r),
+                                              ImVec2(at.x + r, at.y + r)});
+                }
+            }
+        }
         std::cout << std::flush;
     }
 
     // One line of key=value words, for tests to read.
     static void print_state(int frame, studio::Session& session,
-                            const studio::StudioSettings& settings, double replay_seconds) {
+                            const studio::StudioSettings& settings, double replay_seconds,
+                            const studio::Analysis& analysis) {
         const auto point = [](std::optional<cocotte::PointIndex> p) {
             return p ? std::to_string(*p) : std::string("none");
         };
@@ -131,14 +178,39 @@ class ScriptPlayer {
         if (session.imported()) std::cout << " rows=" << session.imported_files().rows;
         if (!session.error.empty()) std::cout << " error=1";
         std::cout << " replay=" << (session.replay() != nullptr)
-                  << " replay_speed=" << settings.replay_speed << " replay_time=" << replay_seconds
-                  << "\n"
-                  << std::flush;
+                  << " replay_speed=" << settings.replay_speed << " replay_time=" << replay_seconds;
+        // The shown run's size and model, and the Analysis sweep and the run opened from it.
+        if (const studio::LearnedSession* shown = session.shown()) {
+            std::size_t models = 0;
+            std::vector<int> complexity(shown->run.data.output_names.size(), 0);
+            if (shown->run.model) {
+                for (const auto& group : shown->run.model->groups) {
+                    models += group.skills.size();
+                    for (std::size_t d = 0; d < group.outputs.size(); ++d)
+                        complexity.at(group.outputs[d]) = group.total_complexity(d);
+                }
+            }
+            std::cout << " points=" << shown->run.data.size() << " models=" << models
+                      << " complexity=" << joined(complexity);
+        }
+        if (const studio::AnalysisJob* job = analysis.job()) {
+            std::cout << " analysis=" << job->done() << "/" << job->total()
+                      << " analysis_phase=" << job->phase()
+                      << " curves=" << analysis.curves_visible;
+        }
+        if (const auto& opened = analysis.opened()) {
+            std::cout << " analysis_run=" << opened->variant << "/" << opened->n << "/"
+                      << opened->repeat << " run_models=" << opened->models
+                      << " run_complexity=" << joined(opened->complexity);
+        }
+        if (!analysis.error.empty()) std::cout << " analysis_error=1";
+        std::cout << "\n" << std::flush;
     }
 
     studio::Script script_;
     std::vector<int> held_;
     ImVec2 pointer_{-1e30f, -1e30f};  // no pointer until the script moves it
+    bool waiting_ = false;            // a `wait` line holds the frames
 };
 
 int run(const studio::StudioOptions& options) {
@@ -153,6 +225,13 @@ int run(const studio::StudioOptions& options) {
     studio::Session session(settings);
     session.notice = loaded.notice;
     studio::open_first_session(session, settings, options);
+    studio::Analysis analysis;
+    if (!options.analysis.empty()) {
+        studio::apply_analysis_spec(options.analysis, analysis.settings);
+        analysis.section_open = true;
+        analysis.start(session);
+        if (!analysis.error.empty()) throw std::invalid_argument("--analysis: " + analysis.error);
+    }
     studio::Canvas canvas;
     studio::FrameStats stats;
 
@@ -161,6 +240,7 @@ int run(const studio::StudioOptions& options) {
     const bool scripted = options.quit_after_frames >= 0 || options.max_frames > 0 || script;
     int frames = 0;
     int frames_after_learning = 0;
+    int held_frames = 0;  // frames a script's `wait` held, left out of its count
     std::size_t runs_seen = 0;
     std::size_t selections_seen = 0;
     studio::ReplayClock replay_clock;
@@ -170,12 +250,15 @@ int run(const studio::StudioOptions& options) {
         window.set_ui_scale(settings.ui_scale);  // between frames: it rebuilds the font atlas
         // Before the frame starts, so a script knows whether this frame is the first learned one.
         session.poll();
+        analysis.poll();
         const bool learned = session.finished_runs() > 0;
         if (learned && !options.save_model.empty() && !model_saved) {
             studio::save_learned_model(session, options.save_model);
             model_saved = true;
         }
-        const int frame = learned ? frames_after_learning + 1 : 0;
+        const bool holding =
+            script && script->holding(session.job() != nullptr || analysis.running());
+        const int frame = learned && !holding ? frames_after_learning + 1 - held_frames : 0;
         window.begin_frame([&](ImGuiIO& io) {
             if (scripted) io.DeltaTime = static_cast<float>(cocotte::views::kFrameSeconds);
             if (script) script->inject(io, frame);
@@ -203,7 +286,9 @@ int run(const studio::StudioOptions& options) {
         }
 
         const ImVec2 display = ImGui::GetIO().DisplaySize;
-        const float panel = studio::draw_panels(session, settings, display.y);
+        const float panel = studio::draw_panels(session, settings, display.y, analysis);
+        if (settings.panels_visible)
+            studio::draw_analysis_curves(analysis, session, {ImVec2(panel, 0.0f), display});
         studio::CanvasInput input;
         input.layout = settings.panels_visible ? settings.layout : "presentation";
         input.area = {ImVec2(panel, 0.0f), display};
@@ -224,11 +309,12 @@ int run(const studio::StudioOptions& options) {
         window.render();
         stats.rendered(ImGui::GetDrawData()->TotalVtxCount);
         if (learned) ++frames_after_learning;
+        if (learned && holding) ++held_frames;
         const bool done = learned && options.quit_after_frames >= 0 &&
                           frames_after_learning >= options.quit_after_frames;
         const cocotte::views::Rect panel_box{ImVec2(0.0f, 0.0f), ImVec2(panel, display.y)};
         if (script && script->after_render(frame, window, session, settings, canvas, panel_box,
-                                           replay_clock.seconds())) {
+                                           replay_clock.seconds(), analysis)) {
             window.request_close();
         }
         if (done || ++frames == options.max_frames) {

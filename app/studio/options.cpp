@@ -7,6 +7,8 @@
 #include <cocotte/views/views.hpp>
 #include <iostream>
 
+#include "analysis.hpp"
+
 namespace cocotte::studio {
 namespace {
 
@@ -14,6 +16,17 @@ std::string scene_list() {
     std::string names;
     for (const std::string& name : run::scene_names()) names += (names.empty() ? "" : ", ") + name;
     return names;
+}
+
+// Why --analysis SPEC is refused, or empty.
+std::string analysis_spec_error(const std::string& spec) {
+    AnalysisSettings scratch;
+    try {
+        apply_analysis_spec(spec, scratch);
+    } catch (const std::invalid_argument& error) {
+        return error.what();
+    }
+    return {};
 }
 
 }  // namespace
@@ -63,6 +76,10 @@ ParsedOptions parse_options(int argc, char** argv) {
                    "how fast the scene view replays the experiment: " + views::replay_speed_list() +
                        " (default: the remembered choice, else " +
                        views::replay_speed_name(views::kDefaultReplaySpeed) + ")");
+    app.add_option("--analysis", o.analysis,
+                   "open the Analysis panel and sweep at once: \"--points 10,20 --repeats 3 "
+                   "[--seed S] [--test-seed S --test-points N | --test CSV --test-structure F] "
+                   "[--variant NAME=OPTIONS]... [--baseline NAME]... [--jobs N]\"");
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& error) {
@@ -94,6 +111,9 @@ ParsedOptions parse_options(int argc, char** argv) {
     } else if (!o.replay_speed.empty() && !views::parse_replay_speed(o.replay_speed)) {
         std::cerr << "cocotte-studio: error: --replay-speed must be one of "
                   << views::replay_speed_list() << ", got '" << o.replay_speed << "'\n";
+        parsed.exit_code = run::kExitUsage;
+    } else if (!o.analysis.empty() && !analysis_spec_error(o.analysis).empty()) {
+        std::cerr << "cocotte-studio: error: " << analysis_spec_error(o.analysis) << "\n";
         parsed.exit_code = run::kExitUsage;
     } else if (!o.screenshot.empty() && o.quit_after_frames < 0) {
         o.quit_after_frames = 1;  // a screenshot needs an end: the first learned frame

@@ -28,6 +28,8 @@ struct StudioOptions {
     std::optional<int> height;
     std::optional<int> ui_scale_percent;  // replaces the remembered UI scale (100: 1x)
     std::string replay_speed;             // e.g. "0.5" or "0.5x"; empty: the remembered one
+    // Opens the Analysis panel with this sweep (apply_analysis_spec) and runs it at once.
+    std::string analysis;
 };
 
 struct ParsedOptions {

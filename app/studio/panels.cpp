@@ -11,6 +11,7 @@
 #include <cstdio>
 #include <filesystem>
 
+#include "analysis_panel.hpp"
 #include "keys.hpp"
 
 namespace cocotte::studio {
@@ -358,7 +359,7 @@ void progress_overlay(const Session& session) {
 
 }  // namespace
 
-float draw_panels(Session& session, StudioSettings& settings, float height) {
+float draw_panels(Session& session, StudioSettings& settings, float height, Analysis& analysis) {
     if (!settings.panels_visible) {
         progress_overlay(session);
         return 0.0f;
@@ -379,6 +380,7 @@ float draw_panels(Session& session, StudioSettings& settings, float height) {
         scene_picker(session);
         learning(session, settings);
         import_panel(session, settings);
+        analysis_section(analysis, session);
         playback_panel(session);
         skills_panel(session);
         view_panel(session, settings);

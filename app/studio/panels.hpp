@@ -1,6 +1,7 @@
 // The studio's widgets: messages, scene picker, parameters, import, learning, playback, view.
 #pragma once
 
+#include "analysis.hpp"
 #include "session.hpp"
 #include "settings.hpp"
 
@@ -8,6 +9,7 @@ namespace cocotte::studio {
 
 // The side panel at the left edge, `height` tall; returns its width in pixels (0 when the
 // panels are hidden, where a small progress overlay shows a running job instead).
-float draw_panels(Session& session, StudioSettings& settings, float height);
+// `analysis` has its section among them.
+float draw_panels(Session& session, StudioSettings& settings, float height, Analysis& analysis);
 
 }  // namespace cocotte::studio

@@ -100,12 +100,15 @@ Script parse_script(std::string_view text, const std::string& name) {
             if (words.size() < 3) fail("expected 'FRAME drop FILE...'");
             event.kind = ScriptEvent::Kind::drop;
             event.files.assign(words.begin() + 2, words.end());
+        } else if (command == "wait") {
+            expect_words(2, "FRAME wait");
+            event.kind = ScriptEvent::Kind::wait;
         } else if (command == "state" || command == "quit") {
             expect_words(2, command == "state" ? "FRAME state" : "FRAME quit");
             event.kind = command == "state" ? ScriptEvent::Kind::state : ScriptEvent::Kind::quit;
         } else {
             fail("unknown command '" + command +
-                 "' (key, move, click, screenshot, state, boxes, drop, quit)");
+                 "' (key, move, click, screenshot, state, boxes, drop, wait, quit)");
         }
         script.events.push_back(std::move(event));
     }

@@ -16,7 +16,7 @@ namespace cocotte::studio {
 // way --quit-after-frames does: learning takes a different time on every run, frames after it
 // do not.
 struct ScriptEvent {
-    enum class Kind { key, move, click, screenshot, state, boxes, drop, quit };
+    enum class Kind { key, move, click, screenshot, state, boxes, drop, wait, quit };
     int frame = 1;
     Kind kind = Kind::state;
     std::string text;                // the key's name, or the screenshot's file
@@ -37,10 +37,11 @@ const std::vector<std::string>& script_key_names();
 // Lines `FRAME key NAME`, `FRAME move X Y`, `FRAME click X Y` (move there and press the left
 // button for that frame), `FRAME screenshot FILE`, `FRAME state` (one line on stdout),
 // `FRAME boxes` (a `box` line on stdout per box on screen: the panel, the views' boxes),
-// `FRAME drop FILE...` (the files dropped on the window, as a desktop would) and
-// `FRAME quit`; blank lines and `#` comments are skipped. A key is down for its frame only, so
-// the same key on two consecutive frames counts once: leave a frame between presses. Throws
-// std::invalid_argument naming `name`, the line and what is wrong.
+// `FRAME drop FILE...` (the files dropped on the window, as a desktop would), `FRAME wait`
+// (the frames after it count only once no learning job or Analysis sweep is running: a sweep
+// takes a different time on every run) and `FRAME quit`; blank lines and `#` comments are skipped.
+// A key is down for its frame only, so the same key on two consecutive frames counts once: leave a
+// frame between presses. Throws std::invalid_argument naming `name`, the line and what is wrong.
 Script parse_script(std::string_view text, const std::string& name);
 // Reads and parses the file; throws std::invalid_argument when it cannot be read.
 Script load_script(const std::filesystem::path& path);

@@ -122,11 +122,15 @@ LearnRequest Session::request() const {
 }
 
 void Session::learn() {
+    learn(request());
+}
+
+void Session::learn(LearnRequest request) {
     if (job_) {
         job_->cancel();
         retiring_.push_back(std::move(job_));
     }
-    job_ = std::make_unique<LearningJob>(request());
+    job_ = std::make_unique<LearningJob>(std::move(request));
 }
 
 void Session::cancel_learning() {

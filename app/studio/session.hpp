@@ -54,6 +54,11 @@ class Session {
     void apply_scene_options(const run::SharedOptions& options);
 
     void learn();  // replaces a running job
+    // Learns `request` instead of the current source and options (e.g. a run of the Analysis
+    // panel); replaces a running job.
+    void learn(LearnRequest request);
+    // What learn() learns: the current source, its parameters and the learner options.
+    LearnRequest request() const;
     void cancel_learning();
     const LearningJob* job() const { return job_.get(); }
     // Takes the job's preview or result; call once a frame.
@@ -118,7 +123,6 @@ class Session {
     // Sets the axes, and the domains they need, without counting as the user's choice.
     void apply_view_settings(const views::DataViewSettings& view);
     void remember_parameters();
-    LearnRequest request() const;
     // The names of the shown model's skills from the settings, and its table with them.
     void refresh_skills();
 
