@@ -5,12 +5,14 @@
 #include <gtest/gtest.h>
 
 #include <chrono>
+#include <cocotte/io.hpp>
 #include <cocotte/run/sweep_runner.hpp>
 #include <cocotte/scenes/scene.hpp>
 #include <stdexcept>
 #include <string>
 #include <thread>
 
+#include "../support/datasets.hpp"
 #include "analysis.hpp"
 #include "script.hpp"
 
@@ -198,21 +200,66 @@ TEST(AnalysisSweep, ACancelEndsTheJobWithTheRunsFinished) {
     settings.baselines.clear();
     settings.jobs = 1;
     AnalysisJob job(make_analysis_request(settings, scene_request("pusher-table", 300, 1)));
-    const auto give_up = std::chrono::steady_clock::now() + std::chrono::minutes(1);
+    const auto started = std::chrono::steady_clock::now();
+    const auto give_up = started + std::chrono::minutes(1);
     while (job.done() == 0 && !job.finished() && std::chrono::steady_clock::now() < give_up)
         std::this_thread::sleep_for(std::chrono::milliseconds(5));
     ASSERT_GE(job.done(), 1u);
     job.cancel();
     const auto cancelled = std::chrono::steady_clock::now();
     wait_for(job);
-    const double seconds =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - cancelled).count();
-    EXPECT_LT(seconds, 5.0) << "a cancel stops the running learner, not after the sweep";
+    const auto since = [](auto from) {
+        return std::chrono::duration<double>(std::chrono::steady_clock::now() - from).count();
+    };
+    const double after_cancel = since(cancelled);
+    const double first_run = std::chrono::duration<double>(cancelled - started).count();
+    // The sweep ends within the time its first run took (which also generated the points), on
+    // any machine and under the sanitizers alike, where the 59 runs left would take some 59
+    // times as long. (That the running learner itself stops is SweepRunner's test.)
+    EXPECT_LT(after_cancel, first_run + 0.5) << "a cancel ends the sweep at once";
     EXPECT_EQ(job.phase(), "cancelled");
     EXPECT_EQ(job.error(), "");
     EXPECT_LT(job.done(), 60u);
     EXPECT_EQ(job.runs().rows.size(), job.done()) << "every finished run is kept";
     EXPECT_EQ(job.runs().rows.front().repeat, 1u) << "the first run, n 100 repeat 1, finished";
+}
+
+// An import is swept as `cocotte sweep` sweeps its files: the studio's points of the file (read
+// as an import) and the held-out file give the rows the runner gives on read_dataset's points.
+TEST(AnalysisSweep, AnImportIsSweptOnItsHeldOutFileAsTheCommandLineDoes) {
+    COCOTTE_SKIP_WITHOUT_ARM_DATA();
+    const std::string csv = test_support::arm_file("training.csv");
+    const std::string structure = test_support::arm_file("structure.txt");
+    LearnRequest imported;
+    imported.title = "training.csv";
+    imported.source =
+        run::FileSource{csv, structure, {}, {{"points", 0}, {"seed", 1}, {"noise", 0}}};
+    AnalysisSettings settings;
+    settings.points = "40";
+    settings.repeats = 2;
+    settings.variants = "";
+    settings.test_csv = test_support::arm_file("dev.csv");
+    settings.test_structure = test_support::arm_file("dev-structure.txt");
+    const AnalysisJob job(make_analysis_request(settings, imported));
+    wait_for(job);
+    ASSERT_EQ(job.error(), "");
+    const run::RunsTable runs = job.runs();
+    ASSERT_EQ(runs.rows.size(), 4u) << "default and nearest-neighbour x 2 repeats";
+
+    const Dataset training = read_dataset(csv, structure);
+    const run::SweepTest test =
+        run::read_sweep_test(training, settings.test_csv, settings.test_structure, csv);
+    const auto variants = run::parse_variants({}, {"nearest-neighbour"});
+    const auto tasks = run::plan_tasks(variants.size(), {40}, 2);
+    const std::atomic<bool> no_cancel{false};
+    const auto expected = run::run_sweep_tasks(tasks, variants, 1, training, test, 2, no_cancel);
+    for (std::size_t k = 0; k < tasks.size(); ++k) {
+        ASSERT_TRUE(expected[k]);
+        EXPECT_EQ(runs.rows[k].seed, expected[k]->seed);
+        EXPECT_EQ(runs.rows[k].models, expected[k]->models);
+        EXPECT_EQ(runs.rows[k].complexity, expected[k]->complexity);
+        EXPECT_EQ(runs.rows[k].error_rate, expected[k]->error_rate);
+    }
 }
 
 TEST(AnalysisScript, WaitIsAScriptLine) {
