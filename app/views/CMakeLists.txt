@@ -16,6 +16,7 @@ add_library(cocotte_views
   src/skills_view.cpp
   src/layout.cpp
   src/run_frame.cpp
+  src/compare_view.cpp
 )
 target_include_directories(cocotte_views PUBLIC include)
 # Only the scene headers (Replay, BodyPose): cocotte_scenes is an OBJECT library whose objects

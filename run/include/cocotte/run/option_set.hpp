@@ -1,0 +1,34 @@
+// A named set of learner options, `NAME=LEARN OPTIONS` on a command line: the two runs that
+// `cocotte render --compare` and the studio's compare mode learn side by side.
+#pragma once
+
+#include <string>
+#include <string_view>
+
+#include <cocotte/learn_options.hpp>
+
+namespace cocotte::run {
+
+struct OptionSet {
+    std::string name;
+    // The options as learned, in the words of the command line (describe_learn_options).
+    std::string options_text;
+    LearnOptions options;
+};
+
+// Names are made of letters, digits, '-', '_' and '.', as a sweep's variants.
+bool valid_option_set_name(std::string_view name);
+
+// `text` is NAME=OPTIONS: the options are any of `cocotte learn`'s learner options, read by
+// the learn command's own schema over `base` (options given outside the set apply to it too).
+// An unknown option or a malformed set throws UsageError naming `flag`, the set and the
+// option ("--compare B: unknown option '--tress' (did you mean --trees?)"); a bad value throws
+// std::invalid_argument naming both ("--compare B: --trees must be ...").
+OptionSet parse_option_set(std::string_view flag, const std::string& text,
+                           const LearnOptions& base = {});
+
+// The learner options that differ from the defaults, as command-line words
+// ("--metric euclidean --trees 10"); empty for the defaults.
+std::string describe_learn_options(const LearnOptions& options);
+
+}  // namespace cocotte::run

@@ -1,0 +1,94 @@
+// Named learner option sets, read by the learn command's schema.
+#include <cocotte/run/option_set.hpp>
+
+#include <CLI/CLI.hpp>
+#include <sstream>
+#include <stdexcept>
+#include <vector>
+
+#include <cocotte/run/options.hpp>
+#include <cocotte/run/usage.hpp>
+
+namespace cocotte::run {
+namespace {
+
+std::vector<std::string> split_words(const std::string& text) {
+    std::istringstream in(text);
+    std::vector<std::string> words;
+    for (std::string word; in >> word;) words.push_back(word);
+    return words;
+}
+
+// The words of one set over `base`, as the sweep reads a `--variant`'s (parse_variant_options
+// in headless/sweep_command.cpp, which is moving into this library: once it lands, this wrapper
+// calls it instead of repeating it).
+LearnOptions parse_set_words(const std::string& label, const std::vector<std::string>& words,
+                             const LearnOptions& base) {
+    CLI::App parser{"the learn options of an option set", label};
+    SharedOptions shared{OptionGroups{.learner = true}};
+    add_shared_options(parser, shared);
+    std::vector<std::string> reversed(words.rbegin(), words.rend());
+    try {
+        parser.parse(reversed);
+    } catch (const CLI::ParseError& error) {
+        throw UsageError(label + ": " + usage_message(parser, error));
+    }
+    if (!shared.points.empty()) {
+        throw UsageError(label +
+                         ": --points is the data's, the same for both runs, not an option set's");
+    }
+    try {
+        return learn_options(shared, base);
+    } catch (const std::invalid_argument& error) {
+        throw std::invalid_argument(label + ": " + error.what());
+    }
+}
+
+}  // namespace
+
+bool valid_option_set_name(std::string_view name) {
+    if (name.empty()) return false;
+    for (char c : name) {
+        const bool ok = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') ||
+                        (c >= '0' && c <= '9') || c == '-' || c == '_' || c == '.';
+        if (!ok) return false;
+    }
+    return true;
+}
+
+OptionSet parse_option_set(std::string_view flag, const std::string& text,
+                           const LearnOptions& base) {
+    const std::size_t equals = text.find('=');
+    const std::string name = text.substr(0, equals);
+    if (equals == std::string::npos || !valid_option_set_name(name)) {
+        throw UsageError(std::string(flag) +
+                         " expects NAME=\"LEARN OPTIONS\" with NAME made of letters, digits, "
+                         "'-', '_' and '.', got '" +
+                         text + "'");
+    }
+    OptionSet set;
+    set.name = name;
+    set.options =
+        parse_set_words(std::string(flag) + " " + name, split_words(text.substr(equals + 1)), base);
+    set.options_text = describe_learn_options(set.options);
+    return set;
+}
+
+std::string describe_learn_options(const LearnOptions& options) {
+    const LearnOptions defaults;
+    std::string text;
+    const auto add = [&](const std::string& words) { text += (text.empty() ? "" : " ") + words; };
+    if (options.distance.metric != defaults.distance.metric)
+        add("--metric " + to_string(options.distance.metric));
+    if (options.distance.use_outputs != defaults.distance.use_outputs)
+        add(options.distance.use_outputs ? "--distance-outputs" : "--inputs-only-distance");
+    if (options.trees != defaults.trees) add("--trees " + std::to_string(options.trees));
+    // The schema has only the flags that leave a default: the filter on, the reference fit off.
+    if (!options.artifact_filter) add("--no-artifact-filter");
+    if (options.reference_fit) add("--reference-fit");
+    if (options.forest_seed != defaults.forest_seed)
+        add("--forest-seed " + std::to_string(options.forest_seed));
+    return text;
+}
+
+}  // namespace cocotte::run
