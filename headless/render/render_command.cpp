@@ -2,12 +2,14 @@
 #include <cocotte/io.hpp>
 #include <cocotte/model_file.hpp>
 #include <cocotte/run/learned_run.hpp>
+#include <cocotte/run/option_set.hpp>
 #include <cocotte/run/options.hpp>
 #include <cocotte/scenes/scene.hpp>
 #include <cocotte/views/fonts.hpp>
 #include <cocotte/views/views.hpp>
 
 #include <algorithm>
+#include <array>
 #include <cerrno>
 #include <charconv>
 #include <cstring>
@@ -45,6 +47,7 @@ struct RenderArguments {
     std::string video;
     std::string save_model;  // empty: the model is not written
     std::string replay_speed = views::replay_speed_name(views::kDefaultReplaySpeed);
+    std::vector<std::string> compare;  // two NAME=OPTIONS: learn both and draw them side by side
 };
 
 // Fails before the (possibly long) learning when no frame could be written.
@@ -187,6 +190,48 @@ run::DataSource data_source(const RenderArguments& arguments) {
         arguments.data, arguments.structure, run::parse_row_count(shared.points), {}};
 }
 
+void print_report(const render::RenderJob& job, const render::RenderReport& report) {
+    const double frames = static_cast<double>(std::max<std::size_t>(report.frames, 1));
+    std::cerr << "cocotte render: " << report.frames << " frames at " << job.width << "x"
+              << job.height << ": drawing " << report.draw_seconds * 1000 / frames << " ms, PNG "
+              << report.encode_seconds * 1000 / frames << " ms per frame, CPU "
+              << report.cpu_seconds * 1000 / frames << " ms per frame; "
+              << frames / std::max(report.wall_seconds, 1e-9) << " frames/s\n";
+    std::cout << "wrote " << report.frames << " frames to " << job.out.string() << "\n";
+    if (report.gif_written) {
+        std::cerr << "cocotte render: GIF " << report.gif_seconds * 1000 / frames
+                  << " ms per frame\n";
+        std::cout << "wrote the GIF " << job.gif.string() << "\n";
+    }
+    if (report.video_written) std::cout << "wrote the video " << job.video.string() << "\n";
+}
+
+// Learns the same points with each option set, then draws both side by side.
+int render_compare(const RenderArguments& arguments, render::RenderJob& job, run::SourceData source,
+                   const std::array<run::OptionSet, 2>& sets) {
+    std::array<run::LearnedRun, 2> learned;
+    for (std::size_t r = 0; r < 2; ++r) {
+        std::cerr << "cocotte render: learning " << source.data.size() << " points with "
+                  << sets[r].name << " ("
+                  << (sets[r].options_text.empty() ? "the defaults" : sets[r].options_text)
+                  << ")\n";
+        StderrProgress progress("cocotte render");
+        // The second run learns a copy of the same points: both see exactly the same data.
+        learned[r] = run::learn_run(r == 0 ? run::SourceData(source) : std::move(source),
+                                    sets[r].options, &progress);
+    }
+    // One x axis for both halves, chosen from the first run's models, so both plot alike.
+    if (arguments.projection.empty()) {
+        job.data_view.input_x =
+            views::default_input_x(*learned[0].model, job.group, job.data_view.output);
+    }
+    const render::RenderReport report = render::render_compare_frames(
+        job,
+        {render::CompareRunJob{sets[0], &learned[0]}, render::CompareRunJob{sets[1], &learned[1]}});
+    print_report(job, report);
+    return kExitSuccess;
+}
+
 int run_render(const RenderArguments& arguments) {
     render::RenderJob job;
     render::parse_frame_size("--size", arguments.size, job.width, job.height);
@@ -195,6 +240,21 @@ int run_render(const RenderArguments& arguments) {
     job.every =
         static_cast<std::size_t>(parse_integer("--every", arguments.every, 1, 1'000'000'000));
     const LearnOptions options = run::learn_options(arguments.shared);
+    const bool comparing = !arguments.compare.empty();
+    std::array<run::OptionSet, 2> compare_sets;
+    if (comparing) {
+        compare_sets = run::parse_compare_sets("--compare", arguments.compare, options);
+        if (!arguments.save_model.empty()) {
+            throw run::UsageError(
+                "--save-model writes one run's model; with --compare, learn "
+                "each option set with `cocotte learn`");
+        }
+        if (arguments.captions) {
+            throw run::UsageError(
+                "--captions: the compare frames have no caption line (each "
+                "half says its phase and step)");
+        }
+    }
     if (!views::is_layout(arguments.layout)) {
         throw run::UsageError("--layout: " + run::unknown_name_message("layout", arguments.layout,
                                                                        views::layout_names()));
@@ -237,6 +297,7 @@ int run_render(const RenderArguments& arguments) {
     select_output(arguments.output, data, job);
     prepare_output(job.out);
     if (!job.gif.empty()) prepare_gif(job.gif);
+    if (comparing) return render_compare(arguments, job, std::move(source), compare_sets);
     std::cerr << "cocotte render: learning " << data.size() << " points\n";
     StderrProgress progress("cocotte render");
     run::LearnedRun learned = run::learn_run(std::move(source), options, &progress);
@@ -310,6 +371,11 @@ Command add_render_command(CLI::App& app) {
     app.add_option("--video", arguments->video,
                    "also write this MP4 (10 frames/s; needs ffmpeg on the PATH)");
     app.add_option("--save-model", arguments->save_model, "also write the learned model (JSON)");
+    app.add_option("--compare", arguments->compare,
+                   "learn the data with two option sets, \"A=LEARN OPTIONS\" \"B=LEARN OPTIONS\", "
+                   "and draw both side by side, kept in step by phase (merging, artifacts, "
+                   "classifier); learner options given outside the sets apply to both")
+        ->expected(1, 2);
     return [arguments] { return run_render(*arguments); };
 }
 

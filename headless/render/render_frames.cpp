@@ -10,6 +10,7 @@
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <functional>
 #include <future>
 #include <iostream>
 #include <map>
@@ -21,6 +22,7 @@
 
 #include <cocotte/io.hpp>
 #include <cocotte/timeline.hpp>
+#include <cocotte/views/compare.hpp>
 #include <cocotte/views/views.hpp>
 
 #include "frame_renderer.hpp"
@@ -180,30 +182,29 @@ double replay_time_of_frame(std::size_t frame, double speed) {
     return views::clock_seconds(frame * kTicksPerRenderedFrame) * speed;
 }
 
-RenderReport render_frames(const RenderJob& job, run::LearnedRun& run) {
-    const std::size_t group = job.group;
-    views::ViewSettings settings;
-    settings.captions = job.captions;
-    settings.explanation = job.explanation;
-    settings.data = job.data_view;
-    const views::ViewCaches caches = views::compute_view_caches(run, group, settings.data);
-    const Timeline& timeline = *run.timeline;
-    std::map<PointIndex, scenes::Replay> replays;
+namespace {
 
+// One frame of a render loop: how to draw it, and what frames.csv says of it after `frame,`.
+struct FrameDrawer {
+    // Draws frame `i` into `draw`, filling `window`; the frame's data is made before drawing.
+    std::function<void(std::size_t i, ImDrawList* draw)> draw;
+    std::function<std::string(std::size_t i)> csv_fields;
+};
+
+// Draws `steps.size()` frames, frame i named by steps[i], each encoded as PNG on a second thread
+// while the next is drawn, then frames.csv (`csv_header`, then `i,` and the frame's fields per
+// line), the GIF and the video.
+RenderReport write_frames(const RenderJob& job, const std::vector<std::size_t>& steps,
+                          const std::string& csv_header, const FrameDrawer& drawer) {
     FrameRenderer renderer(job.width, job.height, job.fonts_dir, job.ui_scale);
     // Opened before the first frame: a GIF that cannot be written costs no drawing.
     std::optional<GifWriter> gif;
     if (!job.gif.empty()) {
         gif.emplace(job.gif, job.width, job.height, 100 / kAnimationFramesPerSecond);
     }
-    const views::Rect window{ImVec2(0, 0),
-                             ImVec2(static_cast<float>(job.width), static_cast<float>(job.height))};
-    const std::vector<std::size_t> steps = frame_steps(timeline.steps(), job.every);
-    std::cerr << "cocotte render: " << timeline.steps() << " steps, drawing " << steps.size()
-              << " frames\n";
     RenderReport report;
     std::vector<std::string> frame_files;
-    std::string frames_csv = "frame,step,event,caption\n";
+    std::string frames_csv = csv_header + "\n";
     std::array<Image, 2> images;
     PngEncoder encoder;
     std::future<void> pending;
@@ -211,43 +212,14 @@ RenderReport render_frames(const RenderJob& job, run::LearnedRun& run) {
     const double cpu_start = cpu_seconds();
     Clock::time_point last_note = loop_start;
     for (std::size_t i = 0; i < steps.size(); ++i) {
-        views::FrameMoment moment;
-        moment.step = steps[i];
-        moment.phase = views::clock_seconds(i * kTicksPerRenderedFrame);
-        moment.replay_time = replay_time_of_frame(i, job.replay_speed);
-        moment.replay_speed = job.replay_speed;
-        if (run.scene && run.scene->can_replay()) {
-            // The subject is the step's own: read from the state at this step.
-            run.timeline->seek(steps[i]);
-            const PointIndex p = subject_point(timeline, group);
-            moment.selected = p;
-            auto it = replays.find(p);
-            if (it == replays.end())
-                it = replays.emplace(p, run.scene->replay(run.data.input_row(p))).first;
-            moment.replay = &it->second;
-        }
-        const views::Frame frame = views::make_frame(run, caches, job.title, moment);
         const Clock::time_point drawing = Clock::now();
         Image& image = images[i % 2];
-        renderer.render(
-            [&](ImDrawList* draw) {
-                // The caption's size as the frames draw it, with the renderer's own font.
-                if (i == 0) {
-                    report.caption_font_size =
-                        views::compute_layout(job.layout, window, settings.captions)
-                            .caption_font_size;
-                }
-                views::draw_layout(draw, frame, settings, job.layout, window);
-            },
-            image);
+        renderer.render([&](ImDrawList* draw) { drawer.draw(i, draw); }, image);
         report.draw_seconds += seconds_since(drawing);
         // Encoding runs on a second thread while the next frame is drawn: one frame in flight.
         if (pending.valid()) pending.get();
         frame_files.push_back(frame_file_name(steps[i]));
-        const Trace& trace = timeline.trace();
-        frames_csv += std::to_string(i) + "," + std::to_string(steps[i]) + "," +
-                      csv_field(views::step_event(trace, steps[i])) + "," +
-                      csv_field(views::explain_step(trace, steps[i], job.explanation)) + "\n";
+        frames_csv += std::to_string(i) + "," + drawer.csv_fields(i) + "\n";
         pending = std::async(std::launch::async, [&report, &encoder, &image, &gif,
                                                   path = job.out / frame_files.back()] {
             const Clock::time_point encoding = Clock::now();
@@ -278,6 +250,106 @@ RenderReport render_frames(const RenderJob& job, run::LearnedRun& run) {
         report.video_written = true;
     }
     return report;
+}
+
+views::Rect window_of(const RenderJob& job) {
+    return views::Rect{ImVec2(0, 0),
+                       ImVec2(static_cast<float>(job.width), static_cast<float>(job.height))};
+}
+
+}  // namespace
+
+RenderReport render_frames(const RenderJob& job, run::LearnedRun& run) {
+    const std::size_t group = job.group;
+    views::ViewSettings settings;
+    settings.captions = job.captions;
+    settings.explanation = job.explanation;
+    settings.data = job.data_view;
+    const views::ViewCaches caches = views::compute_view_caches(run, group, settings.data);
+    const Timeline& timeline = *run.timeline;
+    std::map<PointIndex, scenes::Replay> replays;
+    const views::Rect window = window_of(job);
+    const std::vector<std::size_t> steps = frame_steps(timeline.steps(), job.every);
+    std::cerr << "cocotte render: " << timeline.steps() << " steps, drawing " << steps.size()
+              << " frames\n";
+    float caption_font_size = 0.0f;
+    FrameDrawer drawer;
+    drawer.draw = [&](std::size_t i, ImDrawList* draw) {
+        views::FrameMoment moment;
+        moment.step = steps[i];
+        moment.phase = views::clock_seconds(i * kTicksPerRenderedFrame);
+        moment.replay_time = replay_time_of_frame(i, job.replay_speed);
+        moment.replay_speed = job.replay_speed;
+        if (run.scene && run.scene->can_replay()) {
+            // The subject is the step's own: read from the state at this step.
+            run.timeline->seek(steps[i]);
+            const PointIndex p = subject_point(timeline, group);
+            moment.selected = p;
+            auto it = replays.find(p);
+            if (it == replays.end())
+                it = replays.emplace(p, run.scene->replay(run.data.input_row(p))).first;
+            moment.replay = &it->second;
+        }
+        const views::Frame frame = views::make_frame(run, caches, job.title, moment);
+        // The caption's size as the frames draw it, with the renderer's own font.
+        if (i == 0) {
+            caption_font_size =
+                views::compute_layout(job.layout, window, settings.captions).caption_font_size;
+        }
+        views::draw_layout(draw, frame, settings, job.layout, window);
+    };
+    drawer.csv_fields = [&](std::size_t i) {
+        const Trace& trace = timeline.trace();
+        return std::to_string(steps[i]) + "," + csv_field(views::step_event(trace, steps[i])) +
+               "," + csv_field(views::explain_step(trace, steps[i], job.explanation));
+    };
+    RenderReport report = write_frames(job, steps, "frame,step,event,caption", drawer);
+    report.caption_font_size = caption_font_size;
+    return report;
+}
+
+RenderReport render_compare_frames(const RenderJob& job, const std::array<CompareRunJob, 2>& runs) {
+    views::ViewSettings settings;
+    settings.captions = false;
+    settings.data = job.data_view;
+    std::array<views::ViewCaches, 2> caches;
+    std::array<views::CompareRun, 2> compare_runs;
+    for (std::size_t r = 0; r < 2; ++r) {
+        caches[r] = views::compute_view_caches(*runs[r].run, job.group, settings.data);
+        compare_runs[r] =
+            views::CompareRun{runs[r].set.name, runs[r].set.options_text, runs[r].run, &caches[r]};
+    }
+    const views::CompareAlignment alignment =
+        views::align_by_phase(runs[0].run->timeline->trace(), runs[1].run->timeline->trace());
+    const views::Rect window = window_of(job);
+    const std::vector<std::size_t> steps = frame_steps(alignment.compare_steps(), job.every);
+    std::cerr << "cocotte render: " << alignment.compare_steps() << " compare steps ("
+              << runs[0].set.name << " " << runs[0].run->timeline->steps() << " steps, "
+              << runs[1].set.name << " " << runs[1].run->timeline->steps() << "), drawing "
+              << steps.size() << " frames\n";
+    FrameDrawer drawer;
+    drawer.draw = [&](std::size_t i, ImDrawList* draw) {
+        const views::CompareFrame frame =
+            views::make_compare_frame(compare_runs, alignment, job.title, steps[i],
+                                      views::clock_seconds(i * kTicksPerRenderedFrame));
+        views::draw_compare_layout(draw, frame, settings, window);
+    };
+    drawer.csv_fields = [&](std::size_t i) {
+        const views::CompareSpan* span = alignment.span_at(steps[i]);
+        std::string fields = std::to_string(steps[i]) + "," +
+                             std::string(views::learning_phase_name(
+                                 span ? span->phase : views::LearningPhase::start));
+        for (std::size_t r = 0; r < 2; ++r) {
+            const std::size_t step = alignment.steps[steps[i]][r];
+            // Appended piece by piece: GCC 12 warns (-Wrestrict) on the chained temporaries.
+            fields += ',';
+            fields += std::to_string(step);
+            fields += ',';
+            fields += csv_field(views::step_event(runs[r].run->timeline->trace(), step));
+        }
+        return fields;
+    };
+    return write_frames(job, steps, "frame,step,phase,a_step,a_event,b_step,b_event", drawer);
 }
 
 }  // namespace cocotte::render

@@ -7,7 +7,10 @@
 #include <string>
 #include <string_view>
 
+#include <array>
+
 #include <cocotte/run/learned_run.hpp>
+#include <cocotte/run/option_set.hpp>
 #include <cocotte/views/views.hpp>
 
 namespace cocotte::render {
@@ -72,5 +75,19 @@ std::filesystem::path find_ffmpeg();
 // Progress goes to stderr. Throws std::runtime_error (or InputError) when a frame, the GIF or
 // the video cannot be made or written.
 RenderReport render_frames(const RenderJob& job, run::LearnedRun& run);
+
+// One side of `cocotte render --compare`: the option set and the run learned with it.
+struct CompareRunJob {
+    run::OptionSet set;
+    run::LearnedRun* run = nullptr;
+};
+
+// Draws both runs side by side (views::draw_compare_layout), kept in step by phase
+// (views::align_by_phase): one frame every `job.every` compare steps and the last, named by the
+// compare step (step_000000.png, ...), and out/frames.csv `frame,step,phase,a_step,a_event,
+// b_step,b_event`: the frame's index, its compare step and phase, then each run's own step and
+// its views::step_event, the first option set's (a) and the second's (b). The GIF and the video
+// as render_frames writes them. `job.layout`, the captions and the replay do not apply.
+RenderReport render_compare_frames(const RenderJob& job, const std::array<CompareRunJob, 2>& runs);
 
 }  // namespace cocotte::render

@@ -74,6 +74,23 @@ OptionSet parse_option_set(std::string_view flag, const std::string& text,
     return set;
 }
 
+std::array<OptionSet, 2> parse_compare_sets(std::string_view flag,
+                                            const std::vector<std::string>& texts,
+                                            const LearnOptions& base) {
+    if (texts.size() != 2) {
+        throw UsageError(std::string(flag) +
+                         " expects two option sets, NAME=\"LEARN OPTIONS\" each, got " +
+                         std::to_string(texts.size()));
+    }
+    std::array<OptionSet, 2> sets = {parse_option_set(flag, texts[0], base),
+                                     parse_option_set(flag, texts[1], base)};
+    if (sets[0].name == sets[1].name) {
+        throw UsageError(std::string(flag) + ": both option sets are named '" + sets[0].name +
+                         "': give each its own name");
+    }
+    return sets;
+}
+
 std::string describe_learn_options(const LearnOptions& options) {
     const LearnOptions defaults;
     std::string text;

@@ -284,7 +284,7 @@ CompareLayout compute_compare_layout(Rect w) {
         const float b = side == 0 ? mid - gap * 0.5f : x1;
         l.summary[side] = rect(a, top, b, top + summary_h);
         const float rest_top = l.summary[side].max.y + gap;
-        const float split = rest_top + (halves_bottom - rest_top) * 0.66f;
+        const float split = rest_top + (halves_bottom - rest_top) * 0.56f;
         l.data[side] = rect(a, rest_top, b, split - gap * 0.5f);
         l.skills[side] = rect(a, split + gap * 0.5f, b, halves_bottom);
     }

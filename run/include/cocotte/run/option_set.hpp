@@ -2,8 +2,10 @@
 // `cocotte render --compare` and the studio's compare mode learn side by side.
 #pragma once
 
+#include <array>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include <cocotte/learn_options.hpp>
 
@@ -26,6 +28,12 @@ bool valid_option_set_name(std::string_view name);
 // std::invalid_argument naming both ("--compare B: --trees must be ...").
 OptionSet parse_option_set(std::string_view flag, const std::string& text,
                            const LearnOptions& base = {});
+
+// The two sets of a compare (`--compare A=... B=...`): exactly two, with two names. Throws
+// UsageError naming `flag` otherwise, and as parse_option_set for each.
+std::array<OptionSet, 2> parse_compare_sets(std::string_view flag,
+                                            const std::vector<std::string>& texts,
+                                            const LearnOptions& base = {});
 
 // The learner options that differ from the defaults, as command-line words
 // ("--metric euclidean --trees 10"); empty for the defaults.
