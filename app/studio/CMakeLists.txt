@@ -13,6 +13,7 @@ add_library(cocotte_studio_state STATIC
   script.cpp
   import_files.cpp
   file_browser.cpp
+  compare.cpp
 )
 target_include_directories(cocotte_studio_state PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(cocotte_studio_state
@@ -31,6 +32,7 @@ add_executable(cocotte-studio
   panels.cpp
   keys.cpp
   frame_stats.cpp
+  compare_panel.cpp
 )
 # The scene objects (and their registrations) belong to the executable that links them.
 target_link_libraries(cocotte-studio PRIVATE

@@ -75,7 +75,7 @@ void show_tooltip(views::DrawRecord& record, const std::vector<std::string>& lin
 }  // namespace
 
 void Canvas::handle_pointer(Session& session, const CanvasInput& input) {
-    if (!session.shown() || !input.mouse) {
+    if (!session.shown() || !input.mouse || session.compare().showing()) {
         session.hovered.reset();
         return;
     }
@@ -89,6 +89,14 @@ void Canvas::handle_pointer(Session& session, const CanvasInput& input) {
 void Canvas::draw(Session& session, const CanvasInput& input) {
     record_.clear();
     ImDrawList* draw = ImGui::GetBackgroundDrawList();
+    if (session.compare().showing()) {
+        views::CompareFrame frame = session.compare().frame(input.phase);
+        frame.record = &record_;
+        views::ViewSettings settings = session.frame_settings();
+        settings.data = session.compare().view_settings();
+        views::draw_compare_layout(draw, frame, settings, input.area);
+        return;
+    }
     if (!session.shown()) {
         draw_waiting(draw, input.area, session);
         return;

@@ -132,7 +132,7 @@ class ScriptPlayer {
         if (!session.error.empty()) std::cout << " error=1";
         std::cout << " replay=" << (session.replay() != nullptr)
                   << " replay_speed=" << settings.replay_speed << " replay_time=" << replay_seconds
-                  << "\n"
+                  << " " << session.compare().state_words() << "\n"
                   << std::flush;
     }
 
@@ -166,11 +166,19 @@ int run(const studio::StudioOptions& options) {
     studio::ReplayClock replay_clock;
     double phase = 0.0;
     bool model_saved = false;
+    bool compare_started = false;
     while (!window.should_close()) {
         window.set_ui_scale(settings.ui_scale);  // between frames: it rebuilds the font atlas
         // Before the frame starts, so a script knows whether this frame is the first learned one.
         session.poll();
-        const bool learned = session.finished_runs() > 0;
+        // --compare: after the first run, so its output and axes are the session's.
+        if (!options.compare.empty() && !compare_started && session.finished_runs() > 0) {
+            session.learn_compare(
+                cocotte::run::parse_compare_sets("--compare", options.compare, settings.learner));
+            compare_started = true;
+        }
+        const bool learned =
+            options.compare.empty() ? session.finished_runs() > 0 : session.compare().ended() > 0;
         if (learned && !options.save_model.empty() && !model_saved) {
             studio::save_learned_model(session, options.save_model);
             model_saved = true;

@@ -2,6 +2,7 @@
 #include "options.hpp"
 
 #include <CLI/CLI.hpp>
+#include <cocotte/run/option_set.hpp>
 #include <cocotte/run/usage.hpp>
 #include <cocotte/scenes/scene.hpp>
 #include <cocotte/views/views.hpp>
@@ -63,6 +64,11 @@ ParsedOptions parse_options(int argc, char** argv) {
                    "how fast the scene view replays the experiment: " + views::replay_speed_list() +
                        " (default: the remembered choice, else " +
                        views::replay_speed_name(views::kDefaultReplaySpeed) + ")");
+    app.add_option("--compare", o.compare,
+                   "learn the data with two option sets too, \"A=LEARN OPTIONS\" \"B=LEARN "
+                   "OPTIONS\", and show them side by side, kept in step by phase; learner "
+                   "options outside the sets apply to both")
+        ->expected(1, 2);
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& error) {
@@ -72,6 +78,11 @@ ParsedOptions parse_options(int argc, char** argv) {
     std::string invalid;
     try {
         run::learn_options(o.shared);  // checked now: the scene options once a scene is open
+        if (!o.compare.empty()) run::parse_compare_sets("--compare", o.compare);
+    } catch (const run::UsageError& error) {
+        std::cerr << "cocotte-studio: error: " << error.what() << "\n";
+        parsed.exit_code = run::kExitUsage;
+        return parsed;
     } catch (const std::invalid_argument& error) {
         invalid = error.what();
     }

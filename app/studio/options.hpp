@@ -3,6 +3,7 @@
 
 #include <optional>
 #include <string>
+#include <vector>
 
 #include <cocotte/run/options.hpp>
 
@@ -28,6 +29,9 @@ struct StudioOptions {
     std::optional<int> height;
     std::optional<int> ui_scale_percent;  // replaces the remembered UI scale (100: 1x)
     std::string replay_speed;             // e.g. "0.5" or "0.5x"; empty: the remembered one
+    // Two NAME=LEARN OPTIONS: once the first learning run ends, learn both and show them side
+    // by side (compare mode); scripts count their frames from the compare's end.
+    std::vector<std::string> compare;
 };
 
 struct ParsedOptions {

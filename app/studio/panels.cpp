@@ -11,6 +11,7 @@
 #include <cstdio>
 #include <filesystem>
 
+#include "compare_panel.hpp"
 #include "keys.hpp"
 
 namespace cocotte::studio {
@@ -88,7 +89,8 @@ void tooltip(const char* text) {
     if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", text);
 }
 
-// The options schema's learner options (cocotte/run/options.hpp), used by the next Learn.
+}  // namespace
+
 void learner_options(LearnOptions& options) {
     const std::string metric = to_string(options.distance.metric);
     if (ImGui::BeginCombo("metric", metric.c_str())) {
@@ -114,6 +116,8 @@ void learner_options(LearnOptions& options) {
     ImGui::InputScalar("forest seed", ImGuiDataType_U64, &options.forest_seed, &step);
     tooltip("seed of the classifier's random forest (--forest-seed)");
 }
+
+namespace {
 
 // An import in place of a scene's parameters: the files and the size of their data.
 void imported_files(const Session& session) {
@@ -378,6 +382,7 @@ float draw_panels(Session& session, StudioSettings& settings, float height) {
         messages(session);
         scene_picker(session);
         learning(session, settings);
+        compare_panel(session, settings);
         import_panel(session, settings);
         playback_panel(session);
         skills_panel(session);

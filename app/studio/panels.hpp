@@ -10,4 +10,8 @@ namespace cocotte::studio {
 // panels are hidden, where a small progress overlay shows a running job instead).
 float draw_panels(Session& session, StudioSettings& settings, float height);
 
+// The options schema's learner options (cocotte/run/options.hpp) as widgets: the next Learn's,
+// or compare mode's second option set.
+void learner_options(LearnOptions& options);
+
 }  // namespace cocotte::studio

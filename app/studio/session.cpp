@@ -127,6 +127,11 @@ void Session::learn() {
         retiring_.push_back(std::move(job_));
     }
     job_ = std::make_unique<LearningJob>(request());
+    compare_.close();  // the compare was of the data and options before
+}
+
+void Session::learn_compare(std::array<run::OptionSet, 2> sets) {
+    compare_.start(request(), shown_ ? shown_->views.group : 0, std::move(sets));
 }
 
 void Session::cancel_learning() {
@@ -134,6 +139,7 @@ void Session::cancel_learning() {
 }
 
 void Session::poll() {
+    compare_.poll(error);
     std::erase_if(retiring_, [](const auto& job) { return job->finished(); });
     if (!job_) return;
     if (auto preview = job_->take_preview()) {

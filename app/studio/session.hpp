@@ -11,6 +11,7 @@
 #include <cocotte/scenes/scene.hpp>
 #include <cocotte/views/views.hpp>
 
+#include "compare.hpp"
 #include "file_browser.hpp"
 #include "learning_job.hpp"
 #include "playback.hpp"
@@ -63,8 +64,16 @@ class Session {
 
     LearnedSession* shown() { return shown_.get(); }
     const LearnedSession* shown() const { return shown_.get(); }
-    Playback& playback() { return playback_; }
-    const Playback& playback() const { return playback_; }
+    // The playback the keys and the panel move: compare mode's while it is shown.
+    Playback& playback() { return compare_.showing() ? compare_.playback() : playback_; }
+    const Playback& playback() const {
+        return compare_.showing() ? compare_.playback() : playback_;
+    }
+    // Compare mode: learns the current source with both option sets (the shown output group),
+    // shown in place of the single run until a new Learn or CompareMode::close().
+    void learn_compare(std::array<run::OptionSet, 2> sets);
+    CompareMode& compare() { return compare_; }
+    const CompareMode& compare() const { return compare_; }
     // The frame to draw; seeks the shown timeline to the playback's step.
     views::Frame frame(double replay_time, double phase);
 
@@ -148,6 +157,7 @@ class Session {
     bool axis_chosen_ = false;
     run::SkillNames skill_names_;
     run::SkillsTable skills_;
+    CompareMode compare_;
 };
 
 }  // namespace cocotte::studio
