@@ -2,6 +2,7 @@
 #include "compare.hpp"
 
 #include <algorithm>
+#include <exception>
 
 namespace cocotte::studio {
 

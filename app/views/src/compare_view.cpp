@@ -153,7 +153,9 @@ void draw_compare_timeline(ImDrawList* draw, const CompareFrame& frame, Rect rec
     record(frame, "compare.timeline.step", "compare.timeline", counter);
 }
 
-void draw_summary(ImDrawList* draw, const CompareFrame& frame, std::size_t side, Rect rect) {
+// `drawn` is the side's frame with the compare's record, where shortened lines are recorded.
+void draw_summary(ImDrawList* draw, const CompareFrame& frame, std::size_t side, const Frame& drawn,
+                  Rect rect) {
     const Theme& t = theme();
     draw->AddRectFilled(rect.min, rect.max, t.panel, 4.0f);
     draw->AddRect(rect.min, rect.max, t.panel_border, 4.0f);
@@ -164,9 +166,8 @@ void draw_summary(ImDrawList* draw, const CompareFrame& frame, std::size_t side,
     for (std::size_t i = 0; i < lines.size(); ++i) {
         const float scale = i == 0 ? t.title_scale : t.label_scale;
         if (at.y + detail::font_size(scale) > rect.max.y) break;
-        detail::draw_fitted_text(draw, frame.sides[side].frame, at, i == 0 ? t.text : t.text_dim,
-                                 scale, lines[i], width, parent + (i == 0 ? ".title" : ".line"),
-                                 parent);
+        detail::draw_fitted_text(draw, drawn, at, i == 0 ? t.text : t.text_dim, scale, lines[i],
+                                 width, parent + (i == 0 ? ".title" : ".line"), parent);
         at.y += detail::font_size(scale) * 1.3f;
     }
 }
@@ -360,7 +361,7 @@ void draw_compare_layout(ImDrawList* draw, const CompareFrame& frame, const View
         record(frame, name + ".skills", "", l.skills[side]);
         Frame f = frame.sides[side].frame;
         f.record = frame.record;
-        draw_summary(draw, frame, side, l.summary[side]);
+        draw_summary(draw, frame, side, f, l.summary[side]);
         draw_data_view(draw, f, settings.data, l.data[side]);
         draw_skills_table(draw, f, l.skills[side]);
     }
