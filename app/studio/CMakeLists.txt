@@ -14,6 +14,7 @@ add_library(cocotte_studio_state STATIC
   import_files.cpp
   file_browser.cpp
   analysis.cpp
+  compare.cpp
 )
 target_include_directories(cocotte_studio_state PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(cocotte_studio_state
@@ -33,6 +34,7 @@ add_executable(cocotte-studio
   keys.cpp
   frame_stats.cpp
   analysis_panel.cpp
+  compare_panel.cpp
 )
 # The scene objects (and their registrations) belong to the executable that links them.
 target_link_libraries(cocotte-studio PRIVATE

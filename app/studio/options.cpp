@@ -2,6 +2,7 @@
 #include "options.hpp"
 
 #include <CLI/CLI.hpp>
+#include <cocotte/run/option_set.hpp>
 #include <cocotte/run/usage.hpp>
 #include <cocotte/scenes/scene.hpp>
 #include <cocotte/views/views.hpp>
@@ -80,6 +81,11 @@ ParsedOptions parse_options(int argc, char** argv) {
                    "open the Analysis panel and sweep at once: \"--points 10,20 --repeats 3 "
                    "[--seed S] [--test-seed S --test-points N | --test CSV --test-structure F] "
                    "[--variant NAME=OPTIONS]... [--baseline NAME]... [--jobs N]\"");
+    app.add_option("--compare", o.compare,
+                   "learn the data with two option sets too, \"A=LEARN OPTIONS\" \"B=LEARN "
+                   "OPTIONS\", and show them side by side, kept in step by phase; learner "
+                   "options outside the sets apply to both")
+        ->expected(1, 2);
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& error) {
@@ -89,6 +95,11 @@ ParsedOptions parse_options(int argc, char** argv) {
     std::string invalid;
     try {
         run::learn_options(o.shared);  // checked now: the scene options once a scene is open
+        if (!o.compare.empty()) run::parse_compare_sets("--compare", o.compare);
+    } catch (const run::UsageError& error) {
+        std::cerr << "cocotte-studio: error: " << error.what() << "\n";
+        parsed.exit_code = run::kExitUsage;
+        return parsed;
     } catch (const std::invalid_argument& error) {
         invalid = error.what();
     }

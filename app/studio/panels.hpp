@@ -12,4 +12,8 @@ namespace cocotte::studio {
 // `analysis` has its section among them.
 float draw_panels(Session& session, StudioSettings& settings, float height, Analysis& analysis);
 
+// The options schema's learner options (cocotte/run/options.hpp) as widgets: the next Learn's,
+// or compare mode's second option set.
+void learner_options(LearnOptions& options);
+
 }  // namespace cocotte::studio

@@ -131,6 +131,11 @@ void Session::learn(LearnRequest request) {
         retiring_.push_back(std::move(job_));
     }
     job_ = std::make_unique<LearningJob>(std::move(request));
+    compare_.close();  // the compare was of the data and options before
+}
+
+void Session::learn_compare(std::array<run::OptionSet, 2> sets) {
+    compare_.start(request(), shown_ ? shown_->views.group : 0, std::move(sets));
 }
 
 void Session::cancel_learning() {
@@ -138,6 +143,7 @@ void Session::cancel_learning() {
 }
 
 void Session::poll() {
+    compare_.poll(error);
     std::erase_if(retiring_, [](const auto& job) { return job->finished(); });
     if (!job_) return;
     if (auto preview = job_->take_preview()) {

@@ -20,48 +20,15 @@
 
 namespace cocotte::run {
 
-std::vector<std::string> split_words(const std::string& text) {
-    std::istringstream in(text);
-    std::vector<std::string> words;
-    for (std::string word; in >> word;) words.push_back(word);
-    return words;
-}
-
 std::string join_words(const std::vector<std::string>& words) {
     std::string text;
     for (const std::string& word : words) text += (text.empty() ? "" : " ") + word;
     return text;
 }
 
-bool valid_variant_name(const std::string& name) {
-    if (name.empty()) return false;
-    for (char c : name) {
-        const bool ok = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') ||
-                        (c >= '0' && c <= '9') || c == '-' || c == '_' || c == '.';
-        if (!ok) return false;
-    }
-    return true;
-}
-
 LearnOptions parse_variant_options(const std::string& name, const std::vector<std::string>& words) {
-    CLI::App parser{"the learn options of a sweep variant", "--variant " + name};
-    SharedOptions shared{OptionGroups{.learner = true}};
-    add_shared_options(parser, shared);
-    std::vector<std::string> reversed(words.rbegin(), words.rend());
-    try {
-        parser.parse(reversed);
-    } catch (const CLI::ParseError& error) {
-        throw UsageError("--variant " + name + ": " + usage_message(parser, error));
-    }
-    if (!shared.points.empty()) {
-        throw UsageError("--variant " + name +
-                         ": --points is the sweep's own (the subset sizes), not a variant's");
-    }
-    try {
-        return learn_options(shared);
-    } catch (const std::invalid_argument& error) {
-        throw std::invalid_argument("--variant " + name + ": " + error.what());
-    }
+    return parse_option_words("--variant " + name, words, LearnOptions{},
+                              "the sweep's own (the subset sizes), not a variant's");
 }
 
 std::vector<Variant> parse_variants(const std::vector<std::string>& variant_texts,
@@ -71,7 +38,7 @@ std::vector<Variant> parse_variants(const std::vector<std::string>& variant_text
     for (const std::string& text : variant_texts) {
         const std::size_t equals = text.find('=');
         const std::string name = text.substr(0, equals);
-        if (equals == std::string::npos || !valid_variant_name(name)) {
+        if (equals == std::string::npos || !valid_option_set_name(name)) {
             throw UsageError(
                 "--variant expects NAME=\"LEARN OPTIONS\" with NAME made of "
                 "letters, digits, '-', '_' and '.', got '" +

@@ -10,6 +10,7 @@
 #include <cocotte/dataset.hpp>
 #include <cocotte/learner.hpp>
 #include <cocotte/observer.hpp>
+#include <cocotte/run/option_set.hpp>
 #include <cocotte/run/sweep.hpp>
 #include <cstddef>
 #include <cstdint>
@@ -40,10 +41,7 @@ struct SweepTask {
     std::size_t repeat = 0;  // 1-based
 };
 
-std::vector<std::string> split_words(const std::string& text);
 std::string join_words(const std::vector<std::string>& words);
-// Letters, digits, '-', '_' and '.', at least one.
-bool valid_variant_name(const std::string& name);
 
 // The variant's learn options, read by the learn command's own schema. Throws UsageError naming
 // the variant for an unknown option or for --points (the sweep's own), std::invalid_argument
