@@ -122,11 +122,20 @@ LearnRequest Session::request() const {
 }
 
 void Session::learn() {
+    learn(request());
+}
+
+void Session::learn(LearnRequest request) {
     if (job_) {
         job_->cancel();
         retiring_.push_back(std::move(job_));
     }
-    job_ = std::make_unique<LearningJob>(request());
+    job_ = std::make_unique<LearningJob>(std::move(request));
+    compare_.close();  // the compare was of the data and options before
+}
+
+void Session::learn_compare(std::array<run::OptionSet, 2> sets) {
+    compare_.start(request(), shown_ ? shown_->views.group : 0, std::move(sets));
 }
 
 void Session::cancel_learning() {
@@ -134,6 +143,7 @@ void Session::cancel_learning() {
 }
 
 void Session::poll() {
+    compare_.poll(error);
     std::erase_if(retiring_, [](const auto& job) { return job->finished(); });
     if (!job_) return;
     if (auto preview = job_->take_preview()) {

@@ -4,8 +4,10 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cocotte/fit.hpp>
 #include <cocotte/io.hpp>
 #include <cocotte/run/sweep.hpp>
+#include <ctime>
 #include <filesystem>
 #include <map>
 #include <set>
@@ -131,6 +133,71 @@ TEST(SweepBaseline, GlobalPolynomialOnExactQuadraticDataHasItsComplexityAndNoErr
     for (Eigen::Index i = 0; i < training.inputs.rows(); ++i) {
         EXPECT_NEAR(fit.predictions(i, 0), training.outputs(i, 0), 0.01) << "row " << i;
     }
+}
+
+// No polynomial of degree 2 or less follows a sine within 0.01: the fallback is the best
+// L-infinity fit of degree 2, found by one fit of that degree (its LPs counted once), after the
+// optimum fits of degrees 0 and 1 that refused.
+TEST(SweepBaseline, GlobalPolynomialFitsItsLastDegreeOnceWhenNoDegreeExplains) {
+    std::vector<std::pair<double, double>> rows;
+    for (int i = 0; i < 40; ++i) {
+        const double x = -1.0 + 0.05 * i;
+        rows.emplace_back(x, std::sin(6.0 * x));
+    }
+    const Dataset training = one_output(rows);
+    std::vector<PointIndex> points(training.size());
+    for (std::size_t i = 0; i < points.size(); ++i) points[i] = static_cast<PointIndex>(i);
+    FitCounters counters;
+    const FitContext context{make_glpk_backend(), false, &counters};
+    for (int degree = 0; degree < 2; ++degree) {
+        const Family family{degree, degree == 0 ? std::vector<int>{} : std::vector<int>{0}};
+        const FitResult refused =
+            fit_family(training, 0, points, family, {}, FitGoal::optimum, context);
+        ASSERT_EQ(refused.status, FitResult::Status::cannot_explain) << "degree " << degree;
+    }
+    const FitResult best =
+        fit_family(training, 0, points, Family{2, {0}}, {}, FitGoal::best, context);
+    ASSERT_EQ(best.status, FitResult::Status::cannot_explain);
+
+    const run::BaselineFit fit =
+        run::fit_baseline(run::Baseline::global_polynomial, training, training.inputs);
+    EXPECT_EQ(fit.complexity, std::vector<std::int64_t>{3});  // degree 2 in one input
+    EXPECT_EQ(fit.lp_solves, counters.lp_solves.load());
+    const Eigen::VectorXd expected = best.form.evaluate(training.inputs);
+    for (Eigen::Index i = 0; i < training.inputs.rows(); ++i) {
+        EXPECT_EQ(fit.predictions(i, 0), expected[i]) << "row " << i;
+    }
+}
+
+// On arm-2016's subset n = 200, repeat 4 (seed 1), the first LP of z's degree-2 fit (the 26
+// spread points of the active set on 25 nearly dependent columns) stalls GLPK's dual simplex;
+// the primal simplex from a fresh basis solves it. Before the simplex's iterations were bounded
+// by the LP's size, the two dual attempts ran 200 000 iterations each, seconds of CPU time.
+TEST(SweepBaseline, GlobalPolynomialOnANearlySingularFirstLpTakesUnderACpuSecond) {
+    COCOTTE_SKIP_WITHOUT_ARM_DATA();
+    const Dataset all = test_support::arm_dataset();
+    const Dataset training =
+        all.subset(run::subset_rows(run::subset_seed(1, 200, 4), 200, all.size()));
+    std::vector<PointIndex> points(training.size());
+    for (std::size_t i = 0; i < points.size(); ++i) points[i] = static_cast<PointIndex>(i);
+    std::vector<int> varying;
+    for (Eigen::Index j = 0; j < training.inputs.cols(); ++j) {
+        if (training.inputs.col(j).maxCoeff() > training.inputs.col(j).minCoeff()) {
+            varying.push_back(static_cast<int>(j));
+        }
+    }
+    ASSERT_EQ(varying.size(), 6u);
+    const std::size_t z = 2;
+    ASSERT_EQ(training.output_names[z], "z");
+    FitCounters counters;
+    const FitContext context{make_glpk_backend(), false, &counters};
+    const std::clock_t start = std::clock();
+    const FitResult result =
+        fit_family(training, z, points, Family{2, varying}, {}, FitGoal::best, context);
+    const double cpu_seconds = static_cast<double>(std::clock() - start) / CLOCKS_PER_SEC;
+    EXPECT_EQ(result.status, FitResult::Status::cannot_explain);
+    EXPECT_NEAR(result.max_error, 2.63027, 1e-5);
+    EXPECT_LT(cpu_seconds, 1.0);
 }
 
 TEST(SweepBaseline, ForestRegressionOnConstantDataHasNoError) {
