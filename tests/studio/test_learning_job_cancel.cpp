@@ -41,7 +41,7 @@ bool merging_for(const LearningJob& job, double seconds) {
 TEST(LearningJobCancel, FiveThousandArmRowsStopWithinASecondAtAnyMoment) {
     COCOTTE_SKIP_WITHOUT_ARM_DATA();
     // Early in the merging (small sets, many cheap LPs) and later (large sets, the slow LPs).
-    for (const double seconds : {0.5, 3.0, 6.0}) {
+    for (const double seconds : {0.5, 3.0, 8.0}) {
         LearningJob job(dev_rows(5000));
         ASSERT_TRUE(merging_for(job, seconds)) << "finished before " << seconds << " s of merging";
         const auto asked = Clock::now();
