@@ -39,7 +39,7 @@ Run run_pipeline(const Dataset& data, const LearnOptions& options, LearnObserver
     if (options.trees < 1) throw std::invalid_argument("learn: --trees must be at least 1");
     FitCounters counters;
     FitContext fit{options.backend ? options.backend : make_glpk_backend(), options.reference_fit,
-                   &counters, nullptr};
+                   &counters};
     if (observer) fit.cancel_requested = [observer] { return observer->cancel_requested(); };
     std::size_t steps_taken = 0;
     Run run;

@@ -67,7 +67,7 @@ BaselineFit global_polynomial(const Dataset& training, const Eigen::MatrixXd& te
         }
     }
     FitCounters counters;
-    const FitContext context{make_glpk_backend(), false, &counters, {}};
+    const FitContext context{make_glpk_backend(), false, &counters};
     BaselineFit fit;
     fit.models = 1;
     fit.predictions.resize(test_inputs.rows(), training.outputs.cols());

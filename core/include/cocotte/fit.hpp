@@ -60,7 +60,7 @@ struct FitContext {
     // Polled before every fit, when set: one merge attempt on sets of thousands of points runs
     // hundreds of fits for many seconds, and a user who cancels must not wait for its end.
     // True makes the fit throw LearnCancelled.
-    std::function<bool()> cancel_requested;
+    std::function<bool()> cancel_requested = nullptr;
 };
 
 enum class FitGoal {
