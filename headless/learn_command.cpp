@@ -1,6 +1,7 @@
 // `cocotte learn`: learn the skills of a dataset, print them, save the model file.
 #include <sys/resource.h>
 
+#include <cmath>
 #include <cocotte/io.hpp>
 #include <cocotte/learner.hpp>
 #include <cocotte/model_file.hpp>
@@ -10,6 +11,9 @@
 #include <cocotte/trace.hpp>
 #include <iostream>
 #include <memory>
+#include <optional>
+#include <string>
+#include <vector>
 #include "commands.hpp"
 #include "progress.hpp"
 
@@ -22,7 +26,70 @@ struct LearnArguments {
     run::SharedOptions shared{run::OptionGroups{.learner = true}};
     std::string output;
     std::string trace;
+    std::string profile_lp;
     bool stats = false;
+};
+
+const char* purpose_name(FitGoal goal) {
+    switch (goal) {
+        case FitGoal::decide:
+            return "complexity search";  // does a family within the level explain the union?
+        case FitGoal::optimum:
+            return "family choice";  // the optimum of each family at the level found
+        case FitGoal::best:
+            return "stored fit";  // the Chebyshev fit an accepted set stores
+    }
+    return "";
+}
+
+const char* outcome_name(LpOutcome outcome) {
+    switch (outcome) {
+        case LpOutcome::added_rows:
+            return "added rows";
+        case LpOutcome::refused:
+            return "refused on the subset";
+        case LpOutcome::explains:
+            return "explains";
+        case LpOutcome::cannot_explain:
+            return "cannot explain";
+        case LpOutcome::failed:
+            return "failed";
+    }
+    return "";
+}
+
+// `learn --profile-lp`: one CSV row per LP solve, in the order the learner solved them.
+class LpProfile final : public LearnObserver {
+  public:
+    explicit LpProfile(std::vector<std::string> input_names)
+        : input_names_(std::move(input_names)) {
+        text_ =
+            "sequence,fit,round,phase,purpose,points,degree,inputs,monomials,lp_rows,lp_columns,"
+            "iterations,microseconds,attempt,outcome\n";
+    }
+
+    void lp_solved(const LpSolveRecord& record) override {
+        std::string inputs;
+        for (int dim : record.family.inputs) {
+            if (!inputs.empty()) inputs += ' ';
+            inputs += input_names_.at(static_cast<std::size_t>(dim));
+        }
+        text_ += std::to_string(record.sequence) + ',' + std::to_string(record.fit) + ',' +
+                 std::to_string(record.round) + ',' +
+                 (record.phase == FitPhase::merging ? "merging" : "artifacts") + ',' +
+                 purpose_name(record.goal) + ',' + std::to_string(record.points) + ',' +
+                 std::to_string(record.family.degree) + ',' + inputs + ',' +
+                 std::to_string(record.monomials) + ',' + std::to_string(record.lp_rows) + ',' +
+                 std::to_string(record.lp_columns) + ',' + std::to_string(record.iterations) + ',' +
+                 std::to_string(std::llround(record.microseconds)) + ',' + record.attempt + ',' +
+                 outcome_name(record.outcome) + '\n';
+    }
+
+    const std::string& text() const { return text_; }
+
+  private:
+    std::vector<std::string> input_names_;
+    std::string text_;
 };
 
 // The process's peak resident memory so far, in MiB (Linux reports kilobytes).
@@ -81,14 +148,23 @@ int run_learn(const LearnArguments& arguments) {
     const run::FileSource source{
         arguments.data, arguments.structure, run::parse_row_count(arguments.shared.points), {}};
     StderrProgress progress("cocotte");
+    run::SourceData loaded = run::load_source(source);
+    std::optional<LpProfile> profile;
+    std::vector<LearnObserver*> observers{&progress};
+    if (!arguments.profile_lp.empty()) {
+        profile.emplace(loaded.data.input_names);
+        observers.push_back(&*profile);
+    }
+    ObserverFanout observer(observers);
     // The trace holds every step's models: recorded only when asked for.
     const run::LearnedRun learned = run::learn_run(
-        source, options, &progress,
+        std::move(loaded), options, &observer,
         arguments.trace.empty() ? run::TraceRecording::skip : run::TraceRecording::record);
     const Dataset& data = learned.data;
     const Model& model = *learned.model;
     const LearnStats& stats = learned.stats;
     save_model(model, arguments.output);
+    if (profile) write_file_atomically(arguments.profile_lp, profile->text());
     if (learned.trace() != nullptr) save_trace(*learned.trace(), arguments.trace);
     print_skills(model, std::cout);
     print_skills_table(model, data, std::cout);
@@ -120,6 +196,9 @@ Command add_learn_command(CLI::App& app) {
     app.add_option("-o,--output", arguments->output, "model file to write (JSON)")->required();
     app.add_option("--trace", arguments->trace,
                    "also write every step the learner took (JSON, see README)");
+    app.add_option("--profile-lp", arguments->profile_lp,
+                   "also write one CSV row per LP solve: purpose, set size, family, rows, "
+                   "iterations, time (see README)");
     app.add_flag("--stats", arguments->stats, "print wall time, LP solves and merge counts");
     return [arguments] { return run_learn(*arguments); };
 }

@@ -61,8 +61,8 @@ bool no_dimension_rose(const std::vector<int>& before, const std::vector<int>& a
 }
 
 // Tries to dissolve `set_id`; on success the partition holds the change, else it is unchanged.
-ArtifactAttempt try_dissolve(PhaseContext& context, Partition& partition, SetId set_id,
-                             bool use_filter) {
+ArtifactAttempt try_dissolve(PhaseContext& context, const FitContext& fit, Partition& partition,
+                             SetId set_id, bool use_filter) {
     const std::size_t output_count = context.group.outputs.size();
     ArtifactAttempt attempt;
     attempt.group = context.group_index;
@@ -95,7 +95,7 @@ ArtifactAttempt try_dissolve(PhaseContext& context, Partition& partition, SetId 
             auto union_points = sorted_union(target.points, single_points);
             UnionOutcome outcome =
                 search_union(context.data, context.group, target.view(),
-                             SetView{&single_points, &single}, union_points, context.fit);
+                             SetView{&single_points, &single}, union_points, fit, context.refusals);
             if (!outcome.mergeable) continue;
             originals.try_emplace(target_id, target);
             target.points = std::move(union_points);
@@ -125,7 +125,7 @@ ArtifactAttempt try_dissolve(PhaseContext& context, Partition& partition, SetId 
         // A failed fit is in the run's counters already; the kept function stays, it explains.
         std::size_t failed_fits = 0;
         store_chebyshev_models(context.data, context.group, target.points, target.models,
-                               kept.at(id), context.fit, failed_fits);
+                               kept.at(id), fit, failed_fits);
         attempt.updated.emplace_back(id, target.models);
     }
     return attempt;
@@ -134,6 +134,8 @@ ArtifactAttempt try_dissolve(PhaseContext& context, Partition& partition, SetId 
 }  // namespace
 
 void remove_artifacts(PhaseContext& context, Partition& partition, bool use_filter) {
+    FitContext fit = context.fit;
+    fit.phase = FitPhase::artifacts;
     bool dissolved_any = true;
     while (dissolved_any && partition.size() > 1 && !context.out_of_steps()) {
         dissolved_any = false;
@@ -148,7 +150,7 @@ void remove_artifacts(PhaseContext& context, Partition& partition, bool use_filt
             ++context.steps_taken;
             if (context.observer) context.observer->artifact_tried(context.group_index, id);
             ++context.stats.artifacts_tried;
-            const ArtifactAttempt attempt = try_dissolve(context, partition, id, use_filter);
+            const ArtifactAttempt attempt = try_dissolve(context, fit, partition, id, use_filter);
             if (attempt.dissolved) {
                 dissolved_any = true;
                 ++context.stats.artifacts_dissolved;

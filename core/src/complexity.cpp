@@ -13,6 +13,10 @@ namespace {
 // beyond it, only subsets missing at most one of them (the cost would double per dimension).
 constexpr std::size_t kFullSubsetLimit = 6;
 
+// Refusals kept per output and input set: the merge phase retries the pairs refused around one
+// growing set, each with its own refusing subset.
+constexpr std::size_t kRefusalsPerInputSet = 32;
+
 std::vector<int> sorted_union(const std::vector<int>& a, const std::vector<int>& b) {
     std::vector<int> out;
     std::set_union(a.begin(), a.end(), b.begin(), b.end(), std::back_inserter(out));
@@ -99,13 +103,14 @@ class DimensionSearch {
   public:
     DimensionSearch(const Dataset& data, std::size_t output, const std::vector<PointIndex>& points,
                     const std::vector<PointIndex>& seed, std::vector<std::vector<int>> candidates,
-                    const FitContext& context, UnionOutcome& outcome)
+                    const FitContext& context, RefusalMemory* refusals, UnionOutcome& outcome)
         : data_(data),
           output_(output),
           points_(points),
           seed_(seed),
           candidates_(std::move(candidates)),
           context_(context),
+          refusals_(context.reference ? nullptr : refusals),
           outcome_(outcome) {}
 
     // Does some candidate family within `level` explain the union?
@@ -158,11 +163,23 @@ class DimensionSearch {
         // Monotone in the degree for a fixed dimension set.
         if (known.least_explaining >= 0 && degree >= known.least_explaining) return true;
         if (degree <= known.most_failing) return false;
-        const FitResult fit = run(Family{degree, inputs}, FitGoal::decide);
+        const Family family{degree, inputs};
+        if (refusals_ && refusals_->refuses(output_, family, points_)) {
+            known.most_failing = std::max(known.most_failing, degree);
+            return false;
+        }
+        const FitResult fit = run(family, FitGoal::decide);
         if (fit.status == FitResult::Status::explains) {
             known.least_explaining =
                 known.least_explaining < 0 ? degree : std::min(known.least_explaining, degree);
             return true;
+        }
+        // Above the margin only when the LP refused on its subset (`active`): a fit that ends on
+        // all points without explaining them is within 1 + kRejectMargin, proves nothing about
+        // its binding points alone, and is not remembered.
+        if (refusals_ && fit.status == FitResult::Status::cannot_explain &&
+            fit.max_error > 1.0 + kRejectMargin) {
+            refusals_->remember(output_, family, fit.active);
         }
         known.most_failing = std::max(known.most_failing, degree);
         return false;
@@ -186,6 +203,7 @@ class DimensionSearch {
     std::vector<PointIndex> seed_;
     std::vector<std::vector<int>> candidates_;
     const FitContext& context_;
+    RefusalMemory* refusals_;  // may be null
     UnionOutcome& outcome_;
     std::map<std::vector<int>, Known> known_;
 };
@@ -199,6 +217,29 @@ struct PendingDimension {
 
 }  // namespace
 
+bool RefusalMemory::refuses(std::size_t output, const Family& family,
+                            const std::vector<PointIndex>& points) const {
+    const std::lock_guard lock(mutex_);
+    const auto found = refusals_.find({output, family.inputs});
+    if (found == refusals_.end()) return false;
+    for (const Refusal& refusal : found->second) {
+        if (family.degree <= refusal.degree &&
+            std::includes(points.begin(), points.end(), refusal.subset.begin(),
+                          refusal.subset.end())) {
+            return true;
+        }
+    }
+    return false;
+}
+
+void RefusalMemory::remember(std::size_t output, const Family& family,
+                             std::vector<PointIndex> subset) {
+    const std::lock_guard lock(mutex_);
+    auto& kept = refusals_[{output, family.inputs}];
+    kept.push_front(Refusal{family.degree, std::move(subset)});
+    if (kept.size() > kRefusalsPerInputSet) kept.pop_back();
+}
+
 std::vector<DimensionModel> singleton_models(const Dataset& data, const OutputGroup& group,
                                              PointIndex p) {
     std::vector<DimensionModel> models;
@@ -210,7 +251,7 @@ std::vector<DimensionModel> singleton_models(const Dataset& data, const OutputGr
 
 UnionOutcome search_union(const Dataset& data, const OutputGroup& group, const SetView& a,
                           const SetView& b, const std::vector<PointIndex>& union_points,
-                          const FitContext& context) {
+                          const FitContext& context, RefusalMemory* refusals) {
     UnionOutcome outcome;
     const std::size_t output_count = group.outputs.size();
     outcome.models.resize(output_count);
@@ -259,7 +300,7 @@ UnionOutcome search_union(const Dataset& data, const OutputGroup& group, const S
             data, output, union_points, seed,
             candidate_input_sets(data, union_points,
                                  sorted_union(ma.form.family.inputs, mb.form.family.inputs)),
-            context, outcome);
+            context, refusals, outcome);
         if (part_model) {
             high = part_model->complexity;
         } else if (!search->feasible(budget)) {

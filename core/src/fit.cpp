@@ -6,6 +6,7 @@
 #include <Eigen/QR>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <limits>
 #include <numeric>
@@ -14,6 +15,12 @@ namespace cocotte {
 namespace {
 
 constexpr int kIterationLimit = 200000;
+// The dual simplex stalls on some cold-started LPs of many terms (arm data, degree 8 in 3
+// inputs: 110 000-230 000 iterations for 318 rows and 126 columns, 40 s) where it otherwise
+// takes at most 9 iterations per row and column. Past this many it gives way to the next
+// attempt: a count, not a time, so the attempt that answers is the same on any machine load.
+constexpr int kStallIterationsPerRowOrColumn = 20;
+constexpr int kStallIterationFloor = 2000;
 constexpr int kSimplexTimeLimitMs = 20000;
 // Exact arithmetic took 8-40 s on a 600-row LP here: a last resort with a short leash.
 constexpr int kExactTimeLimitMs = 10000;
@@ -90,25 +97,47 @@ class GlpkChebyshevProblem final : public ChebyshevProblem {
             int method;
             bool fresh_basis;
             bool scaled;
+            bool stall_limited;  // gives way after kStallIterationsPerRowOrColumn
         };
         static constexpr Attempt kAttempts[] = {
-            {"dual simplex", GLP_DUALP, false, false},
-            {"dual simplex from a fresh basis", GLP_DUALP, true, false},
-            {"primal simplex from a fresh basis", GLP_PRIMAL, true, false},
-            {"dual simplex on GLPK-scaled rows", GLP_DUALP, true, true},
+            {"dual simplex", GLP_DUALP, false, false, true},
+            {"dual simplex from a fresh basis", GLP_DUALP, true, false, true},
+            {"primal simplex from a fresh basis", GLP_PRIMAL, true, false, false},
+            {"dual simplex on GLPK-scaled rows", GLP_DUALP, true, true, false},
+        };
+        const int stall_limit =
+            std::max(kStallIterationFloor,
+                     kStallIterationsPerRowOrColumn *
+                         (glp_get_num_rows(problem_.get()) + glp_get_num_cols(problem_.get())));
+        // A problem never solved is in the standard basis already: the second attempt would
+        // repeat the first step for step.
+        const bool basis_is_fresh = !solved_before_;
+        solved_before_ = true;
+        // GLPK's iteration count adds up over the problem's life: the difference is this solve's.
+        const int iterations_before = glp_get_it_cnt(problem_.get());
+        const auto finished = [&](Solution solution, const char* attempt) {
+            solution.iterations =
+                static_cast<std::uint64_t>(glp_get_it_cnt(problem_.get()) - iterations_before);
+            solution.attempt = attempt;
+            return solution;
         };
         std::string failures;
         for (const Attempt& attempt : kAttempts) {
+            if (attempt.fresh_basis && !attempt.scaled && attempt.method == GLP_DUALP &&
+                basis_is_fresh) {
+                continue;
+            }
             const std::string failure =
-                run_simplex(attempt.method, attempt.fresh_basis, attempt.scaled);
-            if (failure.empty()) return optimal_solution();
+                run_simplex(attempt.method, attempt.fresh_basis, attempt.scaled,
+                            attempt.stall_limited ? stall_limit : kIterationLimit);
+            if (failure.empty()) return finished(optimal_solution(), attempt.name);
             failures += std::string(failures.empty() ? "" : "; ") + attempt.name + ": " + failure;
         }
         const std::string exact = run_exact();
-        if (exact.empty()) return optimal_solution();
+        if (exact.empty()) return finished(optimal_solution(), "exact arithmetic");
         Solution solution;
         solution.failure = failures + "; exact arithmetic: " + exact;
-        return solution;
+        return finished(std::move(solution), "");
     }
 
   private:
@@ -126,7 +155,7 @@ class GlpkChebyshevProblem final : public ChebyshevProblem {
     }
 
     // Empty on success, else why the answer cannot be trusted.
-    std::string run_simplex(int method, bool fresh_basis, bool scaled) {
+    std::string run_simplex(int method, bool fresh_basis, bool scaled, int iteration_limit) {
         if (scaled) {
             glp_scale_prob(problem_.get(), GLP_SF_GM | GLP_SF_EQ);
         } else {
@@ -138,7 +167,7 @@ class GlpkChebyshevProblem final : public ChebyshevProblem {
         parameters.msg_lev = GLP_MSG_OFF;
         parameters.meth = method;
         parameters.presolve = GLP_OFF;
-        parameters.it_lim = kIterationLimit;
+        parameters.it_lim = iteration_limit;
         parameters.tm_lim = kSimplexTimeLimitMs;
         const int code = glp_simplex(problem_.get(), &parameters);
         if (code != 0) return "glp_simplex returned code " + std::to_string(code);
@@ -192,6 +221,7 @@ class GlpkChebyshevProblem final : public ChebyshevProblem {
 
     GlpProblem problem_;
     int coefficients_;
+    bool solved_before_ = false;
 };
 
 class GlpkBackend final : public LpBackend {
@@ -286,7 +316,7 @@ FitResult fit_family(const Dataset& data, std::size_t output, const std::vector<
                      const Family& family, const std::vector<PointIndex>& seed, FitGoal goal,
                      const FitContext& context) {
     FitResult result;
-    if (context.counters) ++context.counters->fits;
+    const std::uint64_t fit_number = context.counters ? ++context.counters->fits : 0;
     Form form = prepare_form(data, points, family);
     const std::size_t n = points.size();
     const std::size_t m = form.exponents.size();
@@ -326,6 +356,7 @@ FitResult fit_family(const Dataset& data, std::size_t output, const std::vector<
     std::vector<std::size_t> active;
     Eigen::VectorXd errors(n);
     const std::size_t batch = std::max<std::size_t>(lp_columns + 1, 8);
+    std::size_t rounds = 0;
 
     while (true) {
         Eigen::MatrixXd rows(static_cast<Eigen::Index>(pending.size()),
@@ -339,9 +370,32 @@ FitResult fit_family(const Dataset& data, std::size_t output, const std::vector<
             active.push_back(pending[k]);
         }
         problem->add_rows(rows, row_targets, row_weights);
-        if (context.counters) ++context.counters->lp_solves;
+        LpSolveRecord record;
+        record.sequence = context.counters ? ++context.counters->lp_solves : 0;
+        const auto solve_start = std::chrono::steady_clock::now();
         const auto solution = problem->solve();
+        record.microseconds = std::chrono::duration<double, std::micro>(
+                                  std::chrono::steady_clock::now() - solve_start)
+                                  .count();
+        // Told to the sink on every way out of this round, with what the fit did next.
+        const auto report = [&](LpOutcome outcome) {
+            if (!context.lp_sink) return;
+            record.fit = fit_number;
+            record.round = ++rounds;
+            record.phase = context.phase;
+            record.goal = goal;
+            record.points = n;
+            record.family = form.family;
+            record.monomials = m;
+            record.lp_rows = 2 * active.size();
+            record.lp_columns = lp_columns + 1;
+            record.iterations = solution.iterations;
+            record.attempt = solution.attempt;
+            record.outcome = outcome;
+            context.lp_sink->lp_solved(record);
+        };
         if (!solution.optimal) {
+            report(LpOutcome::failed);
             if (context.counters) ++context.counters->failures;
             result.status = FitResult::Status::failed;
             result.failure = solution.failure;
@@ -351,6 +405,7 @@ FitResult fit_family(const Dataset& data, std::size_t output, const std::vector<
         // A subset that already fails decides "cannot"; the best fit goes on to the optimum.
         const bool stop_at_refusal = goal != FitGoal::best;
         if (subset_optimum > 1.0 + kRejectMargin && stop_at_refusal) {
+            report(LpOutcome::refused);
             result.status = FitResult::Status::cannot_explain;
             result.max_error = subset_optimum;
             for (std::size_t k : active) result.active.push_back(points[k]);
@@ -374,6 +429,7 @@ FitResult fit_family(const Dataset& data, std::size_t output, const std::vector<
             }
         }
         if (pending.empty()) {
+            report(explained ? LpOutcome::explains : LpOutcome::cannot_explain);
             result.status =
                 explained ? FitResult::Status::explains : FitResult::Status::cannot_explain;
             result.max_error = worst;
@@ -388,6 +444,7 @@ FitResult fit_family(const Dataset& data, std::size_t output, const std::vector<
             result.active = binding_points(points, errors, worst, in_active, lp_columns + 1);
             return result;
         }
+        report(LpOutcome::added_rows);
         // The most violated points first; ties by position keep the run deterministic.
         std::stable_sort(pending.begin(), pending.end(),
                          [&](std::size_t a, std::size_t b) { return errors[a] > errors[b]; });

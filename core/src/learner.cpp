@@ -22,6 +22,16 @@ std::string describe_options(const LearnOptions& options) {
     return text.str();
 }
 
+// Hands the fits' LP solves to the observer.
+class ObserverLpSink final : public LpSolveSink {
+  public:
+    explicit ObserverLpSink(LearnObserver& observer) : observer_(observer) {}
+    void lp_solved(const LpSolveRecord& record) override { observer_.lp_solved(record); }
+
+  private:
+    LearnObserver& observer_;
+};
+
 struct GroupRun {
     Partition partition;
     std::optional<Classifier> classifier;  // when learning got that far
@@ -38,17 +48,21 @@ Run run_pipeline(const Dataset& data, const LearnOptions& options, LearnObserver
     if (data.size() == 0) throw std::invalid_argument("learn: the dataset has no points");
     if (options.trees < 1) throw std::invalid_argument("learn: --trees must be at least 1");
     FitCounters counters;
+    std::optional<ObserverLpSink> lp_sink;
+    if (observer) lp_sink.emplace(*observer);
     const FitContext fit{options.backend ? options.backend : make_glpk_backend(),
-                         options.reference_fit, &counters};
+                         options.reference_fit, &counters, lp_sink ? &*lp_sink : nullptr,
+                         FitPhase::merging};
+    RefusalMemory refusals;
     std::size_t steps_taken = 0;
     Run run;
     for (std::size_t g = 0; g < data.groups.size(); ++g) {
         const OutputGroup& group = data.groups[g];
         GroupRun result{initial_partition(data, group), std::nullopt};
         const PointDistance distance(data, group, options.distance);
-        PhaseContext context{data,        g,         group, distance,
-                             fit,         observer,  stats, static_cast<SetId>(data.size()),
-                             steps_taken, step_limit};
+        PhaseContext context{data,        g,          group,    distance,
+                             fit,         observer,   stats,    static_cast<SetId>(data.size()),
+                             steps_taken, step_limit, &refusals};
         run_merge_phase(context, result.partition);
         remove_artifacts(context, result.partition, options.artifact_filter);
         if (!context.out_of_steps()) {

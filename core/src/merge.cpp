@@ -30,7 +30,7 @@ void run_merge_phase(PhaseContext& context, Partition& partition) {
         const PointSet& b = partition.at(candidate->b);
         const auto union_points = sorted_union(a.points, b.points);
         UnionOutcome outcome = search_union(context.data, context.group, a.view(), b.view(),
-                                            union_points, context.fit);
+                                            union_points, context.fit, context.refusals);
 
         MergeAttempt attempt;
         attempt.candidate = tried;

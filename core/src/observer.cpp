@@ -27,6 +27,9 @@ void ObserverFanout::artifact_kept(const ArtifactAttempt& attempt) {
 void ObserverFanout::classifier_trained(const ClassifierTrained& trained) {
     for (auto* o : observers_) o->classifier_trained(trained);
 }
+void ObserverFanout::lp_solved(const LpSolveRecord& record) {
+    for (auto* o : observers_) o->lp_solved(record);
+}
 void ObserverFanout::progress(std::string_view phase, double fraction) {
     for (auto* o : observers_) o->progress(phase, fraction);
 }

@@ -442,6 +442,64 @@ TEST(SearchUnionTest, NoFitNeededWhenAPartExplainsTheUnion) {
     EXPECT_EQ(counters.fits.load(), 0u);
 }
 
+TEST(RefusalMemoryTest, ARefusalCoversSupersetsAndLowerDegreesOfItsInputsOnly) {
+    RefusalMemory memory;
+    memory.remember(0, Family{3, {1, 2}}, {2, 5, 9});
+    EXPECT_TRUE(memory.refuses(0, Family{3, {1, 2}}, {2, 5, 9}));
+    EXPECT_TRUE(memory.refuses(0, Family{3, {1, 2}}, {0, 2, 5, 7, 9}));
+    EXPECT_TRUE(memory.refuses(0, Family{1, {1, 2}}, {0, 2, 5, 7, 9}));
+    EXPECT_FALSE(memory.refuses(0, Family{4, {1, 2}}, {2, 5, 9})) << "a higher degree may do";
+    EXPECT_FALSE(memory.refuses(0, Family{3, {1, 2}}, {2, 5, 8})) << "point 9 is missing";
+    EXPECT_FALSE(memory.refuses(0, Family{3, {1, 3}}, {2, 5, 9})) << "other inputs";
+    EXPECT_FALSE(memory.refuses(1, Family{3, {1, 2}}, {2, 5, 9})) << "another output";
+}
+
+TEST(SearchUnionTest, ARetriedRefusalIsAnsweredFromMemoryAlike) {
+    // The step of TwoLevelsOfAStepCannotMerge: the low level refuses the high one's first point,
+    // and keeps refusing it once it has grown by points of its own level.
+    std::vector<double> x, y;
+    for (int i = 0; i < 20; ++i) {
+        x.push_back(i);
+        y.push_back(i < 10 ? 0.0 : 10.0);
+    }
+    const Dataset data = make_data({"x"}, {x}, {"y"}, {y}, 0.1);
+    const TestSet high = singleton(data, 10);
+    const TestSet low = fitted_set(data, range(0, 9), {Family{}});
+    const TestSet grown = fitted_set(data, range(0, 10), {Family{}});
+    FitCounters counters;
+    const FitContext context{make_glpk_backend(), false, &counters};
+    RefusalMemory memory;
+    const auto search = [&](const TestSet& a, RefusalMemory* refusals) {
+        return search_union(data, data.groups[0], a.view(), high.view(),
+                            sorted_union(a.points, high.points), context, refusals);
+    };
+    const UnionOutcome first = search(low, &memory);
+    EXPECT_FALSE(first.mergeable);
+    const std::uint64_t fits_first = counters.fits.load();
+    EXPECT_GT(fits_first, 0u);
+
+    const UnionOutcome without_memory = search(grown, nullptr);
+    const std::uint64_t fits_without = counters.fits.load() - fits_first;
+    EXPECT_GT(fits_without, 0u);
+    const UnionOutcome with_memory = search(grown, &memory);
+    EXPECT_EQ(counters.fits.load() - fits_first - fits_without, 0u)
+        << "the first refusal's subset is in the grown union: no LP needed";
+    EXPECT_EQ(with_memory.mergeable, without_memory.mergeable);
+    EXPECT_EQ(with_memory.complexities, without_memory.complexities);
+    EXPECT_EQ(with_memory.budgets, without_memory.budgets);
+
+    // A reference run (every LP on all points) is the baseline: it neither reads nor records.
+    const FitContext reference{make_glpk_backend(), true, &counters};
+    RefusalMemory unused;
+    const std::uint64_t before = counters.fits.load();
+    search_union(data, data.groups[0], low.view(), high.view(),
+                 sorted_union(low.points, high.points), reference, &unused);
+    const std::uint64_t reference_fits = counters.fits.load() - before;
+    search_union(data, data.groups[0], low.view(), high.view(),
+                 sorted_union(low.points, high.points), reference, &unused);
+    EXPECT_EQ(counters.fits.load() - before, 2 * reference_fits);
+}
+
 TEST(UnionComplexity, RecordedValuesAreTheTraceFilesNumbers) {
     EXPECT_EQ(UnionComplexity::explained_at(3).recorded_value(), 3);
     EXPECT_EQ(UnionComplexity::unexplained().recorded_value(), 0);

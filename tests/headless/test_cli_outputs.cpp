@@ -457,5 +457,119 @@ TEST(CliOutputs, LearnStatsPrintsTheCounters) {
     EXPECT_LE(values["merges_accepted"], values["merges_tried"]);
 }
 
+// ---- learn --profile-lp ----
+
+std::map<std::string, double> stats_values(const std::string& out) {
+    std::map<std::string, double> values;
+    const auto stats = out.find("stats:");
+    if (stats == std::string::npos) return values;
+    std::istringstream words(out.substr(stats, out.find('\n', stats) - stats));
+    for (std::string word; words >> word;) {
+        const auto equals = word.find('=');
+        if (equals == std::string::npos || equals == 0) continue;
+        values[word.substr(0, equals)] = number(word.substr(equals + 1));
+    }
+    return values;
+}
+
+// The profile of a learn, checked row by row against what the learner counted.
+void check_lp_profile(const std::string& data, const std::string& structure,
+                      const std::string& name) {
+    ScratchDir scratch(name);
+    const std::string options = "--stats --profile-lp " + quote(scratch / "lp.csv");
+    const auto result = learn(scratch, data, structure, scratch / "model.json", options);
+    ASSERT_EQ(result.exit_code, 0) << result.err;
+    const auto stats = stats_values(result.out);
+    ASSERT_TRUE(stats.contains("lp_solves")) << result.out;
+    const Table table = read_csv(read_text(scratch / "lp.csv"));
+    ASSERT_FALSE(table.empty());
+    const std::vector<std::string> header{"sequence",     "fit",     "round",      "phase",
+                                          "purpose",      "points",  "degree",     "inputs",
+                                          "monomials",    "lp_rows", "lp_columns", "iterations",
+                                          "microseconds", "attempt", "outcome"};
+    ASSERT_EQ(table[0], header);
+    ASSERT_EQ(table.size() - 1, static_cast<std::size_t>(stats.at("lp_solves")));
+    ASSERT_GT(table.size(), 1u);
+
+    const std::set<std::string> purposes{"complexity search", "family choice", "stored fit"};
+    const std::set<std::string> outcomes{"added rows", "refused on the subset", "explains",
+                                         "cannot explain", "failed"};
+    std::set<std::string> purposes_seen;
+    std::size_t failed = 0;
+    double last_fit = 0.0;
+    for (std::size_t r = 1; r < table.size(); ++r) {
+        const auto& row = table[r];
+        ASSERT_EQ(row.size(), header.size()) << "row " << r;
+        EXPECT_EQ(number(row[0]), static_cast<double>(r));
+        const double fit = number(row[1]);
+        const double round = number(row[2]);
+        if (fit != last_fit) {
+            // A new fit starts at round 1, and the fit before it ended on its last solve.
+            EXPECT_EQ(fit, last_fit + 1.0) << "every fit solves at least one LP, row " << r;
+            EXPECT_EQ(round, 1.0) << "row " << r;
+            if (r > 1) {
+                EXPECT_NE(table[r - 1][14], "added rows") << "row " << r - 1;
+            }
+            last_fit = fit;
+        } else {
+            EXPECT_EQ(round, number(table[r - 1][2]) + 1.0) << "row " << r;
+            EXPECT_EQ(table[r - 1][14], "added rows") << "row " << r - 1;
+            EXPECT_GT(number(row[9]), number(table[r - 1][9])) << "the LP grows, row " << r;
+        }
+        EXPECT_TRUE(row[3] == "merging" || row[3] == "artifacts") << row[3];
+        EXPECT_TRUE(purposes.contains(row[4])) << row[4];
+        purposes_seen.insert(row[4]);
+        const double points = number(row[5]);
+        const double monomials = number(row[8]);
+        const double lp_rows = number(row[9]);
+        const double lp_columns = number(row[10]);
+        EXPECT_GE(points, 2.0) << "a single point needs no LP, row " << r;
+        EXPECT_GE(number(row[6]), 0.0);
+        EXPECT_EQ(row[6] == "0", row[7].empty()) << "a constant has no inputs, row " << r;
+        EXPECT_GE(monomials, 1.0);
+        EXPECT_GE(lp_rows, 2.0);
+        EXPECT_EQ(std::fmod(lp_rows, 2.0), 0.0) << "two rows per point, row " << r;
+        EXPECT_LE(lp_rows, 2.0 * points);
+        EXPECT_GE(lp_columns, 2.0);
+        EXPECT_LE(lp_columns, monomials + 1.0);
+        EXPECT_GE(number(row[11]), 0.0);
+        EXPECT_GE(number(row[12]), 0.0);
+        EXPECT_TRUE(outcomes.contains(row[14])) << row[14];
+        EXPECT_EQ(row[13].empty(), row[14] == "failed") << "row " << r;
+        if (row[14] == "failed") ++failed;
+    }
+    EXPECT_NE(table.back()[14], "added rows");
+    EXPECT_EQ(static_cast<double>(failed), stats.at("failed_fits"));
+    EXPECT_TRUE(purposes_seen.contains("complexity search"));
+
+    // Everything but the time column is the same run to run.
+    const auto again = learn(scratch, data, structure, scratch / "again.json",
+                             "--profile-lp " + quote(scratch / "again.csv"));
+    ASSERT_EQ(again.exit_code, 0) << again.err;
+    Table second = read_csv(read_text(scratch / "again.csv"));
+    Table first = table;
+    ASSERT_EQ(second.size(), first.size());
+    for (std::size_t r = 1; r < first.size(); ++r) first[r][12] = second[r][12] = "";
+    EXPECT_EQ(first, second);
+}
+
+TEST(CliOutputs, LearnProfileLpHasOneRowPerLpSolve) {
+    check_lp_profile(kStepData, kStepStructure, "out-profile-step");
+}
+
+TEST(CliOutputs, LearnProfileLpOnTheArmCountsEveryPurpose) {
+    COCOTTE_SKIP_WITHOUT_ARM_DATA();
+    check_lp_profile(arm_file("training.csv"), arm_file("structure.txt"), "out-profile-arm");
+}
+
+TEST(CliOutputs, LearnProfileLpToAMissingFolderFailsNamingIt) {
+    ScratchDir scratch("out-profile-bad");
+    const std::string path = scratch / "no-such-folder/lp.csv";
+    const auto result = learn(scratch, kStepData, kStepStructure, scratch / "model.json",
+                              "--profile-lp " + quote(path));
+    EXPECT_NE(result.exit_code, 0);
+    EXPECT_NE(result.err.find(path), std::string::npos) << result.err;
+}
+
 }  // namespace
 }  // namespace cocotte::testing

@@ -1,8 +1,12 @@
 // The least complexity of a set on one output dimension, and the search for a union's.
 #pragma once
 
+#include <deque>
+#include <map>
+#include <mutex>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <cocotte/dataset.hpp>
@@ -77,11 +81,36 @@ struct UnionOutcome {
     std::string failure;          // the first such failure's message
 };
 
+// Refusals the complexity search has proved, kept for the rest of a learning run. When the LP on
+// a subset S of a union already has its optimum above 1 + kRejectMargin for a family, no set
+// that contains S can be explained by that family (the optimum over a superset is at least the
+// one over S), nor by a lower degree on the same inputs (its polynomials are among the
+// family's). The merge phase retries a refused pair every time one side has grown: such a
+// retry then refuses without an LP instead of solving the same growing LPs again (issue 13).
+class RefusalMemory {
+  public:
+    // True when a remembered refusal on `output` covers `family` on `points` (sorted).
+    bool refuses(std::size_t output, const Family& family,
+                 const std::vector<PointIndex>& points) const;
+    // `subset` (sorted): points on which `family`'s LP optimum is above 1 + kRejectMargin.
+    void remember(std::size_t output, const Family& family, std::vector<PointIndex> subset);
+
+  private:
+    struct Refusal {
+        int degree;
+        std::vector<PointIndex> subset;
+    };
+    // Per output and input set, the most recent refusals first.
+    std::map<std::pair<std::size_t, std::vector<int>>, std::deque<Refusal>> refusals_;
+    mutable std::mutex mutex_;  // fits may run on several threads
+};
+
 // Decides whether A u B obeys the merge rule comp_j(A u B) <= comp_j(A) + comp_j(B) on every
 // dimension j of the group, and finds the union's models. `union_points` must be sorted.
+// `refusals`, when given, both answers and records the search's "cannot" fits.
 UnionOutcome search_union(const Dataset& data, const OutputGroup& group, const SetView& a,
                           const SetView& b, const std::vector<PointIndex>& union_points,
-                          const FitContext& context);
+                          const FitContext& context, RefusalMemory* refusals = nullptr);
 
 // The model a set stores on output `output`: the Chebyshev (minimax) fit of `model`'s family
 // over `points`, the least max normalised error that family allows there. `model` must explain

@@ -23,6 +23,10 @@ class ChebyshevProblem {
         Eigen::VectorXd coefficients;
         double objective = 0.0;
         std::string failure;  // why, when not optimal
+        // The work it took, for profiles: simplex iterations over every attempt, and the
+        // attempt that succeeded (a solver's own name for it; empty when none did).
+        std::uint64_t iterations = 0;
+        std::string attempt;
     };
     virtual ~ChebyshevProblem() = default;
     virtual void add_rows(const Eigen::MatrixXd& basis, const Eigen::VectorXd& targets,
@@ -49,19 +53,58 @@ struct FitCounters {
     std::atomic<std::uint64_t> failures{0};
 };
 
-struct FitContext {
-    std::shared_ptr<LpBackend> backend;
-    // Solve every LP on all points from scratch (the baseline) instead of on an active set.
-    bool reference = false;
-    FitCounters* counters = nullptr;
-};
-
 enum class FitGoal {
     decide,   // stop as soon as the answer to "does it explain?" is known
     optimum,  // the Chebyshev optimum: the least max normalised error
     // The Chebyshev optimum even when it does not explain the points (status cannot_explain,
     // `form` and `max_error` set all the same): what a baseline falls back on.
     best,
+};
+
+// The learner's phase a fit runs for (profiles tell merges from artifact elimination).
+enum class FitPhase { merging, artifacts };
+
+// What a fit did after one LP solve.
+enum class LpOutcome {
+    added_rows,      // points outside the subset's answer joined the LP: another solve follows
+    refused,         // the subset alone cannot be explained: the fit answers "cannot"
+    explains,        // the last solve: the family explains the points
+    cannot_explain,  // the last solve: it does not (FitGoal::best: the optimum is above 1)
+    failed,          // the solver could not decide
+};
+
+// One LP solve of a fit, as a profile records it.
+struct LpSolveRecord {
+    std::uint64_t sequence = 0;  // 1-based position among the run's LP solves
+    std::uint64_t fit = 0;       // 1-based position of its fit among the run's fits
+    std::size_t round = 0;       // 1 for a fit's first LP, then one more per added batch
+    FitPhase phase = FitPhase::merging;
+    FitGoal goal = FitGoal::decide;
+    std::size_t points = 0;  // the set's size
+    Family family;
+    std::size_t monomials = 0;     // the family's terms
+    std::size_t lp_rows = 0;       // two per point in the active set
+    std::size_t lp_columns = 0;    // independent terms kept, plus the error column
+    std::uint64_t iterations = 0;  // simplex iterations, every attempt included
+    double microseconds = 0.0;     // wall time of the solve (the only non-deterministic field)
+    std::string attempt;           // the solver attempt that succeeded, empty on failure
+    LpOutcome outcome = LpOutcome::failed;
+};
+
+// Receives every LP solve of the fits it is given to (FitContext::lp_sink).
+class LpSolveSink {
+  public:
+    virtual ~LpSolveSink() = default;
+    virtual void lp_solved(const LpSolveRecord& record) = 0;
+};
+
+struct FitContext {
+    std::shared_ptr<LpBackend> backend;
+    // Solve every LP on all points from scratch (the baseline) instead of on an active set.
+    bool reference = false;
+    FitCounters* counters = nullptr;
+    LpSolveSink* lp_sink = nullptr;  // optional: told of every LP solve
+    FitPhase phase = FitPhase::merging;
 };
 
 struct FitResult {

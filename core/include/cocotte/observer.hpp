@@ -8,6 +8,7 @@
 #include <vector>
 
 #include <cocotte/complexity.hpp>
+#include <cocotte/fit.hpp>
 #include <cocotte/ids.hpp>
 #include <cocotte/polynomial.hpp>
 
@@ -60,6 +61,8 @@ class LearnObserver {
     virtual void artifact_dissolved(const ArtifactAttempt&) {}
     virtual void artifact_kept(const ArtifactAttempt&) {}
     virtual void classifier_trained(const ClassifierTrained&) {}
+    // Every LP solve of every fit, in order (learn --profile-lp).
+    virtual void lp_solved(const LpSolveRecord&) {}
     // `fraction` in [0, 1] of the phase, for progress bars.
     virtual void progress(std::string_view /*phase*/, double /*fraction*/) {}
     // Polled after every step; true makes learn() stop and throw LearnCancelled.
@@ -77,6 +80,7 @@ class ObserverFanout final : public LearnObserver {
     void artifact_dissolved(const ArtifactAttempt& attempt) override;
     void artifact_kept(const ArtifactAttempt& attempt) override;
     void classifier_trained(const ClassifierTrained& trained) override;
+    void lp_solved(const LpSolveRecord& record) override;
     void progress(std::string_view phase, double fraction) override;
     bool cancel_requested() override;
 

@@ -23,6 +23,7 @@ struct PhaseContext {
     // stops once `step_limit` steps are taken (a replay test, the studio's cancel).
     std::size_t& steps_taken;
     std::size_t step_limit;
+    RefusalMemory* refusals = nullptr;  // the run's proved refusals (complexity.hpp)
 
     bool out_of_steps() const {
         return steps_taken >= step_limit || (observer && observer->cancel_requested());
