@@ -211,54 +211,77 @@ std::vector<DimensionModel> singleton_models(const Dataset& data, const OutputGr
 UnionOutcome search_union(const Dataset& data, const OutputGroup& group, const SetView& a,
                           const SetView& b, const std::vector<PointIndex>& union_points,
                           const FitContext& context) {
+    std::vector<int> budgets(group.outputs.size());
+    for (std::size_t t = 0; t < budgets.size(); ++t) {
+        budgets[t] = (*a.models)[t].complexity + (*b.models)[t].complexity;
+    }
+    return search_fit(data, group, {a, b}, union_points, budgets, nullptr, context);
+}
+
+UnionOutcome search_fit(const Dataset& data, const OutputGroup& group,
+                        const std::vector<SetView>& parts,
+                        const std::vector<PointIndex>& union_points,
+                        const std::vector<int>& budgets,
+                        const std::vector<DimensionModel>* input_hints, const FitContext& context) {
     UnionOutcome outcome;
     const std::size_t output_count = group.outputs.size();
     outcome.models.resize(output_count);
     outcome.kept_part_function.assign(output_count, false);
     outcome.complexities.assign(output_count, UnionComplexity{});
-    outcome.budgets.assign(output_count, 0);
+    outcome.budgets = budgets;
     std::vector<PendingDimension> pending;
-    for (std::size_t t = 0; t < output_count; ++t) {
-        outcome.budgets[t] = (*a.models)[t].complexity + (*b.models)[t].complexity;
-    }
 
     // First pass, cheap to expensive: a part's own function may explain the whole union; else
     // the union must be explainable within the budget at all, or the merge is refused at once.
     for (std::size_t t = 0; t < output_count; ++t) {
         const std::size_t output = group.outputs[t];
-        const DimensionModel& ma = (*a.models)[t];
-        const DimensionModel& mb = (*b.models)[t];
         const int budget = outcome.budgets[t];
-        const int low = std::max(ma.complexity, mb.complexity);
+        int low = 0;
+        for (const SetView& part : parts) low = std::max(low, (*part.models)[t].complexity);
 
-        // The simpler part first; on equal complexity, A.
-        const bool a_first = ma.complexity <= mb.complexity;
-        const DimensionModel* parts[2] = {a_first ? &ma : &mb, a_first ? &mb : &ma};
-        const std::vector<PointIndex>* others[2] = {a_first ? b.points : a.points,
-                                                    a_first ? a.points : b.points};
+        // The simpler part first; on equal complexity, the earlier one.
+        std::vector<std::size_t> order(parts.size());
+        for (std::size_t k = 0; k < order.size(); ++k) order[k] = k;
+        std::stable_sort(order.begin(), order.end(), [&](std::size_t x, std::size_t y) {
+            return (*parts[x].models)[t].complexity < (*parts[y].models)[t].complexity;
+        });
         int high = budget;
         std::optional<DimensionModel> part_model;
-        for (int k = 0; k < 2 && !part_model; ++k) {
-            double worst = parts[k]->max_error;
-            if (explains_points(parts[k]->form, data, output, *others[k], &worst)) {
-                part_model = *parts[k];
+        for (std::size_t k = 0; k < order.size() && !part_model; ++k) {
+            const DimensionModel& candidate = (*parts[order[k]].models)[t];
+            if (candidate.complexity > budget) continue;
+            double worst = candidate.max_error;
+            bool explained = true;
+            for (std::size_t other = 0; other < parts.size() && explained; ++other) {
+                if (other == order[k]) continue;
+                explained =
+                    explains_points(candidate.form, data, output, *parts[other].points, &worst);
+            }
+            if (explained) {
+                part_model = candidate;
                 part_model->max_error = worst;
             }
         }
         if (part_model && part_model->complexity <= low) {
-            // No family can do better than max(comp A, comp B): the part's function decides
-            // the union without an LP (an accepted one then stores its family's Chebyshev fit).
+            // No family can do better than the largest part's complexity: the part's function
+            // decides the union without an LP (an accepted one then stores its family's
+            // Chebyshev fit).
             outcome.complexities[t] = UnionComplexity::explained_at(part_model->complexity);
             outcome.models[t] = std::move(*part_model);
             outcome.kept_part_function[t] = true;
             continue;
         }
-        std::vector<PointIndex> seed = ma.active;
-        seed.insert(seed.end(), mb.active.begin(), mb.active.end());
+        std::vector<PointIndex> seed;
+        std::vector<int> part_inputs;
+        for (const SetView& part : parts) {
+            const DimensionModel& model = (*part.models)[t];
+            seed.insert(seed.end(), model.active.begin(), model.active.end());
+            part_inputs = sorted_union(part_inputs, model.form.family.inputs);
+        }
+        if (input_hints)
+            part_inputs = sorted_union(part_inputs, (*input_hints)[t].form.family.inputs);
         auto search = std::make_unique<DimensionSearch>(
-            data, output, union_points, seed,
-            candidate_input_sets(data, union_points,
-                                 sorted_union(ma.form.family.inputs, mb.form.family.inputs)),
+            data, output, union_points, seed, candidate_input_sets(data, union_points, part_inputs),
             context, outcome);
         if (part_model) {
             high = part_model->complexity;
@@ -266,7 +289,8 @@ UnionOutcome search_union(const Dataset& data, const OutputGroup& group, const S
             outcome.complexities[t] = UnionComplexity::unexplained();
             return outcome;  // refused: some dimension cannot stay within its budget
         }
-        pending.push_back(PendingDimension{t, low, high, std::move(search)});
+        // A budget below a part's complexity (a remainder's) leaves nothing to search below it.
+        pending.push_back(PendingDimension{t, std::min(low, high), high, std::move(search)});
     }
 
     for (auto& dimension : pending) {

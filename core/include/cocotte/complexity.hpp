@@ -83,6 +83,17 @@ UnionOutcome search_union(const Dataset& data, const OutputGroup& group, const S
                           const SetView& b, const std::vector<PointIndex>& union_points,
                           const FitContext& context);
 
+// The general search behind search_union: the union of several parts (their points sorted into
+// `union_points`), within `budgets[j]` on output j of the group. Candidate input sets come from
+// the parts' functions and, when given, from `input_hints`' (one model per output: a COCOTTE+
+// remainder searches with the inputs of the tree it was cut from, VARIANTS.md A.4).
+// search_union(a, b) is search_fit({a, b}) with budgets comp_j(a) + comp_j(b).
+UnionOutcome search_fit(const Dataset& data, const OutputGroup& group,
+                        const std::vector<SetView>& parts,
+                        const std::vector<PointIndex>& union_points,
+                        const std::vector<int>& budgets,
+                        const std::vector<DimensionModel>* input_hints, const FitContext& context);
+
 // The model a set stores on output `output`: the Chebyshev (minimax) fit of `model`'s family
 // over `points`, the least max normalised error that family allows there. `model` must explain
 // `points` (a part's function the search kept): a kept function can sit at the edge of the
