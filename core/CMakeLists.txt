@@ -13,9 +13,11 @@ add_library(cocotte_core
   src/fit.cpp
   src/complexity.cpp
   src/distance_options.cpp
+  src/learn_options.cpp
   src/linkage.cpp
   src/merge.cpp
   src/artifacts.cpp
+  src/plus.cpp
   src/classifier.cpp
   src/learner.cpp
   src/observer.cpp

@@ -19,7 +19,8 @@ bool read_bool(const Reader& reader, const json& object, const std::string& key,
 json learn_record_to_json(const LearnRecord& record) {
     const LearnOptions& o = record.options;
     json out{{"options",
-              {{"metric", to_string(o.distance.metric)},
+              {{"mode", to_string(o.mode)},
+               {"metric", to_string(o.distance.metric)},
                {"distance_outputs", o.distance.use_outputs},
                {"trees", o.trees},
                {"artifact_filter", o.artifact_filter},
@@ -44,6 +45,17 @@ std::optional<LearnRecord> read_learn_record(const Reader& reader, const json& d
     const auto parsed = parse_metric(metric);
     if (!parsed) reader.fail(options_path + ".metric", "unknown metric '" + metric + "'");
     LearnOptions& o = record.options;
+    // Files written before COCOTTE+ existed have no mode: they were learned with COCOTTE.
+    const auto mode = options.find("mode");
+    if (mode != options.end()) {
+        const std::string text = reader.string(*mode, options_path + ".mode");
+        const auto parsed_mode = parse_learn_mode(text);
+        if (!parsed_mode) {
+            reader.fail(options_path + ".mode",
+                        "unknown mode '" + text + "' (cocotte or cocotte-plus)");
+        }
+        o.mode = *parsed_mode;
+    }
     o.distance.metric = *parsed;
     o.distance.use_outputs = read_bool(reader, options, "distance_outputs", options_path);
     o.trees = static_cast<int>(reader.integer(reader.get(options, "trees", options_path),

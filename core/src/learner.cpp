@@ -19,6 +19,8 @@ std::string describe_options(const LearnOptions& options) {
          << " seed=" << options.forest_seed << " trees=" << options.trees
          << " fit=" << (options.reference_fit ? "reference" : "active-set")
          << " artifact_filter=" << (options.artifact_filter ? "yes" : "no");
+    // Only COCOTTE+ says its mode: COCOTTE's text stays what earlier files hold.
+    if (options.mode != LearnMode::cocotte) text << " mode=" << to_string(options.mode);
     return text.str();
 }
 
@@ -49,8 +51,15 @@ Run run_pipeline(const Dataset& data, const LearnOptions& options, LearnObserver
         PhaseContext context{data,        g,         group, distance,
                              fit,         observer,  stats, static_cast<SetId>(data.size()),
                              steps_taken, step_limit};
-        run_merge_phase(context, result.partition);
-        remove_artifacts(context, result.partition, options.artifact_filter);
+        if (options.mode == LearnMode::cocotte_plus) {
+            // No artifact elimination: stealing is what dissolves frontier sets (VARIANTS.md A.5).
+            PlusForest forest(data, group);
+            run_plus_phase(context, forest);
+            result.partition = forest.partition();
+        } else {
+            run_merge_phase(context, result.partition);
+            remove_artifacts(context, result.partition, options.artifact_filter);
+        }
         if (!context.out_of_steps()) {
             ++steps_taken;
             std::vector<SetId> labels(data.size());

@@ -27,6 +27,9 @@ void ObserverFanout::artifact_kept(const ArtifactAttempt& attempt) {
 void ObserverFanout::classifier_trained(const ClassifierTrained& trained) {
     for (auto* o : observers_) o->classifier_trained(trained);
 }
+void ObserverFanout::plus_changed(const PlusChange& change) {
+    for (auto* o : observers_) o->plus_changed(change);
+}
 void ObserverFanout::progress(std::string_view phase, double fraction) {
     for (auto* o : observers_) o->progress(phase, fraction);
 }

@@ -40,11 +40,13 @@ LearnRecord sample_record() {
     record.options.artifact_filter = false;
     record.options.reference_fit = true;
     record.options.forest_seed = 123456789012345ULL;
+    record.options.mode = LearnMode::cocotte_plus;
     record.scene = SceneRecord{"step", {{"points", 20.0}, {"seed", 3.0}, {"noise", 0.04}}};
     return record;
 }
 
 void expect_equal(const LearnRecord& a, const LearnRecord& b) {
+    EXPECT_EQ(a.options.mode, b.options.mode);
     EXPECT_EQ(a.options.distance.metric, b.options.distance.metric);
     EXPECT_EQ(a.options.distance.use_outputs, b.options.distance.use_outputs);
     EXPECT_EQ(a.options.trees, b.options.trees);
@@ -109,6 +111,17 @@ TEST(LearnRecord, FilesWithoutItStillLoad) {
         trace_from_json(trace_to_json(learned().trace), "t.json").learned_with.has_value());
 }
 
+TEST(LearnRecord, ARecordWithoutTheModeReadsAsCocotte) {
+    Model model = learned().model;
+    model.learned_with = sample_record();
+    json document = json::parse(model_to_json(model));
+    EXPECT_EQ(document["learned_with"]["options"]["mode"], "cocotte-plus");
+    document["learned_with"]["options"].erase("mode");
+    const Model older = model_from_json(document.dump(), "m.json");
+    ASSERT_TRUE(older.learned_with.has_value());
+    EXPECT_EQ(older.learned_with->options.mode, LearnMode::cocotte);
+}
+
 TEST(LearnRecord, AMalformedRecordIsRefusedNamingTheField) {
     Model model = learned().model;
     model.learned_with = sample_record();
@@ -126,6 +139,10 @@ TEST(LearnRecord, AMalformedRecordIsRefusedNamingTheField) {
     EXPECT_NE(damaged([](json& d) {
                   d["learned_with"]["options"]["metric"] = "cosine";
               }).find("unknown metric 'cosine'"),
+              std::string::npos);
+    EXPECT_NE(damaged([](json& d) {
+                  d["learned_with"]["options"]["mode"] = "cocotte++";
+              }).find("learned_with.options.mode"),
               std::string::npos);
     EXPECT_NE(damaged([](json& d) {
                   d["learned_with"]["options"]["trees"] = 0;

@@ -12,9 +12,19 @@
 
 namespace cocotte {
 
+// Which learner runs: the paper's COCOTTE (closest-first merging, then artifact elimination) or
+// the authors' later COCOTTE+ (point stealing over trees of submodels, no artifact elimination;
+// ../shared/docs/VARIANTS.md, section A). Both end with the same classifier.
+enum class LearnMode { cocotte, cocotte_plus };
+
+// "cocotte" and "cocotte-plus", as the command line and the files spell them.
+std::string to_string(LearnMode mode);
+std::optional<LearnMode> parse_learn_mode(const std::string& text);
+
 // Every default of the learner lives here: the command line, the studio and the files take them
 // from this struct.
 struct LearnOptions {
+    LearnMode mode = LearnMode::cocotte;
     DistanceOptions distance;
     std::uint64_t forest_seed = 1;  // the classifier's random forest
     int trees = 100;

@@ -9,6 +9,7 @@
 
 #include <cocotte/complexity.hpp>
 #include <cocotte/ids.hpp>
+#include <cocotte/plus_forest.hpp>
 #include <cocotte/polynomial.hpp>
 
 namespace cocotte {
@@ -50,6 +51,32 @@ struct ClassifierTrained {
     int trees = 0;
 };
 
+// One change COCOTTE+ made to a group's trees (VARIANTS.md A.3 step 4): a merge, or a steal of
+// submodel `stolen` from `victim` by `thief`. Not a trace event (yet): `learn --trace` refuses
+// COCOTTE+ until the trace can replay steals.
+struct PlusChange {
+    enum class Kind { merge, steal };
+    // What is left of the victim (A.4): one orphan kept as it is, a refit flat node, or a flat
+    // node that kept the victim's functions because the refit failed.
+    enum class Remainder { none, orphan, refit, fallback };
+    std::size_t group = 0;
+    Kind kind = Kind::merge;
+    PointIndex p = 0;  // the popped pair, p < q
+    PointIndex q = 0;
+    double distance = 0.0;
+    SetId victim = 0;  // steal only
+    SetId stolen = 0;
+    SetId thief = 0;
+    Remainder remainder = Remainder::none;
+    std::vector<SetId> removed;  // the two top-level models replaced
+    std::vector<SetId> added;    // what replaced them: the union; or the thief's new node, then R
+    int cost_before = 0;         // sum over L of cost, before and after
+    int cost_after = 0;
+    std::size_t roots_before = 0;  // |L|
+    std::size_t roots_after = 0;
+    const PlusForest* forest = nullptr;  // the trees after the change
+};
+
 class LearnObserver {
   public:
     virtual ~LearnObserver() = default;
@@ -60,6 +87,7 @@ class LearnObserver {
     virtual void artifact_dissolved(const ArtifactAttempt&) {}
     virtual void artifact_kept(const ArtifactAttempt&) {}
     virtual void classifier_trained(const ClassifierTrained&) {}
+    virtual void plus_changed(const PlusChange&) {}
     // `fraction` in [0, 1] of the phase, for progress bars.
     virtual void progress(std::string_view /*phase*/, double /*fraction*/) {}
     // Polled after every step; true makes learn() stop and throw LearnCancelled.
@@ -77,6 +105,7 @@ class ObserverFanout final : public LearnObserver {
     void artifact_dissolved(const ArtifactAttempt& attempt) override;
     void artifact_kept(const ArtifactAttempt& attempt) override;
     void classifier_trained(const ClassifierTrained& trained) override;
+    void plus_changed(const PlusChange& change) override;
     void progress(std::string_view phase, double fraction) override;
     bool cancel_requested() override;
 

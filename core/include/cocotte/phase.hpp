@@ -7,6 +7,7 @@
 #include <cocotte/linkage.hpp>
 #include <cocotte/observer.hpp>
 #include <cocotte/partition.hpp>
+#include <cocotte/plus_forest.hpp>
 
 namespace cocotte {
 
@@ -36,5 +37,9 @@ void run_merge_phase(PhaseContext& context, Partition& partition);
 // Step 1b: sets whose points can all be rehomed without raising the total complexity are
 // dissolved, smallest set first (ties by id), until a full pass dissolves nothing.
 void remove_artifacts(PhaseContext& context, Partition& partition, bool use_filter);
+
+// COCOTTE+ (VARIANTS.md A.3-A.5): every pair of points in different top-level models, once,
+// closest first; a merge, or a strictly cheaper steal of a submodel. Replaces both steps above.
+void run_plus_phase(PhaseContext& context, PlusForest& forest);
 
 }  // namespace cocotte

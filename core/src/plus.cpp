@@ -1,0 +1,393 @@
+// COCOTTE+, point stealing (../shared/docs/VARIANTS.md, section A), with that page's fixes:
+// a leaf costs n_out (D.1), the pair key is a strict weak order (D.4), stable ids and a cache
+// keyed by them instead of addresses (D.2), and costs compared as totals (D.6, as the authors).
+#include <algorithm>
+#include <memory>
+#include <numeric>
+#include <unordered_map>
+
+#include <cocotte/phase.hpp>
+
+namespace cocotte {
+
+int PlusNode::cost() const {
+    int total = 0;
+    for (const DimensionModel& model : models) total += model.complexity;
+    return total;
+}
+
+PlusForest::PlusForest(const Dataset& data, const OutputGroup& group) {
+    const auto n = static_cast<PointIndex>(data.size());
+    nodes_.reserve(2 * static_cast<std::size_t>(n));
+    for (PointIndex p = 0; p < n; ++p) {
+        nodes_.push_back(PlusNode{p, {}, {p}, singleton_models(data, group, p)});
+        roots_.push_back(p);
+        root_of_point_.push_back(p);
+    }
+    parent_.assign(n, kNoParent);
+    alive_.assign(n, 1);
+}
+
+std::vector<SetId> PlusForest::branch(PointIndex p) const {
+    std::vector<SetId> path{p};
+    while (parent_[path.back()] != kNoParent) path.push_back(parent_[path.back()]);
+    return path;
+}
+
+int PlusForest::total_cost() const {
+    int total = 0;
+    for (SetId root : roots_) total += nodes_[root].cost();
+    return total;
+}
+
+SetId PlusForest::add_node(std::vector<SetId> children, std::vector<DimensionModel> models) {
+    std::sort(children.begin(), children.end());
+    const SetId id = next_id();
+    PlusNode node{id, std::move(children), {}, std::move(models)};
+    for (SetId child : node.children) {
+        node.points = sorted_union(node.points, nodes_.at(child).points);
+        parent_.at(child) = id;
+    }
+    nodes_.push_back(std::move(node));
+    parent_.push_back(kNoParent);
+    alive_.push_back(1);
+    return id;
+}
+
+void PlusForest::replace_roots(const std::vector<SetId>& removed, const std::vector<SetId>& added,
+                               const std::vector<SetId>& discarded) {
+    std::erase_if(roots_, [&](SetId root) {
+        return std::find(removed.begin(), removed.end(), root) != removed.end();
+    });
+    for (SetId id : discarded) alive_.at(id) = 0;
+    for (SetId id : added) {
+        parent_.at(id) = kNoParent;
+        roots_.push_back(id);
+        for (PointIndex p : nodes_[id].points) root_of_point_[p] = id;
+    }
+}
+
+Partition PlusForest::partition() const {
+    Partition sets;
+    for (SetId root : roots_) {
+        const PlusNode& node = nodes_[root];
+        sets.emplace(root, PointSet{root, node.points, node.models});
+    }
+    return sets;
+}
+
+namespace {
+
+// Q (VARIANTS.md A.3.1): every unordered pair of points once, in ascending key (distance,
+// smaller point, larger point) -- a strict weak order (D.4). The distance is the point metric
+// COCOTTE's own pairs use (PointDistance with LearnOptions::distance: by default L1 over the
+// inputs and the group's outputs on raw values, the authors' COCOTTE+ distance), in double
+// precision.
+// Not held as the M(M-1)/2 pairs: each point p keeps a stream of its partners q > p, of which
+// only the next kChunk are in memory, selected by one scan over the partners (nth_element), and
+// refilled by another scan after the last key once used up; a heap holds each stream's head.
+// Memory O(M kChunk); time O(M^2 log M) for the pops and about M^3 / (3 kChunk) distances for the
+// scans (2 400 points: 3.6e7 distances instead of 2.9e6 pairs held at once).
+class PairQueue {
+  public:
+    struct Pair {
+        double distance;
+        PointIndex p;  // p < q
+        PointIndex q;
+        bool operator<(const Pair& other) const {
+            if (distance != other.distance) return distance < other.distance;
+            if (p != other.p) return p < other.p;
+            return q < other.q;
+        }
+    };
+
+    explicit PairQueue(const PointDistance& distance)
+        : distance_(distance), streams_(distance.size()) {
+        for (PointIndex p = 0; p < streams_.size(); ++p) {
+            refill(p, std::nullopt);
+            push_head(p);
+        }
+    }
+
+    std::optional<Pair> pop() {
+        if (heap_.empty()) return std::nullopt;
+        std::pop_heap(heap_.begin(), heap_.end(), after);
+        const Pair top = heap_.back();
+        heap_.pop_back();
+        Stream& stream = streams_[top.p];
+        if (++stream.next == stream.pending.size()) refill(top.p, top);
+        push_head(top.p);
+        return top;
+    }
+
+  private:
+    static constexpr std::size_t kChunk = 128;
+    struct Stream {
+        std::vector<Pair> pending;  // in key order
+        std::size_t next = 0;
+    };
+
+    static bool after(const Pair& a, const Pair& b) { return b < a; }
+
+    void push_head(PointIndex p) {
+        const Stream& stream = streams_[p];
+        if (stream.next == stream.pending.size()) return;
+        heap_.push_back(stream.pending[stream.next]);
+        std::push_heap(heap_.begin(), heap_.end(), after);
+    }
+
+    // The next kChunk partners of p after `last` (all of them from the start when empty).
+    void refill(PointIndex p, const std::optional<Pair>& last) {
+        Stream& stream = streams_[p];
+        stream.pending.clear();
+        stream.next = 0;
+        const auto n = static_cast<PointIndex>(streams_.size());
+        for (PointIndex q = p + 1; q < n; ++q) {
+            const Pair pair{distance_(p, q), p, q};
+            if (!last || *last < pair) stream.pending.push_back(pair);
+        }
+        if (stream.pending.size() > kChunk) {
+            std::nth_element(stream.pending.begin(), stream.pending.begin() + kChunk,
+                             stream.pending.end());
+            stream.pending.resize(kChunk);
+        }
+        std::sort(stream.pending.begin(), stream.pending.end());
+        stream.pending.shrink_to_fit();
+    }
+
+    const PointDistance& distance_;
+    std::vector<Stream> streams_;
+    std::vector<Pair> heap_;
+};
+
+int cost_of(const std::vector<DimensionModel>& models) {
+    int total = 0;
+    for (const DimensionModel& model : models) total += model.complexity;
+    return total;
+}
+
+// What is left of a victim T once S is taken out (A.4).
+struct Remainder {
+    PlusChange::Remainder kind = PlusChange::Remainder::orphan;
+    std::vector<SetId> orphans;          // in id order
+    std::vector<PointIndex> points;      // sorted
+    std::vector<DimensionModel> models;  // the orphan's, the refit's, or T's (fallback)
+    std::vector<bool> kept_part_function;
+    int cost = 0;
+};
+
+class PlusRun {
+  public:
+    PlusRun(PhaseContext& context, PlusForest& forest) : context_(context), forest_(forest) {}
+
+    void run() {
+        PairQueue queue(context_.distance);
+        const std::size_t n = forest_.point_count();
+        const double pairs = std::max(1.0, static_cast<double>(n) * static_cast<double>(n - 1) / 2);
+        while (!context_.out_of_steps()) {
+            const auto pair = queue.pop();
+            if (!pair) break;
+            ++context_.stats.pairs_popped;
+            if (forest_.root_of(pair->p) == forest_.root_of(pair->q)) {
+                ++context_.stats.pairs_skipped;
+                continue;
+            }
+            ++context_.steps_taken;
+            evaluate(*pair);
+            if (context_.observer && context_.stats.pairs_popped % 1024 == 0) {
+                context_.observer->progress(
+                    "stealing", static_cast<double>(context_.stats.pairs_popped) / pairs);
+            }
+        }
+    }
+
+  private:
+    using Outcome = std::shared_ptr<const UnionOutcome>;
+    using Key = std::uint64_t;
+    static Key key(SetId a, SetId b) { return (static_cast<Key>(a) << 32) | b; }
+
+    struct Steal {
+        SetId victim = 0;
+        SetId stolen = 0;
+        SetId thief = 0;
+        Outcome fit;
+        std::shared_ptr<const Remainder> remainder;
+    };
+
+    // fit(A, B) with budgets comp_j(A) + comp_j(B) (A.1): search_union, remembered by the two
+    // node ids. Nodes never change, so the answer cannot either.
+    Outcome union_fit(SetId a, SetId b) {
+        const Key k = key(a, b);
+        if (const auto found = fits_.find(k); found != fits_.end()) return found->second;
+        const PlusNode& na = forest_.node(a);
+        const PlusNode& nb = forest_.node(b);
+        auto outcome = std::make_shared<const UnionOutcome>(
+            search_union(context_.data, context_.group, na.view(), nb.view(),
+                         sorted_union(na.points, nb.points), context_.fit));
+        fits_.emplace(k, outcome);
+        return outcome;
+    }
+
+    // T minus S (A.4), remembered by (T, S).
+    std::shared_ptr<const Remainder> remainder(SetId victim, SetId stolen) {
+        const Key k = key(victim, stolen);
+        if (const auto found = remainders_.find(k); found != remainders_.end()) {
+            return found->second;
+        }
+        auto rest = std::make_shared<Remainder>();
+        for (SetId below = stolen; below != victim;) {
+            const SetId above = forest_.parent(below);
+            for (SetId child : forest_.node(above).children) {
+                if (child != below) rest->orphans.push_back(child);
+            }
+            below = above;
+        }
+        std::sort(rest->orphans.begin(), rest->orphans.end());
+        if (rest->orphans.size() == 1) {
+            const PlusNode& orphan = forest_.node(rest->orphans.front());
+            rest->kind = PlusChange::Remainder::orphan;
+            rest->points = orphan.points;
+            rest->models = orphan.models;
+        } else {
+            const PlusNode& tree = forest_.node(victim);
+            std::vector<SetView> parts;
+            for (SetId orphan : rest->orphans) {
+                const PlusNode& node = forest_.node(orphan);
+                parts.push_back(node.view());
+                rest->points = sorted_union(rest->points, node.points);
+            }
+            // The budget is comp_j(T), not the orphans' sum (D.3, kept for fidelity), and T's
+            // inputs join the candidates.
+            std::vector<int> budgets;
+            for (const DimensionModel& model : tree.models) budgets.push_back(model.complexity);
+            UnionOutcome refit = search_fit(context_.data, context_.group, parts, rest->points,
+                                            budgets, &tree.models, context_.fit);
+            ++context_.stats.remainder_refits;
+            if (refit.mergeable) {
+                rest->kind = PlusChange::Remainder::refit;
+                rest->models = std::move(refit.models);
+                rest->kept_part_function = std::move(refit.kept_part_function);
+            } else {
+                // T's functions explain a superset of R's points, so they explain R.
+                ++context_.stats.remainder_fallbacks;
+                rest->kind = PlusChange::Remainder::fallback;
+                rest->models = tree.models;
+                rest->kept_part_function.assign(tree.models.size(), true);
+            }
+        }
+        rest->cost = cost_of(rest->models);
+        remainders_.emplace(k, rest);
+        return rest;
+    }
+
+    // A.3.3 b/c: S on p's branch, from leaf(p) up to the child of the victim.
+    void try_steals(PointIndex p, SetId victim, SetId thief, int& best,
+                    std::optional<Steal>& choice) {
+        const std::vector<SetId> branch = forest_.branch(p);
+        const int n_out = static_cast<int>(context_.group.outputs.size());
+        for (std::size_t i = 0; i + 1 < branch.size(); ++i) {
+            const SetId stolen = branch[i];
+            ++context_.stats.steals_tried;
+            Outcome fit = union_fit(thief, stolen);
+            if (!fit->mergeable) continue;
+            const int fit_cost = cost_of(fit->models);
+            // R costs at least n_out: the steal cannot be strictly cheaper, no refit needed.
+            if (fit_cost + n_out >= best) continue;
+            auto rest = remainder(victim, stolen);
+            const int cost = fit_cost + rest->cost;
+            if (cost < best) {
+                best = cost;
+                choice = Steal{victim, stolen, thief, std::move(fit), std::move(rest)};
+            }
+        }
+    }
+
+    void evaluate(const PairQueue::Pair& pair) {
+        const SetId tp = forest_.root_of(pair.p);
+        const SetId tq = forest_.root_of(pair.q);
+        const int before = forest_.node(tp).cost() + forest_.node(tq).cost();
+        ++context_.stats.merges_tried;
+        int best = before;
+        Outcome merge = union_fit(tp, tq);
+        if (merge->mergeable) best = cost_of(merge->models);
+        std::optional<Steal> steal;
+        try_steals(pair.p, tp, tq, best, steal);
+        try_steals(pair.q, tq, tp, best, steal);
+        if (!steal && !merge->mergeable) return;
+
+        PlusChange change;
+        change.group = context_.group_index;
+        change.p = pair.p;
+        change.q = pair.q;
+        change.distance = pair.distance;
+        change.removed = {tp, tq};
+        change.cost_before = forest_.total_cost();
+        change.roots_before = forest_.roots().size();
+        std::vector<SetId> discarded;
+        if (!steal) {
+            change.kind = PlusChange::Kind::merge;
+            change.added = {build(std::vector<SetId>{tp, tq}, *merge)};
+            ++context_.stats.merges_accepted;
+        } else {
+            change.kind = PlusChange::Kind::steal;
+            change.victim = steal->victim;
+            change.stolen = steal->stolen;
+            change.thief = steal->thief;
+            change.remainder = steal->remainder->kind;
+            // The nodes from S's parent up to the victim leave every tree (read before the new
+            // nodes re-parent S and the orphans).
+            for (SetId node = forest_.parent(steal->stolen); node != PlusForest::kNoParent;
+                 node = forest_.parent(node)) {
+                discarded.push_back(node);
+                if (node == steal->victim) break;
+            }
+            change.added.push_back(
+                build(std::vector<SetId>{steal->thief, steal->stolen}, *steal->fit));
+            const Remainder& rest = *steal->remainder;
+            if (rest.kind == PlusChange::Remainder::orphan) {
+                change.added.push_back(rest.orphans.front());
+            } else {
+                std::vector<DimensionModel> models = rest.models;
+                store(rest.points, models, rest.kept_part_function);
+                change.added.push_back(forest_.add_node(rest.orphans, std::move(models)));
+            }
+            ++context_.stats.steals_accepted;
+        }
+        forest_.replace_roots(change.removed, change.added, discarded);
+        change.cost_after = forest_.total_cost();
+        change.roots_after = forest_.roots().size();
+        if (context_.observer) {
+            change.forest = &forest_;
+            context_.observer->plus_changed(change);
+        }
+    }
+
+    // The accepted node stores the Chebyshev fit of each chosen family, as COCOTTE's sets do.
+    void store(const std::vector<PointIndex>& points, std::vector<DimensionModel>& models,
+               const std::vector<bool>& kept) {
+        std::size_t failed = 0;
+        store_chebyshev_models(context_.data, context_.group, points, models, kept, context_.fit,
+                               failed);
+    }
+
+    SetId build(std::vector<SetId> children, const UnionOutcome& fit) {
+        std::vector<PointIndex> points;
+        for (SetId child : children) points = sorted_union(points, forest_.node(child).points);
+        std::vector<DimensionModel> models = fit.models;
+        store(points, models, fit.kept_part_function);
+        return forest_.add_node(std::move(children), std::move(models));
+    }
+
+    PhaseContext& context_;
+    PlusForest& forest_;
+    std::unordered_map<Key, Outcome> fits_;
+    std::unordered_map<Key, std::shared_ptr<const Remainder>> remainders_;
+};
+
+}  // namespace
+
+void run_plus_phase(PhaseContext& context, PlusForest& forest) {
+    PlusRun(context, forest).run();
+}
+
+}  // namespace cocotte

@@ -1,0 +1,327 @@
+// COCOTTE+ (../shared/docs/VARIANTS.md, section A): the worked example of A.8 next to COCOTTE,
+// the invariants of A.7 checked after every change on several datasets, and determinism.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cstdint>
+#include <random>
+#include <string>
+#include <vector>
+
+#include <cocotte/explained.hpp>
+#include <cocotte/learner.hpp>
+#include <cocotte/model_file.hpp>
+
+#include "../support/datasets.hpp"
+#include "rule_helpers.hpp"
+
+namespace cocotte {
+namespace {
+
+using test_support::arm_dataset;
+using test_support::step_dataset;
+
+LearnOptions plus_options() {
+    LearnOptions options;
+    options.mode = LearnMode::cocotte_plus;
+    options.trees = 10;
+    return options;
+}
+
+// A.8: p1 (1.0; 0), p2 (2.0; 0), p3 (2.9; 0), p4 (3.0; 0.5), p5 (4.1; 0.5), p6 (5.3; 0.5),
+// eps = 0.1 everywhere.
+Dataset six_points() {
+    return rules::columns({{1.0, 2.0, 2.9, 3.0, 4.1, 5.3}}, {{0.0, 0.0, 0.0, 0.5, 0.5, 0.5}}, 0.1);
+}
+
+// Two outputs on two inputs, three pieces along x0 (constant, plane, quadratic), with points
+// drawn from a fixed generator (raw mt19937 words: the same numbers on every standard library).
+Dataset pieces(std::size_t n) {
+    std::mt19937 words(7);
+    const auto uniform = [&] { return static_cast<double>(words()) / 4294967296.0; };
+    std::vector<std::vector<double>> inputs(2, std::vector<double>(n));
+    std::vector<std::vector<double>> outputs(2, std::vector<double>(n));
+    for (std::size_t i = 0; i < n; ++i) {
+        const double x0 = uniform();
+        const double x1 = uniform();
+        inputs[0][i] = x0;
+        inputs[1][i] = x1;
+        if (x0 < 0.3) {
+            outputs[0][i] = 0.2;
+            outputs[1][i] = -0.5;
+        } else if (x0 < 0.7) {
+            outputs[0][i] = 0.5 * x0 + 0.3 * x1;
+            outputs[1][i] = 1.0 - x1;
+        } else {
+            outputs[0][i] = 2.0 * x0 * x0 - 1.0;
+            outputs[1][i] = x1;
+        }
+    }
+    return rules::columns(inputs, outputs, 0.01);
+}
+
+// One input on [0, 6]: a level 0, a step of `jump` at x = 3, a slope from x = 4.5; on a second
+// output (when asked) a step at x = 2. Frontier points merge across the step first, as in A.8.
+Dataset frontier(std::size_t n, std::uint32_t seed, double jump, bool two_outputs) {
+    std::mt19937 words(seed);
+    const auto uniform = [&] { return static_cast<double>(words()) / 4294967296.0; };
+    std::vector<std::vector<double>> inputs(1, std::vector<double>(n));
+    std::vector<std::vector<double>> outputs(two_outputs ? 2 : 1, std::vector<double>(n));
+    for (std::size_t i = 0; i < n; ++i) {
+        const double x = 6.0 * uniform();
+        inputs[0][i] = x;
+        outputs[0][i] =
+            (x < 3.0 ? 0.0 : jump) + (x > 4.5 ? 0.4 * (x - 4.5) : 0.0) + 0.08 * (uniform() - 0.5);
+        if (two_outputs) outputs[1][i] = (x < 2.0 ? 0.0 : jump) + 0.08 * (uniform() - 0.5);
+    }
+    return rules::columns(inputs, outputs, 0.1);
+}
+
+bool explains_all(const Dataset& data, const OutputGroup& group, const PlusNode& node) {
+    std::vector<double> row;
+    for (PointIndex p : node.points) {
+        data.input_row(p, row);
+        for (std::size_t t = 0; t < group.outputs.size(); ++t) {
+            const std::size_t output = group.outputs[t];
+            const double error =
+                normalised_error(node.models[t].form.evaluate(row.data()), data.outputs(p, output),
+                                 data.precisions(p, output));
+            if (!explains(error)) return false;
+        }
+    }
+    return true;
+}
+
+// Checks A.7 (1-4) after every change, and keeps the changes.
+class InvariantChecker final : public LearnObserver {
+  public:
+    explicit InvariantChecker(const Dataset& data) : data_(data) {}
+
+    void plus_changed(const PlusChange& change) override {
+        changes.push_back(change);
+        const PlusForest& forest = *change.forest;
+        const OutputGroup& group = data_.groups.at(change.group);
+        // 1. L is a partition, and each node's points are the disjoint union of its children's.
+        std::vector<int> owner(data_.size(), -1);
+        for (SetId root : forest.roots()) {
+            EXPECT_EQ(forest.parent(root), PlusForest::kNoParent) << root;
+            for (PointIndex p : forest.node(root).points) {
+                EXPECT_EQ(owner[p], -1) << "point " << p << " in two top-level models";
+                owner[p] = static_cast<int>(root);
+                EXPECT_EQ(forest.root_of(p), root);
+            }
+            check_tree(forest, group, root);
+        }
+        for (PointIndex p = 0; p < data_.size(); ++p) EXPECT_NE(owner[p], -1) << p;
+        // 3. Complexity bounds of the new nodes.
+        const PlusNode& first = forest.node(change.added.at(0));
+        const std::size_t outputs = group.outputs.size();
+        for (std::size_t t = 0; t < outputs; ++t) {
+            int sum = 0;
+            for (SetId child : first.children) sum += forest.node(child).models[t].complexity;
+            EXPECT_LE(first.models[t].complexity, sum) << "node " << first.id << " output " << t;
+        }
+        int total = 0;
+        for (SetId root : forest.roots()) total += forest.node(root).cost();
+        EXPECT_EQ(change.cost_after, total);
+        EXPECT_EQ(change.roots_after, forest.roots().size());
+        // 4. A steal strictly lowers the total cost and keeps |L|; a merge never raises it and
+        // lowers |L| by one.
+        if (change.kind == PlusChange::Kind::steal) {
+            ++steals;
+            EXPECT_LT(change.cost_after, change.cost_before);
+            EXPECT_EQ(change.roots_after, change.roots_before);
+            ASSERT_EQ(change.added.size(), 2u);
+            EXPECT_EQ(first.children.size(), 2u);
+            const PlusNode& rest = forest.node(change.added[1]);
+            const PlusNode& victim = forest.node(change.victim);
+            EXPECT_FALSE(forest.alive(change.victim));
+            for (std::size_t t = 0; t < outputs; ++t) {
+                if (change.remainder != PlusChange::Remainder::orphan) {
+                    EXPECT_LE(rest.models[t].complexity, victim.models[t].complexity);
+                }
+            }
+        } else {
+            ++merges;
+            EXPECT_LE(change.cost_after, change.cost_before);
+            EXPECT_EQ(change.roots_after + 1, change.roots_before);
+            EXPECT_EQ(change.added.size(), 1u);
+        }
+    }
+
+    std::vector<PlusChange> changes;
+    int steals = 0;
+    int merges = 0;
+
+  private:
+    void check_tree(const PlusForest& forest, const OutputGroup& group, SetId id) {
+        const PlusNode& node = forest.node(id);
+        EXPECT_TRUE(forest.alive(id)) << id;
+        // 2. Every node explains its points on every output.
+        EXPECT_TRUE(explains_all(data_, group, node)) << "node " << id;
+        if (node.is_leaf()) {
+            EXPECT_EQ(node.points, std::vector<PointIndex>{id});
+            EXPECT_EQ(node.cost(), static_cast<int>(group.outputs.size()));  // D.1
+            return;
+        }
+        EXPECT_GE(node.children.size(), 2u);
+        EXPECT_TRUE(std::is_sorted(node.children.begin(), node.children.end()));
+        std::vector<PointIndex> points;
+        for (SetId child : node.children) {
+            EXPECT_EQ(forest.parent(child), id);
+            EXPECT_LT(child, id);  // children are built first
+            points = sorted_union(points, forest.node(child).points);
+            check_tree(forest, group, child);
+        }
+        EXPECT_EQ(points, node.points) << "node " << id;
+        EXPECT_TRUE(std::adjacent_find(points.begin(), points.end()) == points.end());
+    }
+
+    const Dataset& data_;
+};
+
+struct Checked {
+    Model model;
+    LearnStats stats;
+    int steals = 0;
+    int merges = 0;
+    std::vector<PlusChange> changes;
+};
+
+Checked learn_checked(const Dataset& data) {
+    InvariantChecker checker(data);
+    Checked result;
+    result.model = learn(data, plus_options(), &checker, &result.stats);
+    result.steals = checker.steals;
+    result.merges = checker.merges;
+    result.changes = checker.changes;
+    // 5. Every pair once.
+    const std::uint64_t n = data.size();
+    EXPECT_EQ(result.stats.pairs_popped, n * (n - 1) / 2);
+    EXPECT_EQ(result.stats.merges_accepted, static_cast<std::uint64_t>(checker.merges));
+    EXPECT_EQ(result.stats.steals_accepted, static_cast<std::uint64_t>(checker.steals));
+    return result;
+}
+
+TEST(CocottePlus, SixPointExampleEndsInTwoConstants) {
+    const Checked run = learn_checked(six_points());
+    const GroupModel& group = run.model.groups.at(0);
+    ASSERT_EQ(group.skills.size(), 2u);
+    EXPECT_EQ(group.skills[0].points, (std::vector<PointIndex>{0, 1, 2}));  // C = {p1, p2, p3}
+    EXPECT_EQ(group.skills[1].points, (std::vector<PointIndex>{3, 4, 5}));  // E = {p4, p5, p6}
+    for (const Skill& skill : group.skills) {
+        EXPECT_EQ(skill.models.at(0).complexity, 1);
+        EXPECT_TRUE(skill.models[0].form.family.is_constant());
+    }
+    EXPECT_EQ(group.total_complexity(0), 2);
+
+    // A.8's table: merge {p3, p4}, then the steal of p3 by p2, then merges only.
+    EXPECT_EQ(run.steals, 1);
+    ASSERT_GE(run.changes.size(), 2u);
+    const PlusChange& first = run.changes[0];
+    EXPECT_EQ(first.kind, PlusChange::Kind::merge);
+    EXPECT_EQ(first.p, 2u);
+    EXPECT_EQ(first.q, 3u);
+    EXPECT_EQ(first.cost_after, 2 + 4);  // the line {p3, p4} and four leaves
+    const PlusChange& steal = run.changes[1];
+    EXPECT_EQ(steal.kind, PlusChange::Kind::steal);
+    EXPECT_EQ(steal.p, 1u);
+    EXPECT_EQ(steal.q, 2u);
+    EXPECT_EQ(steal.victim, first.added.at(0));  // A
+    EXPECT_EQ(steal.stolen, 2u);                 // leaf p3
+    EXPECT_EQ(steal.thief, 1u);                  // leaf p2
+    EXPECT_EQ(steal.remainder, PlusChange::Remainder::orphan);
+    EXPECT_EQ(steal.added.at(1), 3u);  // {p4} alone
+    EXPECT_EQ(steal.cost_before, 6);
+    EXPECT_EQ(steal.cost_after, 5);
+    EXPECT_EQ(run.changes.back().cost_after, 2);
+}
+
+TEST(CocottePlus, CocotteEndsTheSixPointExampleInOneSetOfComplexitySix) {
+    LearnOptions options;
+    options.trees = 10;
+    const Model model = learn(six_points(), options);
+    const GroupModel& group = model.groups.at(0);
+    ASSERT_EQ(group.skills.size(), 1u);
+    EXPECT_EQ(group.skills[0].points.size(), 6u);
+    EXPECT_EQ(group.total_complexity(0), 6);
+}
+
+TEST(CocottePlus, InvariantsHoldOnTheStepExample) {
+    const Checked run = learn_checked(step_dataset());
+    EXPECT_GT(run.merges, 0);
+    EXPECT_EQ(run.model.groups.at(0).skills.size(), 2u);
+}
+
+TEST(CocottePlus, InvariantsHoldOnTwoOutputPieces) {
+    const Dataset data = pieces(90);
+    const Checked run = learn_checked(data);
+    EXPECT_GT(run.merges, 0);
+    // Two outputs: every leaf costs 2, and the pieces end in few sets.
+    EXPECT_LT(run.model.groups.at(0).skills.size(), 12u);
+}
+
+TEST(CocottePlus, InvariantsHoldOnArmData) {
+    COCOTTE_SKIP_WITHOUT_ARM_DATA();
+    const Checked run = learn_checked(arm_dataset());
+    EXPECT_GT(run.merges, 0);
+    EXPECT_EQ(run.stats.artifacts_tried, 0u);  // no artifact elimination in this mode
+    // Measured: no steal is ever strictly cheaper here, and the sets are COCOTTE's four.
+    const GroupModel& group = run.model.groups.at(0);
+    EXPECT_EQ(group.skills.size(), 4u);
+    EXPECT_EQ(group.total_complexity(0), 4);
+    EXPECT_EQ(group.total_complexity(1), 9);
+    EXPECT_EQ(group.total_complexity(2), 4);
+}
+
+TEST(CocottePlus, InvariantsHoldAcrossFrontiers) {
+    // 24 variants (one output or two, three step heights, four draws): between them they take
+    // steals and refit remainders, which the clean datasets above never need.
+    int steals = 0;
+    std::uint64_t refits = 0;
+    for (std::uint32_t seed : {1u, 2u, 3u, 4u}) {
+        for (double jump : {0.3, 0.5, 0.8}) {
+            for (bool two_outputs : {false, true}) {
+                SCOPED_TRACE("seed " + std::to_string(seed) + " jump " + std::to_string(jump) +
+                             (two_outputs ? " two outputs" : " one output"));
+                const Checked run = learn_checked(frontier(60, seed, jump, two_outputs));
+                steals += run.steals;
+                refits += run.stats.remainder_refits;
+            }
+        }
+    }
+    EXPECT_GT(steals, 0);
+    EXPECT_GT(refits, 0u);
+}
+
+TEST(CocottePlus, ModelBytesAreTheSameRunToRun) {
+    const Dataset data = pieces(70);
+    const auto bytes = [&] {
+        Model model = learn(data, plus_options());
+        model.learned_with = LearnRecord{plus_options(), std::nullopt};
+        return model_to_json(model);
+    };
+    const std::string first = bytes();
+    EXPECT_EQ(first, bytes());
+    EXPECT_NE(first.find("\"mode\": \"cocotte-plus\""), std::string::npos);
+    EXPECT_NE(first.find("mode=cocotte-plus"), std::string::npos);
+}
+
+TEST(CocottePlus, ArmModelBytesAreTheSameRunToRun) {
+    COCOTTE_SKIP_WITHOUT_ARM_DATA();
+    const Dataset data = arm_dataset();
+    const auto bytes = [&] { return model_to_json(learn(data, plus_options())); };
+    EXPECT_EQ(bytes(), bytes());
+}
+
+TEST(CocottePlus, StopsWhereTheStepLimitSays) {
+    // Every pair that crosses two models is one step, as a merge attempt is in COCOTTE.
+    const Dataset data = six_points();
+    const std::vector<Partition> after_one = partitions_after(data, plus_options(), 1);
+    ASSERT_EQ(after_one.size(), 1u);
+    EXPECT_EQ(after_one[0].size(), 5u);  // {p3, p4} merged
+    EXPECT_EQ(after_one[0].rbegin()->second.points, (std::vector<PointIndex>{2, 3}));
+}
+
+}  // namespace
+}  // namespace cocotte
