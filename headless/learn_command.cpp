@@ -78,6 +78,7 @@ void print_skills_table(const Model& model, const Dataset& data, std::ostream& o
 
 int run_learn(const LearnArguments& arguments) {
     const LearnOptions options = run::learn_options(arguments.shared);
+    if (!arguments.trace.empty()) run::refuse_untraceable_mode(options);
     const run::FileSource source{
         arguments.data, arguments.structure, run::parse_row_count(arguments.shared.points), {}};
     StderrProgress progress("cocotte");
@@ -98,8 +99,16 @@ int run_learn(const LearnArguments& arguments) {
                   << " failed_fits=" << stats.failed_fits << " merges_tried=" << stats.merges_tried
                   << " merges_accepted=" << stats.merges_accepted
                   << " artifacts_tried=" << stats.artifacts_tried
-                  << " artifacts_dissolved=" << stats.artifacts_dissolved
-                  << " peak_rss_mb=" << peak_resident_megabytes() << "\n";
+                  << " artifacts_dissolved=" << stats.artifacts_dissolved;
+        if (options.mode == LearnMode::cocotte_plus) {
+            std::cout << " pairs_popped=" << stats.pairs_popped
+                      << " pairs_skipped=" << stats.pairs_skipped
+                      << " steals_tried=" << stats.steals_tried
+                      << " steals_accepted=" << stats.steals_accepted
+                      << " remainder_refits=" << stats.remainder_refits
+                      << " remainder_fallbacks=" << stats.remainder_fallbacks;
+        }
+        std::cout << " peak_rss_mb=" << peak_resident_megabytes() << "\n";
     }
     std::cout << "model written to " << arguments.output << "\n";
     if (!arguments.trace.empty()) {

@@ -2,6 +2,7 @@
 #include "options.hpp"
 
 #include <CLI/CLI.hpp>
+#include <cocotte/run/learned_run.hpp>
 #include <cocotte/run/usage.hpp>
 #include <cocotte/scenes/scene.hpp>
 #include <cocotte/views/views.hpp>
@@ -70,14 +71,24 @@ ParsedOptions parse_options(int argc, char** argv) {
         return parsed;
     }
     std::string invalid;
+    std::string untraceable;
     try {
-        run::learn_options(o.shared);  // checked now: the scene options once a scene is open
+        // Checked now: the scene options once a scene is open.
+        const LearnOptions learner = run::learn_options(o.shared);
+        try {
+            run::refuse_untraceable_mode(learner);  // the studio replays the trace
+        } catch (const run::UsageError& error) {
+            untraceable = error.what();
+        }
     } catch (const std::invalid_argument& error) {
         invalid = error.what();
     }
     if (!invalid.empty()) {
         std::cerr << "cocotte-studio: error: " << invalid << "\n";
         parsed.exit_code = 1;
+    } else if (!untraceable.empty()) {
+        std::cerr << "cocotte-studio: error: " << untraceable << "\n";
+        parsed.exit_code = run::kExitUsage;
     } else if (!o.scene.empty() && scenes::find_scene(o.scene) == nullptr) {
         std::cerr << "cocotte-studio: error: --scene: "
                   << run::unknown_name_message("scene", o.scene, run::scene_names()) << "\n";

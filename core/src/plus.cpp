@@ -286,6 +286,9 @@ class PlusRun {
         const std::vector<SetId> branch = forest_.branch(p);
         const int n_out = static_cast<int>(context_.group.outputs.size());
         for (std::size_t i = 0; i + 1 < branch.size(); ++i) {
+            // V and R cost at least n_out each: once `best` is that low, no steal can be
+            // strictly cheaper, and none needs a fit.
+            if (best <= 2 * n_out) return;
             const SetId stolen = branch[i];
             ++context_.stats.steals_tried;
             Outcome fit = union_fit(thief, stolen);

@@ -195,6 +195,7 @@ int run_render(const RenderArguments& arguments) {
     job.every =
         static_cast<std::size_t>(parse_integer("--every", arguments.every, 1, 1'000'000'000));
     const LearnOptions options = run::learn_options(arguments.shared);
+    run::refuse_untraceable_mode(options);  // render replays the trace
     if (!views::is_layout(arguments.layout)) {
         throw run::UsageError("--layout: " + run::unknown_name_message("layout", arguments.layout,
                                                                        views::layout_names()));

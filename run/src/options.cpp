@@ -100,6 +100,10 @@ void add_shared_options(CLI::App& app, SharedOptions& values) {
                        std::to_string(defaults.forest_seed) + ")");
     app.add_option("--trees", values.trees,
                    "trees in the random forest (default " + std::to_string(defaults.trees) + ")");
+    app.add_option("--mode", values.mode,
+                   "the learner: cocotte (the paper's merging and artifact elimination) or "
+                   "cocotte-plus (the authors' later point stealing) (default " +
+                       to_string(defaults.mode) + ")");
     app.add_option("--metric", values.metric,
                    "set distance: euclidean or manhattan (default " +
                        to_string(defaults.distance.metric) + ")");
@@ -125,6 +129,14 @@ LearnOptions learn_options(const SharedOptions& values, LearnOptions base) {
     }
     if (!values.trees.empty()) {
         base.trees = static_cast<int>(parse_integer("--trees", values.trees, 1, kMaxTrees));
+    }
+    if (!values.mode.empty()) {
+        const auto mode = parse_learn_mode(values.mode);
+        if (!mode) {
+            throw std::invalid_argument("--mode must be cocotte or cocotte-plus, got '" +
+                                        values.mode + "'");
+        }
+        base.mode = *mode;
     }
     if (!values.metric.empty()) {
         const auto metric = parse_metric(values.metric);

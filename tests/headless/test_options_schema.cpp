@@ -2,6 +2,7 @@
 // parts, --seed stands for every seed the command has, and bad values are named.
 #include <gtest/gtest.h>
 
+#include <filesystem>
 #include <string>
 
 #include "cli_runner.hpp"
@@ -23,8 +24,8 @@ TEST(OptionsSchema, EachCommandListsTheOptionsOfItsParts) {
     const std::string render = run_cli("render --help", scratch).out;
     const std::string generate = run_cli("generate --help", scratch).out;
     for (const char* option :
-         {"--points", "--seed", "--forest-seed", "--trees", "--metric", "--inputs-only-distance",
-          "--no-artifact-filter", "--reference-fit"}) {
+         {"--points", "--seed", "--forest-seed", "--trees", "--mode", "--metric",
+          "--inputs-only-distance", "--no-artifact-filter", "--reference-fit"}) {
         EXPECT_NE(learn.find(option), std::string::npos) << option;
         EXPECT_NE(render.find(option), std::string::npos) << option;
     }
@@ -70,6 +71,38 @@ TEST(OptionsSchema, GenerateSeedIsTheSceneSeed) {
     EXPECT_EQ(generate("shorthand", "--seed 4"), specific);
     EXPECT_EQ(generate("both", "--seed 3 --scene-seed 4"), specific);
     EXPECT_NE(generate("other", "--scene-seed 3"), specific);
+}
+
+// --mode picks the learner and the model file records it; COCOTTE+'s steals are not trace
+// events yet, so every command that would write or replay a trace refuses that mode up front.
+TEST(OptionsSchema, ModeSelectsTheLearnerAndCocottePlusIsNotTraced) {
+    ScratchDir scratch("schema-mode");
+    const std::string model = " -o " + quote(scratch / "model.json");
+    expect_refused(run_cli("learn " + kStep + " --mode cocotte++" + model, scratch),
+                   "--mode must be cocotte or cocotte-plus, got 'cocotte++'");
+
+    const CliResult learned =
+        run_cli("learn " + kStep + " --mode cocotte-plus --stats" + model, scratch);
+    ASSERT_EQ(learned.exit_code, 0) << learned.err;
+    EXPECT_NE(learned.out.find("pairs_popped=780 "), std::string::npos) << learned.out;  // 40 rows
+    EXPECT_NE(read_text(scratch / "model.json").find("\"mode\": \"cocotte-plus\""),
+              std::string::npos);
+
+    const CliResult traced =
+        run_cli("learn " + kStep + " --mode cocotte-plus -o " + quote(scratch / "traced.json") +
+                    " --trace " + quote(scratch / "trace.json"),
+                scratch);
+    EXPECT_EQ(traced.exit_code, 2) << traced.err;
+    EXPECT_NE(traced.err.find("--mode cocotte-plus cannot be traced yet"), std::string::npos)
+        << traced.err;
+    EXPECT_FALSE(std::filesystem::exists(scratch / "traced.json"));
+    EXPECT_FALSE(std::filesystem::exists(scratch / "trace.json"));
+
+    const CliResult rendered = run_cli(
+        "render " + kStep + " --mode cocotte-plus --out " + quote(scratch / "frames"), scratch);
+    EXPECT_EQ(rendered.exit_code, 2) << rendered.err;
+    EXPECT_NE(rendered.err.find("--mode cocotte-plus cannot be traced yet"), std::string::npos)
+        << rendered.err;
 }
 
 }  // namespace

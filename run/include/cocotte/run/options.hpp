@@ -22,8 +22,9 @@ inline constexpr int kMaxTrees = 100000;
 // --forest-seed, the scene's part --scene-seed, and --seed S sets every seed the command has
 // (a specific seed given beside it wins for its own seed).
 struct OptionGroups {
-    bool learner = false;  // --metric, --distance-outputs, --trees, --no-artifact-filter, ...
-    bool scene = false;    // --noise, --set NAME=VALUE, --scene-seed
+    bool learner =
+        false;           // --mode, --metric, --distance-outputs, --trees, --no-artifact-filter, ...
+    bool scene = false;  // --noise, --set NAME=VALUE, --scene-seed
 };
 
 // The shared options as typed. Empty text (or an empty optional) means "not given".
@@ -34,6 +35,7 @@ struct SharedOptions {
     // The number of points to learn from: the first N rows of a file, or N experiments of a
     // scene.
     std::string points;
+    std::string mode;
     std::string metric;
     std::optional<bool> distance_outputs;
     std::string trees;
