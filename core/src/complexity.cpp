@@ -222,7 +222,8 @@ UnionOutcome search_fit(const Dataset& data, const OutputGroup& group,
                         const std::vector<SetView>& parts,
                         const std::vector<PointIndex>& union_points,
                         const std::vector<int>& budgets,
-                        const std::vector<DimensionModel>* input_hints, const FitContext& context) {
+                        const std::vector<DimensionModel>* input_hints, const FitContext& context,
+                        int level_cap) {
     UnionOutcome outcome;
     const std::size_t output_count = group.outputs.size();
     outcome.models.resize(output_count);
@@ -283,11 +284,16 @@ UnionOutcome search_fit(const Dataset& data, const OutputGroup& group,
         auto search = std::make_unique<DimensionSearch>(
             data, output, union_points, seed, candidate_input_sets(data, union_points, part_inputs),
             context, outcome);
-        if (part_model) {
+        // Past the cap (never below the search's lower bound) the answer is "too complex"
+        // without a search; at or under it, the search below gives what an uncapped one would.
+        const int cap = std::min(budget, std::max(level_cap, low));
+        if (part_model && part_model->complexity <= cap) {
             high = part_model->complexity;
-        } else if (!search->feasible(budget)) {
+        } else if (!search->feasible(cap)) {
             outcome.complexities[t] = UnionComplexity::unexplained();
             return outcome;  // refused: some dimension cannot stay within its budget
+        } else {
+            high = cap;
         }
         // A budget below a part's complexity (a remainder's) leaves nothing to search below it.
         pending.push_back(PendingDimension{t, std::min(low, high), high, std::move(search)});

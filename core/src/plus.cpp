@@ -2,6 +2,7 @@
 // a leaf costs n_out (D.1), the pair key is a strict weak order (D.4), stable ids and a cache
 // keyed by them instead of addresses (D.2), and costs compared as totals (D.6, as the authors).
 #include <algorithm>
+#include <limits>
 #include <memory>
 #include <numeric>
 #include <unordered_map>
@@ -214,17 +215,27 @@ class PlusRun {
         std::shared_ptr<const Remainder> remainder;
     };
 
-    // fit(A, B) with budgets comp_j(A) + comp_j(B) (A.1): search_union, remembered by the two
-    // node ids. Nodes never change, so the answer cannot either.
-    Outcome union_fit(SetId a, SetId b) {
+    // fit(A, B) with budgets comp_j(A) + comp_j(B) (A.1): search_union's search, remembered by
+    // the two node ids (nodes never change, so the answer cannot either). A thief's fit only
+    // matters when cheap enough to win, so it is capped (search_fit's `level_cap`): a fit found
+    // under a cap is the uncapped one, a refusal under a cap holds for any lower cap.
+    Outcome union_fit(SetId a, SetId b, int level_cap = std::numeric_limits<int>::max()) {
         const Key k = key(a, b);
-        if (const auto found = fits_.find(k); found != fits_.end()) return found->second;
+        const auto found = fits_.find(k);
+        if (found != fits_.end() &&
+            (found->second.outcome->mergeable || level_cap <= found->second.level_cap)) {
+            return found->second.outcome;
+        }
         const PlusNode& na = forest_.node(a);
         const PlusNode& nb = forest_.node(b);
-        auto outcome = std::make_shared<const UnionOutcome>(
-            search_union(context_.data, context_.group, na.view(), nb.view(),
-                         sorted_union(na.points, nb.points), context_.fit));
-        fits_.emplace(k, outcome);
+        std::vector<int> budgets;
+        for (std::size_t t = 0; t < na.models.size(); ++t) {
+            budgets.push_back(na.models[t].complexity + nb.models[t].complexity);
+        }
+        auto outcome = std::make_shared<const UnionOutcome>(search_fit(
+            context_.data, context_.group, {na.view(), nb.view()},
+            sorted_union(na.points, nb.points), budgets, nullptr, context_.fit, level_cap));
+        fits_[k] = CachedFit{outcome, level_cap};
         return outcome;
     }
 
@@ -291,7 +302,9 @@ class PlusRun {
             if (best <= 2 * n_out) return;
             const SetId stolen = branch[i];
             ++context_.stats.steals_tried;
-            Outcome fit = union_fit(thief, stolen);
+            // cost(V) + cost(R) < best with cost(R) >= n_out and every output at least 1 bounds
+            // each output of V by best - 2 n_out.
+            Outcome fit = union_fit(thief, stolen, best - 2 * n_out);
             if (!fit->mergeable) continue;
             const int fit_cost = cost_of(fit->models);
             // R costs at least n_out: the steal cannot be strictly cheaper, no refit needed.
@@ -383,7 +396,11 @@ class PlusRun {
 
     PhaseContext& context_;
     PlusForest& forest_;
-    std::unordered_map<Key, Outcome> fits_;
+    struct CachedFit {
+        Outcome outcome;
+        int level_cap;
+    };
+    std::unordered_map<Key, CachedFit> fits_;
     std::unordered_map<Key, std::shared_ptr<const Remainder>> remainders_;
 };
 

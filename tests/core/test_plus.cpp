@@ -314,6 +314,34 @@ TEST(CocottePlus, ArmModelBytesAreTheSameRunToRun) {
     EXPECT_EQ(bytes(), bytes());
 }
 
+// The thief's capped fit: the uncapped answer when it stays within the cap, a refusal past it.
+TEST(CocottePlus, ACappedUnionSearchGivesTheUncappedAnswerOrRefuses) {
+    const Dataset data = six_points();
+    const OutputGroup& group = data.groups[0];
+    const FitContext fit = rules::glpk();
+    const std::vector<PointIndex> p3{2}, p4{3}, p2{1}, a_points{2, 3};
+    const auto m3 = singleton_models(data, group, 2);
+    const auto m4 = singleton_models(data, group, 3);
+    const auto m2 = singleton_models(data, group, 1);
+    const UnionOutcome a = search_union(data, group, {&p3, &m3}, {&p4, &m4}, a_points, fit);
+    ASSERT_TRUE(a.mergeable);
+    ASSERT_EQ(a.models[0].complexity, 2);  // A = {p3, p4}: a line
+    const std::vector<PointIndex> all{1, 2, 3};
+    const std::vector<int> budgets{3};
+    const SetView leaf{&p2, &m2};
+    const SetView line{&a_points, &a.models};
+    const UnionOutcome free = search_fit(data, group, {leaf, line}, all, budgets, nullptr, fit);
+    ASSERT_TRUE(free.mergeable);
+    EXPECT_EQ(free.models[0].complexity, 3);  // the quadratic of A.8
+    const UnionOutcome within =
+        search_fit(data, group, {leaf, line}, all, budgets, nullptr, fit, 3);
+    ASSERT_TRUE(within.mergeable);
+    EXPECT_EQ(within.models[0].complexity, 3);
+    EXPECT_EQ(within.models[0].form.coefficients, free.models[0].form.coefficients);
+    const UnionOutcome past = search_fit(data, group, {leaf, line}, all, budgets, nullptr, fit, 2);
+    EXPECT_FALSE(past.mergeable);
+}
+
 TEST(CocottePlus, StopsWhereTheStepLimitSays) {
     // Every pair that crosses two models is one step, as a merge attempt is in COCOTTE.
     const Dataset data = six_points();

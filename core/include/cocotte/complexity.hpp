@@ -1,6 +1,7 @@
 // The least complexity of a set on one output dimension, and the search for a union's.
 #pragma once
 
+#include <limits>
 #include <optional>
 #include <string>
 #include <vector>
@@ -88,11 +89,15 @@ UnionOutcome search_union(const Dataset& data, const OutputGroup& group, const S
 // the parts' functions and, when given, from `input_hints`' (one model per output: a COCOTTE+
 // remainder searches with the inputs of the tree it was cut from, VARIANTS.md A.4).
 // search_union(a, b) is search_fit({a, b}) with budgets comp_j(a) + comp_j(b).
+// `level_cap` serves a caller that only wants unions of complexity <= max(level_cap, the parts'
+// largest) on every output: the answer is the uncapped one whenever that one stays within it,
+// and otherwise "unexplained" (possibly without the LPs the uncapped search would solve).
 UnionOutcome search_fit(const Dataset& data, const OutputGroup& group,
                         const std::vector<SetView>& parts,
                         const std::vector<PointIndex>& union_points,
                         const std::vector<int>& budgets,
-                        const std::vector<DimensionModel>* input_hints, const FitContext& context);
+                        const std::vector<DimensionModel>* input_hints, const FitContext& context,
+                        int level_cap = std::numeric_limits<int>::max());
 
 // The model a set stores on output `output`: the Chebyshev (minimax) fit of `model`'s family
 // over `points`, the least max normalised error that family allows there. `model` must explain
