@@ -30,6 +30,11 @@ void ObserverFanout::classifier_trained(const ClassifierTrained& trained) {
 void ObserverFanout::lp_solved(const LpSolveRecord& record) {
     for (auto* o : observers_) o->lp_solved(record);
 }
+
+void ObserverFanout::plus_changed(const PlusChange& change) {
+    for (auto* o : observers_) o->plus_changed(change);
+}
+
 void ObserverFanout::progress(std::string_view phase, double fraction) {
     for (auto* o : observers_) o->progress(phase, fraction);
 }
