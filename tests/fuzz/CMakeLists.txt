@@ -58,7 +58,8 @@ find_library(OPENCV_ML_LIBRARY opencv_ml REQUIRED)
 find_library(OPENCV_CORE_LIBRARY opencv_core REQUIRED)
 cocotte_fuzz_target(fuzz_model
   "${CORE}/src/model_file.cpp" "${CORE}/src/json_io.cpp" "${CORE}/src/polynomial.cpp" "${CORE}/src/classifier.cpp"
-  "${CORE}/src/model.cpp" "${CORE}/src/learn_record.cpp" "${CORE}/src/distance_options.cpp")
+  "${CORE}/src/model.cpp" "${CORE}/src/learn_record.cpp" "${CORE}/src/learn_options.cpp"
+  "${CORE}/src/distance_options.cpp")
 target_include_directories(fuzz_model PRIVATE "${OPENCV_INCLUDE_DIR}")
 target_link_libraries(fuzz_model PRIVATE nlohmann_json::nlohmann_json "${OPENCV_ML_LIBRARY}"
                       "${OPENCV_CORE_LIBRARY}")
@@ -66,7 +67,7 @@ target_link_libraries(fuzz_model PRIVATE nlohmann_json::nlohmann_json "${OPENCV_
 # The trace loader: the same JSON field readers and forms, no classifier.
 cocotte_fuzz_target(fuzz_trace
   "${CORE}/src/trace.cpp" "${CORE}/src/json_io.cpp" "${CORE}/src/polynomial.cpp"
-  "${CORE}/src/learn_record.cpp" "${CORE}/src/distance_options.cpp")
+  "${CORE}/src/learn_record.cpp" "${CORE}/src/learn_options.cpp" "${CORE}/src/distance_options.cpp")
 target_link_libraries(fuzz_trace PRIVATE nlohmann_json::nlohmann_json)
 
 # A sweep folder's runs file (run/src/runs_file.cpp): core's error type and number format only.
