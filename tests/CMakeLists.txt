@@ -65,7 +65,8 @@ if(COCOTTE_SANITIZE)
   # the studio exits, leaves 2 x 56 bytes that LeakSanitizer reports without a module or
   # function name, so no suppression can match them. Those tests check memory errors and
   # undefined behaviour only; every other test checks leaks too (tests/lsan.supp).
-  set(studio_window_tests "StudioRun.*:StudioScript.*:StudioOneRun.*")
+  set(studio_window_tests
+      "StudioRun.*:StudioScript.*:StudioOneRun.*:StudioCompare.*:StudioAnalysis.*")
   gtest_discover_tests(studio_tests DISCOVERY_TIMEOUT 60 TEST_FILTER "${studio_window_tests}"
     PROPERTIES RESOURCE_LOCK xvfb
     ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0:check_initialization_order=1")
