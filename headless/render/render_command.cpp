@@ -308,23 +308,11 @@ int run_render(const RenderArguments& arguments) {
     }
     if (!arguments.save_model.empty()) save_model(*learned.model, arguments.save_model);
     const render::RenderReport report = render::render_frames(job, learned);
-    const double frames = static_cast<double>(std::max<std::size_t>(report.frames, 1));
     std::cerr << "cocotte render: UI scale " << job.ui_scale << ", caption font "
               << report.caption_font_size << " px\n";
-    std::cerr << "cocotte render: " << report.frames << " frames at " << job.width << "x"
-              << job.height << ": drawing " << report.draw_seconds * 1000 / frames << " ms, PNG "
-              << report.encode_seconds * 1000 / frames << " ms per frame, CPU "
-              << report.cpu_seconds * 1000 / frames << " ms per frame; "
-              << frames / std::max(report.wall_seconds, 1e-9) << " frames/s\n";
-    std::cout << "wrote " << report.frames << " frames to " << job.out.string() << "\n";
     if (!arguments.save_model.empty())
         std::cout << "model written to " << arguments.save_model << "\n";
-    if (report.gif_written) {
-        std::cerr << "cocotte render: GIF " << report.gif_seconds * 1000 / frames
-                  << " ms per frame\n";
-        std::cout << "wrote the GIF " << job.gif.string() << "\n";
-    }
-    if (report.video_written) std::cout << "wrote the video " << job.video.string() << "\n";
+    print_report(job, report);
     return kExitSuccess;
 }
 
