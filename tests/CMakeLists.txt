@@ -22,7 +22,20 @@ target_link_libraries(core_tests PRIVATE cocotte_test_support cocotte_core GTest
 target_compile_definitions(core_tests PRIVATE
   COCOTTE_SHARED_DIR="${COCOTTE_SHARED_DIR}"
   COCOTTE_ASSETS_DIR="${CMAKE_SOURCE_DIR}/assets")
-gtest_discover_tests(core_tests DISCOVERY_TIMEOUT 60)
+# Tests that only run the same learning again to compare its bytes (run to run, thread counts):
+# under the sanitizers their first run is checked already by the test that learns the same data
+# once, learners running at once are checked by SweepRunner.RowsAreInTaskOrderWhateverTheThreadCount,
+# and the repeats cost a few minutes of CI for no check a sanitizer can add. The Release suite
+# runs them.
+set(release_only_core_tests
+    "CocottePlus.ArmModelBytesAreTheSameRunToRun:Learner.ModelAndTraceBytesAreTheSameWithOneTwoOrFourThreadsLearning")
+set(release_only_headless_tests
+    "CliOutputs.TraceFilesAreByteIdenticalAcrossRuns:CliOutputs.LearnIsDeterministicOnTheArmData")
+if(COCOTTE_SANITIZE)
+  gtest_discover_tests(core_tests DISCOVERY_TIMEOUT 60 TEST_FILTER "-${release_only_core_tests}")
+else()
+  gtest_discover_tests(core_tests DISCOVERY_TIMEOUT 60)
+endif()
 
 file(GLOB HEADLESS_TEST_SOURCES CONFIGURE_DEPENDS headless/*.cpp)
 add_executable(headless_tests ${HEADLESS_TEST_SOURCES})
@@ -34,7 +47,12 @@ target_compile_definitions(headless_tests PRIVATE
   COCOTTE_CLI="$<TARGET_FILE:cocotte>"
   COCOTTE_TOOLS_DIR="${CMAKE_SOURCE_DIR}/tools")
 add_dependencies(headless_tests cocotte)
-gtest_discover_tests(headless_tests DISCOVERY_TIMEOUT 60)
+if(COCOTTE_SANITIZE)
+  gtest_discover_tests(headless_tests DISCOVERY_TIMEOUT 60
+                       TEST_FILTER "-${release_only_headless_tests}")
+else()
+  gtest_discover_tests(headless_tests DISCOVERY_TIMEOUT 60)
+endif()
 
 file(GLOB SCENES_TEST_SOURCES CONFIGURE_DEPENDS scenes/*.cpp)
 add_executable(scenes_tests ${SCENES_TEST_SOURCES})
