@@ -23,6 +23,7 @@ Command add_generate_command(CLI::App& app);
 Command add_render_command(CLI::App& app);
 Command add_sweep_command(CLI::App& app);
 Command add_sweep_run_command(CLI::App& app);
+Command add_explore_command(CLI::App& app);
 
 // Parses the command line into `app` and runs the subcommand chosen, one of `commands`; prints
 // a parse, usage or input error as `cocotte SUBCOMMAND: error: ...` and returns the exit code

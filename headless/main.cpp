@@ -1,5 +1,5 @@
-// `cocotte`: learn, predict, evaluate, list scenes, generate data, render frames and sweep.
-// `render` runs in the renderer program (renderer_process.hpp), so that the other commands
+// `cocotte`: learn, predict, evaluate, list scenes, generate data, render frames, sweep and
+// explore. `render` runs in the renderer program (renderer_process.hpp), so that the other commands
 // start without loading OSMesa and LLVM.
 #include <iostream>
 #include <map>
@@ -38,5 +38,7 @@ int main(int argc, char** argv) {
         "learning curves: learn subsets of every size, score them on a test file");
     add(add_sweep_run_command, "sweep-run",
         "one run of a sweep emitted with `sweep --emit-jobs`, into DIR/runs/K.csv");
+    add(add_explore_command, "explore",
+        "active exploration: choose a scene's experiments round by round, learn, score");
     return run_command_line(app, commands, argc, argv);
 }

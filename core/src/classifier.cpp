@@ -276,6 +276,32 @@ std::vector<SetId> Classifier::predict(const Eigen::MatrixXd& inputs) const {
     return out;
 }
 
+std::vector<double> Classifier::vote_margins(const Eigen::MatrixXd& inputs) const {
+    if (classes_.empty()) throw std::logic_error("classifier: not trained");
+    std::vector<double> margins(static_cast<std::size_t>(inputs.rows()), 1.0);
+    if (!forest_ || inputs.rows() == 0) return margins;
+    cv::Mat votes;  // a header row of class labels, then one row of vote counts per sample
+    forest_->trees->getVotes(to_float_rows(inputs), votes, 0);
+    for (int i = 0; i < static_cast<int>(margins.size()); ++i) {
+        int total = 0;
+        int first = 0;
+        int second = 0;
+        for (int c = 0; c < votes.cols; ++c) {
+            const int count = votes.at<int>(i + 1, c);
+            total += count;
+            if (count > first) {
+                second = first;
+                first = count;
+            } else if (count > second) {
+                second = count;
+            }
+        }
+        margins[static_cast<std::size_t>(i)] =
+            total > 0 ? static_cast<double>(first - second) / total : 0.0;
+    }
+    return margins;
+}
+
 int Classifier::trees() const {
     if (!forest_) return 0;
     return static_cast<int>(forest_->trees->getRoots().size());

@@ -86,6 +86,27 @@ class PusherTable1dScene final : public Scene {
         return pusher::replay(setup(inputs[0], x_start));
     }
 
+    std::vector<InputRange> input_ranges() const override {
+        require_range("x_actuator", settings_.x_actuator_min, settings_.x_actuator_max);
+        pusher::require_cube_on_table(settings_.x_initial, settings_.x_edge);
+        return {{"x_actuator", settings_.x_actuator_min, settings_.x_actuator_max}};
+    }
+
+    Dataset run_experiments(const Eigen::MatrixXd& inputs,
+                            std::uint64_t noise_seed) const override {
+        require_within(input_ranges(), inputs);
+        Dataset data =
+            one_output_dataset({"x_actuator"}, "x_object", static_cast<std::size_t>(inputs.rows()));
+        UniformSource noise(noise_seed);
+        for (Eigen::Index i = 0; i < inputs.rows(); ++i) {
+            data.inputs(i, 0) = inputs(i, 0);
+            data.outputs(i, 0) = pusher::run(setup(inputs(i, 0), start())).x_final +
+                                 noise.symmetric(settings_.noise);
+            data.precisions(i, 0) = settings_.noise + pusher::kSimulationSpread;
+        }
+        return data;
+    }
+
   private:
     pusher::Setup setup(double x_actuator, double x_start) const {
         return {settings_.x_initial, settings_.x_edge, x_actuator, x_start};

@@ -96,6 +96,28 @@ class PusherTableScene final : public Scene {
         return pusher::replay({inputs[0], inputs[1], inputs[2], x_start});
     }
 
+    std::vector<InputRange> input_ranges() const override {
+        check();
+        return {{"x_initial", settings_.x_initial_min, settings_.x_initial_max},
+                {"x_edge", settings_.x_edge_min, settings_.x_edge_max},
+                {"x_actuator", settings_.x_actuator_min, settings_.x_actuator_max}};
+    }
+
+    Dataset run_experiments(const Eigen::MatrixXd& inputs,
+                            std::uint64_t noise_seed) const override {
+        require_within(input_ranges(), inputs);
+        Dataset data = one_output_dataset({"x_initial", "x_edge", "x_actuator"}, "x_object",
+                                          static_cast<std::size_t>(inputs.rows()));
+        UniformSource noise(noise_seed);
+        for (Eigen::Index i = 0; i < inputs.rows(); ++i) {
+            const pusher::Setup setup{inputs(i, 0), inputs(i, 1), inputs(i, 2), start()};
+            data.inputs.row(i) = inputs.row(i);
+            data.outputs(i, 0) = pusher::run(setup).x_final + noise.symmetric(settings_.noise);
+            data.precisions(i, 0) = settings_.noise + pusher::kSimulationSpread;
+        }
+        return data;
+    }
+
   private:
     void check() const {
         require_range("x_initial", settings_.x_initial_min, settings_.x_initial_max);

@@ -2,6 +2,8 @@
 // as in Box2D's testbed, so adding a scene touches no other file.
 #include <cocotte/scenes/scene.hpp>
 
+#include <cocotte/io.hpp>
+
 #include <algorithm>
 #include <stdexcept>
 #include <tuple>
@@ -24,6 +26,29 @@ bool comes_before(const SceneEntry& a, const SceneEntry& b) {
 
 Replay Scene::replay(const std::vector<double>& /*inputs*/) const {
     throw std::logic_error("this scene cannot replay its experiments");
+}
+
+Dataset Scene::run_experiments(const Eigen::MatrixXd& /*inputs*/,
+                               std::uint64_t /*noise_seed*/) const {
+    throw std::logic_error("this scene cannot run experiments at chosen inputs");
+}
+
+void require_within(const std::vector<InputRange>& ranges, const Eigen::MatrixXd& inputs) {
+    if (static_cast<std::size_t>(inputs.cols()) != ranges.size()) {
+        throw std::invalid_argument("an experiment takes " + std::to_string(ranges.size()) +
+                                    " inputs, got " + std::to_string(inputs.cols()));
+    }
+    for (Eigen::Index row = 0; row < inputs.rows(); ++row) {
+        for (std::size_t j = 0; j < ranges.size(); ++j) {
+            const double value = inputs(row, static_cast<Eigen::Index>(j));
+            if (!(value >= ranges[j].min && value <= ranges[j].max)) {
+                throw std::invalid_argument(
+                    "experiment " + std::to_string(row + 1) + ": " + ranges[j].name + " = " +
+                    format_double(value) + " is outside its range [" +
+                    format_double(ranges[j].min) + ", " + format_double(ranges[j].max) + "]");
+            }
+        }
+    }
 }
 
 bool register_scene(SceneEntry entry) {

@@ -50,24 +50,48 @@ class StepScene final : public Scene {
     }
 
     Dataset generate() const override {
-        require_range("x", settings_.x_min, settings_.x_max);
-        if (!(settings_.step_at > settings_.x_min && settings_.step_at < settings_.x_max)) {
-            throw std::invalid_argument("step_at (" + format_double(settings_.step_at) +
-                                        ") must lie strictly between x_min and x_max");
-        }
+        check();
         Dataset data = one_output_dataset({"x"}, "y", static_cast<std::size_t>(settings_.points));
         UniformSource source(settings_.seed);
         for (Eigen::Index i = 0; i < data.inputs.rows(); ++i) {
             const double x = source.between(settings_.x_min, settings_.x_max);
-            const double level = x < settings_.step_at ? settings_.low : settings_.high;
             data.inputs(i, 0) = x;
-            data.outputs(i, 0) = level + source.symmetric(settings_.noise);
+            data.outputs(i, 0) = level(x) + source.symmetric(settings_.noise);
+            data.precisions(i, 0) = settings_.noise + kPrecisionMargin;
+        }
+        return data;
+    }
+
+    std::vector<InputRange> input_ranges() const override {
+        check();
+        return {{"x", settings_.x_min, settings_.x_max}};
+    }
+
+    Dataset run_experiments(const Eigen::MatrixXd& inputs,
+                            std::uint64_t noise_seed) const override {
+        require_within(input_ranges(), inputs);
+        Dataset data = one_output_dataset({"x"}, "y", static_cast<std::size_t>(inputs.rows()));
+        UniformSource noise(noise_seed);
+        for (Eigen::Index i = 0; i < inputs.rows(); ++i) {
+            const double x = inputs(i, 0);
+            data.inputs(i, 0) = x;
+            data.outputs(i, 0) = level(x) + noise.symmetric(settings_.noise);
             data.precisions(i, 0) = settings_.noise + kPrecisionMargin;
         }
         return data;
     }
 
   private:
+    void check() const {
+        require_range("x", settings_.x_min, settings_.x_max);
+        if (!(settings_.step_at > settings_.x_min && settings_.step_at < settings_.x_max)) {
+            throw std::invalid_argument("step_at (" + format_double(settings_.step_at) +
+                                        ") must lie strictly between x_min and x_max");
+        }
+    }
+
+    double level(double x) const { return x < settings_.step_at ? settings_.low : settings_.high; }
+
     StepSettings settings_;
 };
 

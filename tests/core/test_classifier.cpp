@@ -105,6 +105,28 @@ TEST(ClassifierTest, SeparableOneDimensionalProblem) {
     }
 }
 
+// The forest is sure far from the diagonal and unsure on it: the margins active exploration
+// reads are smallest at the frontier.
+TEST(ClassifierTest, VoteMarginsAreSmallestOnTheFrontier) {
+    const Problem problem = diagonal_problem(400, false);
+    const Classifier classifier = Classifier::train(problem.inputs, problem.labels, options(50));
+    Eigen::MatrixXd far(2, 2), on(2, 2);
+    far << 0.1, 0.1, 0.9, 0.9;
+    on << 0.5, 0.5, 0.3, 0.7;
+    const std::vector<double> far_margins = classifier.vote_margins(far);
+    const std::vector<double> on_margins = classifier.vote_margins(on);
+    ASSERT_EQ(far_margins.size(), 2u);
+    for (double margin : far_margins) EXPECT_GT(margin, 0.9);
+    for (double margin : on_margins) EXPECT_LT(margin, 0.6);
+    for (double margin : classifier.vote_margins(grid(9))) {
+        EXPECT_GE(margin, 0.0);
+        EXPECT_LE(margin, 1.0);
+    }
+    const Classifier single = Classifier::train(far, {7, 7}, options(10));
+    EXPECT_EQ(single.vote_margins(on), (std::vector<double>{1.0, 1.0}));
+    EXPECT_THROW((void)Classifier().vote_margins(on), std::logic_error);
+}
+
 TEST(ClassifierTest, DiagonalProblemIsMostlyRight) {
     const Problem problem = diagonal_problem(400, false);
     const Classifier classifier = Classifier::train(problem.inputs, problem.labels, options(50));

@@ -28,6 +28,11 @@ class Classifier {
     SetId predict(const double* inputs, std::size_t count) const;
     std::vector<SetId> predict(const Eigen::MatrixXd& inputs) const;
 
+    // Per row of `inputs`: the share of the trees voting for the most voted class minus the
+    // share voting for the runner-up, in [0, 1] (1 with a single class): how sure the forest is
+    // there. Active exploration (`cocotte explore --strategy frontier`) asks where it is least.
+    std::vector<double> vote_margins(const Eigen::MatrixXd& inputs) const;
+
     const std::vector<SetId>& classes() const { return classes_; }
     int trees() const;
     // OpenCV's own serialisation of the forest (empty for a single class).

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <array>
+#include <cstdint>
 #include <functional>
 #include <memory>
 #include <string>
@@ -42,6 +43,14 @@ struct ReplayMark {
     double x;
 };
 
+// One input of a scene's experiments and the range generate() draws it from: the box an
+// explorer (`cocotte explore`) may choose experiments in.
+struct InputRange {
+    std::string name;
+    double min;
+    double max;
+};
+
 struct Replay {
     std::vector<ReplayFrame> frames;
     double result;                  // the experiment's outcome, without added noise
@@ -61,6 +70,15 @@ class Scene {
     // The experiment with these inputs (in the dataset's input order), frames at a fixed step.
     // Throws std::logic_error when the scene cannot replay.
     virtual Replay replay(const std::vector<double>& inputs) const;
+    // The inputs generate() varies, in the dataset's order, and their current ranges; empty when
+    // the scene cannot run experiments at chosen inputs. Throws as generate() on inconsistent
+    // parameters.
+    virtual std::vector<InputRange> input_ranges() const { return {}; }
+    // One experiment per row of `inputs` (the dataset's input order, each within input_ranges()),
+    // with the scene's noise drawn from `noise_seed`: a dataset shaped as generate()'s. Throws
+    // std::logic_error when input_ranges() is empty, std::invalid_argument for a row outside the
+    // ranges.
+    virtual Dataset run_experiments(const Eigen::MatrixXd& inputs, std::uint64_t noise_seed) const;
 };
 
 struct SceneEntry {
@@ -69,6 +87,10 @@ struct SceneEntry {
     std::string description;
     std::function<std::unique_ptr<Scene>()> create;
 };
+
+// Throws std::invalid_argument unless `inputs` has one column per range and every value lies
+// within its range, naming the experiment (1-based row), the input and the range.
+void require_within(const std::vector<InputRange>& ranges, const Eigen::MatrixXd& inputs);
 
 // Adds a scene; false (and no change) when the name is already taken.
 bool register_scene(SceneEntry entry);
