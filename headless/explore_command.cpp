@@ -174,6 +174,8 @@ std::string round_line(const run::ExploreProgress& progress, std::size_t budget,
 }
 
 int run_explore(const ExploreArguments& arguments) {
+    // From the start: a Ctrl-C while the test set is generated stops before the first round.
+    InterruptGuard guard;
     if (!arguments.shared.points.empty()) {
         throw run::UsageError("--points does not apply to explore: --budget sets the experiments");
     }
@@ -214,7 +216,6 @@ int run_explore(const ExploreArguments& arguments) {
                  settings.batch, static_cast<long long>(test_points),
                  static_cast<long long>(test_seed));
 
-    InterruptGuard guard;
     const auto began = std::chrono::steady_clock::now();
     std::vector<run::ExploreProgress> done;
     for (const run::ExploreStrategy strategy : strategies) {

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <cmath>
 #include <random>
 #include <stdexcept>
 #include <string>
@@ -105,26 +106,38 @@ TEST(ClassifierTest, SeparableOneDimensionalProblem) {
     }
 }
 
-// The forest is sure far from the diagonal and unsure on it: the margins active exploration
-// reads are smallest at the frontier.
+// The forest is sure far from the diagonal and unsure near it: the margins active exploration
+// reads are smallest at the frontier, on average (a single point on it can still be unanimous).
 TEST(ClassifierTest, VoteMarginsAreSmallestOnTheFrontier) {
     const Problem problem = diagonal_problem(400, false);
     const Classifier classifier = Classifier::train(problem.inputs, problem.labels, options(50));
-    Eigen::MatrixXd far(2, 2), on(2, 2);
-    far << 0.1, 0.1, 0.9, 0.9;
-    on << 0.5, 0.5, 0.3, 0.7;
-    const std::vector<double> far_margins = classifier.vote_margins(far);
-    const std::vector<double> on_margins = classifier.vote_margins(on);
-    ASSERT_EQ(far_margins.size(), 2u);
-    for (double margin : far_margins) EXPECT_GT(margin, 0.9);
-    for (double margin : on_margins) EXPECT_LT(margin, 0.6);
-    for (double margin : classifier.vote_margins(grid(9))) {
+    const Eigen::MatrixXd points = grid(41);
+    const std::vector<double> margins = classifier.vote_margins(points);
+    ASSERT_EQ(margins.size(), static_cast<std::size_t>(points.rows()));
+    double near_sum = 0.0, far_sum = 0.0;
+    int near_count = 0, far_count = 0;
+    for (Eigen::Index i = 0; i < points.rows(); ++i) {
+        const double margin = margins[static_cast<std::size_t>(i)];
         EXPECT_GE(margin, 0.0);
         EXPECT_LE(margin, 1.0);
+        const double off = std::abs(points(i, 0) + points(i, 1) - 1.0);
+        if (off < 0.05) {
+            near_sum += margin;
+            ++near_count;
+        } else if (off > 0.4) {
+            far_sum += margin;
+            ++far_count;
+        }
     }
-    const Classifier single = Classifier::train(far, {7, 7}, options(10));
-    EXPECT_EQ(single.vote_margins(on), (std::vector<double>{1.0, 1.0}));
-    EXPECT_THROW((void)Classifier().vote_margins(on), std::logic_error);
+    const double near_mean = near_sum / near_count;
+    const double far_mean = far_sum / far_count;
+    EXPECT_GT(far_mean, 0.9);
+    EXPECT_LT(near_mean, far_mean - 0.3) << "near " << near_mean << ", far " << far_mean;
+    Eigen::MatrixXd two(2, 2);
+    two << 0.1, 0.1, 0.9, 0.9;
+    const Classifier single = Classifier::train(two, {7, 7}, options(10));
+    EXPECT_EQ(single.vote_margins(two), (std::vector<double>{1.0, 1.0}));
+    EXPECT_THROW((void)Classifier().vote_margins(two), std::logic_error);
 }
 
 TEST(ClassifierTest, DiagonalProblemIsMostlyRight) {
