@@ -52,6 +52,10 @@ for seed in range(5):
     seed_reached = next((n for n in sizes if curves[("frontier", n)][seed][0] <= seed_target), None)
     per_seed.append(f"seed {seed + 1}: {seed_reached if seed_reached else 'never'}")
 print("per seed, frontier's first count at or below random's final error: " + ", ".join(per_seed))
+stays = next((n for n in sizes if all(mean("frontier", m, 0) <= target for m in sizes if m >= n)), None)
+if stays is not None:
+    print(f"frontier's mean error stays at or below it from {stays} experiments on: "
+          f"{100 * stays / budget:.0f} % of the budget")
 if reached is None:
     print("frontier's mean error never reaches it: target missed")
     sys.exit(1)
