@@ -274,6 +274,14 @@ Command add_explore_command(CLI::App& app) {
         ->capture_default_str()
         ->check(render::frame_size_validator());
     run::add_shared_options(app, arguments->shared);
+    // The shared schema's words, said for explore: the budget and --test-seed take the places of
+    // --points and --scene-seed (both still parsed, to refuse them by name).
+    app.get_option("--seed")->description(
+        "seed of the experiments chosen, their noise and the forest (--forest-seed wins for the "
+        "forest; default " +
+        std::to_string(defaults.seed) + ")");
+    app.get_option("--points")->group("");
+    app.get_option("--scene-seed")->group("");
     app.add_option("-o,--output", arguments->output, "directory to write")->required();
     return [arguments] { return run_explore(*arguments); };
 }
