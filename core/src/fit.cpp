@@ -271,19 +271,55 @@ std::vector<std::size_t> initial_active(const std::vector<PointIndex>& points,
     return active;
 }
 
-// The columns of `basis` that are numerically independent (pivoted QR), in increasing order.
-std::vector<Eigen::Index> independent_columns(const Eigen::MatrixXd& basis) {
-    std::vector<Eigen::Index> columns;
+// The LP's columns: the terms of `basis` that are numerically independent (pivoted QR), and the
+// values the LP sees for them.
+struct LpColumns {
+    std::vector<Eigen::Index>
+        terms;               // kept terms, increasing (raw) or in pivot order (orthonormal)
+    Eigen::MatrixXd values;  // one row per point, one column per LP coefficient
+    // Orthonormal only: LP coefficients c give the kept terms' coefficients R^-1 c.
+    Eigen::MatrixXd triangular;
+    bool orthonormal = false;
+
+    // The coefficient of every kept term, from the LP's solution.
+    Eigen::VectorXd term_coefficients(const Eigen::VectorXd& solution) const {
+        if (!orthonormal) return solution;
+        return triangular.triangularView<Eigen::Upper>().solve(solution);
+    }
+};
+
+// `orthonormal`: the LP works on an orthonormal basis of the kept terms' span (scaled to unit
+// mean square) instead of the terms themselves. The same LP up to a change of variables, so the
+// same optimum, but far better conditioned on many near-collinear terms: GLPK's dual simplex
+// stalled for 9 700 iterations on a degree-8 fit in 3 of the arm's inputs on the raw terms.
+// Its optimal vertex can differ where the optimum is not unique, so only fits whose answer is
+// the decision (FitGoal::decide) use it; the coefficients a set stores come from the raw terms.
+LpColumns lp_columns_of(const Eigen::MatrixXd& basis, bool orthonormal) {
+    LpColumns lp;
     if (basis.cols() <= 1) {
-        for (Eigen::Index j = 0; j < basis.cols(); ++j) columns.push_back(j);
-        return columns;
+        for (Eigen::Index j = 0; j < basis.cols(); ++j) lp.terms.push_back(j);
+        lp.values = basis;
+        return lp;
     }
     Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(basis);
     qr.setThreshold(kIndependenceThreshold);
     const Eigen::Index rank = qr.rank();
-    for (Eigen::Index k = 0; k < rank; ++k) columns.push_back(qr.colsPermutation().indices()[k]);
-    std::sort(columns.begin(), columns.end());
-    return columns;
+    for (Eigen::Index k = 0; k < rank; ++k) lp.terms.push_back(qr.colsPermutation().indices()[k]);
+    if (!orthonormal) {
+        std::sort(lp.terms.begin(), lp.terms.end());
+        lp.values = basis(Eigen::all, lp.terms);
+        return lp;
+    }
+    // basis(:, terms) = Q1 R11 with terms in pivot order; the LP's columns are sqrt(n) Q1,
+    // computed as basis(:, terms) R11^-1 (a triangular solve: cheaper than forming Q from the
+    // reflectors, and orthonormal to about cond(R11) * 1e-16, well under 1e-7 by the threshold).
+    const double root_n = std::sqrt(static_cast<double>(basis.rows()));
+    lp.orthonormal = true;
+    lp.triangular = qr.matrixR().topLeftCorner(rank, rank).triangularView<Eigen::Upper>();
+    lp.triangular /= root_n;
+    lp.values = basis(Eigen::all, lp.terms);
+    lp.triangular.triangularView<Eigen::Upper>().solveInPlace<Eigen::OnTheRight>(lp.values);
+    return lp;
 }
 
 // The points within rounding of the worst error (the LP's own rows first, then by error), at
@@ -341,9 +377,9 @@ FitResult fit_family(const Dataset& data, std::size_t output, const std::vector<
         weights[i] = data.precisions(points[i], output) / scale;
     }
     const Eigen::MatrixXd full_basis = basis_matrix(form, data.inputs, points);
-    const std::vector<Eigen::Index> columns = independent_columns(full_basis);
-    const Eigen::MatrixXd basis = full_basis(Eigen::all, columns);
-    const std::size_t lp_columns = columns.size();
+    const LpColumns columns = lp_columns_of(full_basis, goal == FitGoal::decide);
+    const Eigen::MatrixXd& basis = columns.values;
+    const std::size_t lp_columns = columns.terms.size();
 
     auto problem = context.backend->create(lp_columns);
     std::vector<char> in_active(n, 0);
@@ -436,8 +472,9 @@ FitResult fit_family(const Dataset& data, std::size_t output, const std::vector<
             result.max_error = worst;
             if (explained || goal == FitGoal::best) {
                 form.coefficients.assign(m, 0.0);
+                const Eigen::VectorXd terms = columns.term_coefficients(solution.coefficients);
                 for (std::size_t k = 0; k < lp_columns; ++k) {
-                    form.coefficients[columns[k]] = solution.coefficients[k] * scale;
+                    form.coefficients[columns.terms[k]] = terms[k] * scale;
                 }
                 form.coefficients[0] += offset;  // the first tuple is the constant term
                 result.form = std::move(form);
