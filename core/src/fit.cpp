@@ -447,6 +447,18 @@ FitResult fit_family(const Dataset& data, std::size_t output, const std::vector<
             result.max_error = subset_optimum;
             for (std::size_t k : active) result.active.push_back(points[k]);
             std::sort(result.active.begin(), result.active.end());
+            // The subset's points on the edge of its optimum: the few that make the refusal.
+            std::vector<std::pair<double, PointIndex>> edge;
+            for (std::size_t k : active) {
+                const double error = normalised_error(basis.row(k).dot(solution.coefficients),
+                                                      targets[k], weights[k]);
+                if (error >= subset_optimum - kBindingTolerance)
+                    edge.emplace_back(-error, points[k]);
+            }
+            std::sort(edge.begin(), edge.end());
+            if (edge.size() > lp_columns + 1) edge.resize(lp_columns + 1);
+            for (const auto& point : edge) result.refusing_core.push_back(point.second);
+            std::sort(result.refusing_core.begin(), result.refusing_core.end());
             return result;
         }
         const Eigen::VectorXd fitted = basis * solution.coefficients;

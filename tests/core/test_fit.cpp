@@ -307,6 +307,80 @@ TEST(FitFamilyTest, CountersCountFitsAndSolves) {
     EXPECT_EQ(counters.failures.load(), 0u);
 }
 
+// Three inputs, the second and third within 1e-4 of the first (joints that move together),
+// and y a smooth function of the first with noise: high-degree families on them have many
+// near-collinear terms, the case decide fits solve on an orthonormal basis.
+Dataset near_collinear_inputs(int n) {
+    std::mt19937 random(13);
+    std::uniform_real_distribution<double> unit(-1.0, 1.0);
+    Dataset data;
+    data.input_names = {"a", "b", "c"};
+    data.output_names = {"y"};
+    data.groups = {OutputGroup{{0}}};
+    data.inputs.resize(n, 3);
+    data.outputs.resize(n, 1);
+    data.precisions.resize(n, 1);
+    for (Eigen::Index i = 0; i < n; ++i) {
+        const double a = unit(random);
+        data.inputs(i, 0) = a;
+        data.inputs(i, 1) = a + 1e-4 * unit(random);
+        data.inputs(i, 2) = a * a + 1e-4 * unit(random);
+        data.outputs(i, 0) = std::sin(3.0 * a) + 0.02 * unit(random);
+        data.precisions(i, 0) = 0.01;
+    }
+    data.validate();
+    return data;
+}
+
+TEST(FitFamilyTest, DecideOnNearCollinearTermsAgreesWithTheOptimum) {
+    const Dataset data = near_collinear_inputs(400);
+    const auto points = all_points(data);
+    for (int degree = 1; degree <= 8; ++degree) {
+        const Family family{degree, {0, 1, 2}};
+        const FitContext context = glpk_context();
+        const FitResult decided = fit_family(data, 0, points, family, {}, FitGoal::decide, context);
+        const FitResult optimum =
+            fit_family(data, 0, points, family, {}, FitGoal::optimum, context);
+        ASSERT_NE(decided.status, FitResult::Status::failed) << decided.failure;
+        ASSERT_NE(optimum.status, FitResult::Status::failed) << optimum.failure;
+        EXPECT_EQ(decided.status, optimum.status) << "degree " << degree;
+        if (decided.status == FitResult::Status::explains) {
+            // The orthonormal LP's coefficients, mapped back to the terms, explain every point.
+            EXPECT_TRUE(explains(max_error_of(decided.form, data, 0, points)))
+                << "degree " << degree;
+        } else {
+            // A lower bound on the optimum, as the contract says.
+            EXPECT_LE(decided.max_error, optimum.max_error + 1e-6) << "degree " << degree;
+        }
+    }
+}
+
+TEST(FitFamilyTest, RefusingCoreRefusesOnItsOwn) {
+    const Dataset data = near_collinear_inputs(400);
+    const auto points = all_points(data);
+    const FitContext context = glpk_context();
+    int refusals = 0;
+    for (int degree = 1; degree <= 4; ++degree) {
+        const Family family{degree, {0}};
+        const FitResult decided = fit_family(data, 0, points, family, {}, FitGoal::decide, context);
+        if (decided.status != FitResult::Status::cannot_explain ||
+            decided.max_error <= 1.0 + kRejectMargin) {
+            continue;
+        }
+        ++refusals;
+        ASSERT_FALSE(decided.refusing_core.empty());
+        EXPECT_LE(decided.refusing_core.size(),
+                  exponent_tuples(family.degree, family.inputs.size()).size() + 1);
+        expect_subset(decided.refusing_core, decided.active);
+        // Its points alone bind the subset's optimum: the family fails on them already.
+        const FitResult core =
+            fit_family(data, 0, decided.refusing_core, family, {}, FitGoal::best, context);
+        EXPECT_GT(core.max_error, 1.0 + kRejectMargin) << "degree " << degree;
+        EXPECT_NEAR(core.max_error, decided.max_error, 1e-6) << "degree " << degree;
+    }
+    EXPECT_GT(refusals, 0);
+}
+
 // ---- Fault injection ----
 
 class FailingProblem final : public ChebyshevProblem {

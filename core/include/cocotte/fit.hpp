@@ -123,6 +123,10 @@ struct FitResult {
     double max_error = 0.0;
     Form form;
     std::vector<PointIndex> active;  // the binding points, or the subset that fails
+    // cannot_explain on a subset: the subset's points whose error is at (within
+    // kBindingTolerance of) its optimum, at most one more than the LP's coefficients, sorted.
+    // They are where the family fails; a search starts its next decisions from them.
+    std::vector<PointIndex> refusing_core;
     std::string failure;
 };
 
