@@ -146,8 +146,10 @@ class DimensionSearch {
             const auto& inputs = candidates_[option.index];
             const std::pair<int, std::size_t> key{option.complexity, inputs.size()};
             if (best && key != best_key) break;
-            const FitResult fit =
-                run(Family{degree_for_level(inputs, level), inputs}, FitGoal::optimum);
+            const Family family{degree_for_level(inputs, level), inputs};
+            // A family the search refused on a subset of the union cannot explain it: no LP.
+            if (refusals_ && refusals_->refuses(output_, family, points_)) continue;
+            const FitResult fit = run(family, FitGoal::optimum);
             if (fit.status != FitResult::Status::explains) continue;
             if (!best || fit.max_error < best->max_error - kErrorTieTolerance) {
                 best = DimensionModel{fit.form, option.complexity, fit.max_error, fit.active};
@@ -168,7 +170,8 @@ class DimensionSearch {
             known.most_failing = std::max(known.most_failing, degree);
             return false;
         }
-        const FitResult fit = run(family, FitGoal::decide);
+        const FitResult fit =
+            run(family, FitGoal::decide, decide_seed_.empty() ? seed_ : decide_seed_);
         if (fit.status == FitResult::Status::explains) {
             known.least_explaining =
                 known.least_explaining < 0 ? degree : std::min(known.least_explaining, degree);
@@ -181,12 +184,23 @@ class DimensionSearch {
             fit.max_error > 1.0 + kRejectMargin) {
             refusals_->remember(output_, family, fit.active);
         }
+        if (fit.status == FitResult::Status::cannot_explain &&
+            fit.max_error > 1.0 + kRejectMargin) {
+            // The points that refused this family are likely to refuse the next one on the
+            // union too (a sibling set differing by one input, the same inputs at another
+            // degree): the next decisions start from them. Only the path of a decision changes,
+            // not its answer; the fits that make a set's model keep the parts' seeds.
+            decide_seed_ = seed_;
+            decide_seed_.insert(decide_seed_.end(), fit.refusing_core.begin(),
+                                fit.refusing_core.end());
+        }
         known.most_failing = std::max(known.most_failing, degree);
         return false;
     }
 
-    FitResult run(const Family& family, FitGoal goal) {
-        FitResult fit = fit_family(data_, output_, points_, family, seed_, goal, context_);
+    FitResult run(const Family& family, FitGoal goal) { return run(family, goal, seed_); }
+    FitResult run(const Family& family, FitGoal goal, const std::vector<PointIndex>& seed) {
+        FitResult fit = fit_family(data_, output_, points_, family, seed, goal, context_);
         if (fit.status == FitResult::Status::failed) {
             if (outcome_.failed_fits++ == 0) outcome_.failure = fit.failure;
         }
@@ -201,6 +215,7 @@ class DimensionSearch {
     std::size_t output_;
     const std::vector<PointIndex>& points_;
     std::vector<PointIndex> seed_;
+    std::vector<PointIndex> decide_seed_;  // seed_ and the last refusing subset, once one refused
     std::vector<std::vector<int>> candidates_;
     const FitContext& context_;
     RefusalMemory* refusals_;  // may be null
