@@ -500,6 +500,38 @@ TEST(SearchUnionTest, ARetriedRefusalIsAnsweredFromMemoryAlike) {
     EXPECT_EQ(counters.fits.load() - before, 2 * reference_fits);
 }
 
+TEST(SearchUnionTest, TheFamilyChoiceSkipsAFamilyTheSearchRefused) {
+    // y = x1 exactly, x0 unrelated. A = {0, 1} stores a line in x0, B = {2} a constant: the
+    // union is a line in x1, and at that level the line in x0 (same complexity, as many
+    // inputs) was refused by the search first. Choosing between the two, the memory answers
+    // for the line in x0 without its LP, and for the constant (complexity 1, tried first);
+    // the chosen model is the same.
+    const Dataset data =
+        make_data({"x0", "x1"}, {{0.0, 1.0, 2.0}, {0.0, 1.0, 3.0}}, {"y"}, {{0.0, 1.0, 3.0}}, 0.1);
+    const TestSet a = fitted_set(data, {0, 1}, {Family{1, {0}}});
+    const TestSet b = singleton(data, 2);
+    const auto union_points = sorted_union(a.points, b.points);
+    FitCounters counters;
+    const FitContext context{make_glpk_backend(), false, &counters};
+    const UnionOutcome without_memory =
+        search_union(data, data.groups[0], a.view(), b.view(), union_points, context, nullptr);
+    const std::uint64_t fits_without = counters.fits.load();
+    RefusalMemory memory;
+    const UnionOutcome with_memory =
+        search_union(data, data.groups[0], a.view(), b.view(), union_points, context, &memory);
+    const std::uint64_t fits_with = counters.fits.load() - fits_without;
+
+    ASSERT_TRUE(without_memory.mergeable);
+    ASSERT_TRUE(with_memory.mergeable);
+    EXPECT_EQ(with_memory.models[0].form.family, (Family{1, {1}}));
+    EXPECT_EQ(with_memory.complexities, without_memory.complexities);
+    EXPECT_EQ(with_memory.models[0].form.family, without_memory.models[0].form.family);
+    EXPECT_EQ(with_memory.models[0].form.coefficients, without_memory.models[0].form.coefficients);
+    EXPECT_EQ(with_memory.models[0].max_error, without_memory.models[0].max_error);
+    EXPECT_EQ(fits_with + 2, fits_without)
+        << "the constant and the line in x0 are not fitted again";
+}
+
 TEST(UnionComplexity, RecordedValuesAreTheTraceFilesNumbers) {
     EXPECT_EQ(UnionComplexity::explained_at(3).recorded_value(), 3);
     EXPECT_EQ(UnionComplexity::unexplained().recorded_value(), 0);
