@@ -301,10 +301,19 @@ LpColumns lp_columns_of(const Eigen::MatrixXd& basis, bool orthonormal) {
         lp.values = basis;
         return lp;
     }
-    Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(basis);
-    qr.setThreshold(kIndependenceThreshold);
-    const Eigen::Index rank = qr.rank();
-    for (Eigen::Index k = 0; k < rank; ++k) lp.terms.push_back(qr.colsPermutation().indices()[k]);
+    // The factorisation (a copy of the whole basis) is gone before the LP's values are made:
+    // on 3 700 points and 165 terms both are megabytes.
+    {
+        Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(basis);
+        qr.setThreshold(kIndependenceThreshold);
+        const Eigen::Index rank = qr.rank();
+        for (Eigen::Index k = 0; k < rank; ++k) {
+            lp.terms.push_back(qr.colsPermutation().indices()[k]);
+        }
+        if (orthonormal) {
+            lp.triangular = qr.matrixR().topLeftCorner(rank, rank).triangularView<Eigen::Upper>();
+        }
+    }
     if (!orthonormal) {
         std::sort(lp.terms.begin(), lp.terms.end());
         lp.values = basis(Eigen::all, lp.terms);
@@ -315,7 +324,6 @@ LpColumns lp_columns_of(const Eigen::MatrixXd& basis, bool orthonormal) {
     // reflectors, and orthonormal to about cond(R11) * 1e-16, well under 1e-7 by the threshold).
     const double root_n = std::sqrt(static_cast<double>(basis.rows()));
     lp.orthonormal = true;
-    lp.triangular = qr.matrixR().topLeftCorner(rank, rank).triangularView<Eigen::Upper>();
     lp.triangular /= root_n;
     lp.values = basis(Eigen::all, lp.terms);
     lp.triangular.triangularView<Eigen::Upper>().solveInPlace<Eigen::OnTheRight>(lp.values);
