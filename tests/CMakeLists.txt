@@ -21,7 +21,8 @@ target_link_libraries(core_tests PRIVATE cocotte_test_support cocotte_core GTest
   nlohmann_json::nlohmann_json)
 target_compile_definitions(core_tests PRIVATE
   COCOTTE_SHARED_DIR="${COCOTTE_SHARED_DIR}"
-  COCOTTE_ASSETS_DIR="${CMAKE_SOURCE_DIR}/assets")
+  COCOTTE_ASSETS_DIR="${CMAKE_SOURCE_DIR}/assets"
+  COCOTTE_CORE_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/core/data")
 gtest_discover_tests(core_tests DISCOVERY_TIMEOUT 60)
 
 file(GLOB HEADLESS_TEST_SOURCES CONFIGURE_DEPENDS headless/*.cpp)

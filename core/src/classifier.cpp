@@ -1,15 +1,20 @@
-// The domain classifier over OpenCV's random forest, seeded and serialised to text.
+// The domain classifier over OpenCV's random forests, seeded, trained in parallel sub-forests
+// and serialised to text.
 #include <cocotte/classifier.hpp>
 
 #include <cocotte/dataset.hpp>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
+#include <exception>
+#include <functional>
 #include <limits>
 #include <mutex>
 #include <set>
 #include <stdexcept>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -203,15 +208,13 @@ void check_forest_document(const std::string& text, std::size_t class_count, std
 
 // The one forest setup of the classifier and the regression baseline; `data`'s response type
 // (categorical or ordered) makes it a classifier or a regressor.
-cv::Ptr<cv::ml::RTrees> train_forest(const Eigen::MatrixXd& inputs,
-                                     const cv::Ptr<cv::ml::TrainData>& data,
+cv::Ptr<cv::ml::RTrees> train_forest(int input_count, const cv::Ptr<cv::ml::TrainData>& data,
                                      const ForestOptions& options) {
     auto trees = cv::ml::RTrees::create();
-    const int depth = options.max_depth > 0 ? options.max_depth
-                                            : std::max(2, 2 * static_cast<int>(inputs.cols()));
+    const int depth = options.max_depth > 0 ? options.max_depth : std::max(2, 2 * input_count);
     trees->setMaxDepth(depth);
     trees->setMinSampleCount(options.min_sample_count);
-    trees->setActiveVarCount(static_cast<int>(inputs.cols()));  // all variables at each split
+    trees->setActiveVarCount(input_count);  // all variables at each split
     trees->setCalculateVarImportance(false);
     trees->setTermCriteria(
         cv::TermCriteria(cv::TermCriteria::MAX_ITER, options.trees, 0.0));  // a fixed count
@@ -222,87 +225,35 @@ cv::Ptr<cv::ml::RTrees> train_forest(const Eigen::MatrixXd& inputs,
     return trees;
 }
 
-}  // namespace
-
-Classifier::Classifier() = default;
-
-Classifier Classifier::train(const Eigen::MatrixXd& inputs, const std::vector<SetId>& labels,
-                             const ForestOptions& options) {
-    if (static_cast<std::size_t>(inputs.rows()) != labels.size() || labels.empty()) {
-        throw std::invalid_argument("classifier: one label per training point is needed");
-    }
-    if (options.trees < 1) throw std::invalid_argument("classifier: at least one tree is needed");
-    Classifier classifier;
-    classifier.classes_ = labels;
-    std::sort(classifier.classes_.begin(), classifier.classes_.end());
-    classifier.classes_.erase(std::unique(classifier.classes_.begin(), classifier.classes_.end()),
-                              classifier.classes_.end());
-    if (classifier.classes_.size() == 1) return classifier;
-
-    cv::Mat responses(static_cast<int>(labels.size()), 1, CV_32S);
-    for (std::size_t i = 0; i < labels.size(); ++i) {
-        const auto position =
-            std::lower_bound(classifier.classes_.begin(), classifier.classes_.end(), labels[i]);
-        responses.at<int>(static_cast<int>(i)) =
-            static_cast<int>(position - classifier.classes_.begin());
-    }
-    auto data = cv::ml::TrainData::create(to_float_rows(inputs), cv::ml::ROW_SAMPLE, responses);
-    classifier.forest_ =
-        std::make_shared<const Forest>(Forest{train_forest(inputs, data, options)});
-    return classifier;
+// The seed of sub-forest `index`: the first keeps the forest's seed, so that one sub-forest is
+// the forest a single forest always was; the others take splitmix64 steps from it, streams
+// unrelated to each other and to neighbouring seeds.
+std::uint64_t sub_forest_seed(std::uint64_t seed, int index) {
+    if (index == 0) return seed;
+    std::uint64_t z = seed + static_cast<std::uint64_t>(index) * 0x9e3779b97f4a7c15ULL;
+    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
+    z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
+    return z ^ (z >> 31);
 }
 
-SetId Classifier::predict(const double* inputs, std::size_t count) const {
-    if (classes_.empty()) throw std::logic_error("classifier: not trained");
-    if (!forest_) return classes_.front();
-    cv::Mat sample(1, static_cast<int>(count), CV_32F);
-    for (std::size_t j = 0; j < count; ++j)
-        sample.at<float>(0, static_cast<int>(j)) = static_cast<float>(inputs[j]);
-    const float label = forest_->trees->predict(sample);
-    const long index = std::lround(label);
-    if (index < 0 || static_cast<std::size_t>(index) >= classes_.size()) {
-        throw std::logic_error("classifier: the forest predicted an unknown class");
-    }
-    return classes_[static_cast<std::size_t>(index)];
+// Runs task(0) .. task(count - 1), each once, on up to `threads` threads (0: the hardware's),
+// the calling thread among them. Each task writes only its own results.
+void run_on_threads(int count, unsigned threads, const std::function<void(int)>& task) {
+    if (threads == 0) threads = std::max(1u, std::thread::hardware_concurrency());
+    const auto workers = static_cast<int>(std::min<unsigned>(threads, count));
+    std::atomic<int> next{0};
+    const auto work = [&] {
+        for (int index = next++; index < count; index = next++) task(index);
+    };
+    std::vector<std::jthread> helpers;
+    for (int w = 1; w < workers; ++w) helpers.emplace_back(work);
+    work();
 }
 
-std::vector<SetId> Classifier::predict(const Eigen::MatrixXd& inputs) const {
-    std::vector<SetId> out(static_cast<std::size_t>(inputs.rows()));
-    std::vector<double> row;
-    for (Eigen::Index i = 0; i < inputs.rows(); ++i) {
-        copy_row(inputs, i, row);
-        out[i] = predict(row.data(), row.size());
-    }
-    return out;
-}
-
-int Classifier::trees() const {
-    if (!forest_) return 0;
-    return static_cast<int>(forest_->trees->getRoots().size());
-}
-
-std::string Classifier::serialized_forest() const {
-    if (!forest_) return {};
-    cv::FileStorage storage(
-        ".json", cv::FileStorage::WRITE | cv::FileStorage::MEMORY | cv::FileStorage::FORMAT_JSON);
-    forest_->trees->write(storage);
-    return storage.releaseAndGetString();
-}
-
-Classifier Classifier::restore(std::vector<SetId> classes, const std::string& forest,
-                               std::size_t input_count) {
-    Classifier classifier;
-    classifier.classes_ = std::move(classes);
-    if (classifier.classes_.empty()) throw std::invalid_argument("classifier: no classes");
-    if (!std::is_sorted(classifier.classes_.begin(), classifier.classes_.end())) {
-        throw std::invalid_argument("classifier: classes must be sorted");
-    }
-    if (classifier.classes_.size() == 1) {
-        if (!forest.empty()) throw std::invalid_argument("classifier: a forest for one class");
-        return classifier;
-    }
-    if (input_count == 0) throw std::invalid_argument("classifier: a forest over no inputs");
-    check_forest_document(forest, classifier.classes_.size(), input_count);
+// A forest text checked against what train() writes, then read by OpenCV and checked again.
+cv::Ptr<cv::ml::RTrees> restore_forest(const std::string& forest, std::size_t class_count,
+                                       std::size_t input_count) {
+    check_forest_document(forest, class_count, input_count);
     try {
         cv::FileStorage storage(
             forest, cv::FileStorage::READ | cv::FileStorage::MEMORY | cv::FileStorage::FORMAT_JSON);
@@ -329,22 +280,162 @@ Classifier Classifier::restore(std::vector<SetId> classes, const std::string& fo
             if (var < 0 || var >= static_cast<int>(input_count)) damaged("a split on no input");
         }
         // Every node must name one of the given classes (labels are class positions).
-        const double class_count = static_cast<double>(classifier.classes_.size());
+        const double classes = static_cast<double>(class_count);
         for (const auto& node : trees->getNodes()) {
-            if (!(node.value >= 0.0 && node.value < class_count) ||
+            if (!(node.value >= 0.0 && node.value < classes) ||
                 node.value != std::floor(node.value)) {
                 throw std::invalid_argument("classifier: the forest predicts a class label (" +
                                             std::to_string(node.value) + ") outside the " +
-                                            std::to_string(classifier.classes_.size()) +
-                                            " classes of the model");
+                                            std::to_string(class_count) + " classes of the model");
             }
         }
-        classifier.forest_ = std::make_shared<const Forest>(Forest{trees});
+        return trees;
     } catch (const cv::Exception& error) {
         throw std::invalid_argument(std::string("classifier: cannot read the forest: ") +
                                     error.what());
     }
+}
+
+}  // namespace
+
+Classifier::Classifier() = default;
+
+Classifier Classifier::train(const Eigen::MatrixXd& inputs, const std::vector<SetId>& labels,
+                             const ForestOptions& options, unsigned threads) {
+    if (static_cast<std::size_t>(inputs.rows()) != labels.size() || labels.empty()) {
+        throw std::invalid_argument("classifier: one label per training point is needed");
+    }
+    if (options.trees < 1) throw std::invalid_argument("classifier: at least one tree is needed");
+    if (options.sub_forests < 1) {
+        throw std::invalid_argument("classifier: at least one sub-forest is needed");
+    }
+    Classifier classifier;
+    classifier.classes_ = labels;
+    std::sort(classifier.classes_.begin(), classifier.classes_.end());
+    classifier.classes_.erase(std::unique(classifier.classes_.begin(), classifier.classes_.end()),
+                              classifier.classes_.end());
+    if (classifier.classes_.size() == 1) return classifier;
+
+    cv::Mat responses(static_cast<int>(labels.size()), 1, CV_32S);
+    for (std::size_t i = 0; i < labels.size(); ++i) {
+        const auto position =
+            std::lower_bound(classifier.classes_.begin(), classifier.classes_.end(), labels[i]);
+        responses.at<int>(static_cast<int>(i)) =
+            static_cast<int>(position - classifier.classes_.begin());
+    }
+    const cv::Mat samples = to_float_rows(inputs);
+    const int input_count = static_cast<int>(inputs.cols());
+    const int parts = std::min(options.sub_forests, options.trees);
+    std::vector<cv::Ptr<cv::ml::RTrees>> trained(static_cast<std::size_t>(parts));
+    std::vector<std::exception_ptr> failures(static_cast<std::size_t>(parts));
+    run_on_threads(parts, threads, [&](int part) {
+        try {
+            ForestOptions one = options;
+            one.trees = options.trees / parts + (part < options.trees % parts ? 1 : 0);
+            one.seed = sub_forest_seed(options.seed, part);
+            // Each sub-forest its own copy of the data: OpenCV's training data is not meant to
+            // be shared between threads.
+            const auto data =
+                cv::ml::TrainData::create(samples.clone(), cv::ml::ROW_SAMPLE, responses.clone());
+            trained[static_cast<std::size_t>(part)] = train_forest(input_count, data, one);
+        } catch (...) {
+            failures[static_cast<std::size_t>(part)] = std::current_exception();
+        }
+    });
+    for (const std::exception_ptr& failure : failures) {
+        if (failure) std::rethrow_exception(failure);
+    }
+    for (auto& trees : trained) {
+        classifier.forests_.push_back(std::make_shared<const Forest>(Forest{std::move(trees)}));
+    }
     return classifier;
+}
+
+SetId Classifier::predict(const double* inputs, std::size_t count) const {
+    if (classes_.empty()) throw std::logic_error("classifier: not trained");
+    if (forests_.empty()) return classes_.front();
+    cv::Mat sample(1, static_cast<int>(count), CV_32F);
+    for (std::size_t j = 0; j < count; ++j)
+        sample.at<float>(0, static_cast<int>(j)) = static_cast<float>(inputs[j]);
+    // getVotes gives a header row of the forest's class labels (class positions here), then
+    // each class's votes.
+    std::vector<int> votes(classes_.size(), 0);
+    cv::Mat forest_votes;
+    for (const auto& forest : forests_) {
+        forest->trees->getVotes(sample, forest_votes, 0);
+        for (int column = 0; column < forest_votes.cols; ++column) {
+            const int label = forest_votes.at<int>(0, column);
+            if (label < 0 || static_cast<std::size_t>(label) >= classes_.size()) {
+                throw std::logic_error("classifier: the forest voted for an unknown class");
+            }
+            votes[static_cast<std::size_t>(label)] += forest_votes.at<int>(1, column);
+        }
+    }
+    // max_element keeps the first of equal counts: the smallest set id.
+    const auto best = std::max_element(votes.begin(), votes.end());
+    return classes_[static_cast<std::size_t>(best - votes.begin())];
+}
+
+std::vector<SetId> Classifier::predict(const Eigen::MatrixXd& inputs) const {
+    std::vector<SetId> out(static_cast<std::size_t>(inputs.rows()));
+    std::vector<double> row;
+    for (Eigen::Index i = 0; i < inputs.rows(); ++i) {
+        copy_row(inputs, i, row);
+        out[i] = predict(row.data(), row.size());
+    }
+    return out;
+}
+
+int Classifier::trees() const {
+    int count = 0;
+    for (const auto& forest : forests_) count += static_cast<int>(forest->trees->getRoots().size());
+    return count;
+}
+
+std::vector<std::string> Classifier::serialized_forests() const {
+    std::vector<std::string> texts;
+    for (const auto& forest : forests_) {
+        cv::FileStorage storage(".json", cv::FileStorage::WRITE | cv::FileStorage::MEMORY |
+                                             cv::FileStorage::FORMAT_JSON);
+        forest->trees->write(storage);
+        texts.push_back(storage.releaseAndGetString());
+    }
+    return texts;
+}
+
+Classifier Classifier::restore(std::vector<SetId> classes, const std::vector<std::string>& forests,
+                               std::size_t input_count) {
+    Classifier classifier;
+    classifier.classes_ = std::move(classes);
+    if (classifier.classes_.empty()) throw std::invalid_argument("classifier: no classes");
+    if (!std::is_sorted(classifier.classes_.begin(), classifier.classes_.end())) {
+        throw std::invalid_argument("classifier: classes must be sorted");
+    }
+    if (classifier.classes_.size() == 1) {
+        if (!forests.empty()) throw std::invalid_argument("classifier: a forest for one class");
+        return classifier;
+    }
+    if (forests.empty()) throw std::invalid_argument("classifier: no forest for several classes");
+    if (input_count == 0) throw std::invalid_argument("classifier: a forest over no inputs");
+    for (std::size_t f = 0; f < forests.size(); ++f) {
+        try {
+            classifier.forests_.push_back(std::make_shared<const Forest>(
+                Forest{restore_forest(forests[f], classifier.classes_.size(), input_count)}));
+        } catch (const std::invalid_argument& error) {
+            if (forests.size() == 1) throw;
+            throw std::invalid_argument("sub-forest " + std::to_string(f) + ": " + error.what());
+        }
+    }
+    return classifier;
+}
+
+Classifier Classifier::restore(std::vector<SetId> classes, const std::string& forest,
+                               std::size_t input_count) {
+    // A single class has no forest: its empty text is no forest at all.
+    if (classes.size() == 1 && forest.empty()) {
+        return restore(std::move(classes), std::vector<std::string>{}, input_count);
+    }
+    return restore(std::move(classes), std::vector<std::string>{forest}, input_count);
 }
 
 struct RegressionForest::Forest {
@@ -369,7 +460,8 @@ RegressionForest RegressionForest::train(const Eigen::MatrixXd& inputs,
     auto data = cv::ml::TrainData::create(to_float_rows(inputs), cv::ml::ROW_SAMPLE, responses,
                                           cv::noArray(), cv::noArray(), cv::noArray(), types);
     RegressionForest forest;
-    forest.forest_ = std::make_shared<const Forest>(Forest{train_forest(inputs, data, options)});
+    forest.forest_ = std::make_shared<const Forest>(
+        Forest{train_forest(static_cast<int>(inputs.cols()), data, options)});
     return forest;
 }
 

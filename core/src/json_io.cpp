@@ -141,14 +141,24 @@ json parse_document(const std::string& text, const std::string& file_name) {
 
 void check_format(const Reader& reader, const json& document, const std::string& format,
                   int version) {
+    check_format(reader, document, format, version, version);
+}
+
+int check_format(const Reader& reader, const json& document, const std::string& format, int oldest,
+                 int newest) {
     if (!document.is_object()) reader.fail("format", "expected a JSON object");
     const std::string found = reader.string(reader.get(document, "format", ""), "format");
     if (found != format) reader.fail("format", "expected '" + format + "', found '" + found + "'");
     const json& found_version = reader.get(document, "version", "");
-    if (!found_version.is_number_integer() || found_version.get<long long>() != version) {
+    if (!found_version.is_number_integer() || found_version.get<long long>() < oldest ||
+        found_version.get<long long>() > newest) {
+        const std::string readable = oldest == newest
+                                         ? std::to_string(newest)
+                                         : std::to_string(oldest) + " to " + std::to_string(newest);
         reader.fail("version", "unsupported version " + found_version.dump() +
-                                   " (this program reads " + std::to_string(version) + ")");
+                                   " (this program reads " + readable + ")");
     }
+    return static_cast<int>(found_version.get<long long>());
 }
 
 }  // namespace cocotte::json_io

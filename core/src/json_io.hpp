@@ -95,6 +95,9 @@ json parse_document(const std::string& text, const std::string& file_name);
 // The document is an object whose "format" and "version" are the expected ones.
 void check_format(const Reader& reader, const json& document, const std::string& format,
                   int version);
+// The same for a reader of versions `oldest` to `newest`: returns the document's version.
+int check_format(const Reader& reader, const json& document, const std::string& format, int oldest,
+                 int newest);
 
 json form_to_json(const DimensionModel& model, const std::string& output,
                   const std::vector<std::string>& input_names);

@@ -83,7 +83,7 @@ Run run_pipeline(const Dataset& data, const LearnOptions& options, LearnObserver
             ForestOptions forest;
             forest.trees = options.trees;
             forest.seed = options.forest_seed;
-            result.classifier = Classifier::train(data.inputs, labels, forest);
+            result.classifier = Classifier::train(data.inputs, labels, forest, options.threads);
             if (observer) {
                 observer->classifier_trained(
                     ClassifierTrained{g, result.classifier->classes(), result.classifier->trees()});

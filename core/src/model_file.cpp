@@ -17,7 +17,7 @@ namespace {
 using namespace json_io;
 
 GroupModel read_group(const Reader& reader, const json& object, const std::string& path,
-                      const Model& model) {
+                      const Model& model, int version) {
     GroupModel group;
     for (const std::string& name : reader.strings(object, "outputs", path)) {
         const std::size_t index = index_of(model.output_names, name);
@@ -56,11 +56,26 @@ GroupModel read_group(const Reader& reader, const json& object, const std::strin
     }
     std::vector<SetId> classes;
     for (const auto& skill : group.skills) classes.push_back(skill.id);
-    const std::string forest = reader.string(reader.get(object, "forest", path), path + ".forest");
+    if (version == 1) {
+        const std::string forest =
+            reader.string(reader.get(object, "forest", path), path + ".forest");
+        try {
+            group.classifier = Classifier::restore(classes, forest, model.input_names.size());
+        } catch (const std::invalid_argument& error) {
+            reader.fail(path + ".forest", error.what());
+        }
+        return group;
+    }
+    const json& forest_texts = reader.array(object, "forests", path);
+    std::vector<std::string> forests;
+    for (std::size_t f = 0; f < forest_texts.size(); ++f) {
+        forests.push_back(
+            reader.string(forest_texts[f], path + ".forests[" + std::to_string(f) + "]"));
+    }
     try {
-        group.classifier = Classifier::restore(classes, forest, model.input_names.size());
+        group.classifier = Classifier::restore(classes, forests, model.input_names.size());
     } catch (const std::invalid_argument& error) {
-        reader.fail(path + ".forest", error.what());
+        reader.fail(path + ".forests", error.what());
     }
     return group;
 }
@@ -83,7 +98,7 @@ std::string model_to_json(const Model& model) {
         }
         groups.push_back(json{{"outputs", outputs},
                               {"skills", skills},
-                              {"forest", group.classifier.serialized_forest()}});
+                              {"forests", group.classifier.serialized_forests()}});
     }
     json document{{"format", kModelFormat},
                   {"version", kModelVersion},
@@ -99,7 +114,8 @@ std::string model_to_json(const Model& model) {
 Model model_from_json(const std::string& text, const std::string& file_name) {
     const json document = parse_document(text, file_name);
     const Reader reader(file_name);
-    check_format(reader, document, kModelFormat, kModelVersion);
+    const int version =
+        check_format(reader, document, kModelFormat, kOldestModelVersion, kModelVersion);
     Model model;
     model.input_names = reader.strings(document, "inputs", "");
     model.output_names = reader.strings(document, "outputs", "");
@@ -111,7 +127,7 @@ Model model_from_json(const std::string& text, const std::string& file_name) {
     if (groups.empty()) reader.fail("groups", "a model needs a group");
     for (std::size_t g = 0; g < groups.size(); ++g) {
         model.groups.push_back(
-            read_group(reader, groups[g], "groups[" + std::to_string(g) + "]", model));
+            read_group(reader, groups[g], "groups[" + std::to_string(g) + "]", model, version));
     }
     model.learned_with = read_learn_record(reader, document);
     return model;

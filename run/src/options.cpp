@@ -100,6 +100,12 @@ void add_shared_options(CLI::App& app, SharedOptions& values) {
                        std::to_string(defaults.forest_seed) + ")");
     app.add_option("--trees", values.trees,
                    "trees in the random forest (default " + std::to_string(defaults.trees) + ")");
+    app.add_option("--threads", values.threads,
+                   "threads that may train the forest's sub-forests at once; the model is the "
+                   "same on any count (default " +
+                       (defaults.threads == 0 ? std::string("0: the hardware's threads")
+                                              : std::to_string(defaults.threads)) +
+                       ")");
     app.add_option("--mode", values.mode,
                    "the learner: cocotte (the paper's merging and artifact elimination) or "
                    "cocotte-plus (the authors' later point stealing) (default " +
@@ -129,6 +135,10 @@ LearnOptions learn_options(const SharedOptions& values, LearnOptions base) {
     }
     if (!values.trees.empty()) {
         base.trees = static_cast<int>(parse_integer("--trees", values.trees, 1, kMaxTrees));
+    }
+    if (!values.threads.empty()) {
+        base.threads =
+            static_cast<unsigned>(parse_integer("--threads", values.threads, 0, kMaxThreads));
     }
     if (!values.mode.empty()) {
         const auto mode = parse_learn_mode(values.mode);

@@ -60,10 +60,10 @@ ForestOptions options(int trees, std::uint64_t seed = 1) {
 TEST(ClassifierTest, SingleClassNeedsNoForest) {
     Eigen::MatrixXd inputs(5, 2);
     inputs << 0, 0, 1, 1, 2, 2, 3, 3, 4, 4;
-    const Classifier classifier = Classifier::train(inputs, {7, 7, 7, 7, 7}, options(10));
+    const Classifier classifier = Classifier::train(inputs, {7, 7, 7, 7, 7}, options(10), 1);
     EXPECT_EQ(classifier.classes(), (std::vector<SetId>{7}));
     EXPECT_EQ(classifier.trees(), 0);
-    EXPECT_TRUE(classifier.serialized_forest().empty());
+    EXPECT_TRUE(classifier.serialized_forests().empty());
     const double far[] = {-100.0, 100.0};
     EXPECT_EQ(classifier.predict(far, 2), 7u);
     EXPECT_EQ(classifier.predict(grid(3)), std::vector<SetId>(9, 7));
@@ -80,9 +80,10 @@ TEST(ClassifierTest, UntrainedClassifierRefusesToPredict) {
 TEST(ClassifierTest, RejectsBadTrainingInput) {
     Eigen::MatrixXd inputs(3, 1);
     inputs << 0, 1, 2;
-    EXPECT_THROW(Classifier::train(inputs, {1, 2}, options(5)), std::invalid_argument);
-    EXPECT_THROW(Classifier::train(Eigen::MatrixXd(0, 1), {}, options(5)), std::invalid_argument);
-    EXPECT_THROW(Classifier::train(inputs, {1, 2, 1}, options(0)), std::invalid_argument);
+    EXPECT_THROW(Classifier::train(inputs, {1, 2}, options(5), 1), std::invalid_argument);
+    EXPECT_THROW(Classifier::train(Eigen::MatrixXd(0, 1), {}, options(5), 1),
+                 std::invalid_argument);
+    EXPECT_THROW(Classifier::train(inputs, {1, 2, 1}, options(0), 1), std::invalid_argument);
 }
 
 TEST(ClassifierTest, SeparableOneDimensionalProblem) {
@@ -92,10 +93,10 @@ TEST(ClassifierTest, SeparableOneDimensionalProblem) {
         inputs(i, 0) = i / 39.0;
         labels.push_back(i < 20 ? 12 : 4);
     }
-    const Classifier classifier = Classifier::train(inputs, labels, options(25));
+    const Classifier classifier = Classifier::train(inputs, labels, options(25), 1);
     EXPECT_EQ(classifier.classes(), (std::vector<SetId>{4, 12}));
     EXPECT_EQ(classifier.trees(), 25);
-    EXPECT_FALSE(classifier.serialized_forest().empty());
+    EXPECT_FALSE(classifier.serialized_forests().empty());
     EXPECT_EQ(classifier.predict(inputs), labels);
     for (double x : {-5.0, 0.0, 0.1, 0.3}) {
         EXPECT_EQ(classifier.predict(&x, 1), 12u) << x;
@@ -107,7 +108,7 @@ TEST(ClassifierTest, SeparableOneDimensionalProblem) {
 
 TEST(ClassifierTest, DiagonalProblemIsMostlyRight) {
     const Problem problem = diagonal_problem(400, false);
-    const Classifier classifier = Classifier::train(problem.inputs, problem.labels, options(50));
+    const Classifier classifier = Classifier::train(problem.inputs, problem.labels, options(50), 1);
     EXPECT_EQ(classifier.classes(), (std::vector<SetId>{3, 9}));
     // Far from the boundary, every answer must be right.
     const Eigen::MatrixXd points = grid(21);
@@ -129,7 +130,7 @@ TEST(ClassifierTest, DiagonalProblemIsMostlyRight) {
 
 TEST(ClassifierTest, ThreeClassesAreAllPredicted) {
     const Problem problem = diagonal_problem(600, true);
-    const Classifier classifier = Classifier::train(problem.inputs, problem.labels, options(40));
+    const Classifier classifier = Classifier::train(problem.inputs, problem.labels, options(40), 1);
     EXPECT_EQ(classifier.classes(), (std::vector<SetId>{3, 5, 9}));
     const double low[] = {0.1, 0.1}, middle[] = {0.7, 0.6}, corner[] = {0.95, 0.95};
     EXPECT_EQ(classifier.predict(low, 2), 3u);
@@ -139,20 +140,21 @@ TEST(ClassifierTest, ThreeClassesAreAllPredicted) {
 
 TEST(ClassifierTest, SameSeedGivesTheSameForest) {
     const Problem problem = diagonal_problem(200, true);
-    const Classifier first = Classifier::train(problem.inputs, problem.labels, options(20, 42));
-    const Classifier second = Classifier::train(problem.inputs, problem.labels, options(20, 42));
-    ASSERT_FALSE(first.serialized_forest().empty());
-    EXPECT_EQ(first.serialized_forest(), second.serialized_forest());
+    const Classifier first = Classifier::train(problem.inputs, problem.labels, options(20, 42), 1);
+    const Classifier second = Classifier::train(problem.inputs, problem.labels, options(20, 42), 1);
+    ASSERT_FALSE(first.serialized_forests().empty());
+    EXPECT_EQ(first.serialized_forests(), second.serialized_forests());
     // Training with another seed in between must not disturb the next run with seed 42.
-    Classifier::train(problem.inputs, problem.labels, options(20, 7));
-    const Classifier third = Classifier::train(problem.inputs, problem.labels, options(20, 42));
-    EXPECT_EQ(first.serialized_forest(), third.serialized_forest());
+    Classifier::train(problem.inputs, problem.labels, options(20, 7), 1);
+    const Classifier third = Classifier::train(problem.inputs, problem.labels, options(20, 42), 1);
+    EXPECT_EQ(first.serialized_forests(), third.serialized_forests());
 }
 
 TEST(ClassifierTest, RestoredForestPredictsTheSame) {
     const Problem problem = diagonal_problem(300, true);
-    const Classifier original = Classifier::train(problem.inputs, problem.labels, options(30));
-    const std::string text = original.serialized_forest();
+    const Classifier original = Classifier::train(problem.inputs, problem.labels, options(30), 1);
+    const std::vector<std::string> text = original.serialized_forests();
+    ASSERT_EQ(text.size(), 2u);
     const Classifier restored = Classifier::restore(original.classes(), text, 2);
     EXPECT_EQ(restored.classes(), original.classes());
     EXPECT_EQ(restored.trees(), original.trees());
@@ -160,7 +162,7 @@ TEST(ClassifierTest, RestoredForestPredictsTheSame) {
     EXPECT_EQ(restored.predict(points), original.predict(points));
     EXPECT_EQ(restored.predict(problem.inputs), original.predict(problem.inputs));
     // Serialising the restored forest gives the same text again.
-    EXPECT_EQ(restored.serialized_forest(), text);
+    EXPECT_EQ(restored.serialized_forests(), text);
 }
 
 TEST(ClassifierTest, RestoreSingleClass) {
@@ -172,8 +174,8 @@ TEST(ClassifierTest, RestoreSingleClass) {
 
 TEST(ClassifierTest, RestoreRejectsGarbage) {
     const Problem problem = diagonal_problem(100, false);
-    const Classifier original = Classifier::train(problem.inputs, problem.labels, options(5));
-    const std::string text = original.serialized_forest();
+    const Classifier original = Classifier::train(problem.inputs, problem.labels, options(5), 1);
+    const std::string text = original.serialized_forests().at(0);
     EXPECT_THROW(Classifier::restore({3, 9}, "this is not a forest", 2), std::invalid_argument);
     EXPECT_THROW(Classifier::restore({3, 9}, "{}", 2), std::invalid_argument);
     EXPECT_THROW(Classifier::restore({3, 9}, "", 2), std::invalid_argument);
@@ -188,10 +190,10 @@ TEST(ClassifierTest, RestoreRejectsGarbage) {
 TEST(ClassifierTest, RestoreRejectsAForestForOtherClasses) {
     // A forest trained on three classes cannot answer for two.
     const Problem problem = diagonal_problem(300, true);
-    const Classifier original = Classifier::train(problem.inputs, problem.labels, options(10));
+    const Classifier original = Classifier::train(problem.inputs, problem.labels, options(10), 1);
     bool threw = false;
     try {
-        const Classifier restored = Classifier::restore({3, 9}, original.serialized_forest(), 2);
+        const Classifier restored = Classifier::restore({3, 9}, original.serialized_forests(), 2);
         // If accepted, every prediction must at least be one of the given classes.
         for (SetId id : restored.predict(grid(11))) EXPECT_TRUE(id == 3 || id == 9) << id;
     } catch (const std::invalid_argument&) {
@@ -202,37 +204,139 @@ TEST(ClassifierTest, RestoreRejectsAForestForOtherClasses) {
 
 TEST(ClassifierTest, TrainingOnAnotherThreadGivesTheSameForest) {
     const Problem problem = diagonal_problem(200, true);
-    const Classifier here = Classifier::train(problem.inputs, problem.labels, options(20, 5));
-    std::string there;
+    const Classifier here = Classifier::train(problem.inputs, problem.labels, options(20, 5), 1);
+    std::vector<std::string> there;
     std::thread worker([&] {
-        there =
-            Classifier::train(problem.inputs, problem.labels, options(20, 5)).serialized_forest();
+        there = Classifier::train(problem.inputs, problem.labels, options(20, 5), 1)
+                    .serialized_forests();
     });
     worker.join();
     ASSERT_FALSE(there.empty());
-    EXPECT_EQ(there, here.serialized_forest());
+    EXPECT_EQ(there, here.serialized_forests());
     // And two threads at once agree too.
-    std::string left, right;
+    std::vector<std::string> left, right;
     std::thread a([&] {
-        left =
-            Classifier::train(problem.inputs, problem.labels, options(20, 5)).serialized_forest();
+        left = Classifier::train(problem.inputs, problem.labels, options(20, 5), 1)
+                   .serialized_forests();
     });
     std::thread b([&] {
-        right =
-            Classifier::train(problem.inputs, problem.labels, options(20, 5)).serialized_forest();
+        right = Classifier::train(problem.inputs, problem.labels, options(20, 5), 1)
+                    .serialized_forests();
     });
     a.join();
     b.join();
-    EXPECT_EQ(left, here.serialized_forest());
-    EXPECT_EQ(right, here.serialized_forest());
+    EXPECT_EQ(left, here.serialized_forests());
+    EXPECT_EQ(right, here.serialized_forests());
+}
+
+// The number of trees OpenCV's serialisation of one sub-forest holds.
+int trees_in(const std::string& forest) {
+    return nlohmann::json::parse(forest).at("ntrees");
+}
+
+TEST(ClassifierTest, SubForestsAreTheSameOnAnyThreadCount) {
+    const Problem problem = diagonal_problem(300, true);
+    ForestOptions forest = options(21, 9);
+    forest.sub_forests = 3;
+    const Classifier alone = Classifier::train(problem.inputs, problem.labels, forest, 1);
+    const std::vector<std::string> texts = alone.serialized_forests();
+    ASSERT_EQ(texts.size(), 3u);
+    EXPECT_EQ(alone.trees(), 21);
+    for (const std::string& text : texts) EXPECT_EQ(trees_in(text), 7);
+    // Each sub-forest has its own seed.
+    EXPECT_NE(texts[0], texts[1]);
+    EXPECT_NE(texts[1], texts[2]);
+    for (unsigned threads : {2u, 3u, 4u, 0u}) {
+        const Classifier parallel =
+            Classifier::train(problem.inputs, problem.labels, forest, threads);
+        EXPECT_EQ(parallel.serialized_forests(), texts) << threads << " threads";
+        EXPECT_EQ(parallel.predict(grid(21)), alone.predict(grid(21))) << threads << " threads";
+    }
+}
+
+TEST(ClassifierTest, TreesAreSharedOutAmongTheSubForests) {
+    const Problem problem = diagonal_problem(100, false);
+    ForestOptions forest = options(5);
+    const Classifier five = Classifier::train(problem.inputs, problem.labels, forest, 2);
+    ASSERT_EQ(five.serialized_forests().size(), 2u);
+    EXPECT_EQ(trees_in(five.serialized_forests()[0]), 3);
+    EXPECT_EQ(trees_in(five.serialized_forests()[1]), 2);
+    // Fewer trees than sub-forests: one sub-forest per tree.
+    const Classifier one = Classifier::train(problem.inputs, problem.labels, options(1), 2);
+    EXPECT_EQ(one.serialized_forests().size(), 1u);
+    EXPECT_EQ(one.trees(), 1);
+    forest.sub_forests = 0;
+    EXPECT_THROW(Classifier::train(problem.inputs, problem.labels, forest, 1),
+                 std::invalid_argument);
+}
+
+TEST(ClassifierTest, TheFirstSubForestIsTheForestOfTheSeed) {
+    // So a classifier of one sub-forest is the single forest a seed always gave.
+    const Problem problem = diagonal_problem(200, true);
+    ForestOptions whole = options(10, 42);
+    whole.sub_forests = 1;
+    ForestOptions halves = options(20, 42);
+    const std::vector<std::string> one =
+        Classifier::train(problem.inputs, problem.labels, whole, 1).serialized_forests();
+    const std::vector<std::string> two =
+        Classifier::train(problem.inputs, problem.labels, halves, 2).serialized_forests();
+    ASSERT_EQ(one.size(), 1u);
+    ASSERT_EQ(two.size(), 2u);
+    EXPECT_EQ(two[0], one[0]);
+}
+
+TEST(ClassifierTest, VotesAreSummedOverSubForests) {
+    // Two forests that disagree everywhere: `low` says 3 below x = 0.5 and 9 above, `high` the
+    // reverse. Every tree of either is sure far from the boundary.
+    Eigen::MatrixXd inputs(40, 1);
+    std::vector<SetId> low_labels, high_labels;
+    for (int i = 0; i < 40; ++i) {
+        inputs(i, 0) = i / 39.0;
+        low_labels.push_back(i < 20 ? 3 : 9);
+        high_labels.push_back(i < 20 ? 9 : 3);
+    }
+    const auto forest_of = [&](const std::vector<SetId>& labels, int trees) {
+        ForestOptions forest = options(trees, 11);
+        forest.sub_forests = 1;
+        const std::vector<std::string> texts =
+            Classifier::train(inputs, labels, forest, 1).serialized_forests();
+        EXPECT_EQ(texts.size(), 1u);
+        return texts.at(0);
+    };
+    const std::string low3 = forest_of(low_labels, 3), low2 = forest_of(low_labels, 2);
+    const std::string high3 = forest_of(high_labels, 3), high2 = forest_of(high_labels, 2);
+    const double left = 0.1, right = 0.9;
+    const auto predicted = [&](const std::vector<std::string>& forests, double x) {
+        return Classifier::restore({3, 9}, forests, 1).predict(&x, 1);
+    };
+    ASSERT_EQ(predicted({low2}, left), 3u);
+    ASSERT_EQ(predicted({high2}, left), 9u);
+    // Three votes beat two, in either order of the sub-forests.
+    EXPECT_EQ(predicted({low3, high2}, left), 3u);
+    EXPECT_EQ(predicted({high2, low3}, left), 3u);
+    EXPECT_EQ(predicted({low3, high2}, right), 9u);
+    EXPECT_EQ(predicted({low2, high3}, left), 9u);
+    EXPECT_EQ(predicted({high3, low2}, right), 3u);
+    // Two against two: the smaller set id.
+    EXPECT_EQ(predicted({low2, high2}, left), 3u);
+    EXPECT_EQ(predicted({high2, low2}, right), 3u);
+    // One sub-forest of a damaged pair is named.
+    try {
+        Classifier::restore({3, 9}, std::vector<std::string>{low2, "{}"}, 1);
+        ADD_FAILURE() << "a damaged sub-forest was accepted";
+    } catch (const std::invalid_argument& error) {
+        EXPECT_NE(std::string(error.what()).find("sub-forest 1"), std::string::npos)
+            << error.what();
+    }
+    EXPECT_THROW(Classifier::restore({3, 9}, std::vector<std::string>{}, 1), std::invalid_argument);
 }
 
 // Damaged forests that OpenCV's reader accepts and then reads outside its arrays with: each
 // must be refused on restore, before predict() or write() can see it.
 TEST(ClassifierTest, RestoreRejectsForestsOpenCvWouldMisread) {
     const Problem problem = diagonal_problem(200, false);
-    const Classifier original = Classifier::train(problem.inputs, problem.labels, options(3));
-    const std::string text = original.serialized_forest();
+    const Classifier original = Classifier::train(problem.inputs, problem.labels, options(3), 1);
+    const std::string text = original.serialized_forests().at(0);
     ASSERT_NO_THROW(Classifier::restore({3, 9}, text, 2));
     const auto replaced = [&](const std::string& from, const std::string& to) {
         const std::size_t at = text.find(from);

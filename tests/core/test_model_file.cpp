@@ -9,12 +9,14 @@
 #include <functional>
 #include <nlohmann/json.hpp>
 #include <random>
+#include <set>
 #include <string>
 #include <vector>
 
 #include <cocotte/io.hpp>
 #include <cocotte/learner.hpp>
 
+#include "../support/datasets.hpp"
 #include "../support/scratch.hpp"
 
 namespace cocotte {
@@ -88,14 +90,14 @@ Model hand_model() {
         make_form(Family{3, {1}}, {0.75}, {0.15}, {0.0, 1.0, -1.0, 0.5}), 4, 0.5, {6}});
     first.skills = {left, right};
     first.classifier =
-        Classifier::train(inputs, {4, 4, 4, 4, 9, 9, 9, 9}, ForestOptions{5, 0, 2, 3});
+        Classifier::train(inputs, {4, 4, 4, 4, 9, 9, 9, 9}, ForestOptions{5, 0, 2, 3}, 1);
     model.groups.push_back(first);
 
     GroupModel second;
     second.outputs = {2};
     second.skills = {Skill{
         0, {0, 1, 2, 3, 4, 5, 6, 7}, {DimensionModel{Form::constant(42.5), 1, 0.125, {2, 5}}}}};
-    second.classifier = Classifier::train(inputs, std::vector<SetId>(8, 0), ForestOptions{});
+    second.classifier = Classifier::train(inputs, std::vector<SetId>(8, 0), ForestOptions{}, 1);
     model.groups.push_back(second);
     return model;
 }
@@ -194,7 +196,65 @@ TEST(ModelFileTest, FileCarriesFormatVersionAndFormulas) {
     EXPECT_EQ(left.at("models").at(0).at("dims"), json::array({"a"}));
     EXPECT_EQ(left.at("models").at(0).at("output"), "u");
     EXPECT_TRUE(left.at("models").at(0).at("formula").is_string());
-    EXPECT_EQ(document.at("groups").at(1).at("forest"), "");
+    EXPECT_EQ(document.at("groups").at(1).at("forests"), json::array());
+}
+
+// A version 1 file (before the sub-forests): main at a31e9ff learned it from the first 80 rows
+// of arm-2016's training.csv with --trees 7, and predicted the first 200 rows of dev.csv with
+// it into predictions.csv (core/data/arm80-v1/README.md).
+std::filesystem::path version1(const std::string& name) {
+    return std::filesystem::path(COCOTTE_CORE_TEST_DATA_DIR) / "arm80-v1" / name;
+}
+
+TEST(ModelFileTest, AVersion1FileIsReadAndPredictsAsBefore) {
+    const Model model = load_model(version1("model.json"));
+    ASSERT_EQ(model.groups.size(), 1u);
+    EXPECT_EQ(model.groups[0].classifier.trees(), 7);
+    EXPECT_EQ(model.groups[0].classifier.serialized_forests().size(), 1u);
+    const CsvTable table = read_csv(version1("predictions.csv"));
+    ASSERT_EQ(table.rows.size(), 200u);
+    const Eigen::MatrixXd inputs = select_columns(table, model.input_names);
+    const Prediction prediction = model.predict(inputs);
+    const std::size_t skill_column = table.column("model_x_y_z");
+    std::set<SetId> skills_seen;
+    for (std::size_t i = 0; i < table.rows.size(); ++i) {
+        const auto row = static_cast<Eigen::Index>(i);
+        EXPECT_EQ(prediction.skills[0][i], static_cast<SetId>(table.rows[i][skill_column]))
+            << "row " << i;
+        skills_seen.insert(prediction.skills[0][i]);
+        for (std::size_t o = 0; o < model.output_names.size(); ++o) {
+            EXPECT_DOUBLE_EQ(prediction.outputs(row, static_cast<Eigen::Index>(o)),
+                             table.rows[i][table.column(model.output_names[o])])
+                << "row " << i << ", " << model.output_names[o];
+        }
+    }
+    EXPECT_GE(skills_seen.size(), 3u) << "the forest must choose between skills";
+    // Written again it is a version 2 file with that one forest, which predicts the same.
+    const std::string written = model_to_json(model);
+    const json document = json::parse(written);
+    EXPECT_EQ(document.at("version"), 2);
+    EXPECT_EQ(document.at("groups").at(0).at("forests").size(), 1u);
+    EXPECT_FALSE(document.at("groups").at(0).contains("forest"));
+    EXPECT_EQ(model_from_json(written, "again.json").predict(inputs).skills, prediction.skills);
+}
+
+// The thread count changes how the sub-forests are trained, never the file.
+TEST(ModelFileTest, TheSameFileOnAnyThreadCount) {
+    COCOTTE_SKIP_WITHOUT_ARM_DATA();
+    const Dataset data = test_support::arm_dataset();
+    std::string first;
+    for (unsigned threads : {1u, 2u, 4u, 0u}) {
+        LearnOptions options;
+        options.threads = threads;
+        const std::string text = model_to_json(learn(data, options));
+        if (first.empty()) {
+            first = text;
+            const json document = json::parse(text);
+            EXPECT_EQ(document.at("groups").at(0).at("forests").size(), 2u);
+        } else {
+            EXPECT_EQ(text, first) << threads << " threads";
+        }
+    }
 }
 
 TEST(ModelFileTest, SaveAndLoad) {
@@ -277,9 +337,17 @@ TEST(ModelFileRejectTest, WrongFormat) {
 }
 
 TEST(ModelFileRejectTest, WrongVersion) {
-    expect_rejected(damaged([](json& d) { d["version"] = 2; }), "version", "2");
+    expect_rejected(damaged([](json& d) { d["version"] = 3; }), "version", "3");
+    expect_rejected(damaged([](json& d) { d["version"] = 0; }), "version", "1 to 2");
     expect_rejected(damaged([](json& d) { d["version"] = "1"; }), "version", "unsupported");
     expect_rejected(damaged([](json& d) { d.erase("version"); }), "version", "missing");
+}
+
+TEST(ModelFileRejectTest, AVersion1FileNeedsItsForest) {
+    json document = json::parse(read_text_file(version1("model.json")));
+    document["groups"][0].erase("forest");
+    document["groups"][0]["forests"] = json::array({"{}"});
+    expect_rejected(document.dump(), "groups[0].forest", "missing");
 }
 
 TEST(ModelFileRejectTest, MissingGroups) {
@@ -309,20 +377,34 @@ TEST(ModelFileRejectTest, DimsNameThatIsNotAnInput) {
 }
 
 TEST(ModelFileRejectTest, GarbageForest) {
-    expect_rejected(damaged([](json& d) { d["groups"][0]["forest"] = "garbage"; }),
-                    "groups[0].forest", "forest");
-    expect_rejected(damaged([](json& d) { d["groups"][0]["forest"] = "{}"; }), "groups[0].forest",
-                    "forest");
+    expect_rejected(damaged([](json& d) { d["groups"][0]["forests"] = {"garbage"}; }),
+                    "groups[0].forests", "forest");
+    expect_rejected(damaged([](json& d) { d["groups"][0]["forests"] = {"{}"}; }),
+                    "groups[0].forests", "forest");
+    expect_rejected(damaged([](json& d) { d["groups"][0]["forests"] = "{}"; }), "groups[0].forests",
+                    "array");
+    expect_rejected(damaged([](json& d) { d["groups"][0]["forests"] = {7}; }),
+                    "groups[0].forests[0]", "string");
+    // Several skills need a forest to choose between them.
+    expect_rejected(damaged([](json& d) { d["groups"][0]["forests"] = json::array(); }),
+                    "groups[0].forests", "forest");
     // A single-skill group carries no forest.
-    expect_rejected(damaged([](json& d) { d["groups"][1]["forest"] = "x"; }), "groups[1].forest",
-                    "forest");
+    expect_rejected(damaged([](json& d) { d["groups"][1]["forests"] = {"x"}; }),
+                    "groups[1].forests", "forest");
+    // Version 2 keeps no "forest": a version 1 group is not read as version 2.
+    expect_rejected(damaged([](json& d) {
+                        d["groups"][1].erase("forests");
+                        d["groups"][1]["forest"] = "";
+                    }),
+                    "groups[1].forests", "missing");
 }
 
 TEST(ModelFileRejectTest, LearnedModelGarbageForest) {
     json document = json::parse(model_to_json(step_model()));
-    std::string forest = document["groups"][0]["forest"];
-    document["groups"][0]["forest"] = forest.substr(0, forest.size() / 2);
-    expect_rejected(document.dump(), "groups[0].forest", "forest");
+    ASSERT_EQ(document["groups"][0]["forests"].size(), 2u);
+    std::string forest = document["groups"][0]["forests"][1];
+    document["groups"][0]["forests"][1] = forest.substr(0, forest.size() / 2);
+    expect_rejected(document.dump(), "groups[0].forests", "sub-forest 1");
 }
 
 TEST(ModelFileRejectTest, OtherDamagedFields) {

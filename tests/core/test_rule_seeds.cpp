@@ -31,16 +31,16 @@ Labelled halves(int count, int inputs) {
     return out;
 }
 
-std::string forest(const Labelled& data, std::uint64_t seed, int trees = 10) {
+std::vector<std::string> forest(const Labelled& data, std::uint64_t seed, int trees = 10) {
     ForestOptions options;
     options.trees = trees;
     options.seed = seed;
-    return Classifier::train(data.inputs, data.labels, options).serialized_forest();
+    return Classifier::train(data.inputs, data.labels, options, 1).serialized_forests();
 }
 
 TEST(RuleSeeds, AnotherSeedGivesAnotherForestAndTheSameSeedTheSame) {
     const Labelled data = halves(200, 2);
-    const std::string one = forest(data, 1);
+    const std::vector<std::string> one = forest(data, 1);
     ASSERT_FALSE(one.empty());
     EXPECT_EQ(forest(data, 1), one);
     EXPECT_NE(forest(data, 2), one);
@@ -64,20 +64,24 @@ TEST(RuleSeeds, LearningWithAnotherSeedGivesAnotherModelFile) {
     EXPECT_NE(two, one);
     // Only the forest (and the recorded options) may differ: the skills are the same.
     auto a = nlohmann::json::parse(one), b = nlohmann::json::parse(two);
-    EXPECT_NE(a["groups"][0]["forest"], b["groups"][0]["forest"]);
+    EXPECT_NE(a["groups"][0]["forests"], b["groups"][0]["forests"]);
     EXPECT_EQ(a["groups"][0]["skills"], b["groups"][0]["skills"]);
 }
 
 TEST(RuleForest, SettingsAreTheDocumentedOnes) {
-    // Three inputs, 7 trees: max depth 2 * 3, min sample count 2, every input at each split.
+    // Three inputs, 7 trees: max depth 2 * 3, min sample count 2, every input at each split;
+    // two sub-forests, of 4 and 3 trees.
     const Labelled data = halves(150, 3);
-    const auto document = nlohmann::json::parse(forest(data, 5, 7));
+    const std::vector<std::string> forests = forest(data, 5, 7);
+    ASSERT_EQ(forests.size(), 2u);
+    EXPECT_EQ(nlohmann::json::parse(forests[1]).at("ntrees"), 3);
+    const auto document = nlohmann::json::parse(forests[0]);
     const auto& parameters = document.at("training_params");
     EXPECT_EQ(parameters.at("max_depth"), 6);
     EXPECT_EQ(parameters.at("min_sample_count"), 2);
     EXPECT_EQ(parameters.at("nactive_vars"), 3);
-    EXPECT_EQ(document.at("ntrees"), 7);
-    EXPECT_EQ(document.at("trees").size(), 7u);
+    EXPECT_EQ(document.at("ntrees"), 4);
+    EXPECT_EQ(document.at("trees").size(), 4u);
 }
 
 TEST(RuleForest, LearnPassesTheTreeCount) {
@@ -89,8 +93,10 @@ TEST(RuleForest, LearnPassesTheTreeCount) {
     const Model model = learn(data, options);
     ASSERT_EQ(model.groups.size(), 1u);
     EXPECT_EQ(model.groups[0].classifier.trees(), 3);
-    const auto document = nlohmann::json::parse(model.groups[0].classifier.serialized_forest());
-    EXPECT_EQ(document.at("ntrees"), 3);
+    const std::vector<std::string> forests = model.groups[0].classifier.serialized_forests();
+    ASSERT_EQ(forests.size(), 2u);
+    EXPECT_EQ(nlohmann::json::parse(forests[0]).at("ntrees"), 2);
+    EXPECT_EQ(nlohmann::json::parse(forests[1]).at("ntrees"), 1);
 }
 
 }  // namespace

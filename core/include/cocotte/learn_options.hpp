@@ -28,6 +28,10 @@ struct LearnOptions {
     DistanceOptions distance;
     std::uint64_t forest_seed = 1;  // the classifier's random forest
     int trees = 100;
+    // How many threads may train the classifier's sub-forests at once; 0: as many as the
+    // hardware has. How the work runs, not what it gives: the model is the same on any count,
+    // so it is not recorded in the files.
+    unsigned threads = 0;
     bool reference_fit = false;          // every LP on all points, from scratch (the baseline)
     bool artifact_filter = true;         // the authors' cheap pre-check before trying to dissolve
     std::shared_ptr<LpBackend> backend;  // GLPK when empty

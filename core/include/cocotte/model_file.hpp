@@ -9,11 +9,15 @@
 namespace cocotte {
 
 inline constexpr const char* kModelFormat = "cocotte-model";
-inline constexpr int kModelVersion = 1;
+// Version 2 keeps each output group's classifier as a list of sub-forests ("forests"); version 1
+// kept one forest ("forest"), and is still read: a one-forest classifier, predicting as it did.
+inline constexpr int kModelVersion = 2;
+inline constexpr int kOldestModelVersion = 1;
 
+// Always the current version.
 std::string model_to_json(const Model& model);
-// Throws InputError naming `file_name` for malformed JSON, another format or version,
-// missing or mistyped fields.
+// Reads versions kOldestModelVersion to kModelVersion. Throws InputError naming `file_name` for
+// malformed JSON, another format or version, missing or mistyped fields.
 Model model_from_json(const std::string& text, const std::string& file_name);
 
 void save_model(const Model& model, const std::filesystem::path& path);

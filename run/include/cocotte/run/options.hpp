@@ -17,6 +17,8 @@ namespace cocotte::run {
 
 // The most trees --trees accepts: beyond it a forest costs minutes and gains nothing.
 inline constexpr int kMaxTrees = 100000;
+// The most threads --threads accepts.
+inline constexpr int kMaxThreads = 1024;
 
 // Which parts of the schema a command takes. The seeds follow: the learner's part brings
 // --forest-seed, the scene's part --scene-seed, and --seed S sets every seed the command has
@@ -39,6 +41,7 @@ struct SharedOptions {
     std::string metric;
     std::optional<bool> distance_outputs;
     std::string trees;
+    std::string threads;
     bool no_artifact_filter = false;
     bool reference_fit = false;
     std::string seed;
