@@ -5,6 +5,9 @@ Not run by CI: the seeds are committed. Rerun after a change of the file formats
     python3 tests/fuzz/make_seeds.py build/headless/cocotte
 Real files (the step example, the head of arm-2016, models written by `cocotte learn`) and
 hostile variants of them (every bad-input class the readers must refuse).
+The model seeds named v1-*.json were written by a program of model format 1 (main at a31e9ff, one
+"forest" per group) and are kept as they are: this script does not write them, and the reader
+still takes that format.
 """
 import json
 import pathlib
@@ -107,7 +110,8 @@ def model_seeds(cocotte):
 
     write("model", "truncated.json", step_text[: len(step_text) // 2])
     model = json.loads(step_text)
-    write("model", "version-2.json", json.dumps(dict(model, version=2)))
+    write("model", "version-3.json", json.dumps(dict(model, version=3)))
+    write("model", "version-1-with-forests.json", json.dumps(dict(model, version=1)))
     write("model", "other-format.json", json.dumps(dict(model, format="cocotte-trace")))
     write("model", "not-an-object.json", "[1, 2, 3]\n")
     write("model", "empty.json", "")
@@ -115,8 +119,13 @@ def model_seeds(cocotte):
     broken["groups"][0]["skills"][0]["points"] = [0, 1, 40]  # beyond training_points
     write("model", "point-out-of-range.json", json.dumps(broken))
     broken = json.loads(step_text)
-    broken["groups"][0]["forest"] = broken["groups"][0]["forest"][:200]
+    broken["groups"][0]["forests"][0] = broken["groups"][0]["forests"][0][:200]
     write("model", "truncated-forest.json", json.dumps(broken))
+    broken = json.loads(step_text)
+    broken["groups"][0]["forests"].append(broken["groups"][0]["forests"][0])
+    write("model", "three-sub-forests.json", json.dumps(broken))
+    broken["groups"][0]["forests"] = []
+    write("model", "no-sub-forest.json", json.dumps(broken))
     # A well-formed form of degree 1 in two inputs (the learner rarely writes one).
     model = json.loads(arm_text)
     form = model["groups"][0]["skills"][0]["models"][0]
