@@ -9,6 +9,8 @@
 #include <string>
 #include <vector>
 
+#include <cocotte/model_file.hpp>
+
 #include "cli_runner.hpp"
 
 namespace cocotte::testing {
@@ -300,7 +302,7 @@ TEST(CliErrors, PredictTruncatedModelFile) {
 TEST(CliErrors, PredictModelOfAnotherVersionKeepsAnExistingOutputFile) {
     Case c("err-predict-version");
     std::string text = read_text(c.valid_model());
-    const std::string version = "\"version\": 1";
+    const std::string version = "\"version\": " + std::to_string(kModelVersion);
     const auto found = text.find(version);
     ASSERT_NE(found, std::string::npos) << text;
     text.replace(found, version.size(), "\"version\": 99");

@@ -5,6 +5,8 @@
 #include <filesystem>
 #include <string>
 
+#include <cocotte/io.hpp>
+
 #include "cli_runner.hpp"
 
 namespace cocotte::testing {
@@ -24,7 +26,7 @@ TEST(OptionsSchema, EachCommandListsTheOptionsOfItsParts) {
     const std::string render = run_cli("render --help", scratch).out;
     const std::string generate = run_cli("generate --help", scratch).out;
     for (const char* option :
-         {"--points", "--seed", "--forest-seed", "--trees", "--mode", "--metric",
+         {"--points", "--seed", "--forest-seed", "--trees", "--threads", "--mode", "--metric",
           "--inputs-only-distance", "--no-artifact-filter", "--reference-fit"}) {
         EXPECT_NE(learn.find(option), std::string::npos) << option;
         EXPECT_NE(render.find(option), std::string::npos) << option;
@@ -49,6 +51,30 @@ TEST(OptionsSchema, BadSeedsAreNamedByTheOptionGiven) {
                    "--scene-seed: parameter 'seed' must be a whole number");
     expect_refused(run_cli("generate --scene step --seed -3" + out, scratch),
                    "--seed: parameter 'seed' must be a whole number");
+}
+
+// --threads says how the forest's sub-forests are trained, not what they are.
+TEST(OptionsSchema, TheThreadCountChangesNoByteOfTheModel) {
+    ScratchDir scratch("schema-threads");
+    std::string first;
+    for (const std::string threads : {"1", "2", "4", "0"}) {
+        const std::string model = scratch / ("model-" + threads + ".json");
+        const CliResult result =
+            run_cli("learn " + kStep + " --threads " + threads + " -o " + quote(model), scratch);
+        ASSERT_EQ(result.exit_code, 0) << result.err;
+        const std::string text = read_text_file(model);
+        EXPECT_NE(text.find("\"forests\""), std::string::npos);
+        if (first.empty()) {
+            first = text;
+        } else {
+            EXPECT_EQ(text, first) << "--threads " << threads;
+        }
+    }
+    const std::string model = " -o " + quote(scratch / "refused.json");
+    expect_refused(run_cli("learn " + kStep + " --threads -1" + model, scratch),
+                   "--threads must be a whole number from 0 to 1024, got '-1'");
+    expect_refused(run_cli("learn " + kStep + " --threads many" + model, scratch),
+                   "--threads must be a whole number");
 }
 
 TEST(OptionsSchema, SceneOptionsNeedAScene) {
