@@ -354,21 +354,29 @@ Classifier Classifier::train(const Eigen::MatrixXd& inputs, const std::vector<Se
 SetId Classifier::predict(const double* inputs, std::size_t count) const {
     if (classes_.empty()) throw std::logic_error("classifier: not trained");
     if (forests_.empty()) return classes_.front();
-    cv::Mat sample(1, static_cast<int>(count), CV_32F);
-    for (std::size_t j = 0; j < count; ++j)
-        sample.at<float>(0, static_cast<int>(j)) = static_cast<float>(inputs[j]);
-    // getVotes gives a header row of the forest's class labels (class positions here), then
-    // each class's votes.
+    // OpenCV compares the inputs as floats.
+    std::vector<float> sample(inputs, inputs + count);
+    // Every tree's vote, walked here as OpenCV's own prediction walks it (an ordered split sends
+    // a value <= its threshold left), counted over all the sub-forests at once; OpenCV's
+    // getVotes gives the same counts at several times the cost. restore() checked that every
+    // node index is inside its forest and every leaf names one of the classes.
     std::vector<int> votes(classes_.size(), 0);
-    cv::Mat forest_votes;
     for (const auto& forest : forests_) {
-        forest->trees->getVotes(sample, forest_votes, 0);
-        for (int column = 0; column < forest_votes.cols; ++column) {
-            const int label = forest_votes.at<int>(0, column);
-            if (label < 0 || static_cast<std::size_t>(label) >= classes_.size()) {
-                throw std::logic_error("classifier: the forest voted for an unknown class");
+        if (static_cast<int>(count) != forest->trees->getVarCount()) {
+            throw std::invalid_argument("classifier: " + std::to_string(count) +
+                                        " inputs for a forest over " +
+                                        std::to_string(forest->trees->getVarCount()));
+        }
+        const auto& nodes = forest->trees->getNodes();
+        const auto& splits = forest->trees->getSplits();
+        for (int node : forest->trees->getRoots()) {
+            while (nodes[static_cast<std::size_t>(node)].split >= 0) {
+                const auto& at = nodes[static_cast<std::size_t>(node)];
+                const auto& split = splits[static_cast<std::size_t>(at.split)];
+                node =
+                    sample[static_cast<std::size_t>(split.varIdx)] <= split.c ? at.left : at.right;
             }
-            votes[static_cast<std::size_t>(label)] += forest_votes.at<int>(1, column);
+            ++votes[static_cast<std::size_t>(nodes[static_cast<std::size_t>(node)].value)];
         }
     }
     // max_element keeps the first of equal counts: the smallest set id.
