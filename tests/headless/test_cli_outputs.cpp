@@ -11,6 +11,8 @@
 #include <string>
 #include <vector>
 
+#include <cocotte/model_file.hpp>
+
 #include "cli_runner.hpp"
 
 namespace cocotte::testing {
@@ -135,7 +137,7 @@ TEST(CliOutputs, LearnIsDeterministicOnTheArmData) {
 
     const auto document = nlohmann::json::parse(model);
     EXPECT_EQ(document.at("format"), "cocotte-model");
-    EXPECT_EQ(document.at("version"), 1);
+    EXPECT_EQ(document.at("version"), kModelVersion);
     EXPECT_EQ(document.at("training_points"), 300);
     expect_points_partitioned(document);
 }
@@ -164,7 +166,7 @@ TEST(CliOutputs, ModelFileFormatAndPointsOfTheSkills) {
     const auto document = nlohmann::json::parse(read_text(model));
     ASSERT_TRUE(document.is_object());
     EXPECT_EQ(document.at("format"), "cocotte-model");
-    EXPECT_EQ(document.at("version"), 1);
+    EXPECT_EQ(document.at("version"), kModelVersion);
     EXPECT_EQ(document.at("inputs"), nlohmann::json({"x"}));
     EXPECT_EQ(document.at("outputs"), nlohmann::json({"y"}));
     EXPECT_EQ(document.at("training_points"), 40);
