@@ -21,7 +21,8 @@ target_link_libraries(core_tests PRIVATE cocotte_test_support cocotte_core GTest
   nlohmann_json::nlohmann_json)
 target_compile_definitions(core_tests PRIVATE
   COCOTTE_SHARED_DIR="${COCOTTE_SHARED_DIR}"
-  COCOTTE_ASSETS_DIR="${CMAKE_SOURCE_DIR}/assets")
+  COCOTTE_ASSETS_DIR="${CMAKE_SOURCE_DIR}/assets"
+  COCOTTE_CORE_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/core/data")
 # Tests that only run the same learning again to compare its bytes (run to run, thread counts):
 # under the sanitizers their first run is checked already by the test that learns the same data
 # once, learners running at once are checked by SweepRunner.RowsAreInTaskOrderWhateverTheThreadCount,
