@@ -26,6 +26,8 @@ json learn_record_to_json(const LearnRecord& record) {
                {"artifact_filter", o.artifact_filter},
                {"reference_fit", o.reference_fit},
                {"forest_seed", o.forest_seed}}}};
+    // Written only when set, so that files learned with the authors' depth stay as they were.
+    if (o.forest_depth != 0) out["options"]["forest_depth"] = o.forest_depth;
     if (record.scene) {
         out["scene"] = json{{"name", record.scene->name}, {"parameters", record.scene->parameters}};
     }
@@ -68,6 +70,12 @@ std::optional<LearnRecord> read_learn_record(const Reader& reader, const json& d
         reader.fail(options_path + ".forest_seed", "expected a whole number from 0");
     }
     o.forest_seed = seed.get<std::uint64_t>();
+    // Files without it were learned with the authors' depth.
+    const auto depth = options.find("forest_depth");
+    if (depth != options.end()) {
+        o.forest_depth = static_cast<int>(
+            reader.integer(*depth, options_path + ".forest_depth", 1, kMaxForestDepth));
+    }
     const auto scene = found->find("scene");
     if (scene != found->end()) {
         const std::string scene_path = path + ".scene";

@@ -19,8 +19,10 @@ std::string describe_options(const LearnOptions& options) {
          << " seed=" << options.forest_seed << " trees=" << options.trees
          << " fit=" << (options.reference_fit ? "reference" : "active-set")
          << " artifact_filter=" << (options.artifact_filter ? "yes" : "no");
-    // Only COCOTTE+ says its mode: COCOTTE's text stays what earlier files hold.
+    // Only COCOTTE+ says its mode, and only a set depth its depth: the text of a run with the
+    // paper's settings stays what earlier files hold.
     if (options.mode != LearnMode::cocotte) text << " mode=" << to_string(options.mode);
+    if (options.forest_depth != 0) text << " forest_depth=" << options.forest_depth;
     return text.str();
 }
 
@@ -82,6 +84,7 @@ Run run_pipeline(const Dataset& data, const LearnOptions& options, LearnObserver
             }
             ForestOptions forest;
             forest.trees = options.trees;
+            forest.max_depth = options.forest_depth;
             forest.seed = options.forest_seed;
             result.classifier = Classifier::train(data.inputs, labels, forest);
             if (observer) {

@@ -91,6 +91,8 @@ std::string describe_learn_options(const LearnOptions& options) {
     if (options.distance.use_outputs != defaults.distance.use_outputs)
         add(options.distance.use_outputs ? "--distance-outputs" : "--inputs-only-distance");
     if (options.trees != defaults.trees) add("--trees " + std::to_string(options.trees));
+    if (options.forest_depth != defaults.forest_depth)
+        add("--forest-depth " + std::to_string(options.forest_depth));
     // The schema has only the flags that leave a default: the filter on, the reference fit off.
     if (!options.artifact_filter) add("--no-artifact-filter");
     if (options.reference_fit) add("--reference-fit");

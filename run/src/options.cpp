@@ -100,6 +100,9 @@ void add_shared_options(CLI::App& app, SharedOptions& values) {
                        std::to_string(defaults.forest_seed) + ")");
     app.add_option("--trees", values.trees,
                    "trees in the random forest (default " + std::to_string(defaults.trees) + ")");
+    app.add_option("--forest-depth", values.forest_depth,
+                   "largest depth of the forest's trees, 1 to " + std::to_string(kMaxForestDepth) +
+                       " (default: twice the number of inputs, the authors' setting)");
     app.add_option("--mode", values.mode,
                    "the learner: cocotte (the paper's merging and artifact elimination) or "
                    "cocotte-plus (the authors' later point stealing) (default " +
@@ -129,6 +132,10 @@ LearnOptions learn_options(const SharedOptions& values, LearnOptions base) {
     }
     if (!values.trees.empty()) {
         base.trees = static_cast<int>(parse_integer("--trees", values.trees, 1, kMaxTrees));
+    }
+    if (!values.forest_depth.empty()) {
+        base.forest_depth = static_cast<int>(
+            parse_integer("--forest-depth", values.forest_depth, 1, kMaxForestDepth));
     }
     if (!values.mode.empty()) {
         const auto mode = parse_learn_mode(values.mode);

@@ -269,6 +269,14 @@ TEST(CliErrors, LearnZeroTrees) {
     c.expect_no_output();
 }
 
+TEST(CliErrors, LearnForestDepthOutOfRange) {
+    Case c("err-forest-depth");
+    expect_error(c.learn(kStepData, "--forest-depth 0"),
+                 {"--forest-depth", "from 1 to 64", "got '0'"});
+    expect_error(c.learn(kStepData, "--forest-depth 65"), {"--forest-depth", "got '65'"});
+    c.expect_no_output();
+}
+
 TEST(CliErrors, LearnUnknownMetric) {
     Case c("err-metric");
     expect_error(c.learn(kStepData, "--metric bogus"), {"--metric", "'bogus'"});

@@ -21,6 +21,9 @@ enum class LearnMode { cocotte, cocotte_plus };
 std::string to_string(LearnMode mode);
 std::optional<LearnMode> parse_learn_mode(const std::string& text);
 
+// The deepest forest `--forest-depth` accepts: far beyond any tree a few thousand points grow.
+inline constexpr int kMaxForestDepth = 64;
+
 // Every default of the learner lives here: the command line, the studio and the files take them
 // from this struct.
 struct LearnOptions {
@@ -28,6 +31,9 @@ struct LearnOptions {
     DistanceOptions distance;
     std::uint64_t forest_seed = 1;  // the classifier's random forest
     int trees = 100;
+    // The largest depth of the forest's trees; 0 is the authors' setting, twice the number of
+    // inputs.
+    int forest_depth = 0;
     bool reference_fit = false;          // every LP on all points, from scratch (the baseline)
     bool artifact_filter = true;         // the authors' cheap pre-check before trying to dissolve
     std::shared_ptr<LpBackend> backend;  // GLPK when empty

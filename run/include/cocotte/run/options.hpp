@@ -39,6 +39,7 @@ struct SharedOptions {
     std::string metric;
     std::optional<bool> distance_outputs;
     std::string trees;
+    std::string forest_depth;
     bool no_artifact_filter = false;
     bool reference_fit = false;
     std::string seed;
