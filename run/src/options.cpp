@@ -106,6 +106,9 @@ void add_shared_options(CLI::App& app, SharedOptions& values) {
                        (defaults.threads == 0 ? std::string("0: the hardware's threads")
                                               : std::to_string(defaults.threads)) +
                        ")");
+    app.add_option("--forest-depth", values.forest_depth,
+                   "largest depth of the forest's trees, 1 to " + std::to_string(kMaxForestDepth) +
+                       " (default: twice the number of inputs, the authors' setting)");
     app.add_option("--mode", values.mode,
                    "the learner: cocotte (the paper's merging and artifact elimination) or "
                    "cocotte-plus (the authors' later point stealing) (default " +
@@ -139,6 +142,10 @@ LearnOptions learn_options(const SharedOptions& values, LearnOptions base) {
     if (!values.threads.empty()) {
         base.threads =
             static_cast<unsigned>(parse_integer("--threads", values.threads, 0, kMaxThreads));
+    }
+    if (!values.forest_depth.empty()) {
+        base.forest_depth = static_cast<int>(
+            parse_integer("--forest-depth", values.forest_depth, 1, kMaxForestDepth));
     }
     if (!values.mode.empty()) {
         const auto mode = parse_learn_mode(values.mode);

@@ -21,6 +21,9 @@ enum class LearnMode { cocotte, cocotte_plus };
 std::string to_string(LearnMode mode);
 std::optional<LearnMode> parse_learn_mode(const std::string& text);
 
+// The deepest forest `--forest-depth` accepts: far beyond any tree a few thousand points grow.
+inline constexpr int kMaxForestDepth = 64;
+
 // Every default of the learner lives here: the command line, the studio and the files take them
 // from this struct.
 struct LearnOptions {
@@ -32,6 +35,9 @@ struct LearnOptions {
     // hardware has. How the work runs, not what it gives: the model is the same on any count,
     // so it is not recorded in the files.
     unsigned threads = 0;
+    // The largest depth of the forest's trees; 0 is the authors' setting, twice the number of
+    // inputs.
+    int forest_depth = 0;
     bool reference_fit = false;          // every LP on all points, from scratch (the baseline)
     bool artifact_filter = true;         // the authors' cheap pre-check before trying to dissolve
     std::shared_ptr<LpBackend> backend;  // GLPK when empty

@@ -42,6 +42,7 @@ struct SharedOptions {
     std::optional<bool> distance_outputs;
     std::string trees;
     std::string threads;
+    std::string forest_depth;
     bool no_artifact_filter = false;
     bool reference_fit = false;
     std::string seed;
