@@ -146,8 +146,11 @@ class DimensionSearch {
             const auto& inputs = candidates_[option.index];
             const std::pair<int, std::size_t> key{option.complexity, inputs.size()};
             if (best && key != best_key) break;
-            const FitResult fit =
-                run(Family{degree_for_level(inputs, level), inputs}, FitGoal::optimum);
+            const Family family{degree_for_level(inputs, level), inputs};
+            // A proved refusal cannot explain: no LP for it (the LP would refuse again).
+            if (refusals_ && refusals_->refuses(output_, family, points_)) continue;
+            const FitResult fit = run(family, FitGoal::optimum);
+            remember_refusal(family, fit);
             if (fit.status != FitResult::Status::explains) continue;
             if (!best || fit.max_error < best->max_error - kErrorTieTolerance) {
                 best = DimensionModel{fit.form, option.complexity, fit.max_error, fit.active};
@@ -174,15 +177,19 @@ class DimensionSearch {
                 known.least_explaining < 0 ? degree : std::min(known.least_explaining, degree);
             return true;
         }
-        // Above the margin only when the LP refused on its subset (`active`): a fit that ends on
-        // all points without explaining them is within 1 + kRejectMargin, proves nothing about
-        // its binding points alone, and is not remembered.
+        remember_refusal(family, fit);
+        known.most_failing = std::max(known.most_failing, degree);
+        return false;
+    }
+
+    // Above the margin only when the LP refused on its subset (`active`): a fit that ends on
+    // all points without explaining them is within 1 + kRejectMargin, proves nothing about
+    // its binding points alone, and is not remembered.
+    void remember_refusal(const Family& family, const FitResult& fit) {
         if (refusals_ && fit.status == FitResult::Status::cannot_explain &&
             fit.max_error > 1.0 + kRejectMargin) {
             refusals_->remember(output_, family, fit.active);
         }
-        known.most_failing = std::max(known.most_failing, degree);
-        return false;
     }
 
     FitResult run(const Family& family, FitGoal goal) {

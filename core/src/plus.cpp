@@ -234,7 +234,8 @@ class PlusRun {
         }
         auto outcome = std::make_shared<const UnionOutcome>(search_fit(
             context_.data, context_.group, {na.view(), nb.view()},
-            sorted_union(na.points, nb.points), budgets, nullptr, context_.fit, level_cap));
+            sorted_union(na.points, nb.points), budgets, nullptr, context_.fit, level_cap,
+            context_.refusals));
         fits_[k] = CachedFit{outcome, level_cap};
         return outcome;
     }
@@ -271,8 +272,10 @@ class PlusRun {
             // inputs join the candidates.
             std::vector<int> budgets;
             for (const DimensionModel& model : tree.models) budgets.push_back(model.complexity);
-            UnionOutcome refit = search_fit(context_.data, context_.group, parts, rest->points,
-                                            budgets, &tree.models, context_.fit);
+            UnionOutcome refit =
+                search_fit(context_.data, context_.group, parts, rest->points, budgets,
+                           &tree.models, context_.fit, std::numeric_limits<int>::max(),
+                           context_.refusals);
             ++context_.stats.remainder_refits;
             if (refit.mergeable) {
                 rest->kind = PlusChange::Remainder::refit;
@@ -291,6 +294,18 @@ class PlusRun {
         return rest;
     }
 
+    // R's cost when it needs no fit: remembered, or a lone orphan (S's parent is the victim and
+    // has two children).
+    std::optional<int> known_remainder_cost(SetId victim, SetId stolen) {
+        if (const auto found = remainders_.find(key(victim, stolen)); found != remainders_.end()) {
+            return found->second->cost;
+        }
+        if (forest_.parent(stolen) == victim && forest_.node(victim).children.size() == 2) {
+            return remainder(victim, stolen)->cost;
+        }
+        return std::nullopt;
+    }
+
     // A.3.3 b/c: S on p's branch, from leaf(p) up to the child of the victim.
     void try_steals(PointIndex p, SetId victim, SetId thief, int& best,
                     std::optional<Steal>& choice) {
@@ -302,9 +317,14 @@ class PlusRun {
             if (best <= 2 * n_out) return;
             const SetId stolen = branch[i];
             ++context_.stats.steals_tried;
-            // cost(V) + cost(R) < best with cost(R) >= n_out and every output at least 1 bounds
-            // each output of V by best - 2 n_out.
-            Outcome fit = union_fit(thief, stolen, best - 2 * n_out);
+            // cost(V) + cost(R) < best with every output of V at least 1 bounds each output of V
+            // by best - cost(R) - (n_out - 1). R costs at least n_out; its exact cost is used
+            // when known without a fit (remembered, or a lone orphan): a tighter cap only
+            // answers "too complex" sooner for fits that could not win.
+            const std::optional<int> rest_cost = known_remainder_cost(victim, stolen);
+            const int rest_floor = rest_cost.value_or(n_out);
+            if (rest_floor + n_out >= best) continue;
+            Outcome fit = union_fit(thief, stolen, best - rest_floor - (n_out - 1));
             if (!fit->mergeable) continue;
             const int fit_cost = cost_of(fit->models);
             // R costs at least n_out: the steal cannot be strictly cheaper, no refit needed.
