@@ -9,6 +9,7 @@
 #include <cocotte/run/options.hpp>
 #include <cocotte/run/skills.hpp>
 #include <cocotte/trace.hpp>
+#include <filesystem>
 #include <iostream>
 #include <memory>
 #include <optional>
@@ -27,7 +28,33 @@ struct LearnArguments {
     std::string output;
     std::string trace;
     std::string profile_lp;
+    std::string batch_models;
     bool stats = false;
+};
+
+// DIR/batch-001.json, ...: 1-based, three digits at least, so the names sort in batch order.
+std::filesystem::path batch_model_path(const std::string& directory, std::size_t batch) {
+    std::string number = std::to_string(batch);
+    if (number.size() < 3) number.insert(0, 3 - number.size(), '0');
+    return std::filesystem::path(directory) / ("batch-" + number + ".json");
+}
+
+// `learn --batch-models DIR`: the model after every batch but the last (learn_run's own result,
+// written by run_learn).
+class BatchModelWriter final : public LearnObserver {
+  public:
+    BatchModelWriter(std::string directory, LearnOptions options)
+        : directory_(std::move(directory)), options_(std::move(options)) {}
+    bool wants_batch_models() override { return true; }
+    void batch_model(std::size_t batch, const Model& model) override {
+        Model recorded = model;
+        recorded.learned_with = LearnRecord{options_, std::nullopt};
+        save_model(recorded, batch_model_path(directory_, batch).string());
+    }
+
+  private:
+    std::string directory_;
+    LearnOptions options_;
 };
 
 const char* purpose_name(FitGoal goal) {
@@ -152,6 +179,12 @@ int run_learn(const LearnArguments& arguments) {
     run::SourceData loaded = run::load_source(source);
     std::optional<LpProfile> profile;
     std::vector<LearnObserver*> observers{&progress};
+    std::optional<BatchModelWriter> batch_writer;
+    if (!arguments.batch_models.empty()) {
+        std::filesystem::create_directories(arguments.batch_models);
+        batch_writer.emplace(arguments.batch_models, options);
+        observers.push_back(&*batch_writer);
+    }
     if (!arguments.profile_lp.empty()) {
         profile.emplace(loaded.data.input_names);
         observers.push_back(&*profile);
@@ -165,6 +198,10 @@ int run_learn(const LearnArguments& arguments) {
     const Model& model = *learned.model;
     const LearnStats& stats = learned.stats;
     save_model(model, arguments.output);
+    if (batch_writer) {
+        const std::size_t batches = batch_ends(data.size(), options.batches).size();
+        save_model(model, batch_model_path(arguments.batch_models, batches).string());
+    }
     if (profile) write_file_atomically(arguments.profile_lp, profile->text());
     if (learned.trace() != nullptr) save_trace(*learned.trace(), arguments.trace);
     print_skills(model, std::cout);
@@ -208,6 +245,9 @@ Command add_learn_command(CLI::App& app) {
     app.add_option("--profile-lp", arguments->profile_lp,
                    "also write one CSV row per LP solve: purpose, set size, family, rows, "
                    "iterations, time (see README)");
+    app.add_option("--batch-models", arguments->batch_models,
+                   "also write the model after each batch: DIR/batch-001.json, ... (the last is "
+                   "the -o model)");
     app.add_flag("--stats", arguments->stats, "print wall time, LP solves and merge counts");
     return [arguments] { return run_learn(*arguments); };
 }

@@ -26,6 +26,12 @@ json learn_record_to_json(const LearnRecord& record) {
                {"artifact_filter", o.artifact_filter},
                {"reference_fit", o.reference_fit},
                {"forest_seed", o.forest_seed}}}};
+    // Written only for batches: a file learned in one go reads as before.
+    if (o.batches.every > 0) {
+        out["options"]["batches_every"] = o.batches.every;
+    } else if (o.batches.count > 1) {
+        out["options"]["batches"] = o.batches.count;
+    }
     if (record.scene) {
         out["scene"] = json{{"name", record.scene->name}, {"parameters", record.scene->parameters}};
     }
@@ -68,6 +74,20 @@ std::optional<LearnRecord> read_learn_record(const Reader& reader, const json& d
         reader.fail(options_path + ".forest_seed", "expected a whole number from 0");
     }
     o.forest_seed = seed.get<std::uint64_t>();
+    const auto has = [&](const char* key) { return options.find(key) != options.end(); };
+    if (has("batches") && has("batches_every")) {
+        reader.fail(options_path, "batches and batches_every exclude each other");
+    }
+    if (has("batches")) {
+        o.batches.count = static_cast<std::size_t>(
+            reader.integer(options.at("batches"), options_path + ".batches", 1,
+                           std::numeric_limits<std::int64_t>::max()));
+    }
+    if (has("batches_every")) {
+        o.batches.every = static_cast<std::size_t>(
+            reader.integer(options.at("batches_every"), options_path + ".batches_every", 1,
+                           std::numeric_limits<std::int64_t>::max()));
+    }
     const auto scene = found->find("scene");
     if (scene != found->end()) {
         const std::string scene_path = path + ".scene";

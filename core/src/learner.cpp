@@ -19,8 +19,14 @@ std::string describe_options(const LearnOptions& options) {
          << " seed=" << options.forest_seed << " trees=" << options.trees
          << " fit=" << (options.reference_fit ? "reference" : "active-set")
          << " artifact_filter=" << (options.artifact_filter ? "yes" : "no");
-    // Only COCOTTE+ says its mode: COCOTTE's text stays what earlier files hold.
+    // Only COCOTTE+ says its mode, and only batches their plan: COCOTTE's text in one go stays
+    // what earlier files hold.
     if (options.mode != LearnMode::cocotte) text << " mode=" << to_string(options.mode);
+    if (options.batches.every > 0) {
+        text << " batches_every=" << options.batches.every;
+    } else if (options.batches.count > 1) {
+        text << " batches=" << options.batches.count;
+    }
     return text.str();
 }
 
@@ -44,11 +50,85 @@ struct Run {
     bool complete = true;
 };
 
+Model make_model(const Dataset& data, const LearnOptions& options, std::vector<GroupRun> groups,
+                 std::size_t points) {
+    Model model;
+    model.input_names = data.input_names;
+    model.output_names = data.output_names;
+    model.training_points = points;
+    model.options = describe_options(options);
+    for (std::size_t g = 0; g < groups.size(); ++g) {
+        GroupModel group;
+        group.outputs = data.groups[g].outputs;
+        for (auto& [id, set] : groups[g].partition) {
+            group.skills.push_back(Skill{id, std::move(set.points), std::move(set.models)});
+        }
+        group.classifier = std::move(*groups[g].classifier);
+        model.groups.push_back(std::move(group));
+    }
+    return model;
+}
+
+// The classifier over the first `points` points, each labelled with its set.
+Classifier train_classifier(const Dataset& data, const LearnOptions& options,
+                            const Partition& partition, std::size_t points) {
+    std::vector<SetId> labels(points);
+    for (const auto& [id, set] : partition) {
+        for (PointIndex p : set.points) labels[p] = id;
+    }
+    ForestOptions forest;
+    forest.trees = options.trees;
+    forest.seed = options.forest_seed;
+    if (points == data.size()) return Classifier::train(data.inputs, labels, forest);
+    const Eigen::MatrixXd head = data.inputs.topRows(static_cast<Eigen::Index>(points));
+    return Classifier::train(head, labels, forest);
+}
+
+// One output group's learner across batches: COCOTTE's sets and merge history, or COCOTTE+'s
+// trees.
+struct GroupLearner {
+    Partition partition;
+    MergeHistory history;
+    std::optional<PlusForest> forest;
+    std::size_t points = 0;  // learned so far: the first `points` rows
+};
+
+// The sets so far as a finished run would leave them: COCOTTE's artifacts removed on a copy
+// (the next batch opens the raw merge results, as the authors' "normal" mode does).
+GroupRun finish_copy(const Dataset& data, const LearnOptions& options, const FitContext& fit,
+                     RefusalMemory& refusals, std::size_t g, const GroupLearner& learner) {
+    GroupRun result;
+    if (learner.forest) {
+        result.partition = learner.forest->partition();
+    } else {
+        result.partition = learner.partition;
+        const PointDistance distance(data, data.groups[g], options.distance);
+        LearnStats uncounted;  // the run's stats count the run's own steps only
+        std::size_t steps = 0;
+        PhaseContext context{data,
+                             g,
+                             data.groups[g],
+                             distance,
+                             fit,
+                             nullptr,
+                             uncounted,
+                             0,
+                             steps,
+                             std::numeric_limits<std::size_t>::max(),
+                             &refusals};
+        remove_artifacts(context, result.partition, options.artifact_filter);
+    }
+    result.classifier = train_classifier(data, options, result.partition, learner.points);
+    return result;
+}
+
 Run run_pipeline(const Dataset& data, const LearnOptions& options, LearnObserver* observer,
                  LearnStats& stats, std::size_t step_limit) {
     data.validate();
     if (data.size() == 0) throw std::invalid_argument("learn: the dataset has no points");
     if (options.trees < 1) throw std::invalid_argument("learn: --trees must be at least 1");
+    const std::vector<std::size_t> ends = batch_ends(data.size(), options.batches);
+    const bool batched = ends.size() > 1;
     FitCounters counters;
     std::optional<ObserverLpSink> lp_sink;
     if (observer) lp_sink.emplace(*observer);
@@ -57,41 +137,78 @@ Run run_pipeline(const Dataset& data, const LearnOptions& options, LearnObserver
     if (observer) fit.cancel_requested = [observer] { return observer->cancel_requested(); };
     RefusalMemory refusals;
     std::size_t steps_taken = 0;
+    std::vector<GroupLearner> learners(data.groups.size());
+    // Per group, new sets get ids from data.size() on, in every batch: one batch is one go.
+    std::vector<SetId> next_ids(data.groups.size(), static_cast<SetId>(data.size()));
     Run run;
-    for (std::size_t g = 0; g < data.groups.size(); ++g) {
-        const OutputGroup& group = data.groups[g];
-        GroupRun result{initial_partition(data, group), std::nullopt};
-        const PointDistance distance(data, group, options.distance);
-        PhaseContext context{data,        g,          group,    distance,
-                             fit,         observer,   stats,    static_cast<SetId>(data.size()),
-                             steps_taken, step_limit, &refusals};
-        if (options.mode == LearnMode::cocotte_plus) {
-            // No artifact elimination: stealing is what dissolves frontier sets (VARIANTS.md A.5).
-            PlusForest forest(data, group);
-            run_plus_phase(context, forest);
-            result.partition = forest.partition();
-        } else {
-            run_merge_phase(context, result.partition);
-            remove_artifacts(context, result.partition, options.artifact_filter);
-        }
-        if (!context.out_of_steps()) {
-            ++steps_taken;
-            std::vector<SetId> labels(data.size());
-            for (const auto& [id, set] : result.partition) {
-                for (PointIndex p : set.points) labels[p] = id;
+    for (std::size_t k = 0; k < ends.size(); ++k) {
+        const bool last = k + 1 == ends.size();
+        const std::size_t end = ends[k];
+        for (std::size_t g = 0; g < data.groups.size(); ++g) {
+            const OutputGroup& group = data.groups[g];
+            GroupLearner& learner = learners[g];
+            if (observer && batched) {
+                observer->batch_added(BatchAdded{g, k + 1, ends.size(), learner.points, end});
             }
-            ForestOptions forest;
-            forest.trees = options.trees;
-            forest.seed = options.forest_seed;
-            result.classifier = Classifier::train(data.inputs, labels, forest);
-            if (observer) {
-                observer->classifier_trained(
-                    ClassifierTrained{g, result.classifier->classes(), result.classifier->trees()});
+            const PointDistance distance(data, group, options.distance);
+            PhaseContext context{data,  g,           group,       distance,   fit,      observer,
+                                 stats, next_ids[g], steps_taken, step_limit, &refusals};
+            if (batched) context.history = &learner.history;
+            if (options.mode == LearnMode::cocotte_plus) {
+                // No artifact elimination: stealing is what dissolves frontier sets (VARIANTS.md
+                // A.5). A batch adds its points and reruns stealing over all pairs (B.1).
+                if (!learner.forest) {
+                    learner.forest.emplace(data, group, end);
+                } else {
+                    learner.forest->add_points(end);
+                }
+                run_plus_phase(context, *learner.forest);
+            } else if (k == 0) {
+                // The first batch learns its points as in one go (the queue over them only).
+                learner.partition = initial_partition(data, group, end);
+                if (end == data.size()) {
+                    run_merge_phase(context, learner.partition);
+                } else {
+                    const PointDistance head(data.head(end), group, options.distance);
+                    PhaseContext first{data,        g,          group,     head,
+                                       fit,         observer,   stats,     next_ids[g],
+                                       steps_taken, step_limit, &refusals, &learner.history};
+                    run_merge_phase(first, learner.partition);
+                    context.next_id = first.next_id;
+                }
+            } else {
+                run_rollback_batch(context, learner.partition, learner.points, end);
             }
-        } else {
-            run.complete = false;
+            next_ids[g] = context.next_id;
+            learner.points = end;
+            if (!last) continue;
+            GroupRun result;
+            if (learner.forest) {
+                result.partition = learner.forest->partition();
+            } else {
+                // Artifacts after the last batch only, as the authors' executable.
+                result.partition = std::move(learner.partition);
+                remove_artifacts(context, result.partition, options.artifact_filter);
+            }
+            if (!context.out_of_steps()) {
+                ++steps_taken;
+                result.classifier = train_classifier(data, options, result.partition, end);
+                if (observer) {
+                    observer->classifier_trained(ClassifierTrained{g, result.classifier->classes(),
+                                                                   result.classifier->trees()});
+                }
+            } else {
+                run.complete = false;
+            }
+            run.groups.push_back(std::move(result));
         }
-        run.groups.push_back(std::move(result));
+        if (last || !observer || !observer->wants_batch_models()) continue;
+        if (steps_taken >= step_limit || observer->cancel_requested()) continue;
+        std::vector<GroupRun> groups;
+        for (std::size_t g = 0; g < data.groups.size(); ++g) {
+            groups.push_back(finish_copy(data, options, fit, refusals, g, learners[g]));
+        }
+        observer->batch_model(k + 1, make_model(data, options, std::move(groups), end));
     }
     stats.lp_solves = counters.lp_solves;
     stats.fits = counters.fits;
@@ -108,20 +225,7 @@ Model learn(const Dataset& data, const LearnOptions& options, LearnObserver* obs
     Run run = run_pipeline(data, options, observer, local, std::numeric_limits<std::size_t>::max());
     if (!run.complete) throw LearnCancelled();
 
-    Model model;
-    model.input_names = data.input_names;
-    model.output_names = data.output_names;
-    model.training_points = data.size();
-    model.options = describe_options(options);
-    for (std::size_t g = 0; g < run.groups.size(); ++g) {
-        GroupModel group;
-        group.outputs = data.groups[g].outputs;
-        for (auto& [id, set] : run.groups[g].partition) {
-            group.skills.push_back(Skill{id, std::move(set.points), std::move(set.models)});
-        }
-        group.classifier = std::move(*run.groups[g].classifier);
-        model.groups.push_back(std::move(group));
-    }
+    Model model = make_model(data, options, std::move(run.groups), data.size());
     local.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     if (stats) *stats = local;
     return model;

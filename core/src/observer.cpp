@@ -35,6 +35,23 @@ void ObserverFanout::plus_changed(const PlusChange& change) {
     for (auto* o : observers_) o->plus_changed(change);
 }
 
+void ObserverFanout::batch_added(const BatchAdded& added) {
+    for (auto* o : observers_) o->batch_added(added);
+}
+void ObserverFanout::rollback_step(const RollbackStep& step) {
+    for (auto* o : observers_) o->rollback_step(step);
+}
+bool ObserverFanout::wants_batch_models() {
+    bool wanted = false;
+    for (auto* o : observers_) wanted = o->wants_batch_models() || wanted;
+    return wanted;
+}
+void ObserverFanout::batch_model(std::size_t batch, const Model& model) {
+    for (auto* o : observers_) {
+        if (o->wants_batch_models()) o->batch_model(batch, model);
+    }
+}
+
 void ObserverFanout::progress(std::string_view phase, double fraction) {
     for (auto* o : observers_) o->progress(phase, fraction);
 }

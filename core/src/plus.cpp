@@ -17,16 +17,21 @@ int PlusNode::cost() const {
     return total;
 }
 
-PlusForest::PlusForest(const Dataset& data, const OutputGroup& group) {
+PlusForest::PlusForest(const Dataset& data, const OutputGroup& group, std::size_t points) {
     const auto n = static_cast<PointIndex>(data.size());
     nodes_.reserve(2 * static_cast<std::size_t>(n));
     for (PointIndex p = 0; p < n; ++p) {
         nodes_.push_back(PlusNode{p, {}, {p}, singleton_models(data, group, p)});
-        roots_.push_back(p);
         root_of_point_.push_back(p);
     }
     parent_.assign(n, kNoParent);
     alive_.assign(n, 1);
+    add_points(points);
+}
+
+void PlusForest::add_points(std::size_t points) {
+    for (auto p = static_cast<PointIndex>(added_points_); p < points; ++p) roots_.push_back(p);
+    added_points_ = std::max(added_points_, points);
 }
 
 std::vector<SetId> PlusForest::branch(PointIndex p) const {
@@ -102,8 +107,9 @@ class PairQueue {
         }
     };
 
-    explicit PairQueue(const PointDistance& distance)
-        : distance_(distance), streams_(distance.size()) {
+    // The pairs among the first `points` points.
+    PairQueue(const PointDistance& distance, std::size_t points)
+        : distance_(distance), streams_(points) {
         for (PointIndex p = 0; p < streams_.size(); ++p) {
             refill(p, std::nullopt);
             push_head(p);
@@ -182,7 +188,7 @@ class PlusRun {
     PlusRun(PhaseContext& context, PlusForest& forest) : context_(context), forest_(forest) {}
 
     void run() {
-        PairQueue queue(context_.distance);
+        PairQueue queue(context_.distance, forest_.point_count());
         const std::size_t n = forest_.point_count();
         const double pairs = std::max(1.0, static_cast<double>(n) * static_cast<double>(n - 1) / 2);
         while (!context_.out_of_steps()) {
@@ -232,10 +238,10 @@ class PlusRun {
         for (std::size_t t = 0; t < na.models.size(); ++t) {
             budgets.push_back(na.models[t].complexity + nb.models[t].complexity);
         }
-        auto outcome = std::make_shared<const UnionOutcome>(search_fit(
-            context_.data, context_.group, {na.view(), nb.view()},
-            sorted_union(na.points, nb.points), budgets, nullptr, context_.fit, level_cap,
-            context_.refusals));
+        auto outcome = std::make_shared<const UnionOutcome>(
+            search_fit(context_.data, context_.group, {na.view(), nb.view()},
+                       sorted_union(na.points, nb.points), budgets, nullptr, context_.fit,
+                       level_cap, context_.refusals));
         fits_[k] = CachedFit{outcome, level_cap};
         return outcome;
     }
@@ -272,10 +278,9 @@ class PlusRun {
             // inputs join the candidates.
             std::vector<int> budgets;
             for (const DimensionModel& model : tree.models) budgets.push_back(model.complexity);
-            UnionOutcome refit =
-                search_fit(context_.data, context_.group, parts, rest->points, budgets,
-                           &tree.models, context_.fit, std::numeric_limits<int>::max(),
-                           context_.refusals);
+            UnionOutcome refit = search_fit(context_.data, context_.group, parts, rest->points,
+                                            budgets, &tree.models, context_.fit,
+                                            std::numeric_limits<int>::max(), context_.refusals);
             ++context_.stats.remainder_refits;
             if (refit.mergeable) {
                 rest->kind = PlusChange::Remainder::refit;
@@ -309,13 +314,21 @@ class PlusRun {
     // A.3.3 b/c: S on p's branch, from leaf(p) up to the child of the victim.
     void try_steals(PointIndex p, SetId victim, SetId thief, int& best,
                     std::optional<Steal>& choice) {
-        const std::vector<SetId> branch = forest_.branch(p);
         const int n_out = static_cast<int>(context_.group.outputs.size());
-        for (std::size_t i = 0; i + 1 < branch.size(); ++i) {
+        if (walked_.size() < forest_.next_id()) walked_.resize(forest_.next_id());
+        walk_.clear();
+        for (SetId stolen = p; forest_.parent(stolen) != PlusForest::kNoParent;
+             stolen = forest_.parent(stolen)) {
             // V and R cost at least n_out each: once `best` is that low, no steal can be
             // strictly cheaper, and none needs a fit.
             if (best <= 2 * n_out) return;
-            const SetId stolen = branch[i];
+            // Walked up from here to the victim before, for the same thief, at a best at least
+            // this one, and nothing was cheaper: at a lower best nothing can be (a capped fit
+            // refused under a cap refuses under a lower one), and every fit it needed is
+            // remembered, so stopping here changes no result and skips no LP.
+            const Walked& seen = walked_[stolen];
+            if (seen.victim == victim && seen.thief == thief && seen.best >= best) break;
+            walk_.push_back(stolen);
             ++context_.stats.steals_tried;
             // cost(V) + cost(R) < best with every output of V at least 1 bounds each output of V
             // by best - cost(R) - (n_out - 1). R costs at least n_out; its exact cost is used
@@ -336,6 +349,10 @@ class PlusRun {
                 choice = Steal{victim, stolen, thief, std::move(fit), std::move(rest)};
             }
         }
+        // A choice changes both models (their ids leave L for good); without one, the nodes
+        // walked are known up to the victim at this best.
+        if (choice) return;
+        for (SetId stolen : walk_) walked_[stolen] = Walked{victim, thief, best};
     }
 
     void evaluate(const PairQueue::Pair& pair) {
@@ -422,6 +439,15 @@ class PlusRun {
     };
     std::unordered_map<Key, CachedFit> fits_;
     std::unordered_map<Key, std::shared_ptr<const Remainder>> remainders_;
+    // Per node: the last (victim, thief, best) its branch was walked up to the victim with,
+    // without a steal cheaper than best.
+    struct Walked {
+        SetId victim = PlusForest::kNoParent;
+        SetId thief = PlusForest::kNoParent;
+        int best = 0;
+    };
+    std::vector<Walked> walked_;
+    std::vector<SetId> walk_;
 };
 
 }  // namespace

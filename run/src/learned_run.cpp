@@ -53,6 +53,12 @@ SourceData load_source(const DataSource& source) {
 }
 
 void refuse_untraceable_mode(const LearnOptions& options) {
+    if (!options.batches.one_go()) {
+        throw UsageError(
+            "--batches and --batches-every cannot be traced yet: the trace, the timeline, the "
+            "studio and render replay one go only, not batches and rollbacks; `cocotte learn "
+            "--batches K` works without --trace");
+    }
     if (options.mode == LearnMode::cocotte_plus) {
         throw UsageError(
             "--mode cocotte-plus cannot be traced yet: the trace, the timeline, the studio and "

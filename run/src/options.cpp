@@ -119,6 +119,13 @@ void add_shared_options(CLI::App& app, SharedOptions& values) {
                  "solve every LP on all points (slow baseline)");
     app.add_flag("--no-artifact-filter", values.no_artifact_filter,
                  "try to dissolve every set, not only those already explained elsewhere");
+    app.add_option("--batches", values.batches,
+                   "learn in K batches of the next rows in file order, floor(n/K) each, the rest "
+                   "in the last (default " +
+                       std::to_string(defaults.batches.count) + ": one go)");
+    app.add_option("--batches-every", values.batches_every,
+                   "learn in batches of N rows in file order, the rest in the last (instead of "
+                   "--batches)");
 }
 
 LearnOptions learn_options(const SharedOptions& values, LearnOptions base) {
@@ -149,6 +156,20 @@ LearnOptions learn_options(const SharedOptions& values, LearnOptions base) {
     if (values.distance_outputs) base.distance.use_outputs = *values.distance_outputs;
     if (values.reference_fit) base.reference_fit = true;
     if (values.no_artifact_filter) base.artifact_filter = false;
+    if (!values.batches.empty() && !values.batches_every.empty()) {
+        throw std::invalid_argument(
+            "--batches and --batches-every are two ways to say the same: give one of them");
+    }
+    if (!values.batches.empty()) {
+        base.batches = BatchOptions{};
+        base.batches.count =
+            static_cast<std::size_t>(parse_integer("--batches", values.batches, 1, kMaxRows));
+    }
+    if (!values.batches_every.empty()) {
+        base.batches = BatchOptions{};
+        base.batches.every = static_cast<std::size_t>(
+            parse_integer("--batches-every", values.batches_every, 1, kMaxRows));
+    }
     return base;
 }
 

@@ -1,11 +1,13 @@
 // The learner's options, and the record of how a model or trace was learned that both files keep.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <map>
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include <cocotte/distance_options.hpp>
 #include <cocotte/fit.hpp>
@@ -21,6 +23,21 @@ enum class LearnMode { cocotte, cocotte_plus };
 std::string to_string(LearnMode mode);
 std::optional<LearnMode> parse_learn_mode(const std::string& text);
 
+// Learning in batches (../shared/docs/VARIANTS.md, section B): the rows in file order, batch k
+// taking the next ones (the authors' executable takes them from the end of the file). COCOTTE
+// rolls old merges back where new points come close (B.2), COCOTTE+ adds the points and reruns
+// stealing over all pairs (B.1). One batch is learning in one go.
+struct BatchOptions {
+    std::size_t count = 1;  // --batches K: K batches of floor(n / K) rows, the rest in the last
+    std::size_t every = 0;  // --batches-every N: N rows a batch, the rest in the last; 0: `count`
+
+    bool one_go() const { return every == 0 && count == 1; }
+};
+
+// The end (one past the last row) of every batch over `points` rows, in order. Throws
+// std::invalid_argument when a batch would be empty (more batches than points).
+std::vector<std::size_t> batch_ends(std::size_t points, const BatchOptions& batches);
+
 // Every default of the learner lives here: the command line, the studio and the files take them
 // from this struct.
 struct LearnOptions {
@@ -28,8 +45,9 @@ struct LearnOptions {
     DistanceOptions distance;
     std::uint64_t forest_seed = 1;  // the classifier's random forest
     int trees = 100;
-    bool reference_fit = false;          // every LP on all points, from scratch (the baseline)
-    bool artifact_filter = true;         // the authors' cheap pre-check before trying to dissolve
+    bool reference_fit = false;   // every LP on all points, from scratch (the baseline)
+    bool artifact_filter = true;  // the authors' cheap pre-check before trying to dissolve
+    BatchOptions batches;
     std::shared_ptr<LpBackend> backend;  // GLPK when empty
 };
 

@@ -78,6 +78,34 @@ struct PlusChange {
     const PlusForest* forest = nullptr;  // the trees after the change
 };
 
+// A batch of rows joins a group's learner (VARIANTS.md B): rows [first_row, end_row).
+struct BatchAdded {
+    std::size_t group = 0;
+    std::size_t batch = 0;  // 1-based
+    std::size_t batches = 0;
+    std::size_t first_row = 0;
+    std::size_t end_row = 0;
+};
+
+// One step of COCOTTE's rollback (VARIANTS.md B.2) on an old node of the merge history.
+struct RollbackStep {
+    enum class Kind {
+        opened,       // a new point within B(m): m's children become candidates or entries
+        kept,         // m stays a candidate unchanged
+        validated,    // the old merge m replayed, old functions, no refit
+        rolled_back,  // a child of m was first consumed by another merge: m is dropped
+    };
+    std::size_t group = 0;
+    Kind kind = Kind::kept;
+    SetId node = 0;
+    double distance = 0.0;  // opened, kept: the closest new point; validated: delta(m)
+    double bound = 0.0;     // opened, kept: B(m), the largest delta in m's subtree
+    SetId child = 0;        // rolled back: the child consumed first (or the dropped child entry)
+    SetId consumer = 0;     // rolled back: the set that consumed it (or the child entry's id)
+};
+
+struct Model;
+
 class LearnObserver {
   public:
     virtual ~LearnObserver() = default;
@@ -91,6 +119,12 @@ class LearnObserver {
     // Every LP solve of every fit, in order (learn --profile-lp).
     virtual void lp_solved(const LpSolveRecord&) {}
     virtual void plus_changed(const PlusChange&) {}
+    virtual void batch_added(const BatchAdded&) {}
+    virtual void rollback_step(const RollbackStep&) {}
+    // True to get batch_model after every batch but the last (the last one is learn()'s
+    // result): the sets so far, their artifacts removed (on a copy, COCOTTE) and a classifier.
+    virtual bool wants_batch_models() { return false; }
+    virtual void batch_model(std::size_t /*batch*/, const Model&) {}
     // `fraction` in [0, 1] of the phase, for progress bars.
     virtual void progress(std::string_view /*phase*/, double /*fraction*/) {}
     // Polled after every step; true makes learn() stop and throw LearnCancelled.
@@ -110,6 +144,10 @@ class ObserverFanout final : public LearnObserver {
     void classifier_trained(const ClassifierTrained& trained) override;
     void lp_solved(const LpSolveRecord& record) override;
     void plus_changed(const PlusChange& change) override;
+    void batch_added(const BatchAdded& added) override;
+    void rollback_step(const RollbackStep& step) override;
+    bool wants_batch_models() override;
+    void batch_model(std::size_t batch, const Model& model) override;
     void progress(std::string_view phase, double fraction) override;
     bool cancel_requested() override;
 

@@ -1,6 +1,12 @@
 // What the merge and artifact phases share while learning one output group.
 #pragma once
 
+#include <algorithm>
+#include <cstdint>
+#include <map>
+#include <optional>
+#include <unordered_set>
+
 #include <cocotte/dataset.hpp>
 #include <cocotte/fit.hpp>
 #include <cocotte/learn_stats.hpp>
@@ -10,6 +16,33 @@
 #include <cocotte/plus_forest.hpp>
 
 namespace cocotte {
+
+// COCOTTE's merge trees, kept while learning in batches (VARIANTS.md B.2): every accepted merge
+// as a binary node, with its set as it was made (points and functions: a replayed node is that
+// same set, not refitted).
+class MergeHistory {
+  public:
+    struct Node {
+        SetId children[2] = {0, 0};  // the two sets merged
+        float delta = 0.0f;          // their distance when merged (the pair's key)
+        float bound = 0.0f;          // B(m): the largest delta in the node's subtree
+        PointSet set;
+    };
+    void record(SetId a, SetId b, float delta, const PointSet& merged);
+    // Null for a set that no merge made (a point alone).
+    const Node* find(SetId id) const;
+    // Refused pairs, by id: an id is always the same set (new sets get new ids, a replayed node
+    // is the old set), and the same two sets are refused again, so a later batch skips them.
+    void record_refusal(SetId a, SetId b);
+    bool refused(SetId a, SetId b) const;
+
+  private:
+    static std::uint64_t code(SetId a, SetId b) {
+        return (static_cast<std::uint64_t>(std::min(a, b)) << 32) | std::max(a, b);
+    }
+    std::map<SetId, Node> nodes_;
+    std::unordered_set<std::uint64_t> refused_;
+};
 
 struct PhaseContext {
     const Dataset& data;
@@ -25,6 +58,7 @@ struct PhaseContext {
     std::size_t& steps_taken;
     std::size_t step_limit;
     RefusalMemory* refusals = nullptr;  // the run's proved refusals (complexity.hpp)
+    MergeHistory* history = nullptr;    // learning in batches: every accepted merge is recorded
 
     bool out_of_steps() const {
         return steps_taken >= step_limit || (observer && observer->cancel_requested());
@@ -32,8 +66,24 @@ struct PhaseContext {
 };
 
 // Step 1a: every point alone, then closest pairs first, merged when the rule holds.
-Partition initial_partition(const Dataset& data, const OutputGroup& group);
+// The first `count` points (all of them when omitted), each alone.
+Partition initial_partition(const Dataset& data, const OutputGroup& group, std::size_t count);
+inline Partition initial_partition(const Dataset& data, const OutputGroup& group) {
+    return initial_partition(data, group, data.size());
+}
 void run_merge_phase(PhaseContext& context, Partition& partition);
+
+// One merge attempt of sets `a` and `b` at `distance` (a step, with its observer events): on
+// success both leave `partition` and their union joins it under the returned new id.
+std::optional<SetId> attempt_merge(PhaseContext& context, Partition& partition, SetId a, SetId b,
+                                   double distance);
+
+// COCOTTE's next batch (VARIANTS.md B.2): the points [old_count, new_count) join `partition`,
+// the old sets those points come within B(m) of are opened, their old merges replayed while
+// nothing new took a side first, then every candidate pair as in the merge phase. Needs
+// `context.history`; `context.distance` covers at least the first new_count points.
+void run_rollback_batch(PhaseContext& context, Partition& partition, std::size_t old_count,
+                        std::size_t new_count);
 
 // Step 1b: sets whose points can all be rehomed without raising the total complexity are
 // dissolved, smallest set first (ties by id), until a full pass dissolves nothing.
@@ -41,6 +91,7 @@ void remove_artifacts(PhaseContext& context, Partition& partition, bool use_filt
 
 // COCOTTE+ (VARIANTS.md A.3-A.5): every pair of points in different top-level models, once,
 // closest first; a merge, or a strictly cheaper steal of a submodel. Replaces both steps above.
+// Over the pairs of the forest's points so far (its added points, PlusForest::add_points).
 void run_plus_phase(PhaseContext& context, PlusForest& forest);
 
 }  // namespace cocotte

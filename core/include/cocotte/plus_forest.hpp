@@ -34,8 +34,13 @@ class PlusForest {
   public:
     static constexpr SetId kNoParent = std::numeric_limits<SetId>::max();
 
-    // Every point of `data` a leaf, and a root of L in point order (VARIANTS.md A.2).
-    PlusForest(const Dataset& data, const OutputGroup& group);
+    // Every point of `data` a leaf (id = its index), and the first `points` of them roots of L
+    // in point order (VARIANTS.md A.2); new nodes get ids from data.size() on.
+    PlusForest(const Dataset& data, const OutputGroup& group, std::size_t points);
+    PlusForest(const Dataset& data, const OutputGroup& group)
+        : PlusForest(data, group, data.size()) {}
+    // The next batch (VARIANTS.md B.1): the leaves of the points up to `points` join L.
+    void add_points(std::size_t points);
 
     const PlusNode& node(SetId id) const { return nodes_.at(id); }
     // L, the top-level models, in the order they were appended.
@@ -47,7 +52,8 @@ class PlusForest {
     std::vector<SetId> branch(PointIndex p) const;
     // sum over L of cost.
     int total_cost() const;
-    std::size_t point_count() const { return root_of_point_.size(); }
+    // The points added so far: the pairs COCOTTE+ looks at are among them.
+    std::size_t point_count() const { return added_points_; }
     SetId next_id() const { return static_cast<SetId>(nodes_.size()); }
 
     // A new node over `children` (put in id order); its points are theirs. Not a root yet.
@@ -66,6 +72,7 @@ class PlusForest {
     std::vector<char> alive_;
     std::vector<SetId> roots_;
     std::vector<SetId> root_of_point_;
+    std::size_t added_points_ = 0;
 };
 
 }  // namespace cocotte

@@ -41,6 +41,8 @@ struct SharedOptions {
     std::string trees;
     bool no_artifact_filter = false;
     bool reference_fit = false;
+    std::string batches;        // --batches K
+    std::string batches_every;  // --batches-every N
     std::string seed;
     std::string forest_seed;
     std::string scene_seed;

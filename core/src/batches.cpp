@@ -1,0 +1,296 @@
+// COCOTTE's next batch with the tag's rollback (../shared/docs/VARIANTS.md B.2), with that page's
+// fixes: B(m) is the largest delta of m's whole subtree (D.8), candidates and entries ordered by
+// stable ids, never addresses (D.2), and pair keys (distance, smaller id, larger id) (D.4).
+#include <algorithm>
+#include <limits>
+#include <set>
+#include <unordered_map>
+
+#include <cocotte/phase.hpp>
+
+namespace cocotte {
+
+void MergeHistory::record(SetId a, SetId b, float delta, const PointSet& merged) {
+    float bound = delta;
+    for (SetId child : {a, b}) {
+        if (const Node* node = find(child)) bound = std::max(bound, node->bound);
+    }
+    nodes_.insert_or_assign(merged.id, Node{{a, b}, delta, bound, merged});
+}
+
+void MergeHistory::record_refusal(SetId a, SetId b) {
+    refused_.insert(code(a, b));
+}
+
+bool MergeHistory::refused(SetId a, SetId b) const {
+    return refused_.count(code(a, b)) != 0;
+}
+
+const MergeHistory::Node* MergeHistory::find(SetId id) const {
+    const auto found = nodes_.find(id);
+    return found == nodes_.end() ? nullptr : &found->second;
+}
+
+namespace {
+
+// The candidate pairs of one batch, closest first, as LinkageQueue orders them: single linkage
+// over the point distances rounded to float, ties by the smaller id, then the larger. A refused
+// pair is not offered again (a side that changes gets a new id).
+class CandidatePairs {
+  public:
+    struct Key {
+        float distance;
+        SetId low;
+        SetId high;
+        auto operator<=>(const Key&) const = default;
+    };
+
+    // Adds `id` with its distances to every live set (`distances`: id -> distance); a pair an
+    // earlier batch refused is not offered (the same two sets would be refused again).
+    void add(SetId id, const std::vector<std::pair<SetId, float>>& distances,
+             const MergeHistory& history) {
+        for (const auto& [other, distance] : distances) {
+            const Key key{distance, std::min(id, other), std::max(id, other)};
+            distance_[code(key.low, key.high)] = distance;
+            if (history.refused(id, other)) continue;
+            open_.insert(key);
+        }
+    }
+
+    // Takes `id`'s pairs out.
+    void remove(SetId id, const std::vector<SetId>& live) {
+        for (SetId other : live) {
+            if (other == id) continue;
+            const SetId low = std::min(id, other);
+            const SetId high = std::max(id, other);
+            const auto found = distance_.find(code(low, high));
+            if (found == distance_.end()) continue;
+            open_.erase(Key{found->second, low, high});
+            distance_.erase(found);
+        }
+    }
+
+    float distance(SetId a, SetId b) const {
+        return distance_.at(code(std::min(a, b), std::max(a, b)));
+    }
+    void refuse(const Key& key) { open_.erase(key); }
+    std::optional<Key> first() const {
+        if (open_.empty()) return std::nullopt;
+        return *open_.begin();
+    }
+
+  private:
+    static std::uint64_t code(SetId low, SetId high) {
+        return (static_cast<std::uint64_t>(low) << 32) | high;
+    }
+    std::set<Key> open_;
+    std::unordered_map<std::uint64_t, float> distance_;
+};
+
+struct Entry {
+    float delta;
+    SetId node;
+    auto operator<=>(const Entry&) const = default;
+};
+
+class RollbackBatch {
+  public:
+    RollbackBatch(PhaseContext& context, Partition& partition, std::size_t old_count,
+                  std::size_t new_count)
+        : context_(context),
+          partition_(partition),
+          history_(*context.history),
+          old_count_(old_count),
+          new_count_(new_count) {}
+
+    void run() {
+        closest_new_.assign(old_count_, std::numeric_limits<float>::infinity());
+        for (PointIndex p = 0; p < old_count_; ++p) {
+            for (PointIndex a = static_cast<PointIndex>(old_count_); a < new_count_; ++a) {
+                closest_new_[p] =
+                    std::min(closest_new_[p], static_cast<float>(context_.distance(p, a)));
+            }
+        }
+        open_old_sets();
+        for (PointIndex a = static_cast<PointIndex>(old_count_); a < new_count_; ++a) {
+            partition_.emplace(
+                a, PointSet{a, {a}, singleton_models(context_.data, context_.group, a)});
+        }
+        queue_all_pairs();
+        process();
+    }
+
+  private:
+    // Step 1: the old top-level sets, smallest id first; a node with a new point closer than
+    // B(m) is opened (its replay entry recorded, its children looked at in turn), any other set
+    // stays a candidate as it is.
+    void open_old_sets() {
+        std::vector<SetId> stack;
+        for (auto it = partition_.rbegin(); it != partition_.rend(); ++it) {
+            stack.push_back(it->first);
+        }
+        Partition kept;
+        while (!stack.empty()) {
+            const SetId id = stack.back();
+            stack.pop_back();
+            const MergeHistory::Node* node = history_.find(id);
+            const PointSet set = node ? node->set : set_of(id);
+            float closest = std::numeric_limits<float>::infinity();
+            for (PointIndex p : set.points) closest = std::min(closest, closest_new_[p]);
+            RollbackStep step;
+            step.group = context_.group_index;
+            step.node = id;
+            step.distance = closest;
+            step.bound = node ? node->bound : 0.0;
+            if (node && closest < node->bound) {
+                step.kind = RollbackStep::Kind::opened;
+                pending_.insert(Entry{node->delta, id});
+                for (SetId child : node->children) parent_entry_[child] = id;
+                stack.push_back(node->children[1]);
+                stack.push_back(node->children[0]);
+            } else {
+                step.kind = RollbackStep::Kind::kept;
+                kept.emplace(id, set);
+            }
+            if (context_.observer) context_.observer->rollback_step(step);
+        }
+        partition_ = std::move(kept);
+    }
+
+    PointSet set_of(SetId id) const {
+        if (const auto found = partition_.find(id); found != partition_.end()) return found->second;
+        // A point alone: no merge made it.
+        return PointSet{id, {id}, singleton_models(context_.data, context_.group, id)};
+    }
+
+    float set_distance(const PointSet& a, const PointSet& b) const {
+        double closest = std::numeric_limits<double>::infinity();
+        for (PointIndex p : a.points) {
+            for (PointIndex q : b.points) closest = std::min(closest, context_.distance(p, q));
+        }
+        return static_cast<float>(closest);
+    }
+
+    void queue_all_pairs() {
+        std::vector<SetId> done;
+        for (const auto& [id, set] : partition_) {
+            std::vector<std::pair<SetId, float>> distances;
+            for (SetId other : done)
+                distances.emplace_back(other, set_distance(set, partition_.at(other)));
+            pairs_.add(id, distances, history_);
+            done.push_back(id);
+        }
+    }
+
+    // The pending entry of least (delta, id) whose children are both candidates.
+    std::optional<Entry> ready_entry() const {
+        for (const Entry& entry : pending_) {
+            const MergeHistory::Node& node = *history_.find(entry.node);
+            if (partition_.count(node.children[0]) && partition_.count(node.children[1])) {
+                return entry;
+            }
+        }
+        return std::nullopt;
+    }
+
+    // Step 3: replays and pairs in ascending key order, a replay first on equal keys.
+    void process() {
+        while (!context_.out_of_steps()) {
+            const std::optional<Entry> entry = ready_entry();
+            const std::optional<CandidatePairs::Key> pair = pairs_.first();
+            if (entry && (!pair || entry->delta <= pair->distance)) {
+                validate(*entry);
+            } else if (pair) {
+                try_pair(*pair);
+            } else {
+                break;
+            }
+        }
+    }
+
+    // The old node replaces its children, with its old functions and no refit.
+    void validate(const Entry& entry) {
+        pending_.erase(entry);
+        const MergeHistory::Node& node = *history_.find(entry.node);
+        partition_.erase(node.children[0]);
+        partition_.erase(node.children[1]);
+        partition_.emplace(node.set.id, node.set);
+        requeue(node.children[0], node.children[1], node.set.id);
+        RollbackStep step;
+        step.group = context_.group_index;
+        step.kind = RollbackStep::Kind::validated;
+        step.node = entry.node;
+        step.distance = entry.delta;
+        if (context_.observer) context_.observer->rollback_step(step);
+    }
+
+    void try_pair(const CandidatePairs::Key& key) {
+        const auto merged = attempt_merge(context_, partition_, key.low, key.high, key.distance);
+        if (!merged) {
+            pairs_.refuse(key);
+            return;
+        }
+        requeue(key.low, key.high, *merged);
+        for (SetId side : {key.low, key.high}) roll_back_entry_of(side, *merged);
+    }
+
+    // `merged` replaced `a` and `b` among the candidates: their pairs leave the queue, its own
+    // join it, at the single-linkage distance (the smaller of theirs).
+    void requeue(SetId a, SetId b, SetId merged) {
+        std::vector<SetId> others;
+        std::vector<std::pair<SetId, float>> distances;
+        for (const auto& entry : partition_) {
+            if (entry.first == merged) continue;
+            others.push_back(entry.first);
+            distances.emplace_back(entry.first, std::min(pairs_.distance(a, entry.first),
+                                                         pairs_.distance(b, entry.first)));
+        }
+        others.push_back(b);
+        pairs_.remove(a, others);
+        others.pop_back();
+        pairs_.remove(b, others);
+        pairs_.add(merged, distances, history_);
+    }
+
+    // `child` was consumed by `consumer` before its old merge could be replayed: that entry is
+    // dropped, and every entry above it (its node can never be a candidate now).
+    void roll_back_entry_of(SetId child, SetId consumer) {
+        for (auto parent = parent_entry_.find(child); parent != parent_entry_.end();
+             parent = parent_entry_.find(child)) {
+            const SetId entry_id = parent->second;
+            const auto entry = std::find_if(pending_.begin(), pending_.end(),
+                                            [&](const Entry& e) { return e.node == entry_id; });
+            if (entry == pending_.end()) return;  // validated or dropped already
+            pending_.erase(entry);
+            RollbackStep step;
+            step.group = context_.group_index;
+            step.kind = RollbackStep::Kind::rolled_back;
+            step.node = entry_id;
+            step.child = child;
+            step.consumer = consumer;
+            if (context_.observer) context_.observer->rollback_step(step);
+            consumer = entry_id;
+            child = entry_id;
+        }
+    }
+
+    PhaseContext& context_;
+    Partition& partition_;
+    const MergeHistory& history_;
+    std::size_t old_count_;
+    std::size_t new_count_;
+    std::vector<float> closest_new_;       // per old point, its closest new point
+    std::set<Entry> pending_;              // replay entries not validated or dropped yet
+    std::map<SetId, SetId> parent_entry_;  // an opened node's child -> that node
+    CandidatePairs pairs_;
+};
+
+}  // namespace
+
+void run_rollback_batch(PhaseContext& context, Partition& partition, std::size_t old_count,
+                        std::size_t new_count) {
+    if (new_count <= old_count) return;  // an empty batch changes nothing
+    RollbackBatch(context, partition, old_count, new_count).run();
+}
+
+}  // namespace cocotte
