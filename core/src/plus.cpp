@@ -191,19 +191,20 @@ class PlusRun {
         PairQueue queue(context_.distance, forest_.point_count());
         const std::size_t n = forest_.point_count();
         const double pairs = std::max(1.0, static_cast<double>(n) * static_cast<double>(n - 1) / 2);
+        std::uint64_t popped = 0;
         while (!context_.out_of_steps()) {
             const auto pair = queue.pop();
             if (!pair) break;
             ++context_.stats.pairs_popped;
+            ++popped;  // this batch's (the stats count every batch's)
             if (forest_.root_of(pair->p) == forest_.root_of(pair->q)) {
                 ++context_.stats.pairs_skipped;
                 continue;
             }
             ++context_.steps_taken;
             evaluate(*pair);
-            if (context_.observer && context_.stats.pairs_popped % 1024 == 0) {
-                context_.observer->progress(
-                    "stealing", static_cast<double>(context_.stats.pairs_popped) / pairs);
+            if (context_.observer && popped % 1024 == 0) {
+                context_.observer->progress("stealing", static_cast<double>(popped) / pairs);
             }
         }
     }
