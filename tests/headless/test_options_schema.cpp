@@ -105,5 +105,34 @@ TEST(OptionsSchema, ModeSelectsTheLearnerAndCocottePlusIsNotTraced) {
         << rendered.err;
 }
 
+TEST(OptionsSchema, BatchesAreCheckedNotTracedAndWriteAModelEach) {
+    ScratchDir scratch("schema-batches");
+    const std::string model = " -o " + quote(scratch / "model.json");
+    expect_refused(run_cli("learn " + kStep + " --batches 0" + model, scratch),
+                   "--batches must be a whole number from 1 to");
+    expect_refused(run_cli("learn " + kStep + " --batches 41" + model, scratch),
+                   "--batches must be from 1 to the 40 points, got 41");
+    expect_refused(run_cli("learn " + kStep + " --batches 2 --batches-every 10" + model, scratch),
+                   "--batches and --batches-every are two ways to say the same");
+    const CliResult traced =
+        run_cli("learn " + kStep + " --batches 2 --trace " + quote(scratch / "trace.json") + model,
+                scratch);
+    EXPECT_EQ(traced.exit_code, 2) << traced.err;
+    EXPECT_NE(traced.err.find("--batches and --batches-every cannot be traced yet"),
+              std::string::npos)
+        << traced.err;
+
+    const CliResult batched = run_cli("learn " + kStep + " --batches-every 15 --batch-models " +
+                                          quote(scratch / "batches") + model,
+                                      scratch);
+    ASSERT_EQ(batched.exit_code, 0) << batched.err;
+    // 40 rows: batches of 15 and 25 (the rest joins the last).
+    EXPECT_TRUE(std::filesystem::exists(scratch / "batches/batch-001.json"));
+    EXPECT_EQ(read_text(scratch / "batches/batch-002.json"), read_text(scratch / "model.json"));
+    EXPECT_FALSE(std::filesystem::exists(scratch / "batches/batch-003.json"));
+    EXPECT_NE(read_text(scratch / "batches/batch-001.json").find("\"batches_every\": 15"),
+              std::string::npos);
+}
+
 }  // namespace
 }  // namespace cocotte::testing
