@@ -9,6 +9,7 @@ add_library(cocotte_scenes OBJECT
   src/pusher_table_scene.cpp
   src/pusher_table_1d_scene.cpp
   src/step_scene.cpp
+  src/planar_arm_scene.cpp
   src/dataset_scene.cpp
 )
 target_include_directories(cocotte_scenes PUBLIC include)

@@ -25,7 +25,7 @@ TEST(SceneRegistry, ListsTheBuiltInScenesSortedByCategoryThenName) {
     const auto& entries = scene_registry();
     std::vector<std::string> names;
     for (const auto& entry : entries) names.push_back(entry.name);
-    for (const char* name : {"pusher-table", "pusher-table-1d", "step"}) {
+    for (const char* name : {"planar-arm", "pusher-table", "pusher-table-1d", "step"}) {
         EXPECT_NE(std::find(names.begin(), names.end(), name), names.end()) << name;
     }
     EXPECT_TRUE(std::is_sorted(entries.begin(), entries.end(), [](const auto& a, const auto& b) {
@@ -34,6 +34,7 @@ TEST(SceneRegistry, ListsTheBuiltInScenesSortedByCategoryThenName) {
     ASSERT_NE(find_scene("step"), nullptr);
     EXPECT_EQ(find_scene("step")->category, "Paper figures");
     EXPECT_EQ(find_scene("pusher-table")->category, "Thought experiments");
+    EXPECT_EQ(find_scene("planar-arm")->category, "Robot experiments");
     EXPECT_EQ(find_scene("no-such-scene"), nullptr);
 }
 

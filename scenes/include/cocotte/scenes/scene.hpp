@@ -46,6 +46,9 @@ struct Replay {
     std::vector<ReplayFrame> frames;
     double result;                  // the experiment's outcome, without added noise
     std::vector<ReplayMark> marks;  // inputs first, in the dataset's order, then the result
+    // Where the driven bodies are headed (the planar arm's end pose), drawn faintly under every
+    // frame; empty when the action is not a pose.
+    std::vector<BodyPose> target_pose;
 };
 
 class Scene {
