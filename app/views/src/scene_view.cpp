@@ -45,16 +45,21 @@ struct Bounds {
     double y_min = std::numeric_limits<double>::max(), y_max = -std::numeric_limits<double>::max();
 };
 
+void include(Bounds& b, const std::vector<BodyPose>& bodies) {
+    for (const auto& body : bodies)
+        for (const auto& v : body.polygon) {
+            b.x_min = std::min(b.x_min, v[0]);
+            b.x_max = std::max(b.x_max, v[0]);
+            b.y_min = std::min(b.y_min, v[1]);
+            b.y_max = std::max(b.y_max, v[1]);
+        }
+}
+
+// The target pose too: a pose the bodies never reach (a stalled arm) must still be in view.
 Bounds replay_bounds(const scenes::Replay& replay) {
     Bounds b;
-    for (const auto& f : replay.frames)
-        for (const auto& body : f.bodies)
-            for (const auto& v : body.polygon) {
-                b.x_min = std::min(b.x_min, v[0]);
-                b.x_max = std::max(b.x_max, v[0]);
-                b.y_min = std::min(b.y_min, v[1]);
-                b.y_max = std::max(b.y_max, v[1]);
-            }
+    for (const auto& f : replay.frames) include(b, f.bodies);
+    include(b, replay.target_pose);
     return b;
 }
 
@@ -375,6 +380,20 @@ void draw_scene_view(ImDrawList* draw, const Frame& frame, Rect rect) {
     draw->AddLine(ImVec2(view.min.x, ground), ImVec2(view.max.x, ground), t.ground, 2.0f);
     std::vector<ImVec2> points;
     std::vector<Rect> taken;
+    // The target pose, faint and unnamed under the bodies: where the motors are taking them.
+    // The bodies' names keep off it too, or a name over the faint links reads as theirs.
+    for (const BodyPose& body : replay.target_pose) {
+        points.clear();
+        for (const auto& v : body.polygon) points.push_back(m.to_screen(v[0], v[1]));
+        if (points.size() < 3) continue;
+        const ImU32 colour = body_colour(body.kind);
+        draw->AddConvexPolyFilled(points.data(), static_cast<int>(points.size()),
+                                  with_alpha(colour, 0.18f));
+        draw->AddPolyline(points.data(), static_cast<int>(points.size()), with_alpha(t.axis, 0.35f),
+                          ImDrawFlags_Closed, 1.0f);
+        detail::record_box(frame, "scene.target", "scene", screen_bounds(m, body));
+        taken.push_back(screen_bounds(m, body));
+    }
     for (const BodyPose& body : shown.bodies) {
         points.clear();
         for (const auto& v : body.polygon) points.push_back(m.to_screen(v[0], v[1]));
