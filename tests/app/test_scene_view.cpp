@@ -153,6 +153,42 @@ TEST(SceneView, TheRulerMarksTheInputsAndTheResultUnderTheBodies) {
     EXPECT_EQ(drawn.named("scene.label").size(), 2u);
 }
 
+// planar-arm's end pose is drawn faintly (both links, inside the view), and the names of the
+// cube and the links keep off each other, the bodies and the faint pose at every frame.
+TEST(SceneView, DrawsTheArmsTargetPoseAndKeepsNamesOffIt) {
+    test_support::ImGuiFrame imgui;
+    ASSERT_TRUE(imgui.theme_font_loaded());
+    const auto scene = scenes::find_scene("planar-arm")->create();
+    const scenes::Replay replay = scene->replay({0.3, 0.85, 0.0, -0.2, 0.1});
+    ASSERT_EQ(replay.target_pose.size(), 2u);
+    for (const double time : {0.0, 1.0, replay.frames.back().time}) {
+        Frame frame;
+        frame.replay = &replay;
+        frame.replay_time = time;
+        const Drawn drawn = draw_scene(frame, "studio", ImVec2(1280, 720));
+        const auto mapping = scene_view_mapping(frame, drawn.panel);
+        ASSERT_TRUE(mapping.has_value());
+        const std::vector<DrawnBox> targets = drawn.named("scene.target");
+        ASSERT_EQ(targets.size(), 2u) << "t = " << time;
+        std::vector<Rect> solid;
+        for (const DrawnBox& target : targets) {
+            EXPECT_GE(target.rect.min.x, mapping->view.min.x);
+            EXPECT_LE(target.rect.max.x, mapping->view.max.x);
+            EXPECT_GE(target.rect.min.y, mapping->view.min.y);
+            solid.push_back(target.rect);
+        }
+        for (const scenes::BodyPose& body : replay_pose_at(replay, time)->bodies)
+            solid.push_back(screen_bounds(*mapping, body));
+        const std::vector<DrawnBox> labels = drawn.named("scene.label");
+        EXPECT_GE(labels.size(), 1u) << "t = " << time;
+        for (std::size_t i = 0; i < labels.size(); ++i) {
+            for (const Rect& other : solid) EXPECT_FALSE(overlap(labels[i].rect, other));
+            for (std::size_t j = i + 1; j < labels.size(); ++j)
+                EXPECT_FALSE(overlap(labels[i].rect, labels[j].rect));
+        }
+    }
+}
+
 // Every experiment, at the start, mid-push, the end and in the hold, in the studio's and the
 // presentation layout at 1280x720 and 1920x1080 and several UI scales: no label box overlaps
 // another, the title, the caption or a body's bounding box, and all stay inside the panel.
