@@ -44,7 +44,13 @@ target_compile_definitions(scenes_tests PRIVATE
   COCOTTE_ASSETS_DIR="${CMAKE_SOURCE_DIR}/assets"
   COCOTTE_CLI="$<TARGET_FILE:cocotte>")
 add_dependencies(scenes_tests cocotte)
-gtest_discover_tests(scenes_tests DISCOVERY_TIMEOUT 60)
+if(COCOTTE_SANITIZE)
+  # PlanarArmLearning learns 200 planar-arm points: about 12 s of CPU in Release and some
+  # minutes under the sanitizers, for C++ the other learning tests already cover there.
+  gtest_discover_tests(scenes_tests DISCOVERY_TIMEOUT 60 TEST_FILTER "-PlanarArmLearning.*")
+else()
+  gtest_discover_tests(scenes_tests DISCOVERY_TIMEOUT 60)
+endif()
 
 # Bounded libFuzzer runs (fuzz.csv, fuzz.structure, fuzz.dataset, fuzz.model), built with clang.
 include(${CMAKE_CURRENT_SOURCE_DIR}/fuzz/register.cmake)
