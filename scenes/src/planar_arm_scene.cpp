@@ -31,7 +31,7 @@ constexpr double kTableThickness = 0.3;
 // bin is where its longest pushes end.
 constexpr double kTableEdge = -1.2;
 constexpr double kTableRight = 1.8;
-// The shoulder hangs above the table; the arm reaches down to kTipClearance above the table
+// The shoulder hangs above the table; the straight arm reaches down to 0.1 m above the table
 // top when straight, so the links sweep through the cube's layer but never touch the table.
 constexpr double kShoulderX = 0.0;
 constexpr double kShoulderY = 2.2;
