@@ -18,6 +18,7 @@ add_library(cocotte_core
   src/merge.cpp
   src/artifacts.cpp
   src/plus.cpp
+  src/outliers.cpp
   src/classifier.cpp
   src/learner.cpp
   src/observer.cpp

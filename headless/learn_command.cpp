@@ -9,6 +9,7 @@
 #include <cocotte/run/options.hpp>
 #include <cocotte/run/skills.hpp>
 #include <cocotte/trace.hpp>
+#include <cstdio>
 #include <iostream>
 #include <memory>
 #include <optional>
@@ -27,6 +28,7 @@ struct LearnArguments {
     std::string output;
     std::string trace;
     std::string profile_lp;
+    std::string outliers;  // CSV of the outliers, when given
     bool stats = false;
 };
 
@@ -38,6 +40,18 @@ const char* purpose_name(FitGoal goal) {
             return "family choice";  // the optimum of each family at the level found
         case FitGoal::best:
             return "stored fit";  // the Chebyshev fit an accepted set stores
+    }
+    return "";
+}
+
+const char* phase_name(FitPhase phase) {
+    switch (phase) {
+        case FitPhase::merging:
+            return "merging";
+        case FitPhase::artifacts:
+            return "artifacts";
+        case FitPhase::outliers:
+            return "outliers";
     }
     return "";
 }
@@ -75,8 +89,7 @@ class LpProfile final : public LearnObserver {
             inputs += input_names_.at(static_cast<std::size_t>(dim));
         }
         text_ += std::to_string(record.sequence) + ',' + std::to_string(record.fit) + ',' +
-                 std::to_string(record.round) + ',' +
-                 (record.phase == FitPhase::merging ? "merging" : "artifacts") + ',' +
+                 std::to_string(record.round) + ',' + phase_name(record.phase) + ',' +
                  purpose_name(record.goal) + ',' + std::to_string(record.points) + ',' +
                  std::to_string(record.family.degree) + ',' + inputs + ',' +
                  std::to_string(record.monomials) + ',' + std::to_string(record.lp_rows) + ',' +
@@ -91,6 +104,85 @@ class LpProfile final : public LearnObserver {
     std::vector<std::string> input_names_;
     std::string text_;
 };
+
+// `learn --outliers`: every group's outlier report, as the learner found them.
+class OutlierCollector final : public LearnObserver {
+  public:
+    void outliers_found(const OutlierReport& report) override { reports_.push_back(report); }
+    const std::vector<OutlierReport>& reports() const { return reports_; }
+
+  private:
+    std::vector<OutlierReport> reports_;
+};
+
+std::string short_number(double value) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%.3g", value);
+    return text;
+}
+
+// Why one set refused the point, output by output: "y error 12.4 and none within 5".
+std::string describe_refusal(const OutlierRefusal& refusal, const Dataset& data,
+                             const OutputGroup& group) {
+    std::string text = std::to_string(refusal.set) + " at " + short_number(refusal.distance) + ":";
+    for (std::size_t t = 0; t < group.outputs.size(); ++t) {
+        // Appended piece by piece: GCC 12 warns falsely on "literal" + std::string.
+        text += t == 0 ? " " : " / ";
+        text += data.output_names[group.outputs[t]];
+        const UnionComplexity& found = refusal.complexities[t];
+        switch (found.outcome) {
+            case UnionComplexity::Outcome::explained:
+                text += " fits at " + std::to_string(found.complexity);
+                break;
+            case UnionComplexity::Outcome::unexplained_within_budget:
+                text += " error " + short_number(refusal.errors[t]) + " and none within " +
+                        std::to_string(refusal.budgets[t]);
+                break;
+            case UnionComplexity::Outcome::not_searched:
+                text += " error " + short_number(refusal.errors[t]) + " not searched";
+                break;
+        }
+    }
+    return text;
+}
+
+// One row per outlier: its group, point, CSV line, set, the larger sets closest first, and why
+// each refused (README, "Outliers").
+std::string format_outliers(const std::vector<OutlierReport>& reports, const Dataset& data,
+                            const std::vector<std::size_t>& row_lines) {
+    std::string text = "group,point,line,set,nearest_sets,refusals\n";
+    for (const OutlierReport& report : reports) {
+        const OutputGroup& group = data.groups.at(report.group);
+        for (const Outlier& outlier : report.outliers) {
+            std::string sets;
+            std::string reasons;
+            for (const OutlierRefusal& refusal : outlier.refusals) {
+                if (!sets.empty()) sets += ' ';
+                sets += std::to_string(refusal.set);
+                if (!reasons.empty()) reasons += "; ";
+                reasons += describe_refusal(refusal, data, group);
+            }
+            text += std::to_string(report.group) + ',' + std::to_string(outlier.point) + ',' +
+                    std::to_string(row_lines.at(outlier.point)) + ',' +
+                    std::to_string(outlier.set) + ',' + sets + ',' + reasons + '\n';
+        }
+    }
+    return text;
+}
+
+void print_outlier_counts(const std::vector<OutlierReport>& reports, const Dataset& data,
+                          std::ostream& out) {
+    for (const OutlierReport& report : reports) {
+        out << "outliers of group";
+        for (std::size_t index : data.groups.at(report.group).outputs) {
+            out << " " << data.output_names[index];
+        }
+        out << ": " << report.outliers.size() << " in " << report.sets.size()
+            << (report.sets.size() == 1 ? " set" : " sets") << " of at most " << report.max_points
+            << (report.max_points == 1 ? " point" : " points")
+            << (report.dropped ? ", dropped" : ", kept") << "\n";
+    }
+}
 
 // The process's peak resident memory so far, in MiB (Linux reports kilobytes).
 double peak_resident_megabytes() {
@@ -144,7 +236,8 @@ void print_skills_table(const Model& model, const Dataset& data, std::ostream& o
 }
 
 int run_learn(const LearnArguments& arguments) {
-    const LearnOptions options = run::learn_options(arguments.shared);
+    LearnOptions options = run::learn_options(arguments.shared);
+    if (!arguments.outliers.empty()) options.find_outliers = true;
     if (!arguments.trace.empty()) run::refuse_untraceable_mode(options);
     const run::FileSource source{
         arguments.data, arguments.structure, run::parse_row_count(arguments.shared.points), {}};
@@ -156,6 +249,8 @@ int run_learn(const LearnArguments& arguments) {
         profile.emplace(loaded.data.input_names);
         observers.push_back(&*profile);
     }
+    OutlierCollector outliers;
+    if (options.find_outliers || options.drop_outliers) observers.push_back(&outliers);
     ObserverFanout observer(observers);
     // The trace holds every step's models: recorded only when asked for.
     const run::LearnedRun learned = run::learn_run(
@@ -167,6 +262,12 @@ int run_learn(const LearnArguments& arguments) {
     save_model(model, arguments.output);
     if (profile) write_file_atomically(arguments.profile_lp, profile->text());
     if (learned.trace() != nullptr) save_trace(*learned.trace(), arguments.trace);
+    if (!arguments.outliers.empty()) {
+        // The CSV lines of the rows learned from: the dataset keeps only their values.
+        const CsvTable table = read_csv(arguments.data, source.rows);
+        write_file_atomically(arguments.outliers,
+                              format_outliers(outliers.reports(), data, table.row_lines));
+    }
     print_skills(model, std::cout);
     print_skills_table(model, data, std::cout);
     if (arguments.stats) {
@@ -186,7 +287,11 @@ int run_learn(const LearnArguments& arguments) {
         }
         std::cout << " peak_rss_mb=" << peak_resident_megabytes() << "\n";
     }
+    print_outlier_counts(outliers.reports(), data, std::cout);
     std::cout << "model written to " << arguments.output << "\n";
+    if (!arguments.outliers.empty()) {
+        std::cout << "outliers written to " << arguments.outliers << "\n";
+    }
     if (!arguments.trace.empty()) {
         std::cout << "trace of " << learned.trace()->steps.size() << " steps written to "
                   << arguments.trace << "\n";
@@ -208,6 +313,9 @@ Command add_learn_command(CLI::App& app) {
     app.add_option("--profile-lp", arguments->profile_lp,
                    "also write one CSV row per LP solve: purpose, set size, family, rows, "
                    "iterations, time (see README)");
+    app.add_option("--outliers", arguments->outliers,
+                   "also find the outliers (see --outlier-max-points) and write them (CSV: "
+                   "group, point, line, set, nearest sets, why each refused)");
     app.add_flag("--stats", arguments->stats, "print wall time, LP solves and merge counts");
     return [arguments] { return run_learn(*arguments); };
 }

@@ -26,6 +26,11 @@ json learn_record_to_json(const LearnRecord& record) {
                {"artifact_filter", o.artifact_filter},
                {"reference_fit", o.reference_fit},
                {"forest_seed", o.forest_seed}}}};
+    // Written only when dropping: files of runs that keep their outliers stay as they were.
+    if (o.drop_outliers) {
+        out["options"]["drop_outliers"] = true;
+        out["options"]["outlier_max_points"] = o.outlier_max_points;
+    }
     if (record.scene) {
         out["scene"] = json{{"name", record.scene->name}, {"parameters", record.scene->parameters}};
     }
@@ -63,6 +68,13 @@ std::optional<LearnRecord> read_learn_record(const Reader& reader, const json& d
                                               std::numeric_limits<int>::max()));
     o.artifact_filter = read_bool(reader, options, "artifact_filter", options_path);
     o.reference_fit = read_bool(reader, options, "reference_fit", options_path);
+    const auto drop = options.find("drop_outliers");
+    if (drop != options.end()) {
+        o.drop_outliers = read_bool(reader, options, "drop_outliers", options_path);
+        o.outlier_max_points = static_cast<std::size_t>(
+            reader.integer(reader.get(options, "outlier_max_points", options_path),
+                           options_path + ".outlier_max_points", 1, 1LL << 40));
+    }
     const json& seed = reader.get(options, "forest_seed", options_path);
     if (!seed.is_number_unsigned()) {
         reader.fail(options_path + ".forest_seed", "expected a whole number from 0");

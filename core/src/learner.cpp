@@ -1,6 +1,7 @@
 // The pipeline for every output group: merge, remove artifacts, train the classifier.
 #include <cocotte/learner.hpp>
 
+#include <algorithm>
 #include <chrono>
 #include <limits>
 #include <optional>
@@ -21,6 +22,10 @@ std::string describe_options(const LearnOptions& options) {
          << " artifact_filter=" << (options.artifact_filter ? "yes" : "no");
     // Only COCOTTE+ says its mode: COCOTTE's text stays what earlier files hold.
     if (options.mode != LearnMode::cocotte) text << " mode=" << to_string(options.mode);
+    // Only dropping changes the model; finding outliers alone leaves it as it was.
+    if (options.drop_outliers) {
+        text << " drop_outliers=yes outlier_max_points=" << options.outlier_max_points;
+    }
     return text.str();
 }
 
@@ -33,6 +38,38 @@ class ObserverLpSink final : public LpSolveSink {
   private:
     LearnObserver& observer_;
 };
+
+// Finds the group's outliers, tells the observer, and drops their sets when asked.
+void handle_outliers(PhaseContext& context, const LearnOptions& options, Partition& partition) {
+    if (options.outlier_max_points < 1) {
+        throw std::invalid_argument("learn: the outliers' largest set must hold at least 1 point");
+    }
+    OutlierReport report = find_outliers(context, partition, options.outlier_max_points);
+    report.dropped = options.drop_outliers;
+    if (report.dropped) drop_outliers(context, partition, report);
+    if (context.observer) context.observer->outliers_found(report);
+}
+
+// The forest from inputs to set id, on the points the partition holds (all of them, unless
+// outliers were dropped).
+Classifier train_classifier(const Dataset& data, const Partition& partition,
+                            const ForestOptions& forest) {
+    std::vector<PointIndex> points;
+    std::vector<SetId> labels(data.size());
+    for (const auto& [id, set] : partition) {
+        for (PointIndex p : set.points) labels[p] = id;
+        points.insert(points.end(), set.points.begin(), set.points.end());
+    }
+    if (points.size() == data.size()) return Classifier::train(data.inputs, labels, forest);
+    std::sort(points.begin(), points.end());
+    Eigen::MatrixXd inputs(static_cast<Eigen::Index>(points.size()), data.inputs.cols());
+    std::vector<SetId> kept_labels;
+    for (std::size_t row = 0; row < points.size(); ++row) {
+        inputs.row(static_cast<Eigen::Index>(row)) = data.inputs.row(points[row]);
+        kept_labels.push_back(labels[points[row]]);
+    }
+    return Classifier::train(inputs, kept_labels, forest);
+}
 
 struct GroupRun {
     Partition partition;
@@ -74,16 +111,15 @@ Run run_pipeline(const Dataset& data, const LearnOptions& options, LearnObserver
             run_merge_phase(context, result.partition);
             remove_artifacts(context, result.partition, options.artifact_filter);
         }
+        if (!context.out_of_steps() && (options.find_outliers || options.drop_outliers)) {
+            handle_outliers(context, options, result.partition);
+        }
         if (!context.out_of_steps()) {
             ++steps_taken;
-            std::vector<SetId> labels(data.size());
-            for (const auto& [id, set] : result.partition) {
-                for (PointIndex p : set.points) labels[p] = id;
-            }
             ForestOptions forest;
             forest.trees = options.trees;
             forest.seed = options.forest_seed;
-            result.classifier = Classifier::train(data.inputs, labels, forest);
+            result.classifier = train_classifier(data, result.partition, forest);
             if (observer) {
                 observer->classifier_trained(
                     ClassifierTrained{g, result.classifier->classes(), result.classifier->trees()});

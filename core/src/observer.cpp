@@ -35,6 +35,10 @@ void ObserverFanout::plus_changed(const PlusChange& change) {
     for (auto* o : observers_) o->plus_changed(change);
 }
 
+void ObserverFanout::outliers_found(const OutlierReport& report) {
+    for (auto* o : observers_) o->outliers_found(report);
+}
+
 void ObserverFanout::progress(std::string_view phase, double fraction) {
     for (auto* o : observers_) o->progress(phase, fraction);
 }

@@ -59,6 +59,12 @@ void refuse_untraceable_mode(const LearnOptions& options) {
             "render replay merges and artifacts only, not steals; `cocotte learn --mode "
             "cocotte-plus` works without --trace");
     }
+    if (options.drop_outliers) {
+        throw UsageError(
+            "--drop-outliers cannot be traced yet: the trace, the timeline, the studio and render "
+            "do not replay the dropped sets; `cocotte learn --drop-outliers` works without "
+            "--trace");
+    }
 }
 
 LearnedRun learn_run(SourceData source, const LearnOptions& options, LearnObserver* observer,

@@ -11,6 +11,8 @@ namespace {
 // A seed is a whole number a 64-bit signed parser takes; scenes narrow it to their own range.
 constexpr std::int64_t kMaxForestSeed = std::numeric_limits<std::int64_t>::max();
 constexpr std::int64_t kMaxRows = 1'000'000'000;
+// A set of more points than this is a skill, not "a few" points.
+constexpr std::int64_t kMaxOutlierSetPoints = 1000;
 
 double parse_number(const std::string& option, const std::string& text) {
     double value = 0.0;
@@ -119,6 +121,13 @@ void add_shared_options(CLI::App& app, SharedOptions& values) {
                  "solve every LP on all points (slow baseline)");
     app.add_flag("--no-artifact-filter", values.no_artifact_filter,
                  "try to dissolve every set, not only those already explained elsewhere");
+    app.add_flag("--drop-outliers", values.drop_outliers,
+                 "leave the outliers (see --outlier-max-points) out of the classifier and the "
+                 "skills");
+    app.add_option("--outlier-max-points", values.outlier_max_points,
+                   "the largest set whose points can be outliers: points no larger set takes in "
+                   "(default " +
+                       std::to_string(defaults.outlier_max_points) + ")");
 }
 
 LearnOptions learn_options(const SharedOptions& values, LearnOptions base) {
@@ -149,6 +158,11 @@ LearnOptions learn_options(const SharedOptions& values, LearnOptions base) {
     if (values.distance_outputs) base.distance.use_outputs = *values.distance_outputs;
     if (values.reference_fit) base.reference_fit = true;
     if (values.no_artifact_filter) base.artifact_filter = false;
+    if (values.drop_outliers) base.drop_outliers = true;
+    if (!values.outlier_max_points.empty()) {
+        base.outlier_max_points = static_cast<std::size_t>(parse_integer(
+            "--outlier-max-points", values.outlier_max_points, 1, kMaxOutlierSetPoints));
+    }
     return base;
 }
 

@@ -23,9 +23,9 @@ TEST(OptionsSchema, EachCommandListsTheOptionsOfItsParts) {
     const std::string learn = run_cli("learn --help", scratch).out;
     const std::string render = run_cli("render --help", scratch).out;
     const std::string generate = run_cli("generate --help", scratch).out;
-    for (const char* option :
-         {"--points", "--seed", "--forest-seed", "--trees", "--mode", "--metric",
-          "--inputs-only-distance", "--no-artifact-filter", "--reference-fit"}) {
+    for (const char* option : {"--points", "--seed", "--forest-seed", "--trees", "--mode",
+                               "--metric", "--inputs-only-distance", "--no-artifact-filter",
+                               "--reference-fit", "--drop-outliers", "--outlier-max-points"}) {
         EXPECT_NE(learn.find(option), std::string::npos) << option;
         EXPECT_NE(render.find(option), std::string::npos) << option;
     }

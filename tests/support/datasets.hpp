@@ -6,6 +6,7 @@
 #include <cstddef>
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace cocotte::test_support {
 
@@ -24,6 +25,15 @@ bool arm_data_present();
 Dataset arm_dataset(std::optional<std::size_t> rows = std::nullopt);
 // Why a test that needs the arm data is skipped: where it was looked for.
 std::string arm_data_missing_message();
+
+// Two planes over two inputs x0, x1 in [0, 1) (y = 1 + x0 + 2 x1 for x0 < 0.5, else
+// y = 5 - 2 x0 + 0.5 x1), 300 points from a fixed generator with noise within a quarter of the
+// precision 0.02, and four gross outliers: points whose y is moved 6 away from its plane.
+struct PiecewiseWithOutliers {
+    Dataset data;
+    std::vector<PointIndex> outliers;  // the injected points, sorted
+};
+PiecewiseWithOutliers piecewise_with_outliers();
 
 }  // namespace cocotte::test_support
 

@@ -65,7 +65,7 @@ enum class FitGoal {
 };
 
 // The learner's phase a fit runs for (profiles tell merges from artifact elimination).
-enum class FitPhase { merging, artifacts };
+enum class FitPhase { merging, artifacts, outliers };
 
 // What a fit did after one LP solve.
 enum class LpOutcome {

@@ -28,8 +28,13 @@ struct LearnOptions {
     DistanceOptions distance;
     std::uint64_t forest_seed = 1;  // the classifier's random forest
     int trees = 100;
-    bool reference_fit = false;          // every LP on all points, from scratch (the baseline)
-    bool artifact_filter = true;         // the authors' cheap pre-check before trying to dissolve
+    bool reference_fit = false;   // every LP on all points, from scratch (the baseline)
+    bool artifact_filter = true;  // the authors' cheap pre-check before trying to dissolve
+    // Outliers (README, "Outliers"): found after merging when asked (the observer gets them), and
+    // left out of the classifier and the skills when dropped (dropping implies finding).
+    bool find_outliers = false;
+    bool drop_outliers = false;
+    std::size_t outlier_max_points = 5;  // "a few": the largest set whose points can be outliers
     std::shared_ptr<LpBackend> backend;  // GLPK when empty
 };
 

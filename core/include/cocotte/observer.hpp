@@ -10,6 +10,7 @@
 #include <cocotte/complexity.hpp>
 #include <cocotte/fit.hpp>
 #include <cocotte/ids.hpp>
+#include <cocotte/outliers.hpp>
 #include <cocotte/plus_forest.hpp>
 #include <cocotte/polynomial.hpp>
 
@@ -91,6 +92,8 @@ class LearnObserver {
     // Every LP solve of every fit, in order (learn --profile-lp).
     virtual void lp_solved(const LpSolveRecord&) {}
     virtual void plus_changed(const PlusChange&) {}
+    // Once per output group, before its classifier, when the options find outliers.
+    virtual void outliers_found(const OutlierReport&) {}
     // `fraction` in [0, 1] of the phase, for progress bars.
     virtual void progress(std::string_view /*phase*/, double /*fraction*/) {}
     // Polled after every step; true makes learn() stop and throw LearnCancelled.
@@ -110,6 +113,7 @@ class ObserverFanout final : public LearnObserver {
     void classifier_trained(const ClassifierTrained& trained) override;
     void lp_solved(const LpSolveRecord& record) override;
     void plus_changed(const PlusChange& change) override;
+    void outliers_found(const OutlierReport& report) override;
     void progress(std::string_view phase, double fraction) override;
     bool cancel_requested() override;
 

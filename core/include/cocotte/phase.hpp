@@ -6,6 +6,7 @@
 #include <cocotte/learn_stats.hpp>
 #include <cocotte/linkage.hpp>
 #include <cocotte/observer.hpp>
+#include <cocotte/outliers.hpp>
 #include <cocotte/partition.hpp>
 #include <cocotte/plus_forest.hpp>
 
@@ -42,5 +43,14 @@ void remove_artifacts(PhaseContext& context, Partition& partition, bool use_filt
 // COCOTTE+ (VARIANTS.md A.3-A.5): every pair of points in different top-level models, once,
 // closest first; a merge, or a strictly cheaper steal of a submodel. Replaces both steps above.
 void run_plus_phase(PhaseContext& context, PlusForest& forest);
+
+// After either: the points of sets of at most `max_points` points that no larger set takes in
+// under the rule for one point (README, "Outliers"). Reads the partition, changes nothing.
+OutlierReport find_outliers(PhaseContext& context, const Partition& partition,
+                            std::size_t max_points);
+
+// Removes the report's sets: their outliers leave the partition, their other points join the
+// closest larger set that takes them in. Records the moves and updated models in `report`.
+void drop_outliers(PhaseContext& context, Partition& partition, OutlierReport& report);
 
 }  // namespace cocotte

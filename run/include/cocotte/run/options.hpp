@@ -41,6 +41,8 @@ struct SharedOptions {
     std::string trees;
     bool no_artifact_filter = false;
     bool reference_fit = false;
+    bool drop_outliers = false;
+    std::string outlier_max_points;
     std::string seed;
     std::string forest_seed;
     std::string scene_seed;
