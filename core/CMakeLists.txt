@@ -19,6 +19,7 @@ add_library(cocotte_core
   src/artifacts.cpp
   src/plus.cpp
   src/batches.cpp
+  src/outliers.cpp
   src/classifier.cpp
   src/learner.cpp
   src/observer.cpp

@@ -1,6 +1,7 @@
 // The pipeline for every output group: merge, remove artifacts, train the classifier.
 #include <cocotte/learner.hpp>
 
+#include <algorithm>
 #include <chrono>
 #include <limits>
 #include <optional>
@@ -28,6 +29,10 @@ std::string describe_options(const LearnOptions& options) {
     } else if (options.batches.count > 1) {
         text << " batches=" << options.batches.count;
     }
+    // Only dropping changes the model; finding outliers alone leaves it as it was.
+    if (options.drop_outliers) {
+        text << " drop_outliers=yes outlier_max_points=" << options.outlier_max_points;
+    }
     return text.str();
 }
 
@@ -40,6 +45,17 @@ class ObserverLpSink final : public LpSolveSink {
   private:
     LearnObserver& observer_;
 };
+
+// Finds the group's outliers, tells the observer, and drops their sets when asked.
+void handle_outliers(PhaseContext& context, const LearnOptions& options, Partition& partition) {
+    if (options.outlier_max_points < 1) {
+        throw std::invalid_argument("learn: the outliers' largest set must hold at least 1 point");
+    }
+    OutlierReport report = find_outliers(context, partition, options.outlier_max_points);
+    report.dropped = options.drop_outliers;
+    if (report.dropped) drop_outliers(context, partition, report);
+    if (context.observer) context.observer->outliers_found(report);
+}
 
 struct GroupRun {
     Partition partition;
@@ -70,21 +86,31 @@ Model make_model(const Dataset& data, const LearnOptions& options, std::vector<G
     return model;
 }
 
-// The classifier over the first `points` points, each labelled with its set.
+// The forest from inputs to set id, on the points the partition holds: every point, the first
+// rows after a batch, or all but the dropped outliers.
 Classifier train_classifier(const Dataset& data, const LearnOptions& options,
-                            const Partition& partition, std::size_t points) {
-    std::vector<SetId> labels(points);
-    for (const auto& [id, set] : partition) {
-        for (PointIndex p : set.points) labels[p] = id;
-    }
+                            const Partition& partition) {
     ForestOptions forest;
     forest.trees = options.trees;
     forest.max_depth = options.forest_depth;
     forest.seed = options.forest_seed;
-    if (points == data.size())
+    std::vector<PointIndex> points;
+    std::vector<SetId> labels(data.size());
+    for (const auto& [id, set] : partition) {
+        for (PointIndex p : set.points) labels[p] = id;
+        points.insert(points.end(), set.points.begin(), set.points.end());
+    }
+    if (points.size() == data.size()) {
         return Classifier::train(data.inputs, labels, forest, options.threads);
-    const Eigen::MatrixXd head = data.inputs.topRows(static_cast<Eigen::Index>(points));
-    return Classifier::train(head, labels, forest, options.threads);
+    }
+    std::sort(points.begin(), points.end());
+    Eigen::MatrixXd inputs(static_cast<Eigen::Index>(points.size()), data.inputs.cols());
+    std::vector<SetId> kept_labels;
+    for (std::size_t row = 0; row < points.size(); ++row) {
+        inputs.row(static_cast<Eigen::Index>(row)) = data.inputs.row(points[row]);
+        kept_labels.push_back(labels[points[row]]);
+    }
+    return Classifier::train(inputs, kept_labels, forest, options.threads);
 }
 
 // One output group's learner across batches: COCOTTE's sets and merge history, or COCOTTE+'s
@@ -121,7 +147,7 @@ GroupRun finish_copy(const Dataset& data, const LearnOptions& options, const Fit
                              &refusals};
         remove_artifacts(context, result.partition, options.artifact_filter);
     }
-    result.classifier = train_classifier(data, options, result.partition, learner.points);
+    result.classifier = train_classifier(data, options, result.partition);
     return result;
 }
 
@@ -193,9 +219,12 @@ Run run_pipeline(const Dataset& data, const LearnOptions& options, LearnObserver
                 result.partition = std::move(learner.partition);
                 remove_artifacts(context, result.partition, options.artifact_filter);
             }
+            if (!context.out_of_steps() && (options.find_outliers || options.drop_outliers)) {
+                handle_outliers(context, options, result.partition);
+            }
             if (!context.out_of_steps()) {
                 ++steps_taken;
-                result.classifier = train_classifier(data, options, result.partition, end);
+                result.classifier = train_classifier(data, options, result.partition);
                 if (observer) {
                     observer->classifier_trained(ClassifierTrained{g, result.classifier->classes(),
                                                                    result.classifier->trees()});

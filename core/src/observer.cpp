@@ -51,6 +51,9 @@ void ObserverFanout::batch_model(std::size_t batch, const Model& model) {
         if (o->wants_batch_models()) o->batch_model(batch, model);
     }
 }
+void ObserverFanout::outliers_found(const OutlierReport& report) {
+    for (auto* o : observers_) o->outliers_found(report);
+}
 
 void ObserverFanout::progress(std::string_view phase, double fraction) {
     for (auto* o : observers_) o->progress(phase, fraction);

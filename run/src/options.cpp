@@ -11,6 +11,8 @@ namespace {
 // A seed is a whole number a 64-bit signed parser takes; scenes narrow it to their own range.
 constexpr std::int64_t kMaxForestSeed = std::numeric_limits<std::int64_t>::max();
 constexpr std::int64_t kMaxRows = 1'000'000'000;
+// A set of more points than this is a skill, not "a few" points.
+constexpr std::int64_t kMaxOutlierSetPoints = 1000;
 
 double parse_number(const std::string& option, const std::string& text) {
     double value = 0.0;
@@ -135,6 +137,13 @@ void add_shared_options(CLI::App& app, SharedOptions& values) {
     app.add_option("--batches-every", values.batches_every,
                    "learn in batches of N rows in file order, the rest in the last (instead of "
                    "--batches)");
+    app.add_flag("--drop-outliers", values.drop_outliers,
+                 "leave the outliers (see --outlier-max-points) out of the classifier and the "
+                 "skills");
+    app.add_option("--outlier-max-points", values.outlier_max_points,
+                   "the largest set whose points can be outliers: points no larger set takes in "
+                   "(default " +
+                       std::to_string(defaults.outlier_max_points) + ")");
 }
 
 LearnOptions learn_options(const SharedOptions& values, LearnOptions base) {
@@ -186,6 +195,11 @@ LearnOptions learn_options(const SharedOptions& values, LearnOptions base) {
         base.batches = BatchOptions{};
         base.batches.every = static_cast<std::size_t>(
             parse_integer("--batches-every", values.batches_every, 1, kMaxRows));
+    }
+    if (values.drop_outliers) base.drop_outliers = true;
+    if (!values.outlier_max_points.empty()) {
+        base.outlier_max_points = static_cast<std::size_t>(parse_integer(
+            "--outlier-max-points", values.outlier_max_points, 1, kMaxOutlierSetPoints));
     }
     return base;
 }

@@ -27,7 +27,8 @@ TEST(OptionsSchema, EachCommandListsTheOptionsOfItsParts) {
     const std::string generate = run_cli("generate --help", scratch).out;
     for (const char* option :
          {"--points", "--seed", "--forest-seed", "--trees", "--threads", "--mode", "--metric",
-          "--inputs-only-distance", "--no-artifact-filter", "--reference-fit"}) {
+          "--inputs-only-distance", "--no-artifact-filter", "--reference-fit", "--drop-outliers",
+          "--outlier-max-points"}) {
         EXPECT_NE(learn.find(option), std::string::npos) << option;
         EXPECT_NE(render.find(option), std::string::npos) << option;
     }

@@ -10,6 +10,7 @@
 #include <cocotte/complexity.hpp>
 #include <cocotte/fit.hpp>
 #include <cocotte/ids.hpp>
+#include <cocotte/outliers.hpp>
 #include <cocotte/plus_forest.hpp>
 #include <cocotte/polynomial.hpp>
 
@@ -125,6 +126,8 @@ class LearnObserver {
     // result): the sets so far, their artifacts removed (on a copy, COCOTTE) and a classifier.
     virtual bool wants_batch_models() { return false; }
     virtual void batch_model(std::size_t /*batch*/, const Model&) {}
+    // Once per output group, before its classifier, when the options find outliers.
+    virtual void outliers_found(const OutlierReport&) {}
     // `fraction` in [0, 1] of the phase, for progress bars.
     virtual void progress(std::string_view /*phase*/, double /*fraction*/) {}
     // Polled after every step; true makes learn() stop and throw LearnCancelled.
@@ -148,6 +151,7 @@ class ObserverFanout final : public LearnObserver {
     void rollback_step(const RollbackStep& step) override;
     bool wants_batch_models() override;
     void batch_model(std::size_t batch, const Model& model) override;
+    void outliers_found(const OutlierReport& report) override;
     void progress(std::string_view phase, double fraction) override;
     bool cancel_requested() override;
 

@@ -12,6 +12,7 @@
 #include <cocotte/learn_stats.hpp>
 #include <cocotte/linkage.hpp>
 #include <cocotte/observer.hpp>
+#include <cocotte/outliers.hpp>
 #include <cocotte/partition.hpp>
 #include <cocotte/plus_forest.hpp>
 
@@ -93,5 +94,14 @@ void remove_artifacts(PhaseContext& context, Partition& partition, bool use_filt
 // closest first; a merge, or a strictly cheaper steal of a submodel. Replaces both steps above.
 // Over the pairs of the forest's points so far (its added points, PlusForest::add_points).
 void run_plus_phase(PhaseContext& context, PlusForest& forest);
+
+// After either: the points of sets of at most `max_points` points that no larger set takes in
+// under the rule for one point (README, "Outliers"). Reads the partition, changes nothing.
+OutlierReport find_outliers(PhaseContext& context, const Partition& partition,
+                            std::size_t max_points);
+
+// Removes the report's sets: their outliers leave the partition, their other points join the
+// closest larger set that takes them in. Records the moves and updated models in `report`.
+void drop_outliers(PhaseContext& context, Partition& partition, OutlierReport& report);
 
 }  // namespace cocotte

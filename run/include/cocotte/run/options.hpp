@@ -47,6 +47,8 @@ struct SharedOptions {
     bool reference_fit = false;
     std::string batches;        // --batches K
     std::string batches_every;  // --batches-every N
+    bool drop_outliers = false;
+    std::string outlier_max_points;
     std::string seed;
     std::string forest_seed;
     std::string scene_seed;
