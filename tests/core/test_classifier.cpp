@@ -111,7 +111,7 @@ TEST(ClassifierTest, SeparableOneDimensionalProblem) {
 // reads are smallest at the frontier, on average (a single point on it can still be unanimous).
 TEST(ClassifierTest, VoteMarginsAreSmallestOnTheFrontier) {
     const Problem problem = diagonal_problem(400, false);
-    const Classifier classifier = Classifier::train(problem.inputs, problem.labels, options(50));
+    const Classifier classifier = Classifier::train(problem.inputs, problem.labels, options(50), 1);
     const Eigen::MatrixXd points = grid(41);
     const std::vector<double> margins = classifier.vote_margins(points);
     ASSERT_EQ(margins.size(), static_cast<std::size_t>(points.rows()));
@@ -136,7 +136,7 @@ TEST(ClassifierTest, VoteMarginsAreSmallestOnTheFrontier) {
     EXPECT_LT(near_mean, far_mean - 0.3) << "near " << near_mean << ", far " << far_mean;
     Eigen::MatrixXd two(2, 2);
     two << 0.1, 0.1, 0.9, 0.9;
-    const Classifier single = Classifier::train(two, {7, 7}, options(10));
+    const Classifier single = Classifier::train(two, {7, 7}, options(10), 1);
     EXPECT_EQ(single.vote_margins(two), (std::vector<double>{1.0, 1.0}));
     EXPECT_THROW((void)Classifier().vote_margins(two), std::logic_error);
 }
