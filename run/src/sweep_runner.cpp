@@ -227,8 +227,11 @@ std::vector<std::optional<RunRow>> run_sweep_tasks(
                     if (index >= tasks.size()) return;
                     const SweepTask& task = tasks[index];
                     try {
-                        RunRow row = run_one(task, variants.at(task.variant), sweep_seed, training,
-                                             test, &stop);
+                        // With several runs at once the cores are full: each run's forest trains
+                        // on its own thread (the model is the same on any count).
+                        Variant variant = variants.at(task.variant);
+                        if (workers > 1) variant.options.threads = 1;
+                        RunRow row = run_one(task, variant, sweep_seed, training, test, &stop);
                         const std::lock_guard lock(mutex);
                         rows[index] = std::move(row);
                         ++finished;

@@ -27,13 +27,16 @@ Dataset three_plateaus() {
     return data;
 }
 
-// The depth of the deepest node of any tree in the group's forest (OpenCV's own "depth" field).
+// The depth of the deepest node of any tree in the group's sub-forests (OpenCV's own "depth"
+// field).
 int deepest_node(const Model& model) {
-    const auto forest = nlohmann::json::parse(model.groups.at(0).classifier.serialized_forest());
     int deepest = 0;
-    for (const auto& tree : forest.at("trees")) {
-        for (const auto& node : tree.at("nodes"))
-            deepest = std::max(deepest, node.at("depth").get<int>());
+    for (const std::string& text : model.groups.at(0).classifier.serialized_forests()) {
+        const auto forest = nlohmann::json::parse(text);
+        for (const auto& tree : forest.at("trees")) {
+            for (const auto& node : tree.at("nodes"))
+                deepest = std::max(deepest, node.at("depth").get<int>());
+        }
     }
     return deepest;
 }
