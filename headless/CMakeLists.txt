@@ -16,6 +16,7 @@ add_executable(cocotte
   generate_command.cpp
   sweep_command.cpp
   explore_command.cpp
+  interrupt.cpp
   renderer_process.cpp
 )
 target_link_libraries(cocotte PRIVATE cocotte_cli cocotte_frame_size cocotte_run cocotte_core

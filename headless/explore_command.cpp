@@ -2,7 +2,6 @@
 // row per round and strategy), the experiments of each strategy as data.csv + structure.txt
 // (DIR/ for one strategy, DIR/frontier/ and DIR/random/ for both) and DIR/curve.png, after every
 // round, so Ctrl-C keeps the rounds finished.
-#include <csignal>
 
 #include <atomic>
 #include <chrono>
@@ -22,6 +21,7 @@
 #include <vector>
 
 #include "commands.hpp"
+#include "interrupt.hpp"
 #include "render/frame_size.hpp"
 #include "renderer_process.hpp"
 
@@ -48,31 +48,7 @@ struct ExploreArguments {
     std::string output;
 };
 
-// Set by SIGINT: the running learner stops, the rounds finished stay on disk.
-std::atomic<bool> interrupted{false};
-static_assert(std::atomic<bool>::is_always_lock_free, "set from a signal handler");
-
-// C linkage names are global even in an unnamed namespace: not sweep's on_interrupt.
-extern "C" void on_explore_interrupt(int) {
-    interrupted.store(true);
-}
-
-class InterruptGuard {
-  public:
-    InterruptGuard() {
-        interrupted.store(false);
-        struct sigaction action {};
-        action.sa_handler = on_explore_interrupt;
-        sigemptyset(&action.sa_mask);
-        sigaction(SIGINT, &action, &previous_);
-    }
-    ~InterruptGuard() { sigaction(SIGINT, &previous_, nullptr); }
-    InterruptGuard(const InterruptGuard&) = delete;
-    InterruptGuard& operator=(const InterruptGuard&) = delete;
-
-  private:
-    struct sigaction previous_ {};
-};
+using cli::InterruptGuard;
 
 // A count or seed of the command's own: out of range is bad usage (exit 2), as the issue asks.
 std::int64_t usage_integer(const std::string& option, const std::string& text, std::int64_t low,
@@ -219,7 +195,7 @@ int run_explore(const ExploreArguments& arguments) {
     const auto began = std::chrono::steady_clock::now();
     std::vector<run::ExploreProgress> done;
     for (const run::ExploreStrategy strategy : strategies) {
-        if (interrupted.load()) break;
+        if (InterruptGuard::interrupted()) break;
         done.emplace_back();
         done.back().strategy = strategy;
         const auto on_round = [&](const run::ExploreProgress& progress) {
@@ -229,13 +205,13 @@ int run_explore(const ExploreArguments& arguments) {
                 std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count();
             std::fprintf(stderr, "%s\n", round_line(progress, settings.budget, seconds).c_str());
         };
-        done.back() =
-            run::explore(*scene, test, strategy, settings, options, interrupted, on_round);
+        done.back() = run::explore(*scene, test, strategy, settings, options,
+                                   InterruptGuard::flag(), on_round);
     }
     draw_curve(folder, done, settings.seed, arguments.curve_size);
     const bool finished = !done.empty() && done.size() == strategies.size() &&
                           done.back().data.size() == settings.budget;
-    if (interrupted.load() && !finished) {
+    if (InterruptGuard::interrupted() && !finished) {
         std::fprintf(stderr, "cocotte explore: interrupted: the rounds finished are kept in %s\n",
                      folder.string().c_str());
         return 130;  // the shell's code for a SIGINT

@@ -2,7 +2,6 @@
 // seeded subset of n training rows and is scored on the test file; runs go to DIR/runs.csv as
 // they finish (so Ctrl-C keeps them and a rerun skips them), and DIR/summary.csv gives the mean
 // and standard deviation per variant and n.
-#include <csignal>
 
 #include <algorithm>
 #include <atomic>
@@ -31,6 +30,7 @@
 #include <vector>
 
 #include "commands.hpp"
+#include "interrupt.hpp"
 #include "render/frame_size.hpp"
 #include "renderer_process.hpp"
 
@@ -69,31 +69,7 @@ using run::kDefaultVariant;
 using Variant = run::Variant;
 using Task = run::SweepTask;
 
-// Set by SIGINT: no new run starts, the running learners stop, finished runs stay on disk.
-std::atomic<bool> interrupted{false};
-static_assert(std::atomic<bool>::is_always_lock_free, "set from a signal handler");
-
-extern "C" void on_interrupt(int) {
-    interrupted.store(true);
-}
-
-// Installs the handler for the sweep's lifetime and restores the previous one after.
-class InterruptGuard {
-  public:
-    InterruptGuard() {
-        interrupted.store(false);
-        struct sigaction action {};
-        action.sa_handler = on_interrupt;
-        sigemptyset(&action.sa_mask);
-        sigaction(SIGINT, &action, &previous_);
-    }
-    ~InterruptGuard() { sigaction(SIGINT, &previous_, nullptr); }
-    InterruptGuard(const InterruptGuard&) = delete;
-    InterruptGuard& operator=(const InterruptGuard&) = delete;
-
-  private:
-    struct sigaction previous_ {};
-};
+using cli::InterruptGuard;
 
 std::string absolute_text(const std::string& path) {
     return fs::weakly_canonical(fs::absolute(path)).string();
@@ -479,7 +455,7 @@ int run_sweep(const SweepArguments& arguments) {
         }
         // Each run's row is kept as it finishes (the runner calls back under its lock).
         (void)run::run_sweep_tasks(to_do, variants, sweep_seed, training, test, workers,
-                                   interrupted,
+                                   InterruptGuard::flag(),
                                    [&](std::size_t index, const run::RunRow& row, std::size_t) {
                                        const Task& task = to_do[index];
                                        keep(row, task);
@@ -499,7 +475,7 @@ int run_sweep(const SweepArguments& arguments) {
     write_file_atomically(folder / kSummaryFile, run::format_summary(ordered));
     draw_curves_png(runs_file, folder / "curves.png", arguments.curves_size);
     // A Ctrl-C after the last run finished loses nothing: the sweep is complete.
-    if (interrupted.load() && ordered.rows.size() < tasks.size()) {
+    if (InterruptGuard::interrupted() && ordered.rows.size() < tasks.size()) {
         std::fprintf(stderr,
                      "cocotte sweep: interrupted: %zu of %zu runs done and kept in %s; run the "
                      "same command again to finish\n",
