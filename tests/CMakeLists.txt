@@ -29,7 +29,7 @@ target_compile_definitions(core_tests PRIVATE
 # and the repeats cost a few minutes of CI for no check a sanitizer can add. The Release suite
 # runs them.
 set(release_only_core_tests
-    "CocottePlus.ArmModelBytesAreTheSameRunToRun:Learner.ModelAndTraceBytesAreTheSameWithOneTwoOrFourThreadsLearning")
+    "CocottePlus.ArmModelBytesAreTheSameRunToRun:Learner.ModelAndTraceBytesAreTheSameWithOneTwoOrFourThreadsLearning:Batches.ModelBytesAreTheSameRunToRunInBothModes")
 set(release_only_headless_tests
     "CliOutputs.TraceFilesAreByteIdenticalAcrossRuns:CliOutputs.LearnIsDeterministicOnTheArmData")
 if(COCOTTE_SANITIZE)
