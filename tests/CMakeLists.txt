@@ -25,11 +25,16 @@ target_compile_definitions(core_tests PRIVATE
   COCOTTE_CORE_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/core/data")
 # Tests that only run the same learning again to compare its bytes (run to run, thread counts):
 # under the sanitizers their first run is checked already by the test that learns the same data
-# once, learners running at once are checked by SweepRunner.RowsAreInTaskOrderWhateverTheThreadCount,
-# and the repeats cost a few minutes of CI for no check a sanitizer can add. The Release suite
-# runs them.
-set(release_only_core_tests
-    "CocottePlus.ArmModelBytesAreTheSameRunToRun:Learner.ModelAndTraceBytesAreTheSameWithOneTwoOrFourThreadsLearning:Batches.ModelBytesAreTheSameRunToRunInBothModes")
+# once (one go and batches: Batches.EveryBatchModelIsAPartitionOfTheRowsSoFar; the forest's
+# threads: every learn), learners running at once are checked by
+# SweepRunner.RowsAreInTaskOrderWhateverTheThreadCount, and the repeats cost about 8 minutes of
+# CI for no check a sanitizer can add. The Release suite runs them.
+string(CONCAT release_only_core_tests
+    "CocottePlus.ArmModelBytesAreTheSameRunToRun"
+    ":Learner.ModelAndTraceBytesAreTheSameWithOneTwoOrFourThreadsLearning"
+    ":Learner.SameInputsGiveTheSameModelOnAnyThread"
+    ":Batches.ModelBytesAreTheSameRunToRunInBothModes:Batches.OneBatchIsOneGoExactly"
+    ":ModelFileTest.TheSameFileOnAnyThreadCount")
 set(release_only_headless_tests
     "CliOutputs.TraceFilesAreByteIdenticalAcrossRuns:CliOutputs.LearnIsDeterministicOnTheArmData")
 if(COCOTTE_SANITIZE)
