@@ -34,7 +34,10 @@ string(CONCAT release_only_core_tests
     ":Learner.ModelAndTraceBytesAreTheSameWithOneTwoOrFourThreadsLearning"
     ":Learner.SameInputsGiveTheSameModelOnAnyThread"
     ":Batches.ModelBytesAreTheSameRunToRunInBothModes:Batches.OneBatchIsOneGoExactly"
-    ":ModelFileTest.TheSameFileOnAnyThreadCount")
+    ":ModelFileTest.TheSameFileOnAnyThreadCount"
+    # The reference fit's LPs on all points (2.6x the default's time) on the arm: the sanitizers
+    # check the reference fit on the step and piecewise data of ReferenceFitGivesTheSamePartition.
+    ":Learner.ReferenceFitGivesTheSamePartitionOnTheArm")
 set(release_only_headless_tests
     "CliOutputs.TraceFilesAreByteIdenticalAcrossRuns:CliOutputs.LearnIsDeterministicOnTheArmData")
 if(COCOTTE_SANITIZE)
@@ -97,7 +100,11 @@ if(COCOTTE_SANITIZE)
   # undefined behaviour only; every other test checks leaks too (tests/lsan.supp).
   set(studio_window_tests
       "StudioRun.*:StudioScript.*:StudioOneRun.*:StudioCompare.*:StudioAnalysis.*")
-  gtest_discover_tests(studio_tests DISCOVERY_TIMEOUT 60 TEST_FILTER "${studio_window_tests}"
+  # Two studios learning the arm data only to read their default axis and output (about 100 s
+  # under the sanitizers); the other StudioScript tests open the same studio on the arm data.
+  set(release_only_studio_window_tests "StudioScript.OutputFlagAndDefaultAxisShowTheStory")
+  gtest_discover_tests(studio_tests DISCOVERY_TIMEOUT 60
+    TEST_FILTER "${studio_window_tests}-${release_only_studio_window_tests}"
     PROPERTIES RESOURCE_LOCK xvfb
     ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0:check_initialization_order=1")
   gtest_discover_tests(studio_tests DISCOVERY_TIMEOUT 60 TEST_FILTER "-${studio_window_tests}"
@@ -116,7 +123,18 @@ target_compile_definitions(views_tests PRIVATE
   COCOTTE_ASSETS_DIR="${CMAKE_SOURCE_DIR}/assets"
   COCOTTE_CLI="$<TARGET_FILE:cocotte>")
 add_dependencies(views_tests cocotte)
-gtest_discover_tests(views_tests DISCOVERY_TIMEOUT 60)
+# The arm compares learn the arm data twice per test (about 75 s each under the sanitizers, 190 s
+# for the rendered one), to check what the halves draw: the sanitizers run the same compare code
+# on pusher-table (RenderCompare.FramesRepeatExactlyAndFollowBothRunsInStep) and on the arm
+# (CompareArm.RealRunsStayInStepByPhase, whose set-up is theirs).
+string(CONCAT release_only_views_tests
+    "RenderCompare.EachHalfDrawsItsOwnRun"
+    ":CompareArm.EachHalfSummarisesItsOwnRun:CompareArm.BothHalvesDrawTheirViewsApartAndOnTheSameAxes")
+if(COCOTTE_SANITIZE)
+  gtest_discover_tests(views_tests DISCOVERY_TIMEOUT 60 TEST_FILTER "-${release_only_views_tests}")
+else()
+  gtest_discover_tests(views_tests DISCOVERY_TIMEOUT 60)
+endif()
 add_subdirectory(bench)
 
 # Reference outputs (tests/golden/*.sha256): models, traces and frames must not change unless a

@@ -251,7 +251,11 @@ TEST(Learner, ReferenceFitGivesTheSamePartition) {
     expect_same_partition(step_dataset(), "step");
     expect_same_partition(piecewise_surface(250, 3), "piecewise surface, seed 3");
     expect_same_partition(piecewise_surface(250, 4), "piecewise surface, seed 4");
-    if (arm_data_present()) expect_same_partition(arm_dataset(), "arm-2016");
+}
+
+TEST(Learner, ReferenceFitGivesTheSamePartitionOnTheArm) {
+    COCOTTE_SKIP_WITHOUT_ARM_DATA();
+    expect_same_partition(arm_dataset(), "arm-2016");
 }
 
 TEST(Learner, PredictionsMatchAfterSavingAndLoading) {
