@@ -69,8 +69,9 @@ target_compile_definitions(scenes_tests PRIVATE
   COCOTTE_CLI="$<TARGET_FILE:cocotte>")
 add_dependencies(scenes_tests cocotte)
 if(COCOTTE_SANITIZE)
-  # PlanarArmLearning learns 200 planar-arm points: about 12 s of CPU in Release and some
-  # minutes under the sanitizers, for C++ the other learning tests already cover there.
+  # PlanarArmLearning learns the issue's 400 planar-arm points three times (once in process,
+  # twice through the CLI to compare the model's bytes): about a second in Release, C++ the
+  # other learning tests already cover under the sanitizers.
   gtest_discover_tests(scenes_tests DISCOVERY_TIMEOUT 60 TEST_FILTER "-PlanarArmLearning.*")
 else()
   gtest_discover_tests(scenes_tests DISCOVERY_TIMEOUT 60)

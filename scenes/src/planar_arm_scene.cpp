@@ -1,7 +1,7 @@
 // `planar-arm`: a 2D analogue of the paper's robot arm experiment in Box2D. An arm of two
-// revolute links hangs from a mount above a table; its motors drive both joints from their
+// revolute links hangs from a mount high above a table; its motors drive both joints from their
 // start angles to their end angles at constant rates, and the arm leaves a cube alone, pushes it
-// along the table (either way) or pushes it off the edge into a V-shaped bin.
+// left along the table or pushes it off the edge into a V-shaped bin.
 #include <cocotte/scenes/scene.hpp>
 #include <cocotte/scenes/settings_fields.hpp>
 #include <cocotte/scenes/uniform_source.hpp>
@@ -31,12 +31,16 @@ constexpr double kTableThickness = 0.3;
 // bin is where its longest pushes end.
 constexpr double kTableEdge = -1.2;
 constexpr double kTableRight = 1.8;
-// The shoulder hangs above the table; the straight arm reaches down to 0.1 m above the table
-// top when straight, so the links sweep through the cube's layer but never touch the table.
+// The shoulder hangs high above the table; the straight arm reaches down to 0.1 m above the
+// table top, so the links sweep through the cube's layer but never touch the table. The long
+// arm keeps the swing's angles small: the tip's x is then nearly linear in the joint angles and
+// it moves nearly level through the cube's layer, so a push ends where a plane in the end
+// angles says (a short arm's sines and steep tip made the pushed regime a degree-6 surface that
+// swallowed the untouched cubes).
 constexpr double kShoulderX = 0.0;
-constexpr double kShoulderY = 2.2;
-constexpr double kUpperArmLength = 1.0;
-constexpr double kForearmLength = 1.1;
+constexpr double kShoulderY = 4.2;
+constexpr double kUpperArmLength = 2.0;
+constexpr double kForearmLength = 2.1;
 constexpr double kLinkWidth = 0.14;
 // The bin under the edge, as pusher-table's (mirrored): a 90-degree V whose notch lies
 // kBinNotchOffset beyond the edge, so that a fallen cube seats in the notch whichever face it lands
@@ -53,31 +57,39 @@ constexpr float kTableFriction = 0.5f;
 constexpr float kBinFriction = 0.2f;
 constexpr float kLinkFriction = 0.0f;
 constexpr float kCubeDensity = 4.0f;
-constexpr float kLinkDensity = 1.0f;
-// Each joint turns at its own constant rate toward its end angle and stops there (the paper's
-// arm moved each joint from start to end at a constant rate). The shoulder's swing does the
-// pushing; the elbow, slower and with less to travel, bends the forearm on the way.
-constexpr double kShoulderRate = 0.4;  // rad/s
-constexpr double kElbowRate = 0.3;     // rad/s
+// Links far heavier than the cube (a forearm of 8.8 kg against a cube of 1 kg), as a real arm
+// is: a light link struck by the cube was knocked back and whipped it on when its motor caught
+// up, sending the cube metres past the arm's end pose.
+constexpr float kLinkDensity = 30.0f;
+// Each joint turns at its own constant rate toward its end angle (the paper's arm moved each
+// joint from start to end at a constant rate), ramping up to it and down from it at a bounded
+// acceleration. The ramp down is what makes a push end where the arm ends: the tip then slows
+// at most kShoulderAcceleration * 2.1 m = 2.1 m/s^2, less than friction stops a free cube
+// (kTableFriction * g = 4.9 m/s^2), so a pushed cube stays against the arm and comes to rest
+// with it instead of sliding on by a distance that depends on which joint stopped last.
+constexpr double kShoulderRate = 0.2;          // rad/s
+constexpr double kElbowRate = 0.15;            // rad/s
+constexpr double kShoulderAcceleration = 0.5;  // rad/s^2
+constexpr double kElbowAcceleration = 0.5;     // rad/s^2
 // Enough torque that the cube never stalls a joint; the motor's speed is what is bounded.
-constexpr float kMotorTorque = 15.0f;
-// Once at its end angle a joint holds it: speed = gain * error, clamped to the joint's rate.
+constexpr float kMotorTorque = 1000.0f;
+// The motor's speed is the profile's plus this gain times the angle it lags by.
 constexpr double kHoldGain = 20.0;
-// The motors lag their commanded angle by about rate / gain; the experiment runs on until the
-// arm is this close to its end pose (or the time limit), so the replay ends on it.
+// The experiment runs on until the arm is this close to its end pose (or the time limit), so
+// the replay ends on it.
 constexpr double kArrived = 0.002;
 constexpr double kTimeStep = 1.0 / 60.0;
 constexpr int kVelocityIterations = 8;
 constexpr int kPositionIterations = 3;
 // Time to settle after both joints have arrived, before the experiment is cut short.
 constexpr double kSettleSeconds = 10.0;
-// The simulation's own spread, measured from noiseless reruns: 1000 default experiments, each
-// rerun with its four angles moved by 1e-4 rad (a 0.2 mm move of the tip), the change of the
-// result per regime. Untouched: x within 0.7 mm, y within 0.5 mm (99th percentile); in the bin:
-// x within 3 mm, y within 5 mm at the 95th percentile (a few cubes seat on another face, up to
-// 14 cm off); pushed along: median 0.4 mm, 95th percentile 1.7 cm, 99th 5 cm, the cubes that end
-// near the edge, where sliding on over it or not is decided. Rounded up to the pushed regime's
-// 95th percentile, 2 cm: the roughest regime sets the precision.
+// The simulation's own spread, measured from noiseless reruns: 1000 default experiments (seed
+// 1), each rerun with its four angles moved by 1e-4 rad (shifting the four angle ranges by
+// 1e-4 moves every draw by that), the change of the result per regime. Untouched (379): within
+// 0.6 mm. Pushed along (412): median 0.7 mm, 99th percentile 4.5 mm in x and 3.3 mm in y,
+// largest 3.2 cm in x and 2.4 cm in y (cubes left tilted against the arm's tip). In the bin
+// (209): 99th percentile 4 mm in x, 5.1 mm in y. 2 cm, four times the roughest regime's 99th
+// percentile: the roughest regime sets the precision.
 constexpr double kSimulationSpread = 0.02;
 
 // Collision groups: the arm's links touch the cube only (the arm is mounted beside the table,
@@ -90,25 +102,26 @@ constexpr std::uint16_t kArmCategory = 0x4;
 
 // Angles are in radians: the shoulder's from straight down, counter-clockwise positive (the arm
 // swings right as it grows); the elbow's is the forearm's angle to the upper arm, same sense.
-// The arm starts nearly straight and swung up to the right, its lowest corner above the cube's
-// top, and swings down and left through the cube's layer: near the bottom of its arc the tip
-// moves almost level, so it meets the cube's side, not its top, and the push is smooth in the
-// end angles. The cube's range lies under the arc; the end angles reach from short of the
-// cube (untouched) past it (pushed left) to past the edge (pushed off).
+// The arm starts nearly straight and swung to the right, its tip already in the cube's layer
+// but right of every cube, and swings left through the layer: it meets the cube's side, never
+// its top, and the push is smooth in the end angles. The end angles reach from short of the
+// cube (untouched) past it (pushed left) to past the edge (pushed off). The arm cannot push
+// right: it would have to start left of the cube, and one box of start angles and cube
+// positions that holds starts on both sides also holds starts inside the cube.
 struct PlanarArmSettings {
     int points = 300;
     std::uint64_t seed = 1;
     double noise = 0.01;
     double x_initial_min = -0.75;
-    double x_initial_max = 0.9;
-    double shoulder_start_min = 0.75;
-    double shoulder_start_max = 0.95;
-    double elbow_start_min = -0.1;
-    double elbow_start_max = 0.1;
-    double shoulder_end_min = -0.6;
-    double shoulder_end_max = 0.6;
-    double elbow_end_min = -0.3;
-    double elbow_end_max = 0.3;
+    double x_initial_max = 0.45;
+    double shoulder_start_min = 0.25;
+    double shoulder_start_max = 0.3;
+    double elbow_start_min = -0.05;
+    double elbow_start_max = 0.05;
+    double shoulder_end_min = -0.35;
+    double shoulder_end_max = 0.3;
+    double elbow_end_min = -0.1;
+    double elbow_end_max = 0.1;
 };
 
 constexpr double kLowestPosition = kTableEdge + kCubeSize / 2;
@@ -306,19 +319,41 @@ std::vector<std::array<double, 2>> link_polygon(int link, const LinkPlacement& p
     return corners;
 }
 
-// The arm must start clear of the cube: wholly above its top, whatever the cube's position.
-void require_start_above_cube(const std::array<double, 2>& start) {
-    const auto links = place_links(start);
-    double lowest = std::numeric_limits<double>::max();
-    for (int link = 0; link < 2; ++link)
-        for (const auto& corner : link_polygon(link, links[static_cast<std::size_t>(link)]))
-            lowest = std::min(lowest, corner[1]);
-    if (lowest > kCubeSize + 0.02) return;
+// The leftmost x of the arm's part at or below the cube's top (plus a margin), for these joint
+// angles: the arm's links clipped to that slab. +infinity when the whole arm is above it.
+double leftmost_in_cube_layer(const std::array<double, 2>& angles) {
+    constexpr double kTop = kCubeSize + 0.02;
+    const auto links = place_links(angles);
+    double leftmost = std::numeric_limits<double>::infinity();
+    for (int link = 0; link < 2; ++link) {
+        const auto corners = link_polygon(link, links[static_cast<std::size_t>(link)]);
+        for (std::size_t k = 0; k < corners.size(); ++k) {
+            const auto& p = corners[k];
+            const auto& q = corners[(k + 1) % corners.size()];
+            if (p[1] <= kTop) leftmost = std::min(leftmost, p[0]);
+            if ((p[1] - kTop) * (q[1] - kTop) < 0) {
+                const double along = (kTop - p[1]) / (q[1] - p[1]);
+                leftmost = std::min(leftmost, p[0] + along * (q[0] - p[0]));
+            }
+        }
+    }
+    return leftmost;
+}
+
+// The arm must start clear of the cube: where it reaches down into the cube's layer, it must
+// be to the right of the cube's right face (it then sweeps left into the cube's side, never
+// down onto its top, where the slanted link would squeeze the cube out like a wedge).
+void require_start_clear_of_cube(const std::array<double, 2>& start, double x_initial) {
+    constexpr double kClearance = 0.02;
+    const double leftmost = leftmost_in_cube_layer(start);
+    const double right_face = x_initial + kCubeSize / 2;
+    if (leftmost > right_face + kClearance) return;
     throw std::invalid_argument(
-        "the arm must start above the cube: shoulder_start " + format_double(start[0]) +
-        " and elbow_start " + format_double(start[1]) +
-        " bring it down to y = " + format_double(lowest) + " m, the cube's top is at " +
-        format_double(kCubeSize) + " m (swing the shoulder higher: raise shoulder_start_min)");
+        "the arm must start clear of the cube: shoulder_start " + format_double(start[0]) +
+        " and elbow_start " + format_double(start[1]) + " reach into the cube's layer at x = " +
+        format_double(leftmost) + " m, left of the cube's right face at " +
+        format_double(right_face) + " m + " + format_double(kClearance) + " (x_initial " +
+        format_double(x_initial) + "): lower x_initial_max or raise shoulder_start_min");
 }
 
 BodyPose::Kind kind_of(const b2Body* body, Label label) {
@@ -347,16 +382,49 @@ ReplayFrame capture(b2World& world, double time) {
     return frame;
 }
 
-// The motor speed that turns a joint at `rate` toward `target` and lands on it within a step,
-// then holds it there.
-float motor_speed(double angle, double target, double rate) {
-    const double error = target - angle;
-    return static_cast<float>(
-        std::clamp(std::min(kHoldGain, 1.0 / kTimeStep) * error, -rate, rate));
-}
+// One joint's commanded angle over time: a trapezoidal speed profile from start to end that
+// cruises at `rate` (a triangle when the travel is too short to reach it).
+class JointProfile {
+  public:
+    JointProfile(double start, double end, double rate, double acceleration)
+        : start_(start),
+          travel_(std::abs(end - start)),
+          sign_(end >= start ? 1.0 : -1.0),
+          acceleration_(acceleration),
+          peak_(std::min(rate, std::sqrt(travel_ * acceleration))),
+          ramp_(peak_ / acceleration) {}
+
+    double duration() const { return peak_ > 0 ? 2 * ramp_ + cruise() : 0.0; }
+
+    double angle(double t) const { return start_ + sign_ * covered(t); }
+
+    double speed(double t) const {
+        if (t <= 0 || t >= duration()) return 0.0;
+        const double slowing_from = ramp_ + cruise();
+        const double magnitude = t < ramp_          ? acceleration_ * t
+                                 : t < slowing_from ? peak_
+                                                    : acceleration_ * (duration() - t);
+        return sign_ * magnitude;
+    }
+
+  private:
+    double cruise() const { return peak_ > 0 ? travel_ / peak_ - ramp_ : 0.0; }
+
+    double covered(double t) const {
+        if (t <= 0) return 0.0;
+        if (t >= duration()) return travel_;
+        const double slowing_from = ramp_ + cruise();
+        if (t < ramp_) return 0.5 * acceleration_ * t * t;
+        if (t < slowing_from) return 0.5 * peak_ * ramp_ + peak_ * (t - ramp_);
+        const double left = duration() - t;
+        return travel_ - 0.5 * acceleration_ * left * left;
+    }
+
+    double start_, travel_, sign_, acceleration_, peak_, ramp_;
+};
 
 Outcome run(const Setup& setup, std::vector<ReplayFrame>* frames = nullptr) {
-    require_start_above_cube(setup.start);
+    require_start_clear_of_cube(setup.start, setup.x_initial);
     b2World world(b2Vec2(0.0f, static_cast<float>(-kGravity)));
     build_ground(world);
     b2Body* cube =
@@ -394,11 +462,11 @@ Outcome run(const Setup& setup, std::vector<ReplayFrame>* frames = nullptr) {
         definition.maxMotorTorque = kMotorTorque;
         joints[j] = static_cast<b2RevoluteJoint*>(world.CreateJoint(&definition));
     }
+    const std::array<JointProfile, 2> profiles{
+        JointProfile(setup.start[0], setup.end[0], kShoulderRate, kShoulderAcceleration),
+        JointProfile(setup.start[1], setup.end[1], kElbowRate, kElbowAcceleration)};
     const std::array<double, 2> rates{kShoulderRate, kElbowRate};
-    double moving_seconds = 0;
-    for (std::size_t j = 0; j < 2; ++j)
-        moving_seconds =
-            std::max(moving_seconds, std::abs(setup.end[j] - setup.start[j]) / rates[j]);
+    const double moving_seconds = std::max(profiles[0].duration(), profiles[1].duration());
     const int moving_steps = static_cast<int>(std::ceil(moving_seconds / kTimeStep));
     const int step_limit = moving_steps + static_cast<int>(std::ceil(kSettleSeconds / kTimeStep));
 
@@ -407,19 +475,18 @@ Outcome run(const Setup& setup, std::vector<ReplayFrame>* frames = nullptr) {
         const bool arrived = std::abs(joints[0]->GetJointAngle() - setup.end[0]) < kArrived &&
                              std::abs(joints[1]->GetJointAngle() - setup.end[1]) < kArrived;
         if (step >= moving_steps && arrived && !cube->IsAwake()) break;
+        // The motor follows the profile's angle at the end of this step: its speed, plus a
+        // correction for the lag, bounded so that a blocked link cannot whip round after.
+        const double t = (step + 1) * kTimeStep;
         for (std::size_t j = 0; j < 2; ++j) {
-            // The commanded angle moves at the joint's rate; the motor follows it.
-            const double travelled =
-                std::min(1.0, (step + 1) * kTimeStep * rates[j] /
-                                  std::max(1e-12, std::abs(setup.end[j] - setup.start[j])));
-            const double commanded = setup.start[j] + (setup.end[j] - setup.start[j]) * travelled;
-            joints[j]->SetMotorSpeed(
-                motor_speed(joints[j]->GetJointAngle(), commanded, 2 * rates[j]));
+            const double lag = profiles[j].angle(t) - joints[j]->GetJointAngle();
+            joints[j]->SetMotorSpeed(static_cast<float>(
+                std::clamp(profiles[j].speed(t) + kHoldGain * lag, -2 * rates[j], 2 * rates[j])));
         }
         // A motor never lets its link sleep while it corrects; the cube alone decides the end.
         for (b2Body* link : links) link->SetAwake(true);
         world.Step(static_cast<float>(kTimeStep), kVelocityIterations, kPositionIterations);
-        if (frames) frames->push_back(capture(world, (step + 1) * kTimeStep));
+        if (frames) frames->push_back(capture(world, t));
     }
     const b2Vec2 centre = cube->GetWorldCenter();
     return {centre.x, centre.y};
@@ -445,30 +512,40 @@ class PlanarArmScene final : public Scene {
 
     Dataset generate() const override {
         check();
-        Dataset data;
-        const auto rows = static_cast<Eigen::Index>(settings_.points);
-        data.input_names = input_names();
-        data.output_names = {"x_object", "y_object"};
-        data.groups = {OutputGroup{{0, 1}}};
-        data.inputs.resize(rows, static_cast<Eigen::Index>(data.input_names.size()));
-        data.outputs.resize(rows, 2);
-        data.precisions.resize(rows, 2);
+        Dataset data = empty_dataset(static_cast<Eigen::Index>(settings_.points));
         UniformSource source(settings_.seed);
         const PlanarArmSettings& s = settings_;
-        for (Eigen::Index i = 0; i < rows; ++i) {
+        for (Eigen::Index i = 0; i < data.inputs.rows(); ++i) {
             Setup setup{};
             setup.x_initial = source.between(s.x_initial_min, s.x_initial_max);
             setup.start = {source.between(s.shoulder_start_min, s.shoulder_start_max),
                            source.between(s.elbow_start_min, s.elbow_start_max)};
             setup.end = {source.between(s.shoulder_end_min, s.shoulder_end_max),
                          source.between(s.elbow_end_min, s.elbow_end_max)};
-            data.inputs.row(i) << setup.x_initial, setup.start[0], setup.start[1], setup.end[0],
-                setup.end[1];
-            const Outcome outcome = run(setup);
-            data.outputs(i, 0) = outcome.x_final + source.symmetric(s.noise);
-            data.outputs(i, 1) = outcome.y_final + source.symmetric(s.noise);
-            data.precisions(i, 0) = s.noise + kSimulationSpread;
-            data.precisions(i, 1) = s.noise + kSimulationSpread;
+            record(data, i, setup, source);
+        }
+        return data;
+    }
+
+    std::vector<InputRange> input_ranges() const override {
+        check();
+        const PlanarArmSettings& s = settings_;
+        return {{"x_initial", s.x_initial_min, s.x_initial_max},
+                {"shoulder_start", s.shoulder_start_min, s.shoulder_start_max},
+                {"elbow_start", s.elbow_start_min, s.elbow_start_max},
+                {"shoulder_end", s.shoulder_end_min, s.shoulder_end_max},
+                {"elbow_end", s.elbow_end_min, s.elbow_end_max}};
+    }
+
+    Dataset run_experiments(const Eigen::MatrixXd& inputs,
+                            std::uint64_t noise_seed) const override {
+        require_within(input_ranges(), inputs);
+        Dataset data = empty_dataset(inputs.rows());
+        UniformSource noise(noise_seed);
+        for (Eigen::Index i = 0; i < inputs.rows(); ++i) {
+            const Setup setup{
+                inputs(i, 0), {inputs(i, 1), inputs(i, 2)}, {inputs(i, 3), inputs(i, 4)}};
+            record(data, i, setup, noise);
         }
         return data;
     }
@@ -497,6 +574,28 @@ class PlanarArmScene final : public Scene {
     }
 
   private:
+    static Dataset empty_dataset(Eigen::Index rows) {
+        Dataset data;
+        data.input_names = input_names();
+        data.output_names = {"x_object", "y_object"};
+        data.groups = {OutputGroup{{0, 1}}};
+        data.inputs.resize(rows, static_cast<Eigen::Index>(data.input_names.size()));
+        data.outputs.resize(rows, 2);
+        data.precisions.resize(rows, 2);
+        return data;
+    }
+
+    // Runs the experiment and writes it as row i, its noise drawn from `noise`.
+    void record(Dataset& data, Eigen::Index i, const Setup& setup, UniformSource& noise) const {
+        data.inputs.row(i) << setup.x_initial, setup.start[0], setup.start[1], setup.end[0],
+            setup.end[1];
+        const Outcome outcome = run(setup);
+        data.outputs(i, 0) = outcome.x_final + noise.symmetric(settings_.noise);
+        data.outputs(i, 1) = outcome.y_final + noise.symmetric(settings_.noise);
+        data.precisions(i, 0) = settings_.noise + kSimulationSpread;
+        data.precisions(i, 1) = settings_.noise + kSimulationSpread;
+    }
+
     void check() const {
         const PlanarArmSettings& s = settings_;
         require_range("x_initial", s.x_initial_min, s.x_initial_max);
@@ -511,9 +610,10 @@ class PlanarArmScene final : public Scene {
             for (int b = 0; b <= kSamples; ++b) {
                 const double u = static_cast<double>(a) / kSamples;
                 const double v = static_cast<double>(b) / kSamples;
-                require_start_above_cube(
+                require_start_clear_of_cube(
                     {s.shoulder_start_min + u * (s.shoulder_start_max - s.shoulder_start_min),
-                     s.elbow_start_min + v * (s.elbow_start_max - s.elbow_start_min)});
+                     s.elbow_start_min + v * (s.elbow_start_max - s.elbow_start_min)},
+                    s.x_initial_max);
             }
     }
 

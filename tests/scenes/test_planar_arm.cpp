@@ -1,6 +1,7 @@
 // planar-arm: the three regimes appear in fair shares, a replay gives the dataset's result and
-// shows the end pose, a bad start pose is refused by name, the CLI's files are byte-identical
-// per seed, and COCOTTE finds the untouched and the pushed-off regimes as distinct skills.
+// shows the end pose, bad settings and a bad start pose are refused by name, experiments run at
+// chosen inputs (`cocotte explore`), the CLI's files are byte-identical per seed, and COCOTTE
+// finds the untouched, the pushed-left and the pushed-off regimes as distinct skills.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -140,16 +141,65 @@ TEST(PlanarArm, AReplayGivesTheDatasetsResultAndShowsTheEndPose) {
               std::string::npos);
 }
 
-TEST(PlanarArm, AStartPoseInsideTheCubesLayerIsRefusedByName) {
+TEST(PlanarArm, AStartPoseOverTheCubesIsRefusedByName) {
     auto scene = planar_arm(5, 1, 0);
-    scene->set_parameter("shoulder_start_min", 0.2);
+    // Nearly straight down, the arm's tip would start inside the cubes at the right of the range.
+    scene->set_parameter("shoulder_start_min", 0.1);
     const std::string message = message_of([&] { scene->generate(); });
-    EXPECT_NE(message.find("the arm must start above the cube"), std::string::npos) << message;
+    EXPECT_NE(message.find("the arm must start clear of the cube"), std::string::npos) << message;
     EXPECT_NE(message.find("shoulder_start_min"), std::string::npos) << message;
+    EXPECT_NE(message_of([&] { (void)scene->input_ranges(); }).find("start clear of the cube"),
+              std::string::npos);
+    // So is a replay that puts the cube under the arm's start.
+    EXPECT_NE(message_of([&] {
+                  (void)planar_arm(5, 1, 0)->replay({0.8, 0.25, 0.0, 0.0, 0.0});
+              }).find("start clear of the cube"),
+              std::string::npos);
     scene->set_parameter("elbow_start_min", 2.0);
     scene->set_parameter("elbow_start_max", 2.0);
     EXPECT_NE(message_of([&] { scene->generate(); }).find("empty range for elbow_start"),
               std::string::npos);
+    // A value outside a setting's own range is refused as it is set, naming both.
+    const std::string outside =
+        message_of([&] { planar_arm(5, 1, 0)->set_parameter("shoulder_end_min", 4.0); });
+    EXPECT_NE(outside.find("shoulder_end_min"), std::string::npos) << outside;
+    EXPECT_NE(outside.find("3.2"), std::string::npos) << outside;
+}
+
+TEST(PlanarArm, RunsExperimentsAtChosenInputsForExploration) {
+    auto scene = planar_arm(30, 2, 0);
+    const std::vector<InputRange> ranges = scene->input_ranges();
+    ASSERT_EQ(ranges.size(), 5u);
+    EXPECT_EQ(ranges[0].name, "x_initial");
+    EXPECT_EQ(ranges[0].min, -0.75);
+    EXPECT_EQ(ranges[0].max, 0.45);
+    EXPECT_EQ(ranges[3].name, "shoulder_end");
+    EXPECT_EQ(ranges[3].min, -0.35);
+    EXPECT_EQ(ranges[3].max, 0.3);
+    const Dataset generated = scene->generate();
+    const Dataset ran = scene->run_experiments(generated.inputs, 9);
+    EXPECT_EQ(ran.input_names, generated.input_names);
+    EXPECT_EQ(ran.outputs, generated.outputs);  // no noise: the very same experiments
+    EXPECT_EQ(ran.precisions, generated.precisions);
+
+    Eigen::MatrixXd outside = generated.inputs.topRows(3);
+    outside(2, 3) = 0.5;  // shoulder_end's range ends at 0.3
+    const std::string message = message_of([&] { (void)scene->run_experiments(outside, 1); });
+    EXPECT_NE(message.find("experiment 3: shoulder_end = 0.5 is outside"), std::string::npos)
+        << message;
+}
+
+TEST(PlanarArm, ExploreRunsOnTheScene) {
+    using namespace cocotte::testing;
+    ScratchDir scratch("planar-arm-explore");
+    const CliResult result = run_cli(
+        "explore --scene planar-arm --budget 30 --start 20 --batch 10 --test-points 50 "
+        "--strategy frontier -o " +
+            quote(scratch / "out"),
+        scratch);
+    ASSERT_EQ(result.exit_code, 0) << result.err;
+    const std::string curve = read_text(scratch / "out/curve.csv");
+    EXPECT_NE(curve.find("\nfrontier,1,30,"), std::string::npos) << curve;
 }
 
 TEST(PlanarArm, GenerateTwiceWritesByteIdenticalFiles) {
@@ -168,40 +218,71 @@ TEST(PlanarArm, GenerateTwiceWritesByteIdenticalFiles) {
     }
 }
 
-// The first 200 of the 400 experiments keep the test to a few seconds. Both regimes are found
-// as skills of their own, though the rough pushed regime's skill takes in many untouched
-// points too (see the README's planar-arm note).
-TEST(PlanarArmLearning, UntouchedAndPushedOffAreDistinctSkills) {
-    const Dataset data = planar_arm(200, 1, 0.01)->generate();
+// The run: 400 experiments, seed 1, the default learner. COCOTTE finds one skill per
+// regime, each with the formula the physics gives it, and the same model bytes on a rerun.
+TEST(PlanarArmLearning, UntouchedPushedAndPushedOffAreDistinctSkills) {
+    const Dataset data = planar_arm(400, 1, 0.01)->generate();
     const Model model = learn(data, LearnOptions{});
     ASSERT_EQ(model.groups.size(), 1u);
     const GroupModel& group = model.groups[0];
     const Skill* untouched = nullptr;
+    const Skill* pushed = nullptr;
     const Skill* pushed_off = nullptr;
+    // x_initial, shoulder_start, elbow_start, shoulder_end, elbow_end
+    const std::vector<double> middle = {0.0, 0.275, 0.0, 0.0, 0.0};
+    const auto slope = [&](const DimensionModel& dimension, std::size_t input) {
+        std::vector<double> moved = middle;
+        moved[input] += 0.1;
+        return (dimension.form.evaluate(moved.data()) - dimension.form.evaluate(middle.data())) /
+               0.1;
+    };
     for (const Skill& skill : group.skills) {
         const DimensionModel& x = skill.models.at(0);
         const DimensionModel& y = skill.models.at(1);
-        const std::vector<double> middle = {0.0, 0.0, 2.1, -0.1, 0.0};
-        std::vector<double> moved = middle;
-        moved[0] += 0.5;
         const double x_here = x.form.evaluate(middle.data());
-        const double slope = (x.form.evaluate(moved.data()) - x_here) / 0.5;
         const double y_here = y.form.evaluate(middle.data());
+        if (y.complexity != 1) continue;
         // Untouched: the cube stays where it was (x_object = x_initial) on the table.
-        if (x.complexity == 2 && std::abs(slope - 1) < 0.05 && std::abs(x_here) < 0.03 &&
-            std::abs(y_here - 0.265) < 0.02 && y.complexity == 1)
+        if (x.complexity == 2 && std::abs(slope(x, 0) - 1) < 0.05 && std::abs(x_here) < 0.03 &&
+            std::abs(y_here - 0.265) < 0.02)
             untouched = &skill;
+        // Pushed left: the cube ends against the arm's end pose, a plane in the end angles
+        // (the tip's x, 4.1 m * shoulder_end + 2.1 m * elbow_end, less the half cube).
+        if (x.complexity == 3 && std::abs(slope(x, 3) - 4.0) < 0.3 &&
+            std::abs(slope(x, 4) - 2.0) < 0.3 && std::abs(y_here - 0.27) < 0.03)
+            pushed = &skill;
         // Pushed off: the cube seats in the bin's notch, wherever it started.
-        if (x.complexity == 1 && std::abs(x_here - kNotchX) < 0.02 && y.complexity == 1 &&
-            y_here < -1.0)
-            if (pushed_off == nullptr || skill.points.size() > pushed_off->points.size())
-                pushed_off = &skill;
+        if (x.complexity == 1 && std::abs(x_here - kNotchX) < 0.02 && y_here < -1.0)
+            pushed_off = &skill;
     }
     ASSERT_NE(untouched, nullptr) << "no skill x_object = x_initial, y_object constant";
+    ASSERT_NE(pushed, nullptr) << "no skill x_object a plane in shoulder_end and elbow_end";
     ASSERT_NE(pushed_off, nullptr) << "no skill with the cube in the bin";
-    EXPECT_NE(untouched, pushed_off);
-    EXPECT_GE(untouched->points.size(), 15u);
-    EXPECT_GE(pushed_off->points.size(), 20u);
+    EXPECT_GE(untouched->points.size(), 150u);
+    EXPECT_GE(pushed->points.size(), 140u);
+    EXPECT_GE(pushed_off->points.size(), 60u);
+    EXPECT_EQ(group.skills.size(), 3u);
+}
+
+// `cocotte generate` then `cocotte learn`, twice: the same data and model files, byte for byte.
+TEST(PlanarArmLearning, GenerateAndLearnTwiceWriteByteIdenticalFiles) {
+    using namespace cocotte::testing;
+    ScratchDir scratch("planar-arm-learn-twice");
+    for (const char* run : {"first", "second"}) {
+        const std::filesystem::path dir = scratch / run;
+        const CliResult generated = run_cli(
+            "generate --scene planar-arm --points 400 --scene-seed 1 -o " + quote(dir), scratch);
+        ASSERT_EQ(generated.exit_code, 0) << generated.err;
+        const CliResult learned =
+            run_cli("learn --data " + quote(dir / "data.csv") + " --structure " +
+                        quote(dir / "structure.txt") + " -o " + quote(dir / "model.json"),
+                    scratch);
+        ASSERT_EQ(learned.exit_code, 0) << learned.err;
+        EXPECT_NE(learned.out.find("3 skills from 400 points"), std::string::npos) << learned.out;
+    }
+    const std::string first = read_text(scratch / "first/model.json");
+    EXPECT_FALSE(first.empty());
+    EXPECT_EQ(first, read_text(scratch / "second/model.json"));
 }
 
 }  // namespace
