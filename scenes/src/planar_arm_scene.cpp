@@ -64,7 +64,7 @@ constexpr float kLinkDensity = 30.0f;
 // Each joint turns at its own constant rate toward its end angle (the paper's arm moved each
 // joint from start to end at a constant rate), ramping up to it and down from it at a bounded
 // acceleration. The ramp down is what makes a push end where the arm ends: the tip then slows
-// at most kShoulderAcceleration * 2.1 m = 2.1 m/s^2, less than friction stops a free cube
+// at most kShoulderAcceleration * 4.1 m = 2.05 m/s^2, less than friction stops a free cube
 // (kTableFriction * g = 4.9 m/s^2), so a pushed cube stays against the arm and comes to rest
 // with it instead of sliding on by a distance that depends on which joint stopped last.
 constexpr double kShoulderRate = 0.2;          // rad/s
@@ -261,10 +261,13 @@ void build_ground(b2World& world) {
          beyond_edge(notch_u, notch_y)},
         kBinFriction, kGroundCategory, cube_only);
     // A wall beyond the bin: a cube struck hard enough to fly over the bin drops back into it.
+    // Three cubes above the table: the arm pushes at under 1 m/s, so a cube leaves the edge
+    // low, and a wall as tall as the mount only made the scene view's picture busier.
+    const double wall_top = 3 * kCubeSize;
     add_polygon(
         bin,
         {beyond_edge(far_rim_u, far_rim_y), beyond_edge(far_rim_u + kWallThickness, far_rim_y),
-         beyond_edge(far_rim_u + kWallThickness, kShoulderY), beyond_edge(far_rim_u, kShoulderY)},
+         beyond_edge(far_rim_u + kWallThickness, wall_top), beyond_edge(far_rim_u, wall_top)},
         kBinFriction, kGroundCategory, cube_only);
     b2Body* floor = create_body(world, b2_staticBody, Label::floor);
     add_polygon(floor,
