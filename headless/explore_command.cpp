@@ -42,8 +42,8 @@ struct ExploreArguments {
     std::string start;
     std::string batch;
     std::string strategy = "frontier";
-    std::string test_points = "2000";
-    std::string test_seed = "1000";
+    std::string test_points = std::to_string(run::kDefaultExploreTestPoints);
+    std::string test_seed = std::to_string(run::kDefaultExploreTestSeed);
     std::string curve_size = render::kDefaultCurvesSize;
     std::string output;
 };
@@ -91,46 +91,14 @@ std::vector<run::ExploreStrategy> strategies_of(const std::string& name) {
 // experiments spent, one run per point (its runs file is written beside it and removed).
 void draw_curve(const fs::path& folder, const std::vector<run::ExploreProgress>& done,
                 std::uint64_t seed, const std::string& size) {
-    run::RunsTable table;
-    for (const run::ExploreProgress& progress : done) {
-        if (progress.rounds.empty()) continue;
-        table.outputs = progress.data.output_names;
-        for (const run::ExploreRound& round : progress.rounds) {
-            run::RunRow row;
-            row.variant = run::to_string(progress.strategy);
-            row.n = round.experiments;
-            row.repeat = 1;
-            row.seed = seed;
-            row.models = round.models;
-            row.complexity.assign(round.complexity.begin(), round.complexity.end());
-            row.error_rate = round.error_rate;
-            table.rows.push_back(row);
-        }
-    }
+    const run::RunsTable table = run::explore_runs_table(done, seed);
     if (table.rows.empty()) return;
     std::string text = run::runs_header(table.outputs);
     for (const run::RunRow& row : table.rows) text += run::format_run_row(row);
     const fs::path runs = folder / ".curve-runs.csv";
     write_file_atomically(runs, text);
-    draw_curves_png(runs, folder / "curve.png", size);
+    draw_curves_png(runs, folder / "curve.png", size, run::kExploreCurveXLabel);
     fs::remove(runs);
-}
-
-// Everything of the rounds finished so far: the curve of every strategy, each one's data.
-void write_files(const fs::path& folder, const std::vector<run::ExploreProgress>& done,
-                 bool per_strategy_folders) {
-    std::string curve;
-    for (const run::ExploreProgress& progress : done) {
-        if (progress.rounds.empty()) continue;
-        if (curve.empty()) curve = run::explore_curve_header(progress.data.output_names);
-        curve += run::format_explore_curve(progress);
-        const fs::path data_folder =
-            per_strategy_folders ? folder / run::to_string(progress.strategy) : folder;
-        fs::create_directories(data_folder);
-        write_file_atomically(data_folder / "data.csv", run::format_explore_data(progress));
-        write_file_atomically(data_folder / "structure.txt", format_structure(progress.data));
-    }
-    if (!curve.empty()) write_file_atomically(folder / "curve.csv", curve);
 }
 
 std::string round_line(const run::ExploreProgress& progress, std::size_t budget, double seconds) {
@@ -174,11 +142,9 @@ int run_explore(const ExploreArguments& arguments) {
                                     "explored");
     }
     // The test set: the scene as given, generated with its own seed and size.
-    const std::unique_ptr<scenes::Scene> test_scene = entry.create();
-    run::apply_scene_options(arguments.shared, *test_scene);
-    test_scene->set_parameter("points", static_cast<double>(test_points));
-    test_scene->set_parameter("seed", static_cast<double>(test_seed));
-    const Dataset test = test_scene->generate();
+    const Dataset test =
+        run::generate_explore_test_set(entry, *scene, static_cast<std::size_t>(test_points),
+                                       static_cast<std::uint64_t>(test_seed));
 
     const fs::path folder = arguments.output;
     fs::create_directories(folder);
@@ -200,7 +166,7 @@ int run_explore(const ExploreArguments& arguments) {
         done.back().strategy = strategy;
         const auto on_round = [&](const run::ExploreProgress& progress) {
             done.back() = progress;
-            write_files(folder, done, per_strategy_folders);
+            run::write_explore_files(folder, done, per_strategy_folders);
             const double seconds =
                 std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count();
             std::fprintf(stderr, "%s\n", round_line(progress, settings.budget, seconds).c_str());

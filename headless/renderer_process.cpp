@@ -40,10 +40,15 @@ void exec_renderer(int argc, char** argv) {
                              std::strerror(errno));
 }
 
-void draw_curves_png(const fs::path& runs_file, const fs::path& png, const std::string& size) {
+void draw_curves_png(const fs::path& runs_file, const fs::path& png, const std::string& size,
+                     const std::string& x_label) {
     const std::string program = renderer_program().string();
     std::vector<std::string> words = {program,  "curves", "--runs", runs_file.string(),
                                       "--size", size,     "--out",  png.string()};
+    if (!x_label.empty()) {
+        words.push_back("--x-label");
+        words.push_back(x_label);
+    }
     std::vector<char*> arguments;
     for (std::string& word : words) arguments.push_back(word.data());
     arguments.push_back(nullptr);

@@ -21,7 +21,8 @@ std::filesystem::path renderer_program();
 // Draws the learning curves of the runs file `runs_file` into `png` at `size` (WIDTHxHEIGHT)
 // with the renderer, and waits for it. The renderer prints its own error; this throws
 // std::runtime_error naming `png` when the renderer could not start or did not succeed.
+// `x_label` names the x axis when set (else the views' default, the training points n).
 void draw_curves_png(const std::filesystem::path& runs_file, const std::filesystem::path& png,
-                     const std::string& size);
+                     const std::string& size, const std::string& x_label = {});
 
 }  // namespace cocotte::cli

@@ -32,6 +32,7 @@ struct CurvesArguments {
     std::string runs;
     std::string size = kDefaultCurvesSize;
     std::string out;
+    std::string x_label;
 };
 
 }  // namespace
@@ -43,10 +44,13 @@ cli::Command add_curves_command(CLI::App& app) {
         ->capture_default_str()
         ->check(frame_size_validator());
     app.add_option("--out", arguments->out, "the PNG to write")->required();
+    app.add_option("--x-label", arguments->x_label, "the x axis' name (default: the views')");
     return [arguments] {
         const run::RunsTable runs =
             run::parse_runs_file(read_text_file(arguments->runs), arguments->runs);
-        write_curves_png(arguments->out, views::make_curves_data(runs), arguments->size);
+        views::CurvesData data = views::make_curves_data(runs);
+        if (!arguments->x_label.empty()) data.x_label = arguments->x_label;
+        write_curves_png(arguments->out, data, arguments->size);
         return cli::kExitSuccess;
     };
 }

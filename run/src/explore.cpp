@@ -12,6 +12,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <memory>
 #include <stdexcept>
 
 namespace cocotte::run {
@@ -281,6 +282,61 @@ std::vector<double> nearest_scaled_distances(const Eigen::MatrixXd& points,
         }
     }
     return nearest;
+}
+
+}  // namespace cocotte::run
+
+namespace cocotte::run {
+
+std::size_t explore_round_count(const ExploreSettings& settings) {
+    if (settings.batch == 0 || settings.start >= settings.budget) return 1;
+    return 1 + (settings.budget - settings.start + settings.batch - 1) / settings.batch;
+}
+
+Dataset generate_explore_test_set(const scenes::SceneEntry& entry, const scenes::Scene& scene,
+                                  std::size_t points, std::uint64_t seed) {
+    const std::unique_ptr<scenes::Scene> test_scene = entry.create();
+    for (const scenes::Parameter& parameter : scene.parameters())
+        test_scene->set_parameter(parameter.name, parameter.value);
+    test_scene->set_parameter("points", static_cast<double>(points));
+    test_scene->set_parameter("seed", static_cast<double>(seed));
+    return test_scene->generate();
+}
+
+void write_explore_files(const std::filesystem::path& folder,
+                         const std::vector<ExploreProgress>& done, bool per_strategy_folders) {
+    std::string curve;
+    for (const ExploreProgress& progress : done) {
+        if (progress.rounds.empty()) continue;
+        if (curve.empty()) curve = explore_curve_header(progress.data.output_names);
+        curve += format_explore_curve(progress);
+        const std::filesystem::path data_folder =
+            per_strategy_folders ? folder / to_string(progress.strategy) : folder;
+        std::filesystem::create_directories(data_folder);
+        write_file_atomically(data_folder / "data.csv", format_explore_data(progress));
+        write_file_atomically(data_folder / "structure.txt", format_structure(progress.data));
+    }
+    if (!curve.empty()) write_file_atomically(folder / "curve.csv", curve);
+}
+
+RunsTable explore_runs_table(const std::vector<ExploreProgress>& done, std::uint64_t seed) {
+    RunsTable table;
+    for (const ExploreProgress& progress : done) {
+        if (progress.rounds.empty()) continue;
+        table.outputs = progress.data.output_names;
+        for (const ExploreRound& round : progress.rounds) {
+            RunRow row;
+            row.variant = to_string(progress.strategy);
+            row.n = round.experiments;
+            row.repeat = 1;
+            row.seed = seed;
+            row.models = round.models;
+            row.complexity.assign(round.complexity.begin(), round.complexity.end());
+            row.error_rate = round.error_rate;
+            table.rows.push_back(row);
+        }
+    }
+    return table;
 }
 
 }  // namespace cocotte::run

@@ -65,9 +65,8 @@ std::string y_label(CurveMetric metric) {
     return metric == CurveMetric::complexity ? "total complexity (log scale)" : "error rate (%)";
 }
 
-constexpr const char* kXLabel = "training points n";
-
-// "lines: mean of 10 runs, bands: ±1 sd", or "of the runs" when the counts differ.
+// "lines: mean of 10 runs, bands: ±1 sd", or "of the runs" when the counts differ; "one run
+// per point" when every point is a single run (no mean, no band to speak of).
 std::string legend_note(const CurvesData& data) {
     std::size_t runs = 0;
     bool same = true;
@@ -77,8 +76,9 @@ std::string legend_note(const CurvesData& data) {
             same = same && sample.runs == runs;
         }
     }
-    const std::string of = same && runs > 0 ? std::to_string(runs) + (runs == 1 ? " run" : " runs")
-                                            : std::string("the runs");
+    if (same && runs == 1) return "one run per point";
+    const std::string of =
+        same && runs > 0 ? std::to_string(runs) + " runs" : std::string("the runs");
     return "lines: mean of " + of +
            ", bands: \xC2\xB1"
            "1 sd";
@@ -270,7 +270,7 @@ void draw_learning_curves(ImDrawList* draw, const CurvesData& data, Rect rect) {
         detail::draw_panel(draw, plot.panel, plot_title(data.outputs[plot.output], plot.metric));
         const PlotMapping& m = plot.mapping;
         if (m.plot.height() < 16 || m.plot.width() < 32) continue;  // too small to read
-        detail::draw_axes(draw, m, kXLabel, y_label(plot.metric));
+        detail::draw_axes(draw, m, data.x_label, y_label(plot.metric));
         draw->PushClipRect(m.plot.min, ImVec2(m.plot.max.x + 1, m.plot.max.y + 1), true);
         // Bands under every line, so no band hides another series' mean.
         for (const CurveLine& line : g.lines) {

@@ -16,7 +16,9 @@
 #include <cocotte/dataset.hpp>
 #include <cocotte/learn_options.hpp>
 #include <cocotte/model.hpp>
+#include <cocotte/run/sweep.hpp>
 #include <cocotte/scenes/scene.hpp>
+#include <filesystem>
 
 namespace cocotte::run {
 
@@ -47,6 +49,15 @@ struct ExploreSettings {
     // Candidates drawn per experiment a round chooses.
     std::size_t candidates_per_choice = 40;
 };
+
+// The fixed test set every round is scored on, when none is asked for: its size and the scene
+// seed it is generated with.
+inline constexpr std::size_t kDefaultExploreTestPoints = 2000;
+inline constexpr std::uint64_t kDefaultExploreTestSeed = 1000;
+
+// The rounds an exploration of `settings` runs when nothing stops it: the start, then one per
+// batch (the last may be smaller).
+std::size_t explore_round_count(const ExploreSettings& settings);
 
 // Throws std::invalid_argument naming the setting: start from 1 to budget, batch at least 1,
 // candidates_per_choice at least 1.
@@ -92,6 +103,25 @@ std::string format_explore_curve(const ExploreProgress& progress);
 // data.csv of an exploration: format_csv's columns, then `round` (the round that chose the
 // experiment), which the structure file does not declare, so `cocotte learn` leaves it out.
 std::string format_explore_data(const ExploreProgress& progress);
+
+// The test set of an exploration of `scene`: a new scene of its kind (`entry`) with the same
+// parameters, generated with `points` points and scene seed `seed`.
+Dataset generate_explore_test_set(const scenes::SceneEntry& entry, const scenes::Scene& scene,
+                                  std::size_t points, std::uint64_t seed);
+
+// Everything of the rounds finished so far, as `cocotte explore -o DIR` writes it: curve.csv
+// (every strategy's rounds, in the order given), and each strategy's data.csv + structure.txt
+// in `folder` (one strategy) or `folder`/STRATEGY/ (`per_strategy_folders`). A strategy without
+// a finished round writes nothing.
+void write_explore_files(const std::filesystem::path& folder,
+                         const std::vector<ExploreProgress>& done, bool per_strategy_folders);
+
+// The rounds as a sweep's runs (variant: the strategy, n: the experiments spent, one run per
+// point): what the learning-curves view draws an exploration with.
+RunsTable explore_runs_table(const std::vector<ExploreProgress>& done, std::uint64_t seed);
+
+// The x axis of an exploration's curves.
+inline constexpr const char* kExploreCurveXLabel = "experiments spent";
 
 // The distance from every row of `points` to the nearest row of `known` (both in raw inputs),
 // Euclidean over the inputs scaled to [0, 1] by `ranges`: what "nearer the frontier" is measured

@@ -34,6 +34,7 @@ struct CurveSeries {
 };
 
 struct CurvesData {
+    std::string x_label = "training points n";  // what the x axis counts
     std::vector<std::string> outputs;
     std::vector<CurveSeries> series;  // in the order the variants first appear in the runs
 };
