@@ -15,6 +15,7 @@ add_library(cocotte_studio_state STATIC
   file_browser.cpp
   analysis.cpp
   compare.cpp
+  explore.cpp
 )
 target_include_directories(cocotte_studio_state PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(cocotte_studio_state
@@ -35,6 +36,7 @@ add_executable(cocotte-studio
   frame_stats.cpp
   analysis_panel.cpp
   compare_panel.cpp
+  explore_panel.cpp
 )
 # The scene objects (and their registrations) belong to the executable that links them.
 target_link_libraries(cocotte-studio PRIVATE

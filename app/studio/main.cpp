@@ -12,6 +12,8 @@
 #include "analysis.hpp"
 #include "analysis_panel.hpp"
 #include "canvas.hpp"
+#include "explore.hpp"
+#include "explore_panel.hpp"
 #include "frame_stats.hpp"
 #include "import_files.hpp"
 #include "keys.hpp"
@@ -67,12 +69,21 @@ class ScriptPlayer {
         return lists;
     }
 
+    // The Explore mode actions of frame `frame` ("start", "pause", "resume", "cancel").
+    std::vector<std::string> explore_actions(int frame) const {
+        std::vector<std::string> actions;
+        for (const studio::ScriptEvent* event : frame > 0 ? script_.at(frame) : NoEvents{}) {
+            if (event->kind == studio::ScriptEvent::Kind::explore) actions.push_back(event->text);
+        }
+        return actions;
+    }
+
     // After frame `frame` is rendered: screenshots, state and box lines; true when it asks to
     // quit. `panel` is the side panel's box (empty when hidden).
     bool after_render(int frame, const studio::Window& window, studio::Session& session,
                       const studio::StudioSettings& settings, const studio::Canvas& canvas,
-                      cocotte::views::Rect panel, double replay_seconds,
-                      studio::Analysis& analysis) {
+                      cocotte::views::Rect panel, double replay_seconds, studio::Analysis& analysis,
+                      const studio::ExploreMode& explore) {
         bool quit = false;
         for (const studio::ScriptEvent* event : frame > 0 ? script_.at(frame) : NoEvents{}) {
             using Kind = studio::ScriptEvent::Kind;
@@ -80,9 +91,9 @@ class ScriptPlayer {
                 studio::write_png(event->text, window.read_pixels());
                 std::cout << "screenshot written to " << event->text << "\n";
             } else if (event->kind == Kind::state) {
-                print_state(frame, session, settings, replay_seconds, analysis);
+                print_state(frame, session, settings, replay_seconds, analysis, explore);
             } else if (event->kind == Kind::boxes) {
-                print_boxes(frame, canvas, panel, analysis);
+                print_boxes(frame, canvas, panel, analysis, explore);
             } else if (event->kind == Kind::wait) {
                 waiting_ = true;
             } else if (event->kind == Kind::quit) {
@@ -113,7 +124,7 @@ class ScriptPlayer {
 
     // One `box` line per box on screen: the panel (an ImGui window) and what the views drew.
     static void print_boxes(int frame, const studio::Canvas& canvas, cocotte::views::Rect panel,
-                            studio::Analysis& analysis) {
+                            studio::Analysis& analysis, const studio::ExploreMode& explore) {
         const auto line = [&](const std::string& name, const std::string& parent,
                               cocotte::views::Rect r) {
             std::cout << "box frame=" << frame << " name=" << name << " parent=" << parent
@@ -125,6 +136,8 @@ class ScriptPlayer {
             line(box.name, box.parent, box.rect);
         for (const cocotte::views::ShortenedText& text : canvas.record().shortened)
             line("shortened", "", text.rect);
+        if (explore.drawn_inputs) line("explore_inputs", "explore", *explore.drawn_inputs);
+        if (explore.drawn_curves) line("explore_curves", "explore", *explore.drawn_curves);
         // The Analysis window's curve points, 2 pick radii wide: curve:SERIES:N:OUTPUT:METRIC.
         if (analysis.drawn_rect) {
             const cocotte::views::CurvesData& data = analysis.curves();
@@ -153,7 +166,7 @@ class ScriptPlayer {
     // One line of key=value words, for tests to read.
     static void print_state(int frame, studio::Session& session,
                             const studio::StudioSettings& settings, double replay_seconds,
-                            const studio::Analysis& analysis) {
+                            const studio::Analysis& analysis, const studio::ExploreMode& explore) {
         const auto point = [](std::optional<cocotte::PointIndex> p) {
             return p ? std::to_string(*p) : std::string("none");
         };
@@ -204,7 +217,8 @@ class ScriptPlayer {
                       << " run_complexity=" << joined(opened->complexity);
         }
         if (!analysis.error.empty()) std::cout << " analysis_error=1";
-        std::cout << " " << session.compare().state_words() << "\n" << std::flush;
+        std::cout << " " << session.compare().state_words() << " " << explore.state_words() << "\n"
+                  << std::flush;
     }
 
     studio::Script script_;
@@ -232,6 +246,12 @@ int run(const studio::StudioOptions& options) {
         analysis.start(session);
         if (!analysis.error.empty()) throw std::invalid_argument("--analysis: " + analysis.error);
     }
+    studio::ExploreMode explore;
+    if (!options.explore.empty()) {
+        studio::apply_explore_spec(options.explore, explore.choices);
+        explore.section_open = true;
+    }
+    bool explore_started = false;
     studio::Canvas canvas;
     studio::FrameStats stats;
 
@@ -252,6 +272,13 @@ int run(const studio::StudioOptions& options) {
         // Before the frame starts, so a script knows whether this frame is the first learned one.
         session.poll();
         analysis.poll();
+        explore.poll();
+        // --explore: after the first run, so it explores the scene as the session shows it.
+        if (!options.explore.empty() && !explore_started && session.finished_runs() > 0) {
+            explore.start(session);
+            if (!explore.error.empty()) throw std::invalid_argument("--explore: " + explore.error);
+            explore_started = true;
+        }
         // --compare: after the first run, so its output and axes are the session's.
         if (!options.compare.empty() && !compare_started && session.finished_runs() > 0) {
             session.learn_compare(
@@ -264,8 +291,8 @@ int run(const studio::StudioOptions& options) {
             studio::save_learned_model(session, options.save_model);
             model_saved = true;
         }
-        const bool holding =
-            script && script->holding(session.job() != nullptr || analysis.running());
+        const bool holding = script && script->holding(session.job() != nullptr ||
+                                                       analysis.running() || explore.busy());
         const int frame = learned && !holding ? frames_after_learning + 1 - held_frames : 0;
         window.begin_frame([&](ImGuiIO& io) {
             if (scripted) io.DeltaTime = static_cast<float>(cocotte::views::kFrameSeconds);
@@ -280,6 +307,17 @@ int run(const studio::StudioOptions& options) {
             !scripted && !dropped.empty())
             drops.push_back(std::move(dropped));
         for (const auto& files : drops) studio::open_dropped_files(session, files);
+        if (script) {
+            for (const std::string& action : script->explore_actions(frame)) {
+                if (action == "start") {
+                    explore.start(session);
+                } else if (action == "cancel") {
+                    explore.cancel();
+                } else if (studio::ExploreJob* job = explore.job()) {
+                    job->set_paused(action == "pause");
+                }
+            }
+        }
 
         const double dt = scripted ? cocotte::views::kFrameSeconds : ImGui::GetIO().DeltaTime;
         studio::handle_keys(session, settings);
@@ -294,9 +332,11 @@ int run(const studio::StudioOptions& options) {
         }
 
         const ImVec2 display = ImGui::GetIO().DisplaySize;
-        const float panel = studio::draw_panels(session, settings, display.y, analysis);
-        if (settings.panels_visible)
+        const float panel = studio::draw_panels(session, settings, display.y, analysis, explore);
+        if (settings.panels_visible) {
             studio::draw_analysis_curves(analysis, session, {ImVec2(panel, 0.0f), display});
+            studio::draw_explore_window(explore, {ImVec2(panel, 0.0f), display});
+        }
         studio::CanvasInput input;
         input.layout = settings.panels_visible ? settings.layout : "presentation";
         input.area = {ImVec2(panel, 0.0f), display};
@@ -322,7 +362,7 @@ int run(const studio::StudioOptions& options) {
                           frames_after_learning >= options.quit_after_frames;
         const cocotte::views::Rect panel_box{ImVec2(0.0f, 0.0f), ImVec2(panel, display.y)};
         if (script && script->after_render(frame, window, session, settings, canvas, panel_box,
-                                           replay_clock.seconds(), analysis)) {
+                                           replay_clock.seconds(), analysis, explore)) {
             window.request_close();
         }
         if (done || ++frames == options.max_frames) {

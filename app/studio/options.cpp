@@ -10,6 +10,7 @@
 #include <iostream>
 
 #include "analysis.hpp"
+#include "explore.hpp"
 
 namespace cocotte::studio {
 namespace {
@@ -25,6 +26,17 @@ std::string analysis_spec_error(const std::string& spec) {
     AnalysisSettings scratch;
     try {
         apply_analysis_spec(spec, scratch);
+    } catch (const std::invalid_argument& error) {
+        return error.what();
+    }
+    return {};
+}
+
+// Why --explore SPEC is refused, or empty.
+std::string explore_spec_error(const std::string& spec) {
+    ExploreChoices scratch;
+    try {
+        apply_explore_spec(spec, scratch);
     } catch (const std::invalid_argument& error) {
         return error.what();
     }
@@ -82,6 +94,10 @@ ParsedOptions parse_options(int argc, char** argv) {
                    "open the Analysis panel and sweep at once: \"--points 10,20 --repeats 3 "
                    "[--seed S] [--test-seed S --test-points N | --test CSV --test-structure F] "
                    "[--variant NAME=OPTIONS]... [--baseline NAME]... [--jobs N]\"");
+    app.add_option("--explore", o.explore,
+                   "open Explore mode and explore the scene once it is learned: \"--budget N "
+                   "[--start K] [--batch B] [--strategy frontier|random|both] [--seed S] "
+                   "[--test-points N] [--test-seed S] [-o DIR] [--pause-after ROUND]\"");
     app.add_option("--compare", o.compare,
                    "learn the data with two option sets too, \"A=LEARN OPTIONS\" \"B=LEARN "
                    "OPTIONS\", and show them side by side, kept in step by phase; learner "
@@ -136,6 +152,9 @@ ParsedOptions parse_options(int argc, char** argv) {
         parsed.exit_code = run::kExitUsage;
     } else if (!o.analysis.empty() && !analysis_spec_error(o.analysis).empty()) {
         std::cerr << "cocotte-studio: error: " << analysis_spec_error(o.analysis) << "\n";
+        parsed.exit_code = run::kExitUsage;
+    } else if (!o.explore.empty() && !explore_spec_error(o.explore).empty()) {
+        std::cerr << "cocotte-studio: error: " << explore_spec_error(o.explore) << "\n";
         parsed.exit_code = run::kExitUsage;
     } else if (!o.screenshot.empty() && o.quit_after_frames < 0) {
         o.quit_after_frames = 1;  // a screenshot needs an end: the first learned frame

@@ -31,6 +31,9 @@ struct StudioOptions {
     std::string replay_speed;             // e.g. "0.5" or "0.5x"; empty: the remembered one
     // Opens the Analysis panel with this sweep (apply_analysis_spec) and runs it at once.
     std::string analysis;
+    // Opens Explore mode with this exploration (apply_explore_spec) and starts it once the
+    // first learning run ends.
+    std::string explore;
     // Two NAME=LEARN OPTIONS: once the first learning run ends, learn both and show them side
     // by side (compare mode); scripts count their frames from the compare's end.
     std::vector<std::string> compare;

@@ -13,6 +13,7 @@
 
 #include "analysis_panel.hpp"
 #include "compare_panel.hpp"
+#include "explore_panel.hpp"
 #include "keys.hpp"
 
 namespace cocotte::studio {
@@ -363,7 +364,8 @@ void progress_overlay(const Session& session) {
 
 }  // namespace
 
-float draw_panels(Session& session, StudioSettings& settings, float height, Analysis& analysis) {
+float draw_panels(Session& session, StudioSettings& settings, float height, Analysis& analysis,
+                  ExploreMode& explore) {
     if (!settings.panels_visible) {
         progress_overlay(session);
         return 0.0f;
@@ -386,6 +388,7 @@ float draw_panels(Session& session, StudioSettings& settings, float height, Anal
         compare_panel(session, settings);
         import_panel(session, settings);
         analysis_section(analysis, session);
+        explore_section(explore, session);
         playback_panel(session);
         skills_panel(session);
         view_panel(session, settings);

@@ -2,6 +2,7 @@
 #pragma once
 
 #include "analysis.hpp"
+#include "explore.hpp"
 #include "session.hpp"
 #include "settings.hpp"
 
@@ -9,8 +10,9 @@ namespace cocotte::studio {
 
 // The side panel at the left edge, `height` tall; returns its width in pixels (0 when the
 // panels are hidden, where a small progress overlay shows a running job instead).
-// `analysis` has its section among them.
-float draw_panels(Session& session, StudioSettings& settings, float height, Analysis& analysis);
+// `analysis` and `explore` have their sections among them.
+float draw_panels(Session& session, StudioSettings& settings, float height, Analysis& analysis,
+                  ExploreMode& explore);
 
 // The options schema's learner options (cocotte/run/options.hpp) as widgets: the next Learn's,
 // or compare mode's second option set.

@@ -100,6 +100,14 @@ Script parse_script(std::string_view text, const std::string& name) {
             if (words.size() < 3) fail("expected 'FRAME drop FILE...'");
             event.kind = ScriptEvent::Kind::drop;
             event.files.assign(words.begin() + 2, words.end());
+        } else if (command == "explore") {
+            const std::vector<std::string> actions = {"start", "pause", "resume", "cancel"};
+            if (words.size() != 3 ||
+                std::find(actions.begin(), actions.end(), words[2]) == actions.end()) {
+                fail("expected 'FRAME explore start|pause|resume|cancel'");
+            }
+            event.kind = ScriptEvent::Kind::explore;
+            event.text = words[2];
         } else if (command == "wait") {
             expect_words(2, "FRAME wait");
             event.kind = ScriptEvent::Kind::wait;
@@ -108,7 +116,7 @@ Script parse_script(std::string_view text, const std::string& name) {
             event.kind = command == "state" ? ScriptEvent::Kind::state : ScriptEvent::Kind::quit;
         } else {
             fail("unknown command '" + command +
-                 "' (key, move, click, screenshot, state, boxes, drop, wait, quit)");
+                 "' (key, move, click, screenshot, state, boxes, drop, explore, wait, quit)");
         }
         script.events.push_back(std::move(event));
     }

@@ -16,10 +16,10 @@ namespace cocotte::studio {
 // way --quit-after-frames does: learning takes a different time on every run, frames after it
 // do not.
 struct ScriptEvent {
-    enum class Kind { key, move, click, screenshot, state, boxes, drop, wait, quit };
+    enum class Kind { key, move, click, screenshot, state, boxes, drop, explore, wait, quit };
     int frame = 1;
     Kind kind = Kind::state;
-    std::string text;                // the key's name, or the screenshot's file
+    std::string text;                // the key's name, the screenshot's file or explore's action
     std::vector<std::string> files;  // drop: the files dropped on the window, as given
     ImVec2 at{0, 0};                 // move and click: window pixels
     int line = 0;                    // in the script file, for messages
@@ -37,9 +37,10 @@ const std::vector<std::string>& script_key_names();
 // Lines `FRAME key NAME`, `FRAME move X Y`, `FRAME click X Y` (move there and press the left
 // button for that frame), `FRAME screenshot FILE`, `FRAME state` (one line on stdout),
 // `FRAME boxes` (a `box` line on stdout per box on screen: the panel, the views' boxes),
-// `FRAME drop FILE...` (the files dropped on the window, as a desktop would), `FRAME wait`
-// (the frames after it count only once no learning job or Analysis sweep is running: a sweep
-// takes a different time on every run) and `FRAME quit`; blank lines and `#` comments are skipped.
+// `FRAME drop FILE...` (the files dropped on the window, as a desktop would), `FRAME explore
+// start|pause|resume|cancel` (Explore mode's buttons), `FRAME wait` (the frames after it count
+// only once no learning job, Analysis sweep or unpaused exploration is running: those take a
+// different time on every run) and `FRAME quit`; blank lines and `#` comments are skipped.
 // A key is down for its frame only, so the same key on two consecutive frames counts once: leave a
 // frame between presses. Throws std::invalid_argument naming `name`, the line and what is wrong.
 Script parse_script(std::string_view text, const std::string& name);
