@@ -86,7 +86,8 @@ target_link_libraries(studio_tests PRIVATE cocotte_test_support cocotte_studio_s
 target_compile_definitions(studio_tests PRIVATE
   COCOTTE_SHARED_DIR="${COCOTTE_SHARED_DIR}"
   COCOTTE_ASSETS_DIR="${CMAKE_SOURCE_DIR}/assets"
-  COCOTTE_STUDIO="$<TARGET_FILE:cocotte-studio>")
+  COCOTTE_STUDIO="$<TARGET_FILE:cocotte-studio>"
+  COCOTTE_CLI="$<TARGET_FILE:cocotte>")
 # The window tests run the studio, and compare its pixels with the `cocotte render` beside it.
 add_dependencies(studio_tests cocotte-studio cocotte)
 # xvfb-run -a can race for a display number: the studio's tests take turns.
@@ -96,7 +97,7 @@ if(COCOTTE_SANITIZE)
   # function name, so no suppression can match them. Those tests check memory errors and
   # undefined behaviour only; every other test checks leaks too (tests/lsan.supp).
   set(studio_window_tests
-      "StudioRun.*:StudioScript.*:StudioOneRun.*:StudioCompare.*:StudioAnalysis.*")
+      "StudioRun.*:StudioScript.*:StudioOneRun.*:StudioCompare.*:StudioAnalysis.*:StudioExplore.*")
   gtest_discover_tests(studio_tests DISCOVERY_TIMEOUT 60 TEST_FILTER "${studio_window_tests}"
     PROPERTIES RESOURCE_LOCK xvfb
     ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0:check_initialization_order=1")

@@ -50,6 +50,8 @@ std::vector<run::ExploreStrategy> explore_strategies(const std::string& choice);
 void apply_explore_spec(const std::string& spec, ExploreChoices& choices);
 
 // An exploration ready to run: a registered scene and its parameters, the learner's options.
+// It runs what `cocotte explore --seed S --forest-seed F` runs, S the choices' seed and F the
+// options' forest seed (the command's --seed alone seeds the forest too).
 struct ExploreRequest {
     std::string scene;
     std::map<std::string, double> parameters;

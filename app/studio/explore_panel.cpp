@@ -112,7 +112,9 @@ void explore_section(ExploreMode& explore, Session& session) {
         "frontier: where the skills are least certain; random: the baseline; both: one after "
         "the other, on one curve plot");
     ImGui::InputScalar("explore seed", ImGuiDataType_U64, &s.seed, &one);
-    tooltip("seed of the experiments chosen and their noise (--seed)");
+    tooltip(
+        "seed of the experiments chosen and their noise (cocotte explore --seed); the forest's "
+        "is the forest seed of \"Parameters and learning\" (--forest-seed)");
     ImGui::InputScalar("test points", ImGuiDataType_U64, &c.test_points, &one);
     c.test_points = std::clamp<std::size_t>(c.test_points, 1, 1'000'000);
     tooltip("the fixed test set every round is scored on (--test-points)");
