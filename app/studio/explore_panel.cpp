@@ -40,12 +40,21 @@ void chosen_marker(ImDrawList* draw, ImVec2 at, float radius) {
     draw->AddCircleFilled(at, radius, views::theme().refused, 16);
 }
 
+// Candidates are many (40 per choice): a small square without anti-aliasing is 4 vertices,
+// where a ring is about 40 that software GL would spend the frame on.
 void candidate_marker(ImDrawList* draw, ImVec2 at, float radius) {
-    draw->AddCircle(at, radius, views::with_alpha(views::theme().text_dim, 0.35f), 12, 1.0f);
+    const ImDrawListFlags flags = draw->Flags;
+    draw->Flags &= ~ImDrawListFlags_AntiAliasedFill;
+    const float half = std::round(radius * 0.5f);
+    const ImVec2 centre(std::round(at.x), std::round(at.y));
+    draw->AddRectFilled(ImVec2(centre.x - half, centre.y - half),
+                        ImVec2(centre.x + half, centre.y + half),
+                        views::with_alpha(views::theme().text_dim, 0.45f));
+    draw->Flags = flags;
 }
 
 void earlier_marker(ImDrawList* draw, ImVec2 at, float radius) {
-    draw->AddCircleFilled(at, radius, views::with_alpha(views::theme().axis, 0.7f), 10);
+    draw->AddCircleFilled(at, radius, views::with_alpha(views::theme().axis, 0.7f), 8);
 }
 
 }  // namespace
@@ -236,20 +245,28 @@ void draw_explore_inputs(ImDrawList* draw, const ExploreSnapshot& snapshot, std:
     };
     draw->PushClipRect(plot.min, plot.max, true);
     if (plane.domains) {
+        // One rectangle per run of equal cells along a row: a few hundred where a cell each
+        // would be 9 216, which software GL would spend the frame on.
         const views::DomainMap& d = *plane.domains;
         const double cw = (d.x_max - d.x_min) / d.columns;
         const double ch = (d.y_max - d.y_min) / d.rows;
         for (int row = 0; row < d.rows; ++row) {
-            for (int col = 0; col < d.columns; ++col) {
+            for (int col = 0; col < d.columns;) {
                 const SetId id = d.cells[static_cast<std::size_t>(row * d.columns + col)];
+                int end = col + 1;
+                while (end < d.columns &&
+                       d.cells[static_cast<std::size_t>(row * d.columns + end)] == id)
+                    ++end;
                 const auto at = std::find(plane.skills.begin(), plane.skills.end(), id);
-                if (at == plane.skills.end()) continue;
-                const ImVec2 a = to_screen(d.x_min + col * cw, d.y_min + (row + 1) * ch);
-                const ImVec2 b = to_screen(d.x_min + (col + 1) * cw, d.y_min + row * ch);
-                draw->AddRectFilled(
-                    ImVec2(std::floor(a.x), std::floor(a.y)),
-                    ImVec2(std::ceil(b.x), std::ceil(b.y)),
-                    views::palette_colour(static_cast<int>(at - plane.skills.begin()), 0.3f));
+                if (at != plane.skills.end()) {
+                    const ImVec2 a = to_screen(d.x_min + col * cw, d.y_min + (row + 1) * ch);
+                    const ImVec2 b = to_screen(d.x_min + end * cw, d.y_min + row * ch);
+                    draw->AddRectFilled(
+                        ImVec2(std::floor(a.x), std::floor(a.y)),
+                        ImVec2(std::ceil(b.x), std::ceil(b.y)),
+                        views::palette_colour(static_cast<int>(at - plane.skills.begin()), 0.3f));
+                }
+                col = end;
             }
         }
     }
