@@ -231,8 +231,9 @@ void draw_explore_inputs(ImDrawList* draw, const ExploreSnapshot& snapshot, std:
     const std::string x_name = snapshot.input_names.at(ix);
     const std::string y_name = snapshot.input_names.at(iy);
     const float tick_h = line * t.tick_scale;
+    // Room above the plot for the y axis' name, clear of the legend.
     const views::Rect plot{
-        ImVec2(rect.min.x + pad + tick_h * 5.0f + line * 1.4f, y + pad),
+        ImVec2(rect.min.x + pad + tick_h * 5.0f + line * 1.4f, y + pad + line * 0.75f),
         ImVec2(rect.max.x - pad * 2.0f, rect.max.y - pad * 2.0f - tick_h - line * 2.4f)};
     if (plot.width() < 40 || plot.height() < 40) return;
     const scenes::InputRange& rx = snapshot.ranges.at(ix);
@@ -261,9 +262,11 @@ void draw_explore_inputs(ImDrawList* draw, const ExploreSnapshot& snapshot, std:
                 if (at != plane.skills.end()) {
                     const ImVec2 a = to_screen(d.x_min + col * cw, d.y_min + (row + 1) * ch);
                     const ImVec2 b = to_screen(d.x_min + end * cw, d.y_min + row * ch);
+                    // Rounded edges: neighbours meet without a gap or an overlap, which the
+                    // translucent fill would show as a darker line.
                     draw->AddRectFilled(
-                        ImVec2(std::floor(a.x), std::floor(a.y)),
-                        ImVec2(std::ceil(b.x), std::ceil(b.y)),
+                        ImVec2(std::round(a.x), std::round(a.y)),
+                        ImVec2(std::round(b.x), std::round(b.y)),
                         views::palette_colour(static_cast<int>(at - plane.skills.begin()), 0.3f));
                 }
                 col = end;
