@@ -25,6 +25,9 @@ constexpr int kSimplexTimeLimitMs = 20000;
 // Exact arithmetic took 8-40 s on a 600-row LP here: a last resort with a short leash.
 constexpr int kExactTimeLimitMs = 10000;
 constexpr double kKktRelativeLimit = 1e-6;
+// How far past a bound (relative, at least absolute 1e-9) the dual simplex's objective must be
+// for solve_or_refuse() to stop there.
+constexpr double kBoundSlack = 1e-9;
 // Basis columns whose part independent of the others is below this share of the largest are
 // left out of the LP. Such a column (near-collinear inputs, e.g. joints that move together, or
 // values rounded to 6 digits) could only matter through coefficients 1e7 times the others,
@@ -88,7 +91,15 @@ class GlpkChebyshevProblem final : public ChebyshevProblem {
         }
     }
 
-    Solution solve() override {
+    Solution solve() override { return solve_until(kNoBound); }
+
+    Solution solve_or_refuse(double bound) override { return solve_until(bound); }
+
+  private:
+    static constexpr double kNoBound = std::numeric_limits<double>::infinity();
+
+    // `bound` finite: the dual simplex may stop once its objective passes it (GLPK's obj_ul).
+    Solution solve_until(double bound) {
         // Each attempt starts where the previous one gave up; the first that passes the KKT
         // check wins. GLPK's own scaling is only a retry: as a first choice it returned
         // "optimal" answers that violated constraints.
@@ -127,10 +138,14 @@ class GlpkChebyshevProblem final : public ChebyshevProblem {
                 basis_is_fresh) {
                 continue;
             }
-            const std::string failure =
-                run_simplex(attempt.method, attempt.fresh_basis, attempt.scaled,
-                            attempt.stall_limited ? stall_limit : kIterationLimit);
-            if (failure.empty()) return finished(optimal_solution(), attempt.name);
+            bool stopped_above = false;
+            const std::string failure = run_simplex(
+                attempt.method, attempt.fresh_basis, attempt.scaled,
+                attempt.stall_limited ? stall_limit : kIterationLimit, bound, stopped_above);
+            if (failure.empty()) {
+                return finished(stopped_above ? solution_above() : optimal_solution(),
+                                attempt.name);
+            }
             failures += std::string(failures.empty() ? "" : "; ") + attempt.name + ": " + failure;
         }
         const std::string exact = run_exact();
@@ -140,7 +155,6 @@ class GlpkChebyshevProblem final : public ChebyshevProblem {
         return finished(std::move(solution), "");
     }
 
-  private:
     int error_column() const { return coefficients_ + 1; }
 
     Solution optimal_solution() const {
@@ -154,8 +168,20 @@ class GlpkChebyshevProblem final : public ChebyshevProblem {
         return solution;
     }
 
-    // Empty on success, else why the answer cannot be trusted.
-    std::string run_simplex(int method, bool fresh_basis, bool scaled, int iteration_limit) {
+    // The dual simplex stopped on its objective limit: a dual feasible basis whose objective is
+    // a lower bound of the optimum, checked to be above `bound`.
+    Solution solution_above() const {
+        Solution solution = optimal_solution();
+        solution.optimal = false;
+        solution.exceeds_bound = true;
+        return solution;
+    }
+
+    // Empty on success, else why the answer cannot be trusted. Success is the optimum, or, with
+    // a finite `bound` and the dual simplex, a proof that the optimum is above it
+    // (`stopped_above`).
+    std::string run_simplex(int method, bool fresh_basis, bool scaled, int iteration_limit,
+                            double bound, bool& stopped_above) {
         if (scaled) {
             glp_scale_prob(problem_.get(), GLP_SF_GM | GLP_SF_EQ);
         } else {
@@ -169,7 +195,23 @@ class GlpkChebyshevProblem final : public ChebyshevProblem {
         parameters.presolve = GLP_OFF;
         parameters.it_lim = iteration_limit;
         parameters.tm_lim = kSimplexTimeLimitMs;
+        // GLPK stops its dual simplex (phase 2, a dual feasible basis) once the objective
+        // reaches obj_ul; the slack keeps "reached" strictly above the bound, far beyond the
+        // rounding between that iterate's objective and the optimum's, so the optimum is above
+        // the bound whenever it stops.
+        const bool limited = std::isfinite(bound) && method == GLP_DUALP;
+        if (limited) parameters.obj_ul = bound + kBoundSlack * std::max(1.0, std::abs(bound));
         const int code = glp_simplex(problem_.get(), &parameters);
+        if (code == GLP_EOBJUL && limited) {
+            if (glp_get_dual_stat(problem_.get()) != GLP_FEAS)
+                return "objective limit without a dual feasible basis";
+            if (!(glp_get_obj_val(problem_.get()) > bound))
+                return "objective limit below the bound";
+            const std::string dual = check_kkt(GLP_SOL, GLP_KKT_DE);
+            if (!dual.empty()) return dual;
+            stopped_above = true;
+            return {};
+        }
         if (code != 0) return "glp_simplex returned code " + std::to_string(code);
         const int status = glp_get_status(problem_.get());
         if (status != GLP_OPT) return "status " + status_name(status);
@@ -207,14 +249,20 @@ class GlpkChebyshevProblem final : public ChebyshevProblem {
 
     std::string check_kkt(int solution) {
         for (int condition : {GLP_KKT_PE, GLP_KKT_DE}) {
-            double absolute = 0, relative = 0;
-            int absolute_index = 0, relative_index = 0;
-            glp_check_kkt(problem_.get(), solution, condition, &absolute, &absolute_index,
-                          &relative, &relative_index);
-            if (relative > kKktRelativeLimit) {
-                return std::string(condition == GLP_KKT_PE ? "primal" : "dual") + " KKT error " +
-                       std::to_string(relative);
-            }
+            std::string failure = check_kkt(solution, condition);
+            if (!failure.empty()) return failure;
+        }
+        return {};
+    }
+
+    std::string check_kkt(int solution, int condition) {
+        double absolute = 0, relative = 0;
+        int absolute_index = 0, relative_index = 0;
+        glp_check_kkt(problem_.get(), solution, condition, &absolute, &absolute_index, &relative,
+                      &relative_index);
+        if (relative > kKktRelativeLimit) {
+            return std::string(condition == GLP_KKT_PE ? "primal" : "dual") + " KKT error " +
+                   std::to_string(relative);
         }
         return {};
     }
@@ -350,6 +398,9 @@ std::vector<PointIndex> binding_points(const std::vector<PointIndex>& points,
     return out;
 }
 
+// A subset whose optimum is above this refuses the family (explained.hpp's margin).
+constexpr double kRefusalBound = 1.0 + kRejectMargin;
+
 }  // namespace
 
 std::shared_ptr<LpBackend> make_glpk_backend() {
@@ -418,7 +469,10 @@ FitResult fit_family(const Dataset& data, std::size_t output, const std::vector<
         LpSolveRecord record;
         record.sequence = context.counters ? ++context.counters->lp_solves : 0;
         const auto solve_start = std::chrono::steady_clock::now();
-        const auto solution = problem->solve();
+        // A subset that already fails decides "cannot"; the best fit goes on to the optimum.
+        const bool stop_at_refusal = goal != FitGoal::best;
+        const auto solution =
+            stop_at_refusal ? problem->solve_or_refuse(kRefusalBound) : problem->solve();
         record.microseconds = std::chrono::duration<double, std::micro>(
                                   std::chrono::steady_clock::now() - solve_start)
                                   .count();
@@ -439,28 +493,30 @@ FitResult fit_family(const Dataset& data, std::size_t output, const std::vector<
             record.outcome = outcome;
             context.lp_sink->lp_solved(record);
         };
-        if (!solution.optimal) {
+        if (!solution.optimal && !solution.exceeds_bound) {
             report(LpOutcome::failed);
             if (context.counters) ++context.counters->failures;
             result.status = FitResult::Status::failed;
             result.failure = solution.failure;
             return result;
         }
+        // The optimum on the subset, or a lower bound of it above kRefusalBound.
         const double subset_optimum = solution.objective;
-        // A subset that already fails decides "cannot"; the best fit goes on to the optimum.
-        const bool stop_at_refusal = goal != FitGoal::best;
-        if (subset_optimum > 1.0 + kRejectMargin && stop_at_refusal) {
+        if (subset_optimum > kRefusalBound && stop_at_refusal) {
             report(LpOutcome::refused);
             result.status = FitResult::Status::cannot_explain;
             result.max_error = subset_optimum;
             for (std::size_t k : active) result.active.push_back(points[k]);
             std::sort(result.active.begin(), result.active.end());
-            // The subset's points on the edge of its optimum: the few that make the refusal.
+            // The subset's points on the edge of its optimum: the few that make the refusal. A
+            // solve stopped early leaves points beyond its objective too, which the optimum
+            // would bring down to it: the edge is then the points at the objective.
             std::vector<std::pair<double, PointIndex>> edge;
             for (std::size_t k : active) {
                 const double error = normalised_error(basis.row(k).dot(solution.coefficients),
                                                       targets[k], weights[k]);
-                if (error >= subset_optimum - kBindingTolerance)
+                if (error >= subset_optimum - kBindingTolerance &&
+                    !(solution.exceeds_bound && error > subset_optimum + kBindingTolerance))
                     edge.emplace_back(-error, points[k]);
             }
             std::sort(edge.begin(), edge.end());

@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include "../support/datasets.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <memory>
@@ -578,6 +580,153 @@ TEST(GlpkBackendTest, ExactFitHasZeroObjective) {
     EXPECT_NEAR(solution.objective, 0.0, 1e-9);
     EXPECT_NEAR(solution.coefficients[0], 1.0, 1e-9);
     EXPECT_NEAR(solution.coefficients[1], 2.0, 1e-9);
+}
+
+// ---- Refusal by the objective limit (solve_or_refuse) ----
+
+// The arm's LPs as fit_family builds them for a family on the first `count` points, on the raw
+// Chebyshev terms: targets and precisions of output `output` scaled to about [-1, 1].
+struct ArmLp {
+    Eigen::MatrixXd basis;
+    Eigen::VectorXd targets, weights;
+};
+
+ArmLp arm_lp(const Dataset& data, std::size_t output, std::size_t count, const Family& family) {
+    std::vector<PointIndex> points(count);
+    for (std::size_t i = 0; i < count; ++i) points[i] = static_cast<PointIndex>(i);
+    Form form;
+    form.family = family;
+    for (int dim : family.inputs) {
+        const auto column = data.inputs.col(dim).head(static_cast<Eigen::Index>(count));
+        form.center.push_back((column.maxCoeff() + column.minCoeff()) / 2.0);
+        form.half_range.push_back((column.maxCoeff() - column.minCoeff()) / 2.0);
+    }
+    form.exponents = exponent_tuples(family.degree, family.inputs.size());
+    ArmLp lp;
+    lp.basis = basis_matrix(form, data.inputs, points);
+    const auto outputs =
+        data.outputs.col(static_cast<Eigen::Index>(output)).head(static_cast<Eigen::Index>(count));
+    const double offset = (outputs.maxCoeff() + outputs.minCoeff()) / 2.0;
+    const double scale = (outputs.maxCoeff() - outputs.minCoeff()) / 2.0;
+    lp.targets = (outputs.array() - offset) / scale;
+    lp.weights = data.precisions.col(static_cast<Eigen::Index>(output))
+                     .head(static_cast<Eigen::Index>(count))
+                     .array() /
+                 scale;
+    return lp;
+}
+
+// The question a refusal asks, "is the subset's optimum above the bound?", answered by a solve
+// that may stop at GLPK's objective limit and by one to the optimum, on the same LPs growing by
+// blocks of rows (warm starts, as a fit's rounds): the same answer every time, and a stopped
+// solve's objective is a lower bound of the optimum.
+TEST(FitRefusalBoundTest, StoppedSolveAnswersAsTheOptimum) {
+    COCOTTE_SKIP_WITHOUT_ARM_DATA();
+    const Dataset data = test_support::arm_dataset();
+    const double bound = 1.0 + kRejectMargin;
+    const auto backend = make_glpk_backend();
+    int stopped = 0, refused = 0, compared = 0;
+    const std::vector<Family> families = {{1, {0, 7}},    {2, {0, 7}},       {3, {1, 8}},
+                                          {2, {2, 3, 4}}, {1, {0, 1, 7, 8}}, {4, {0, 8}}};
+    for (std::size_t output = 0; output < data.output_names.size(); ++output) {
+        for (const Family& family : families) {
+            const ArmLp lp = arm_lp(data, output, data.size(), family);
+            const auto columns = static_cast<std::size_t>(lp.basis.cols());
+            auto limited = backend->create(columns);
+            auto full = backend->create(columns);
+            const Eigen::Index block = 25;
+            for (Eigen::Index first = 0; first < lp.basis.rows(); first += block) {
+                const Eigen::Index rows = std::min(block, lp.basis.rows() - first);
+                for (auto* problem : {limited.get(), full.get()}) {
+                    problem->add_rows(lp.basis.middleRows(first, rows),
+                                      lp.targets.segment(first, rows),
+                                      lp.weights.segment(first, rows));
+                }
+                const auto answer = limited->solve_or_refuse(bound);
+                const auto optimum = full->solve();
+                ASSERT_TRUE(optimum.optimal) << optimum.failure;
+                ASSERT_TRUE(answer.optimal || answer.exceeds_bound) << answer.failure;
+                ++compared;
+                const bool above = optimum.objective > bound;
+                EXPECT_EQ(answer.objective > bound, above)
+                    << family.describe(data.input_names) << " output " << output << " rows "
+                    << first + rows;
+                if (answer.exceeds_bound) {
+                    ++stopped;
+                    EXPECT_GT(answer.objective, bound);
+                    EXPECT_LE(answer.objective, optimum.objective * (1.0 + 1e-9));
+                } else {
+                    EXPECT_NEAR(answer.objective, optimum.objective,
+                                1e-9 * std::max(1.0, optimum.objective));
+                }
+                if (above) ++refused;
+            }
+        }
+    }
+    // Most of these LPs end above the bound, and the limit cuts many of them short: a test
+    // of the stop, not of solves that never use it.
+    EXPECT_GT(refused, compared / 2);
+    EXPECT_GT(stopped, refused / 4);
+}
+
+// Solves every LP to the optimum: the answers a fit gave before the objective limit.
+class OptimumOnlyBackend final : public LpBackend {
+  public:
+    std::unique_ptr<ChebyshevProblem> create(std::size_t coefficient_count) override {
+        return std::make_unique<Problem>(glpk_->create(coefficient_count));
+    }
+
+  private:
+    class Problem final : public ChebyshevProblem {
+      public:
+        explicit Problem(std::unique_ptr<ChebyshevProblem> inner) : inner_(std::move(inner)) {}
+        void add_rows(const Eigen::MatrixXd& basis, const Eigen::VectorXd& targets,
+                      const Eigen::VectorXd& weights) override {
+            inner_->add_rows(basis, targets, weights);
+        }
+        Solution solve() override { return inner_->solve(); }
+
+      private:
+        std::unique_ptr<ChebyshevProblem> inner_;
+    };
+    std::shared_ptr<LpBackend> glpk_ = make_glpk_backend();
+};
+
+// Whole fits on arm subsets: decide and optimum fits answer as they do when every LP is solved
+// to its optimum, and an optimum fit that explains gives the same form.
+TEST(FitRefusalBoundTest, FitsAnswerAsWithOptimalSolves) {
+    COCOTTE_SKIP_WITHOUT_ARM_DATA();
+    const Dataset data = test_support::arm_dataset();
+    const FitContext limited{make_glpk_backend()};
+    const FitContext optimal{std::make_shared<OptimumOnlyBackend>()};
+    int refusals = 0, explained = 0;
+    for (std::size_t count : {30, 90, 300}) {
+        std::vector<PointIndex> points(count);
+        for (std::size_t i = 0; i < count; ++i) points[i] = static_cast<PointIndex>(i);
+        for (const Family& family : {Family{1, {0, 7}}, Family{2, {0, 1, 7}}, Family{3, {1, 8}},
+                                     Family{2, {0, 7, 8}}, Family{5, {0, 7}}}) {
+            for (std::size_t output = 0; output < data.output_names.size(); ++output) {
+                for (FitGoal goal : {FitGoal::decide, FitGoal::optimum}) {
+                    const FitResult a = fit_family(data, output, points, family, {}, goal, limited);
+                    const FitResult b = fit_family(data, output, points, family, {}, goal, optimal);
+                    ASSERT_EQ(a.status, b.status) << family.describe(data.input_names);
+                    ASSERT_NE(a.status, FitResult::Status::failed) << a.failure;
+                    if (a.status == FitResult::Status::explains) {
+                        ++explained;
+                        if (goal == FitGoal::optimum) {
+                            EXPECT_EQ(a.form.coefficients, b.form.coefficients);
+                            EXPECT_EQ(a.max_error, b.max_error);
+                        }
+                    } else {
+                        ++refusals;
+                        EXPECT_EQ(a.active, b.active);  // the same rounds up to the refusal
+                    }
+                }
+            }
+        }
+    }
+    EXPECT_GT(refusals, 10);
+    EXPECT_GT(explained, 10);
 }
 
 }  // namespace

@@ -30,11 +30,22 @@ class ChebyshevProblem {
         // attempt that succeeded (a solver's own name for it; empty when none did).
         std::uint64_t iterations = 0;
         std::string attempt;
+        // solve_or_refuse() only: the solver stopped before the optimum because its objective,
+        // a proven lower bound of the optimum, passed the bound. `objective` is that lower
+        // bound and `coefficients` the last iterate; `optimal` is false.
+        bool exceeds_bound = false;
     };
     virtual ~ChebyshevProblem() = default;
     virtual void add_rows(const Eigen::MatrixXd& basis, const Eigen::VectorXd& targets,
                           const Eigen::VectorXd& weights) = 0;
     virtual Solution solve() = 0;
+    // Like solve(), but the solver may stop as soon as it proves the optimum above `bound`
+    // (exceeds_bound): a caller that only asks "is the optimum above the bound?" gets the same
+    // answer as from solve(). A solver without such a stop solves to the optimum.
+    virtual Solution solve_or_refuse(double bound) {
+        static_cast<void>(bound);
+        return solve();
+    }
 };
 
 // Creates problems; the seam where tests inject solver faults.
