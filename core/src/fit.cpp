@@ -143,8 +143,9 @@ class GlpkChebyshevProblem final : public ChebyshevProblem {
                 attempt.method, attempt.fresh_basis, attempt.scaled,
                 attempt.stall_limited ? stall_limit : kIterationLimit, bound, stopped_above);
             if (failure.empty()) {
-                return finished(stopped_above ? solution_above() : optimal_solution(),
-                                attempt.name);
+                // A profile tells a solve cut short at the bound from one to the optimum.
+                if (stopped_above) return finished(solution_above(), "dual simplex to the bound");
+                return finished(optimal_solution(), attempt.name);
             }
             failures += std::string(failures.empty() ? "" : "; ") + attempt.name + ": " + failure;
         }

@@ -653,6 +653,7 @@ TEST(FitRefusalBoundTest, StoppedSolveAnswersAsTheOptimum) {
                     << first + rows;
                 if (answer.exceeds_bound) {
                     ++stopped;
+                    EXPECT_EQ(answer.attempt, "dual simplex to the bound");
                     EXPECT_GT(answer.objective, bound);
                     EXPECT_LE(answer.objective, optimum.objective * (1.0 + 1e-9));
                 } else {
