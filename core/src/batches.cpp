@@ -111,7 +111,9 @@ class RollbackBatch {
                     std::min(closest_new_[p], static_cast<float>(context_.distance(p, a)));
             }
         }
-        open_old_sets();
+        // A learner stopped before this batch (a replay test, partitions_after) adds its points
+        // and opens nothing: its sets are those of the step it stopped at, as the trace's.
+        if (!context_.out_of_steps()) open_old_sets();
         for (PointIndex a = static_cast<PointIndex>(old_count_); a < new_count_; ++a) {
             partition_.emplace(
                 a, PointSet{a, {a}, singleton_models(context_.data, context_.group, a)});
@@ -208,8 +210,10 @@ class RollbackBatch {
         }
     }
 
-    // The old node replaces its children, with its old functions and no refit.
+    // The old node replaces its children, with its old functions and no refit: a step, as a
+    // merge is (it changes the sets).
     void validate(const Entry& entry) {
+        ++context_.steps_taken;
         pending_.erase(entry);
         const MergeHistory::Node& node = *history_.find(entry.node);
         partition_.erase(node.children[0]);

@@ -35,6 +35,10 @@ void ObserverFanout::plus_changed(const PlusChange& change) {
     for (auto* o : observers_) o->plus_changed(change);
 }
 
+void ObserverFanout::plus_refused(const PlusChange& change) {
+    for (auto* o : observers_) o->plus_refused(change);
+}
+
 void ObserverFanout::batch_added(const BatchAdded& added) {
     for (auto* o : observers_) o->batch_added(added);
 }

@@ -365,9 +365,9 @@ class PlusRun {
         Outcome merge = union_fit(tp, tq);
         if (merge->mergeable) best = cost_of(merge->models);
         std::optional<Steal> steal;
+        const std::uint64_t steals_before = context_.stats.steals_tried;
         try_steals(pair.p, tp, tq, best, steal);
         try_steals(pair.q, tq, tp, best, steal);
-        if (!steal && !merge->mergeable) return;
 
         PlusChange change;
         change.group = context_.group_index;
@@ -375,6 +375,11 @@ class PlusRun {
         change.q = pair.q;
         change.distance = pair.distance;
         change.removed = {tp, tq};
+        change.steals_tried = static_cast<std::size_t>(context_.stats.steals_tried - steals_before);
+        if (!steal && !merge->mergeable) {
+            if (context_.observer) context_.observer->plus_refused(change);
+            return;
+        }
         change.cost_before = forest_.total_cost();
         change.roots_before = forest_.roots().size();
         std::vector<SetId> discarded;

@@ -1,6 +1,10 @@
 // Recording the learner's steps and reading and writing trace files.
 #include <cocotte/trace.hpp>
 
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
 #include <cocotte/io.hpp>
 
 #include "json_io.hpp"
@@ -33,6 +37,117 @@ std::vector<int> recorded_values(const std::vector<UnionComplexity>& complexitie
         values.push_back(complexity.recorded_value());
     }
     return values;
+}
+
+const char* outcome_name(PlusPairStep::Outcome outcome) {
+    switch (outcome) {
+        case PlusPairStep::Outcome::refused:
+            return "refused";
+        case PlusPairStep::Outcome::merge:
+            return "merge";
+        case PlusPairStep::Outcome::steal:
+            return "steal";
+    }
+    return "";
+}
+
+const char* remainder_name(PlusChange::Remainder remainder) {
+    switch (remainder) {
+        case PlusChange::Remainder::none:
+            return "none";
+        case PlusChange::Remainder::orphan:
+            return "orphan";
+        case PlusChange::Remainder::refit:
+            return "refit";
+        case PlusChange::Remainder::fallback:
+            return "fallback";
+    }
+    return "";
+}
+
+const char* rollback_name(RollbackStep::Kind kind) {
+    switch (kind) {
+        case RollbackStep::Kind::opened:
+            return "opened";
+        case RollbackStep::Kind::kept:
+            return "kept";
+        case RollbackStep::Kind::validated:
+            return "validated";
+        case RollbackStep::Kind::rolled_back:
+            return "rolled-back";
+    }
+    return "";
+}
+
+// A set a batch's new points never come near has no closest point: JSON has no infinity.
+json finite_or_null(double value) {
+    return std::isfinite(value) ? json(value) : json(nullptr);
+}
+
+json pair_to_json(const PlusPairStep& pair, const Trace& trace) {
+    json nodes = json::array();
+    for (const TraceNode& node : pair.nodes) {
+        nodes.push_back(json{{"id", node.id},
+                             {"children", node.children},
+                             {"models", models_to_json(node.models, trace, pair.group)}});
+    }
+    json out{{"kind", "pair"},
+             {"group", pair.group},
+             {"outcome", outcome_name(pair.outcome)},
+             {"p", pair.p},
+             {"q", pair.q},
+             {"distance", pair.distance},
+             {"removed", pair.removed},
+             {"added", pair.added},
+             {"nodes", nodes},
+             {"steals_tried", pair.steals_tried}};
+    if (pair.outcome == PlusPairStep::Outcome::refused) return out;
+    out["cost_before"] = pair.cost_before;
+    out["cost_after"] = pair.cost_after;
+    out["roots_before"] = pair.roots_before;
+    out["roots_after"] = pair.roots_after;
+    if (pair.outcome == PlusPairStep::Outcome::steal) {
+        out["victim"] = pair.victim;
+        out["stolen"] = pair.stolen;
+        out["thief"] = pair.thief;
+        out["remainder"] = remainder_name(pair.remainder);
+        out["stolen_points"] = pair.stolen_points;
+        out["stolen_models"] = models_to_json(pair.stolen_models, trace, pair.group);
+    }
+    return out;
+}
+
+json outliers_to_json(const OutlierReport& report, const Trace& trace) {
+    json outliers = json::array();
+    for (const Outlier& outlier : report.outliers) {
+        json refusals = json::array();
+        for (const OutlierRefusal& refusal : outlier.refusals) {
+            json errors = json::array();
+            for (double error : refusal.errors) errors.push_back(finite_or_null(error));
+            refusals.push_back(json{{"set", refusal.set},
+                                    {"distance", refusal.distance},
+                                    {"errors", errors},
+                                    {"budgets", refusal.budgets},
+                                    {"complexities", recorded_values(refusal.complexities)}});
+        }
+        outliers.push_back(
+            json{{"point", outlier.point}, {"set", outlier.set}, {"refusals", refusals}});
+    }
+    json moves = json::array();
+    for (const auto& [point, target] : report.moves) moves.push_back(json::array({point, target}));
+    json updated = json::array();
+    for (const auto& [id, models] : report.updated) {
+        updated.push_back(
+            json{{"id", id}, {"models", models_to_json(models, trace, report.group)}});
+    }
+    return json{{"kind", "outliers"},
+                {"group", report.group},
+                {"max_points", report.max_points},
+                {"dropped", report.dropped},
+                {"sets", report.sets},
+                {"outliers", outliers},
+                {"moves", moves},
+                {"updated", updated}};
 }
 
 json step_to_json(const TraceStep& step, const Trace& trace) {
@@ -75,6 +190,28 @@ json step_to_json(const TraceStep& step, const Trace& trace) {
                         {"group", step.classifier.group},
                         {"sets", step.classifier.sets},
                         {"trees", step.classifier.trees}};
+        case TraceStep::Kind::pair:
+            return pair_to_json(step.pair, trace);
+        case TraceStep::Kind::batch:
+            return json{{"kind", "batch"},
+                        {"group", step.batch.group},
+                        {"batch", step.batch.batch},
+                        {"batches", step.batch.batches},
+                        {"first_row", step.batch.first_row},
+                        {"end_row", step.batch.end_row}};
+        case TraceStep::Kind::rollback: {
+            const RollbackStep& r = step.rollback;
+            return json{{"kind", "rollback"},
+                        {"group", r.group},
+                        {"step", rollback_name(r.kind)},
+                        {"node", r.node},
+                        {"distance", finite_or_null(r.distance)},
+                        {"bound", finite_or_null(r.bound)},
+                        {"child", r.child},
+                        {"consumer", r.consumer}};
+        }
+        case TraceStep::Kind::outliers:
+            return outliers_to_json(step.outliers, trace);
     }
     return {};
 }
@@ -111,8 +248,235 @@ std::vector<DimensionModel> read_models(const Reader& reader, const json& object
     return out;
 }
 
+bool read_bool(const Reader& reader, const json& object, const std::string& key,
+               const std::string& path) {
+    const json& value = reader.get(object, key, path);
+    if (!value.is_boolean()) reader.fail(path + "." + key, "expected true or false");
+    return value.get<bool>();
+}
+
+std::size_t read_count(const Reader& reader, const json& object, const std::string& key,
+                       const std::string& path) {
+    return static_cast<std::size_t>(
+        reader.integer(reader.get(object, key, path), path + "." + key, 0, 1LL << 40));
+}
+
+std::vector<SetId> read_ids(const Reader& reader, const json& object, const std::string& key,
+                            const std::string& path) {
+    std::vector<SetId> out;
+    const json& values = reader.array(object, key, path);
+    for (std::size_t i = 0; i < values.size(); ++i) {
+        out.push_back(static_cast<SetId>(reader.integer(
+            values[i], path + "." + key + "[" + std::to_string(i) + "]", 0, 0xffffffffLL)));
+    }
+    return out;
+}
+
+PointIndex read_point(const Reader& reader, const json& value, const std::string& path,
+                      const Trace& trace) {
+    return static_cast<PointIndex>(
+        reader.integer(value, path, 0, static_cast<long long>(trace.points) - 1));
+}
+
+// A number, or null for "none" (infinity).
+double read_number_or_null(const Reader& reader, const json& object, const std::string& key,
+                           const std::string& path) {
+    const json& value = reader.get(object, key, path);
+    if (value.is_null()) return std::numeric_limits<double>::infinity();
+    return reader.number(value, path + "." + key);
+}
+
+std::vector<std::pair<PointIndex, SetId>> read_moves(const Reader& reader, const json& object,
+                                                     const std::string& path, const Trace& trace) {
+    std::vector<std::pair<PointIndex, SetId>> out;
+    const json& moves = reader.array(object, "moves", path);
+    for (std::size_t i = 0; i < moves.size(); ++i) {
+        const std::string move_path = path + ".moves[" + std::to_string(i) + "]";
+        if (!moves[i].is_array() || moves[i].size() != 2)
+            reader.fail(move_path, "expected [point, set]");
+        out.emplace_back(
+            read_point(reader, moves[i][0], move_path, trace),
+            static_cast<SetId>(reader.integer(moves[i][1], move_path, 0, 0xffffffffLL)));
+    }
+    return out;
+}
+
+std::vector<std::pair<SetId, std::vector<DimensionModel>>> read_updated(const Reader& reader,
+                                                                        const json& object,
+                                                                        const std::string& path,
+                                                                        const Trace& trace,
+                                                                        std::size_t group) {
+    std::vector<std::pair<SetId, std::vector<DimensionModel>>> out;
+    const json& updated = reader.array(object, "updated", path);
+    for (std::size_t i = 0; i < updated.size(); ++i) {
+        const std::string update_path = path + ".updated[" + std::to_string(i) + "]";
+        out.emplace_back(read_id(reader, updated[i], "id", update_path),
+                         read_models(reader, updated[i], update_path, trace, group));
+    }
+    return out;
+}
+
+template <typename Enum, std::size_t N>
+Enum read_name(const Reader& reader, const json& object, const std::string& key,
+               const std::string& path, const std::pair<const char*, Enum> (&names)[N]) {
+    const std::string name = reader.string(reader.get(object, key, path), path + "." + key);
+    std::string expected;
+    for (const auto& [text, value] : names) {
+        if (name == text) return value;
+        expected += (expected.empty() ? "" : ", ") + std::string(text);
+    }
+    reader.fail(path + "." + key, "expected one of " + expected + ", found '" + name + "'");
+}
+
+PlusPairStep read_pair(const Reader& reader, const json& object, const std::string& path,
+                       const Trace& trace, std::size_t group) {
+    static constexpr std::pair<const char*, PlusPairStep::Outcome> kOutcomes[] = {
+        {"refused", PlusPairStep::Outcome::refused},
+        {"merge", PlusPairStep::Outcome::merge},
+        {"steal", PlusPairStep::Outcome::steal}};
+    static constexpr std::pair<const char*, PlusChange::Remainder> kRemainders[] = {
+        {"orphan", PlusChange::Remainder::orphan},
+        {"refit", PlusChange::Remainder::refit},
+        {"fallback", PlusChange::Remainder::fallback}};
+    PlusPairStep pair;
+    pair.group = group;
+    pair.outcome = read_name(reader, object, "outcome", path, kOutcomes);
+    pair.p = read_point(reader, reader.get(object, "p", path), path + ".p", trace);
+    pair.q = read_point(reader, reader.get(object, "q", path), path + ".q", trace);
+    if (pair.p >= pair.q) reader.fail(path + ".q", "expected p < q");
+    pair.distance = reader.number(reader.get(object, "distance", path), path + ".distance");
+    pair.removed = read_ids(reader, object, "removed", path);
+    if (pair.removed.size() != 2 || pair.removed[0] == pair.removed[1])
+        reader.fail(path + ".removed", "expected the pair's two top-level models");
+    pair.added = read_ids(reader, object, "added", path);
+    const std::size_t added = pair.outcome == PlusPairStep::Outcome::refused ? 0
+                              : pair.outcome == PlusPairStep::Outcome::merge ? 1
+                                                                             : 2;
+    if (pair.added.size() != added)
+        reader.fail(path + ".added", "expected " + std::to_string(added) + " models");
+    const json& nodes = reader.array(object, "nodes", path);
+    for (std::size_t i = 0; i < nodes.size(); ++i) {
+        const std::string node_path = path + ".nodes[" + std::to_string(i) + "]";
+        TraceNode node;
+        node.id = read_id(reader, nodes[i], "id", node_path);
+        node.children = read_ids(reader, nodes[i], "children", node_path);
+        if (node.children.size() < 2)
+            reader.fail(node_path + ".children", "a node needs two children or more");
+        if (!std::is_sorted(node.children.begin(), node.children.end()) ||
+            std::adjacent_find(node.children.begin(), node.children.end()) != node.children.end())
+            reader.fail(node_path + ".children", "expected distinct ids in ascending order");
+        node.models = read_models(reader, nodes[i], node_path, trace, group);
+        pair.nodes.push_back(std::move(node));
+    }
+    pair.steals_tried = read_count(reader, object, "steals_tried", path);
+    if (pair.outcome == PlusPairStep::Outcome::refused) return pair;
+    pair.cost_before = static_cast<int>(reader.integer(reader.get(object, "cost_before", path),
+                                                       path + ".cost_before", 0, 1LL << 30));
+    pair.cost_after = static_cast<int>(
+        reader.integer(reader.get(object, "cost_after", path), path + ".cost_after", 0, 1LL << 30));
+    pair.roots_before = read_count(reader, object, "roots_before", path);
+    pair.roots_after = read_count(reader, object, "roots_after", path);
+    if (pair.outcome != PlusPairStep::Outcome::steal) return pair;
+    pair.victim = read_id(reader, object, "victim", path);
+    pair.stolen = read_id(reader, object, "stolen", path);
+    pair.thief = read_id(reader, object, "thief", path);
+    pair.remainder = read_name(reader, object, "remainder", path, kRemainders);
+    const json& stolen = reader.array(object, "stolen_points", path);
+    for (std::size_t i = 0; i < stolen.size(); ++i) {
+        pair.stolen_points.push_back(read_point(
+            reader, stolen[i], path + ".stolen_points[" + std::to_string(i) + "]", trace));
+    }
+    if (pair.stolen_points.empty() ||
+        !std::is_sorted(pair.stolen_points.begin(), pair.stolen_points.end()))
+        reader.fail(path + ".stolen_points", "expected the stolen points in ascending order");
+    const json stolen_models{{"models", reader.get(object, "stolen_models", path)}};
+    pair.stolen_models = read_models(reader, stolen_models, path + ".stolen_", trace, group);
+    return pair;
+}
+
+RollbackStep read_rollback(const Reader& reader, const json& object, const std::string& path,
+                           std::size_t group) {
+    static constexpr std::pair<const char*, RollbackStep::Kind> kKinds[] = {
+        {"opened", RollbackStep::Kind::opened},
+        {"kept", RollbackStep::Kind::kept},
+        {"validated", RollbackStep::Kind::validated},
+        {"rolled-back", RollbackStep::Kind::rolled_back}};
+    RollbackStep step;
+    step.group = group;
+    step.kind = read_name(reader, object, "step", path, kKinds);
+    step.node = read_id(reader, object, "node", path);
+    step.distance = read_number_or_null(reader, object, "distance", path);
+    step.bound = read_number_or_null(reader, object, "bound", path);
+    step.child = read_id(reader, object, "child", path);
+    step.consumer = read_id(reader, object, "consumer", path);
+    return step;
+}
+
+BatchAdded read_batch(const Reader& reader, const json& object, const std::string& path,
+                      const Trace& trace, std::size_t group) {
+    BatchAdded batch;
+    batch.group = group;
+    batch.batches = read_count(reader, object, "batches", path);
+    batch.batch = static_cast<std::size_t>(
+        reader.integer(reader.get(object, "batch", path), path + ".batch", 1,
+                       static_cast<long long>(std::max<std::size_t>(batch.batches, 1))));
+    const auto points = static_cast<long long>(trace.points);
+    batch.first_row = static_cast<std::size_t>(
+        reader.integer(reader.get(object, "first_row", path), path + ".first_row", 0, points));
+    batch.end_row = static_cast<std::size_t>(
+        reader.integer(reader.get(object, "end_row", path), path + ".end_row",
+                       static_cast<long long>(batch.first_row), points));
+    return batch;
+}
+
+OutlierReport read_outliers(const Reader& reader, const json& object, const std::string& path,
+                            const Trace& trace, std::size_t group) {
+    const std::size_t dims = trace.groups[group].outputs.size();
+    OutlierReport report;
+    report.group = group;
+    report.max_points = static_cast<std::size_t>(
+        reader.integer(reader.get(object, "max_points", path), path + ".max_points", 1, 1LL << 40));
+    report.dropped = read_bool(reader, object, "dropped", path);
+    report.sets = read_ids(reader, object, "sets", path);
+    const json& outliers = reader.array(object, "outliers", path);
+    for (std::size_t i = 0; i < outliers.size(); ++i) {
+        const std::string outlier_path = path + ".outliers[" + std::to_string(i) + "]";
+        Outlier outlier;
+        outlier.point = read_point(reader, reader.get(outliers[i], "point", outlier_path),
+                                   outlier_path + ".point", trace);
+        outlier.set = read_id(reader, outliers[i], "set", outlier_path);
+        const json& refusals = reader.array(outliers[i], "refusals", outlier_path);
+        for (std::size_t r = 0; r < refusals.size(); ++r) {
+            const std::string refusal_path = outlier_path + ".refusals[" + std::to_string(r) + "]";
+            OutlierRefusal refusal;
+            refusal.set = read_id(reader, refusals[r], "set", refusal_path);
+            refusal.distance = reader.number(reader.get(refusals[r], "distance", refusal_path),
+                                             refusal_path + ".distance");
+            const json& errors = reader.array(refusals[r], "errors", refusal_path);
+            for (std::size_t e = 0; e < errors.size(); ++e) {
+                refusal.errors.push_back(
+                    errors[e].is_null() ? std::numeric_limits<double>::infinity()
+                                        : reader.number(errors[e], refusal_path + ".errors[" +
+                                                                       std::to_string(e) + "]"));
+            }
+            refusal.budgets = read_ints(reader, refusals[r], "budgets", refusal_path);
+            for (int value : read_ints(reader, refusals[r], "complexities", refusal_path)) {
+                refusal.complexities.push_back(UnionComplexity::from_recorded_value(value));
+            }
+            if (refusal.errors.size() != dims || refusal.budgets.size() != dims ||
+                refusal.complexities.size() != dims)
+                reader.fail(refusal_path, "expected one value per output of the group");
+            outlier.refusals.push_back(std::move(refusal));
+        }
+        report.outliers.push_back(std::move(outlier));
+    }
+    report.moves = read_moves(reader, object, path, trace);
+    report.updated = read_updated(reader, object, path, trace, group);
+    return report;
+}
+
 TraceStep read_step(const Reader& reader, const json& object, const std::string& path,
-                    const Trace& trace) {
+                    const Trace& trace, int version) {
     TraceStep step;
     const std::string kind = reader.string(reader.get(object, "kind", path), path + ".kind");
     const auto group = static_cast<std::size_t>(
@@ -153,25 +517,9 @@ TraceStep read_step(const Reader& reader, const json& object, const std::string&
         a.set = read_id(reader, object, "set", path);
         a.points = static_cast<std::size_t>(
             reader.integer(reader.get(object, "points", path), path + ".points", 0, 1LL << 40));
-        const json& dissolved = reader.get(object, "dissolved", path);
-        if (!dissolved.is_boolean()) reader.fail(path + ".dissolved", "expected true or false");
-        a.dissolved = dissolved.get<bool>();
-        const json& moves = reader.array(object, "moves", path);
-        for (std::size_t i = 0; i < moves.size(); ++i) {
-            const std::string move_path = path + ".moves[" + std::to_string(i) + "]";
-            if (!moves[i].is_array() || moves[i].size() != 2)
-                reader.fail(move_path, "expected [point, set]");
-            a.moves.emplace_back(
-                static_cast<PointIndex>(reader.integer(moves[i][0], move_path, 0,
-                                                       static_cast<long long>(trace.points) - 1)),
-                static_cast<SetId>(reader.integer(moves[i][1], move_path, 0, 0xffffffffLL)));
-        }
-        const json& updated = reader.array(object, "updated", path);
-        for (std::size_t i = 0; i < updated.size(); ++i) {
-            const std::string update_path = path + ".updated[" + std::to_string(i) + "]";
-            a.updated.emplace_back(read_id(reader, updated[i], "id", update_path),
-                                   read_models(reader, updated[i], update_path, trace, group));
-        }
+        a.dissolved = read_bool(reader, object, "dissolved", path);
+        a.moves = read_moves(reader, object, path, trace);
+        a.updated = read_updated(reader, object, path, trace, group);
         a.reason = reader.string(reader.get(object, "reason", path), path + ".reason");
     } else if (kind == "classifier") {
         step.kind = TraceStep::Kind::classifier;
@@ -183,8 +531,27 @@ TraceStep read_step(const Reader& reader, const json& object, const std::string&
         }
         step.classifier.trees = static_cast<int>(
             reader.integer(reader.get(object, "trees", path), path + ".trees", 0, 1 << 20));
+    } else if (version < 2 &&
+               (kind == "pair" || kind == "batch" || kind == "rollback" || kind == "outliers")) {
+        reader.fail(path + ".kind", "'" + kind + "' steps need trace version 2, the file says " +
+                                        std::to_string(version));
+    } else if (kind == "pair") {
+        step.kind = TraceStep::Kind::pair;
+        step.pair = read_pair(reader, object, path, trace, group);
+    } else if (kind == "batch") {
+        step.kind = TraceStep::Kind::batch;
+        step.batch = read_batch(reader, object, path, trace, group);
+    } else if (kind == "rollback") {
+        step.kind = TraceStep::Kind::rollback;
+        step.rollback = read_rollback(reader, object, path, group);
+    } else if (kind == "outliers") {
+        step.kind = TraceStep::Kind::outliers;
+        step.outliers = read_outliers(reader, object, path, trace, group);
     } else {
-        reader.fail(path + ".kind", "expected merge, artifact or classifier, found '" + kind + "'");
+        reader.fail(path + ".kind",
+                    "expected merge, artifact, classifier, pair, batch, rollback or outliers, "
+                    "found '" +
+                        kind + "'");
     }
     return step;
 }
@@ -199,35 +566,145 @@ std::size_t TraceStep::group() const {
             return artifact.group;
         case Kind::classifier:
             return classifier.group;
+        case Kind::pair:
+            return pair.group;
+        case Kind::batch:
+            return batch.group;
+        case Kind::rollback:
+            return rollback.group;
+        case Kind::outliers:
+            return outliers.group;
     }
     return 0;
 }
 
-TraceRecorder::TraceRecorder(const Dataset& data) {
+bool TraceStep::counts_as_learner_step() const {
+    switch (kind) {
+        case Kind::merge:
+        case Kind::artifact:
+        case Kind::classifier:
+        case Kind::pair:
+            return true;
+        case Kind::rollback:
+            return rollback.kind == RollbackStep::Kind::validated;
+        case Kind::batch:
+        case Kind::outliers:
+            return false;
+    }
+    return false;
+}
+
+TraceRecorder::TraceRecorder(const Dataset& data)
+    : next_node_(data.groups.size(), static_cast<SetId>(data.size())) {
     trace_.points = data.size();
     trace_.input_names = data.input_names;
     trace_.output_names = data.output_names;
     trace_.groups = data.groups;
 }
 
+namespace {
+
+TraceStep step_of(TraceStep::Kind kind) {
+    TraceStep step;
+    step.kind = kind;
+    return step;
+}
+
+PlusPairStep pair_of(const PlusChange& change) {
+    PlusPairStep pair;
+    pair.group = change.group;
+    pair.p = change.p;
+    pair.q = change.q;
+    pair.distance = change.distance;
+    pair.removed = change.removed;
+    pair.steals_tried = change.steals_tried;
+    return pair;
+}
+
+}  // namespace
+
+void TraceRecorder::plus_changed(const PlusChange& change) {
+    TraceStep step = step_of(TraceStep::Kind::pair);
+    PlusPairStep& pair = step.pair;
+    pair = pair_of(change);
+    pair.outcome = change.kind == PlusChange::Kind::merge ? PlusPairStep::Outcome::merge
+                                                          : PlusPairStep::Outcome::steal;
+    pair.added = change.added;
+    pair.cost_before = change.cost_before;
+    pair.cost_after = change.cost_after;
+    pair.roots_before = change.roots_before;
+    pair.roots_after = change.roots_after;
+    const PlusForest& forest = *change.forest;
+    SetId& next = next_node_.at(change.group);
+    // Ids grow with every node built: the ones from `next` on are this step's.
+    for (SetId id = next; id < forest.next_id(); ++id) {
+        const PlusNode& node = forest.node(id);
+        pair.nodes.push_back(TraceNode{id, node.children, node.models});
+    }
+    next = forest.next_id();
+    if (change.kind == PlusChange::Kind::steal) {
+        pair.victim = change.victim;
+        pair.stolen = change.stolen;
+        pair.thief = change.thief;
+        pair.remainder = change.remainder;
+        pair.stolen_points = forest.node(change.stolen).points;
+        pair.stolen_models = forest.node(change.stolen).models;
+    }
+    trace_.steps.push_back(std::move(step));
+}
+
+void TraceRecorder::plus_refused(const PlusChange& change) {
+    TraceStep step = step_of(TraceStep::Kind::pair);
+    step.pair = pair_of(change);
+    trace_.steps.push_back(std::move(step));
+}
+
+void TraceRecorder::batch_added(const BatchAdded& added) {
+    TraceStep step = step_of(TraceStep::Kind::batch);
+    step.batch = added;
+    trace_.steps.push_back(std::move(step));
+}
+
+void TraceRecorder::rollback_step(const RollbackStep& rollback) {
+    TraceStep step = step_of(TraceStep::Kind::rollback);
+    step.rollback = rollback;
+    trace_.steps.push_back(std::move(step));
+}
+
+void TraceRecorder::outliers_found(const OutlierReport& report) {
+    TraceStep step = step_of(TraceStep::Kind::outliers);
+    step.outliers = report;
+    trace_.steps.push_back(std::move(step));
+}
+
 void TraceRecorder::merge_accepted(const MergeAttempt& attempt) {
-    trace_.steps.push_back(TraceStep{TraceStep::Kind::merge, attempt, {}, {}});
+    TraceStep step = step_of(TraceStep::Kind::merge);
+    step.merge = attempt;
+    trace_.steps.push_back(std::move(step));
 }
 
 void TraceRecorder::merge_refused(const MergeAttempt& attempt) {
-    trace_.steps.push_back(TraceStep{TraceStep::Kind::merge, attempt, {}, {}});
+    TraceStep step = step_of(TraceStep::Kind::merge);
+    step.merge = attempt;
+    trace_.steps.push_back(std::move(step));
 }
 
 void TraceRecorder::artifact_dissolved(const ArtifactAttempt& attempt) {
-    trace_.steps.push_back(TraceStep{TraceStep::Kind::artifact, {}, attempt, {}});
+    TraceStep step = step_of(TraceStep::Kind::artifact);
+    step.artifact = attempt;
+    trace_.steps.push_back(std::move(step));
 }
 
 void TraceRecorder::artifact_kept(const ArtifactAttempt& attempt) {
-    trace_.steps.push_back(TraceStep{TraceStep::Kind::artifact, {}, attempt, {}});
+    TraceStep step = step_of(TraceStep::Kind::artifact);
+    step.artifact = attempt;
+    trace_.steps.push_back(std::move(step));
 }
 
 void TraceRecorder::classifier_trained(const ClassifierTrained& trained) {
-    trace_.steps.push_back(TraceStep{TraceStep::Kind::classifier, {}, {}, trained});
+    TraceStep step = step_of(TraceStep::Kind::classifier);
+    step.classifier = trained;
+    trace_.steps.push_back(std::move(step));
 }
 
 std::string trace_to_json(const Trace& trace) {
@@ -251,7 +728,8 @@ std::string trace_to_json(const Trace& trace) {
 Trace trace_from_json(const std::string& text, const std::string& file_name) {
     const json document = parse_document(text, file_name);
     const Reader reader(file_name);
-    check_format(reader, document, kTraceFormat, kTraceVersion);
+    const int version =
+        check_format(reader, document, kTraceFormat, kOldestTraceVersion, kTraceVersion);
     Trace trace;
     trace.points = static_cast<std::size_t>(
         reader.integer(reader.get(document, "points", ""), "points", 1, 1LL << 40));
@@ -274,7 +752,7 @@ Trace trace_from_json(const std::string& text, const std::string& file_name) {
     const json& steps = reader.array(document, "steps", "");
     for (std::size_t i = 0; i < steps.size(); ++i) {
         trace.steps.push_back(
-            read_step(reader, steps[i], "steps[" + std::to_string(i) + "]", trace));
+            read_step(reader, steps[i], "steps[" + std::to_string(i) + "]", trace, version));
     }
     trace.learned_with = read_learn_record(reader, document);
     return trace;

@@ -53,9 +53,9 @@ struct ClassifierTrained {
     int trees = 0;
 };
 
-// One change COCOTTE+ made to a group's trees (VARIANTS.md A.3 step 4): a merge, or a steal of
-// submodel `stolen` from `victim` by `thief`. Not a trace event (yet): `learn --trace` refuses
-// COCOTTE+ until the trace can replay steals.
+// One popped pair COCOTTE+ evaluated (VARIANTS.md A.3): a change to a group's trees (step 4),
+// a merge or a steal of submodel `stolen` from `victim` by `thief` (plus_changed), or neither
+// (plus_refused: `removed` are the two models, nothing else is set).
 struct PlusChange {
     enum class Kind { merge, steal };
     // What is left of the victim (A.4): one orphan kept as it is, a refit flat node, or a flat
@@ -76,6 +76,7 @@ struct PlusChange {
     int cost_after = 0;
     std::size_t roots_before = 0;  // |L|
     std::size_t roots_after = 0;
+    std::size_t steals_tried = 0;        // submodels S looked at for this pair (A.3.3 b, c)
     const PlusForest* forest = nullptr;  // the trees after the change
 };
 
@@ -120,6 +121,7 @@ class LearnObserver {
     // Every LP solve of every fit, in order (learn --profile-lp).
     virtual void lp_solved(const LpSolveRecord&) {}
     virtual void plus_changed(const PlusChange&) {}
+    virtual void plus_refused(const PlusChange&) {}
     virtual void batch_added(const BatchAdded&) {}
     virtual void rollback_step(const RollbackStep&) {}
     // True to get batch_model after every batch but the last (the last one is learn()'s
@@ -147,6 +149,7 @@ class ObserverFanout final : public LearnObserver {
     void classifier_trained(const ClassifierTrained& trained) override;
     void lp_solved(const LpSolveRecord& record) override;
     void plus_changed(const PlusChange& change) override;
+    void plus_refused(const PlusChange& change) override;
     void batch_added(const BatchAdded& added) override;
     void rollback_step(const RollbackStep& step) override;
     bool wants_batch_models() override;

@@ -54,7 +54,8 @@ struct PhaseContext {
     LearnObserver* observer;  // may be null
     LearnStats& stats;
     SetId next_id;  // ids of new sets are handed out in creation order
-    // Every merge attempt, artifact attempt and classifier training is one step; learning
+    // Every merge attempt, artifact attempt, COCOTTE+ pair evaluated (not skipped), replayed
+    // old merge (batches) and classifier training is one step; learning
     // stops once `step_limit` steps are taken (a replay test, the studio's cancel).
     std::size_t& steps_taken;
     std::size_t step_limit;

@@ -16,6 +16,9 @@ struct TimelineSet {
     std::vector<PointIndex> points;  // sorted
     // Shared with the trace step that made them: a state copy does not copy forms.
     std::shared_ptr<const std::vector<DimensionModel>> models;
+    // The sets it was made of (a merge's two, a COCOTTE+ node's submodels), in id order; empty
+    // for a point alone. Timeline::node gives each as it was made.
+    std::vector<SetId> children{};
 };
 
 struct TimelineGroupState {
@@ -25,6 +28,14 @@ struct TimelineGroupState {
     std::set<SetId> grouped;
     std::vector<int> total_complexity;  // per output of the group
     bool classified = false;
+    // Learning in batches: the latest batch begun (1-based; 0 before any or in one go), of how
+    // many, and the rows learned from so far (the later rows are shown alone, not yet added).
+    std::size_t batch = 0;
+    std::size_t batches = 0;
+    std::size_t rows = 0;
+    // The outliers found (sorted), once the outlier step is passed; dropped ones are in no set.
+    std::vector<PointIndex> outliers;
+    bool outliers_dropped = false;
 };
 
 // The set that holds point `p`, or null when no set does.
@@ -49,14 +60,34 @@ class Timeline {
     const TimelineState& state() const { return current_; }
     // The step that led to the current state, or null at step 0.
     const TraceStep* last_step() const;
+    // Set `id` of group `group` as it was made (a point alone, a merge's union, a COCOTTE+ node),
+    // with its children: the submodel trees of COCOTTE+, the merge history batches replay. Null
+    // for an id no step made. Known for traces with COCOTTE+ pairs or batches only (others do
+    // not need it: their sets are the state's).
+    const TimelineSet* node(std::size_t group, SetId id) const;
+    // The number of learner steps (TraceStep::counts_as_learner_step) among the first `step`.
+    std::size_t learner_steps(std::size_t step) const;
 
   private:
+    using SharedModels = std::shared_ptr<const std::vector<DimensionModel>>;
+
     // Applies trace_.steps[state.step] to `state`.
     void apply(TimelineState& state) const;
     TimelineState initial_state(const Dataset& data) const;
+    void apply_pair(TimelineGroupState& group, const PlusPairStep& pair, std::size_t index) const;
+    void apply_rollback(TimelineGroupState& group, const RollbackStep& rollback,
+                        std::size_t index) const;
+    void apply_outliers(TimelineGroupState& group, const OutlierReport& report,
+                        std::size_t index) const;
+    // The sets made by merges and COCOTTE+ nodes, from the steps alone (before any is applied).
+    void build_made_sets(const TimelineState& initial);
+    // A set of the registry, or the point alone; throws naming `step` when unknown.
+    TimelineSet made_set(std::size_t group, SetId id, std::size_t step) const;
 
-    using SharedModels = std::shared_ptr<const std::vector<DimensionModel>>;
     Trace trace_;
+    std::vector<std::vector<SharedModels>> leaf_models_;  // per group, per point
+    std::vector<std::map<SetId, TimelineSet>> made_;      // per group, by id
+    std::vector<std::size_t> learner_steps_;              // prefix counts, steps() + 1 of them
     // Per step, the models it installs (a union's, or the updated sets' in order), made once.
     std::vector<std::vector<SharedModels>> step_models_;
     std::size_t interval_;

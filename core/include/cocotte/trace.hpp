@@ -13,16 +13,61 @@
 namespace cocotte {
 
 inline constexpr const char* kTraceFormat = "cocotte-trace";
-inline constexpr int kTraceVersion = 1;
+// Version 2 adds COCOTTE+'s pairs, batches, rollback steps and outliers; version 1 files (merges,
+// artifacts and the classifier only) are still read.
+inline constexpr int kTraceVersion = 2;
+inline constexpr int kOldestTraceVersion = 1;
+
+// A node COCOTTE+ built at a step (VARIANTS.md A.1): its children and functions; its points are
+// its children's.
+struct TraceNode {
+    SetId id = 0;
+    std::vector<SetId> children;         // in id order
+    std::vector<DimensionModel> models;  // one per output of the group
+};
+
+// One pair COCOTTE+ popped from two top-level models (a skipped pair is not a step).
+struct PlusPairStep {
+    enum class Outcome { refused, merge, steal };
+    std::size_t group = 0;
+    Outcome outcome = Outcome::refused;
+    PointIndex p = 0;  // p < q
+    PointIndex q = 0;
+    double distance = 0.0;
+    std::vector<SetId> removed;    // T_p, T_q
+    std::vector<SetId> added;      // merge: the union; steal: the thief's new node, then R
+    std::vector<TraceNode> nodes;  // the nodes built at this step, by id
+    std::size_t steals_tried = 0;
+    // Steal only: the stolen submodel S as it was (its points and functions) and what was left.
+    SetId victim = 0;
+    SetId stolen = 0;
+    SetId thief = 0;
+    PlusChange::Remainder remainder = PlusChange::Remainder::none;
+    std::vector<PointIndex> stolen_points;
+    std::vector<DimensionModel> stolen_models;
+    int cost_before = 0;  // sum over L of cost; merge and steal only
+    int cost_after = 0;
+    std::size_t roots_before = 0;
+    std::size_t roots_after = 0;
+};
 
 struct TraceStep {
-    enum class Kind { merge, artifact, classifier };
+    // merge, artifact, classifier and (COCOTTE+) pair steps are learner steps, as is a rollback
+    // step that validates an old merge; batch, the other rollback steps and outliers are events
+    // between them (see counts_as_learner_step).
+    enum class Kind { merge, artifact, classifier, pair, batch, rollback, outliers };
     Kind kind = Kind::merge;
     MergeAttempt merge;            // kind == merge
     ArtifactAttempt artifact;      // kind == artifact
     ClassifierTrained classifier;  // kind == classifier
+    PlusPairStep pair;             // kind == pair
+    BatchAdded batch;              // kind == batch
+    RollbackStep rollback;         // kind == rollback
+    OutlierReport outliers;        // kind == outliers
 
     std::size_t group() const;
+    // True for the steps a learner stopped after `step_limit` steps counts (PhaseContext).
+    bool counts_as_learner_step() const;
 };
 
 struct Trace {
@@ -43,15 +88,21 @@ class TraceRecorder final : public LearnObserver {
     void artifact_dissolved(const ArtifactAttempt& attempt) override;
     void artifact_kept(const ArtifactAttempt& attempt) override;
     void classifier_trained(const ClassifierTrained& trained) override;
+    void plus_changed(const PlusChange& change) override;
+    void plus_refused(const PlusChange& change) override;
+    void batch_added(const BatchAdded& added) override;
+    void rollback_step(const RollbackStep& step) override;
+    void outliers_found(const OutlierReport& report) override;
     const Trace& trace() const { return trace_; }
     Trace take() { return std::move(trace_); }
 
   private:
     Trace trace_;
+    std::vector<SetId> next_node_;  // per group: the first COCOTTE+ node id not yet recorded
 };
 
 std::string trace_to_json(const Trace& trace);
-// Throws InputError naming `file_name` and the field for anything malformed.
+// Writes version 2. Throws InputError naming `file_name` and the field for anything malformed.
 Trace trace_from_json(const std::string& text, const std::string& file_name);
 void save_trace(const Trace& trace, const std::filesystem::path& path);
 Trace load_trace(const std::filesystem::path& path);

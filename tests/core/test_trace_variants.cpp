@@ -1,0 +1,353 @@
+// Trace version 2: COCOTTE+'s pairs, batches with their rollback steps and outliers are recorded,
+// written and read back, and replayed so that the state after every learner step is the one a
+// learner stopped there holds; version 1 files still read.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <random>
+#include <set>
+#include <sstream>
+
+#include <cocotte/errors.hpp>
+#include <cocotte/learner.hpp>
+#include <cocotte/timeline.hpp>
+#include <cocotte/trace.hpp>
+
+#include "../support/datasets.hpp"
+#include "rule_helpers.hpp"
+
+namespace cocotte {
+namespace {
+
+LearnOptions plus_options() {
+    LearnOptions options;
+    options.mode = LearnMode::cocotte_plus;
+    options.trees = 10;
+    return options;
+}
+
+LearnOptions batch_options(std::size_t every, LearnMode mode = LearnMode::cocotte) {
+    LearnOptions options;
+    options.mode = mode;
+    options.trees = 10;
+    options.batches.every = every;
+    return options;
+}
+
+// VARIANTS.md A.8: COCOTTE+ merges p3 p4, then p2 steals p3, then merges the rest.
+Dataset six_points() {
+    return rules::columns({{1.0, 2.0, 2.9, 3.0, 4.1, 5.3}}, {{0.0, 0.0, 0.0, 0.5, 0.5, 0.5}}, 0.1);
+}
+
+// Old points y = 0 on x in [0, 1] every 0.1, then the points of `extra` (test_batches.cpp's).
+Dataset flat_then(const std::vector<std::pair<double, double>>& extra) {
+    std::vector<double> x;
+    std::vector<double> y;
+    for (int i = 0; i <= 10; ++i) {
+        x.push_back(0.1 * i);
+        y.push_back(0.0);
+    }
+    for (const auto& [xe, ye] : extra) {
+        x.push_back(xe);
+        y.push_back(ye);
+    }
+    return rules::columns({x}, {y}, 0.1);
+}
+
+// 11 old rows, then 11 new ones (batch_options(11): two batches): 0.55 takes a child of the old
+// set first, so the merges above it roll back; ten far points join none of the old sets.
+Dataset rolled_back_data() {
+    std::vector<std::pair<double, double>> extra{{0.55, 0.0}};
+    for (int i = 0; i < 10; ++i) extra.emplace_back(10.0 + 0.1 * i, 5.0);
+    return flat_then(extra);
+}
+
+// 6 old rows, two constant sets merged into one by a line; then 6 new ones (batch_options(6)):
+// (1.1, 0.5) opens the old root and joins neither side, so the old merge is replayed
+// (test_batches.cpp's ValidatedNodesAreTheOldSetsWithTheirFunctions, plus five far points).
+Dataset replayed_data() {
+    std::vector<double> x{0.0, 0.1, 0.2, 2.0, 2.05, 2.1, 1.1};
+    std::vector<double> y{0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.5};
+    for (int i = 0; i < 5; ++i) {
+        x.push_back(10.0 + 0.1 * i);
+        y.push_back(5.0);
+    }
+    return rules::columns({x}, {y}, 0.01);
+}
+
+// One input on [0, 6]: a level, a step at 3, a slope from 4.5, drawn from raw mt19937 words.
+Dataset frontier(std::size_t n) {
+    std::mt19937 words(3);
+    const auto uniform = [&] { return static_cast<double>(words()) / 4294967296.0; };
+    std::vector<double> x(n);
+    std::vector<double> y(n);
+    for (std::size_t i = 0; i < n; ++i) {
+        x[i] = 6.0 * uniform();
+        y[i] = (x[i] < 3.0 ? 0.0 : 1.0) + (x[i] > 4.5 ? 0.4 * (x[i] - 4.5) : 0.0) +
+               0.08 * (uniform() - 0.5);
+    }
+    return rules::columns({x}, {y}, 0.1);
+}
+
+Trace record(const Dataset& data, const LearnOptions& options) {
+    TraceRecorder recorder(data);
+    learn(data, options, &recorder);
+    return recorder.take();
+}
+
+std::size_t count_steps(const Trace& trace, TraceStep::Kind kind) {
+    return static_cast<std::size_t>(
+        std::count_if(trace.steps.begin(), trace.steps.end(),
+                      [kind](const TraceStep& step) { return step.kind == kind; }));
+}
+
+bool has_pair(const Trace& trace, PlusPairStep::Outcome outcome) {
+    return std::any_of(trace.steps.begin(), trace.steps.end(), [outcome](const TraceStep& step) {
+        return step.kind == TraceStep::Kind::pair && step.pair.outcome == outcome;
+    });
+}
+
+bool has_rollback(const Trace& trace, RollbackStep::Kind kind) {
+    return std::any_of(trace.steps.begin(), trace.steps.end(), [kind](const TraceStep& step) {
+        return step.kind == TraceStep::Kind::rollback && step.rollback.kind == kind;
+    });
+}
+
+void expect_state_matches(const TimelineState& state, const std::vector<Partition>& partitions,
+                          const std::string& where) {
+    ASSERT_EQ(state.groups.size(), partitions.size()) << where;
+    for (std::size_t g = 0; g < partitions.size(); ++g) {
+        const auto& sets = state.groups[g].sets;
+        ASSERT_EQ(sets.size(), partitions[g].size()) << where;
+        std::vector<int> totals(state.groups[g].total_complexity.size(), 0);
+        std::set<SetId> grouped;
+        for (const auto& [id, set] : partitions[g]) {
+            const auto it = sets.find(id);
+            ASSERT_NE(it, sets.end()) << where << " set " << id;
+            EXPECT_EQ(it->second.points, set.points) << where << " set " << id;
+            ASSERT_EQ(it->second.models->size(), set.models.size()) << where;
+            for (std::size_t t = 0; t < totals.size(); ++t) {
+                const DimensionModel& replayed = (*it->second.models)[t];
+                EXPECT_EQ(replayed.complexity, set.models[t].complexity) << where << " set " << id;
+                EXPECT_EQ(replayed.form.family, set.models[t].form.family) << where;
+                EXPECT_EQ(replayed.form.coefficients, set.models[t].form.coefficients) << where;
+                totals[t] += set.models[t].complexity;
+            }
+            if (set.points.size() > 1) grouped.insert(id);
+        }
+        EXPECT_EQ(state.groups[g].total_complexity, totals) << where;
+        EXPECT_EQ(state.groups[g].grouped, grouped) << where;
+    }
+}
+
+// For each learner step count k of `ks` (all of them when empty), the timeline right after its
+// k-th learner step equals a learner stopped after k steps.
+void expect_replay_equals_stopped_learner(const Dataset& data, const LearnOptions& options,
+                                          std::vector<std::size_t> ks = {}) {
+    Timeline timeline(data, record(data, options), 5);
+    const std::size_t learner_steps = timeline.learner_steps(timeline.steps());
+    ASSERT_GT(learner_steps, 0u);
+    if (ks.empty()) {
+        for (std::size_t k = 0; k <= learner_steps; ++k) ks.push_back(k);
+    }
+    for (std::size_t k : ks) {
+        k = std::min(k, learner_steps);
+        // The position just after the k-th learner step (0: before any step).
+        std::size_t position = 0;
+        while (timeline.learner_steps(position) < k) ++position;
+        const TimelineState& state = timeline.seek(position);
+        ASSERT_EQ(state.step, position);
+        expect_state_matches(
+            state, partitions_after(data, options, k),
+            "learner step " + std::to_string(k) + " (trace step " + std::to_string(position) + ")");
+    }
+}
+
+TEST(TraceV2, PlusEveryStepEqualsALearnerStoppedThere) {
+    const Dataset data = six_points();
+    const Trace trace = record(data, plus_options());
+    ASSERT_TRUE(has_pair(trace, PlusPairStep::Outcome::steal));
+    ASSERT_TRUE(has_pair(trace, PlusPairStep::Outcome::refused));
+    expect_replay_equals_stopped_learner(data, plus_options());
+    expect_replay_equals_stopped_learner(frontier(40), plus_options());
+}
+
+TEST(TraceV2, PlusStealRecordsTheStolenSubmodelAndTheTrees) {
+    const Dataset data = six_points();
+    Timeline timeline(data, record(data, plus_options()));
+    std::size_t steal_at = 0;
+    for (std::size_t k = 0; k < timeline.steps(); ++k) {
+        if (timeline.trace().steps[k].kind == TraceStep::Kind::pair &&
+            timeline.trace().steps[k].pair.outcome == PlusPairStep::Outcome::steal) {
+            steal_at = k;
+            break;
+        }
+    }
+    const PlusPairStep& steal = timeline.trace().steps[steal_at].pair;
+    // A.8: p2 (point 1) takes p3 (point 2) from A = {p3, p4}; {p4} is left, one orphan.
+    EXPECT_EQ(steal.stolen, 2u);
+    EXPECT_EQ(steal.stolen_points, std::vector<PointIndex>{2});
+    EXPECT_EQ(steal.thief, 1u);
+    EXPECT_EQ(steal.remainder, PlusChange::Remainder::orphan);
+    EXPECT_EQ(steal.cost_before, 6);  // {p1} 1 + {p2} 1 + A 2 + {p5} 1 + {p6} 1
+    EXPECT_EQ(steal.cost_after, 5);
+    ASSERT_EQ(steal.nodes.size(), 1u);
+    EXPECT_EQ(steal.nodes[0].children, (std::vector<SetId>{1, 2}));
+    const TimelineState& after = timeline.seek(steal_at + 1);
+    const TimelineSet& thief = after.groups[0].sets.at(steal.added[0]);
+    EXPECT_EQ(thief.points, (std::vector<PointIndex>{1, 2}));
+    EXPECT_EQ(thief.children, (std::vector<SetId>{1, 2}));
+    EXPECT_EQ(after.groups[0].sets.at(3).points, std::vector<PointIndex>{3});
+    // The victim, a node of the registry, still shows what it was made of.
+    const TimelineSet* victim = timeline.node(0, steal.victim);
+    ASSERT_NE(victim, nullptr);
+    EXPECT_EQ(victim->children, (std::vector<SetId>{2, 3}));
+    // The end: C = {p1, p2, p3} and E = {p4, p5, p6}, constants.
+    const TimelineState& end = timeline.seek(timeline.steps());
+    std::vector<std::vector<PointIndex>> sets;
+    for (const auto& [id, set] : end.groups[0].sets) sets.push_back(set.points);
+    EXPECT_EQ(sets, (std::vector<std::vector<PointIndex>>{{0, 1, 2}, {3, 4, 5}}));
+    EXPECT_EQ(end.groups[0].total_complexity, std::vector<int>{2});
+}
+
+TEST(TraceV2, BatchesEveryStepEqualsALearnerStoppedThere) {
+    // A new point at 0.55 takes a child of the old set first: the nodes above roll back.
+    const Dataset rolled = rolled_back_data();
+    const Trace trace = record(rolled, batch_options(11));
+    EXPECT_EQ(count_steps(trace, TraceStep::Kind::batch), 2u);
+    EXPECT_TRUE(has_rollback(trace, RollbackStep::Kind::opened));
+    EXPECT_TRUE(has_rollback(trace, RollbackStep::Kind::rolled_back));
+    expect_replay_equals_stopped_learner(rolled, batch_options(11));
+    const Dataset replayed = replayed_data();
+    EXPECT_TRUE(has_rollback(record(replayed, batch_options(6)), RollbackStep::Kind::validated));
+    expect_replay_equals_stopped_learner(replayed, batch_options(6));
+    expect_replay_equals_stopped_learner(frontier(45), batch_options(15));
+    expect_replay_equals_stopped_learner(frontier(30), batch_options(10, LearnMode::cocotte_plus));
+}
+
+TEST(TraceV2, DroppedOutliersAreReplayed) {
+    const test_support::PiecewiseWithOutliers piecewise = test_support::piecewise_with_outliers();
+    LearnOptions options;
+    options.trees = 10;
+    options.drop_outliers = true;
+    const Trace trace = record(piecewise.data, options);
+    ASSERT_EQ(count_steps(trace, TraceStep::Kind::outliers), 1u);
+    Timeline timeline(piecewise.data, trace);
+    const TimelineState& end = timeline.seek(timeline.steps());
+    EXPECT_EQ(end.groups[0].outliers, piecewise.outliers);
+    EXPECT_TRUE(end.groups[0].outliers_dropped);
+    for (PointIndex p : piecewise.outliers) EXPECT_EQ(set_holding(end.groups[0], p), nullptr);
+    const std::size_t all = timeline.learner_steps(timeline.steps());
+    // Before the classifier (the outliers are found just before it), and at the end.
+    expect_replay_equals_stopped_learner(piecewise.data, options, {all - 1, all});
+}
+
+TEST(TraceV2, FilesRoundTripAndAreTheSameRunToRun) {
+    struct Case {
+        std::string name;
+        Dataset data;
+        LearnOptions options;
+    };
+    LearnOptions outliers;
+    outliers.trees = 10;
+    outliers.find_outliers = true;
+    const std::vector<Case> cases{
+        {"plus", frontier(40), plus_options()},
+        {"batches", rolled_back_data(), batch_options(11)},
+        {"plus batches", frontier(30), batch_options(10, LearnMode::cocotte_plus)},
+        {"outliers", flat_then({{0.5, 3.0}}), outliers}};
+    for (const Case& c : cases) {
+        const std::string text = trace_to_json(record(c.data, c.options));
+        EXPECT_EQ(trace_to_json(record(c.data, c.options)), text) << c.name;
+        EXPECT_NE(text.find("\"version\": 2"), std::string::npos) << c.name;
+        const Trace loaded = trace_from_json(text, c.name + ".json");
+        EXPECT_EQ(trace_to_json(loaded), text) << c.name;
+        Timeline replayed(c.data, loaded);
+        EXPECT_TRUE(replayed.seek(replayed.steps()).groups[0].classified) << c.name;
+    }
+}
+
+// A file the version 1 writer wrote (tests/core/data/trace-v1/README.md): it reads, replays to
+// the model COCOTTE learns today, and its steps are written the same way in version 2.
+TEST(TraceV2, VersionOneFilesStillRead) {
+    const std::filesystem::path folder =
+        std::filesystem::path(COCOTTE_CORE_TEST_DATA_DIR) / "trace-v1";
+    const Trace old = load_trace(folder / "step.trace.json");
+    const Dataset data = test_support::step_dataset();
+    Timeline timeline(data, old);
+    ASSERT_GT(timeline.steps(), 10u);
+    LearnOptions options;
+    options.trees = 10;
+    expect_state_matches(timeline.seek(timeline.steps()),
+                         partitions_after(data, options, timeline.steps()), "end");
+    Trace today = record(data, options);
+    today.learned_with = old.learned_with;
+    std::string text = trace_to_json(today);
+    const auto version = text.find("\"version\": 2");
+    ASSERT_NE(version, std::string::npos);
+    text.replace(version, 12, "\"version\": 1");
+    std::ifstream file(folder / "step.trace.json");
+    std::stringstream saved;
+    saved << file.rdbuf();
+    EXPECT_EQ(text, saved.str());
+}
+
+std::string error_of(const std::string& text) {
+    try {
+        trace_from_json(text, "bad.json");
+    } catch (const InputError& error) {
+        return error.what();
+    }
+    return "";
+}
+
+TEST(TraceV2, MalformedVersionTwoStepsNameTheFileAndField) {
+    const std::string text = trace_to_json(record(six_points(), plus_options()));
+    const auto edit = [&](const std::string& from, const std::string& to) {
+        std::string changed = text;
+        const auto at = changed.find(from);
+        EXPECT_NE(at, std::string::npos) << from;
+        if (at != std::string::npos) changed.replace(at, from.size(), to);
+        return error_of(changed);
+    };
+    std::string error = edit("\"outcome\": \"steal\"", "\"outcome\": \"swap\"");
+    EXPECT_NE(error.find("bad.json"), std::string::npos) << error;
+    EXPECT_NE(error.find(".outcome"), std::string::npos) << error;
+    EXPECT_NE(error.find("swap"), std::string::npos) << error;
+    error = edit("\"remainder\": \"orphan\"", "\"remainder\": 3");
+    EXPECT_NE(error.find(".remainder"), std::string::npos) << error;
+    error = edit("\"stolen_points\": [", "\"stolen_points\": [99, ");
+    EXPECT_NE(error.find("stolen_points"), std::string::npos) << error;
+    // A version 1 file has no COCOTTE+ steps.
+    error = edit("\"version\": 2", "\"version\": 1");
+    EXPECT_NE(error.find("need trace version 2"), std::string::npos) << error;
+    error = edit("\"version\": 2", "\"version\": 3");
+    EXPECT_NE(error.find("version"), std::string::npos) << error;
+
+    const std::string batches = trace_to_json(record(rolled_back_data(), batch_options(11)));
+    std::string changed = batches;
+    const auto at = changed.find("\"step\": \"opened\"");
+    ASSERT_NE(at, std::string::npos);
+    changed.replace(at, 16, "\"step\": \"closed\"");
+    error = error_of(changed);
+    EXPECT_NE(error.find(".step"), std::string::npos) << error;
+    EXPECT_NE(error.find("rolled-back"), std::string::npos) << error;
+}
+
+TEST(TraceV2, AnInconsistentStealIsRefusedByTheTimeline) {
+    const Dataset data = six_points();
+    Trace trace = record(data, plus_options());
+    for (TraceStep& step : trace.steps) {
+        if (step.kind == TraceStep::Kind::pair &&
+            step.pair.outcome == PlusPairStep::Outcome::steal) {
+            step.pair.added[1] = step.pair.added[0];  // the remainder lost
+            break;
+        }
+    }
+    EXPECT_THROW(Timeline(data, trace), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace cocotte
