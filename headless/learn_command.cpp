@@ -265,7 +265,6 @@ void print_skills_table(const Model& model, const Dataset& data, std::ostream& o
 int run_learn(const LearnArguments& arguments) {
     LearnOptions options = run::learn_options(arguments.shared);
     if (!arguments.outliers.empty()) options.find_outliers = true;
-    if (!arguments.trace.empty()) run::refuse_untraceable_mode(options);
     const run::FileSource source{
         arguments.data, arguments.structure, run::parse_row_count(arguments.shared.points), {}};
     StderrProgress progress("cocotte");

@@ -34,7 +34,8 @@ string(CONCAT release_only_core_tests
     ":Learner.ModelAndTraceBytesAreTheSameWithOneTwoOrFourThreadsLearning"
     ":Learner.SameInputsGiveTheSameModelOnAnyThread"
     ":Batches.ModelBytesAreTheSameRunToRunInBothModes:Batches.OneBatchIsOneGoExactly"
-    ":ModelFileTest.TheSameFileOnAnyThreadCount")
+    ":ModelFileTest.TheSameFileOnAnyThreadCount"
+    ":TraceV2.ArmTraceBytesAreTheSameRunToRunInEveryMode")
 set(release_only_headless_tests
     "CliOutputs.TraceFilesAreByteIdenticalAcrossRuns:CliOutputs.LearnIsDeterministicOnTheArmData")
 if(COCOTTE_SANITIZE)
@@ -96,7 +97,8 @@ if(COCOTTE_SANITIZE)
   # function name, so no suppression can match them. Those tests check memory errors and
   # undefined behaviour only; every other test checks leaks too (tests/lsan.supp).
   set(studio_window_tests
-      "StudioRun.*:StudioScript.*:StudioOneRun.*:StudioCompare.*:StudioAnalysis.*")
+      "StudioRun.*:StudioScript.*:StudioOneRun.*:StudioCompare.*:StudioAnalysis.*"
+      ":StudioVariants.*")
   gtest_discover_tests(studio_tests DISCOVERY_TIMEOUT 60 TEST_FILTER "${studio_window_tests}"
     PROPERTIES RESOURCE_LOCK xvfb
     ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0:check_initialization_order=1")

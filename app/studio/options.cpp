@@ -94,15 +94,9 @@ ParsedOptions parse_options(int argc, char** argv) {
         return parsed;
     }
     std::string invalid;
-    std::string untraceable;
     try {
         // Checked now: the scene options once a scene is open.
-        const LearnOptions learner = run::learn_options(o.shared);
-        try {
-            run::refuse_untraceable_mode(learner);  // the studio replays the trace
-        } catch (const run::UsageError& error) {
-            untraceable = error.what();
-        }
+        run::learn_options(o.shared);
         if (!o.compare.empty()) run::parse_compare_sets("--compare", o.compare);
     } catch (const run::UsageError& error) {
         std::cerr << "cocotte-studio: error: " << error.what() << "\n";
@@ -114,9 +108,6 @@ ParsedOptions parse_options(int argc, char** argv) {
     if (!invalid.empty()) {
         std::cerr << "cocotte-studio: error: " << invalid << "\n";
         parsed.exit_code = 1;
-    } else if (!untraceable.empty()) {
-        std::cerr << "cocotte-studio: error: " << untraceable << "\n";
-        parsed.exit_code = run::kExitUsage;
     } else if (!o.scene.empty() && scenes::find_scene(o.scene) == nullptr) {
         std::cerr << "cocotte-studio: error: --scene: "
                   << run::unknown_name_message("scene", o.scene, run::scene_names()) << "\n";

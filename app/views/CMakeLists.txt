@@ -11,6 +11,7 @@ add_library(cocotte_views
   src/complexity_view.cpp
   src/curves_view.cpp
   src/inspector_view.cpp
+  src/submodel_tree.cpp
   src/timeline_view.cpp
   src/explanation.cpp
   src/skills_view.cpp

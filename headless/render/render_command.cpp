@@ -240,7 +240,6 @@ int run_render(const RenderArguments& arguments) {
     job.every =
         static_cast<std::size_t>(parse_integer("--every", arguments.every, 1, 1'000'000'000));
     const LearnOptions options = run::learn_options(arguments.shared);
-    run::refuse_untraceable_mode(options);  // render replays the trace
     const bool comparing = !arguments.compare.empty();
     std::array<run::OptionSet, 2> compare_sets;
     if (comparing) {

@@ -67,6 +67,10 @@ PointIndex subject_point(const Timeline& timeline, std::size_t group) {
         if (step->artifact.dissolved && !step->artifact.moves.empty())
             return step->artifact.moves.front().first;
         id = step->artifact.set;
+    } else if (step->kind == TraceStep::Kind::pair) {
+        if (step->pair.outcome == PlusPairStep::Outcome::steal)
+            return step->pair.stolen_points.front();
+        return step->pair.p;
     } else {
         return 0;
     }

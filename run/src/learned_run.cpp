@@ -52,30 +52,8 @@ SourceData load_source(const DataSource& source) {
     return loaded;
 }
 
-void refuse_untraceable_mode(const LearnOptions& options) {
-    if (!options.batches.one_go()) {
-        throw UsageError(
-            "--batches and --batches-every cannot be traced yet: the trace, the timeline, the "
-            "studio and render replay one go only, not batches and rollbacks; `cocotte learn "
-            "--batches K` works without --trace");
-    }
-    if (options.mode == LearnMode::cocotte_plus) {
-        throw UsageError(
-            "--mode cocotte-plus cannot be traced yet: the trace, the timeline, the studio and "
-            "render replay merges and artifacts only, not steals; `cocotte learn --mode "
-            "cocotte-plus` works without --trace");
-    }
-    if (options.drop_outliers) {
-        throw UsageError(
-            "--drop-outliers cannot be traced yet: the trace, the timeline, the studio and render "
-            "do not replay the dropped sets; `cocotte learn --drop-outliers` works without "
-            "--trace");
-    }
-}
-
 LearnedRun learn_run(SourceData source, const LearnOptions& options, LearnObserver* observer,
                      TraceRecording recording) {
-    if (recording == TraceRecording::record) refuse_untraceable_mode(options);
     LearnedRun run;
     run.data = std::move(source.data);
     run.scene = std::move(source.scene);

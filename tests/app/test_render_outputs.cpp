@@ -186,6 +186,13 @@ TEST(RenderFramesCsv, EventsNameWhatEachKindOfStepDid) {
             case TraceStep::Kind::classifier:
                 EXPECT_EQ(event, "classified") << "step " << k;
                 break;
+            case TraceStep::Kind::pair:
+            case TraceStep::Kind::batch:
+            case TraceStep::Kind::rollback:
+            case TraceStep::Kind::outliers:
+                ADD_FAILURE() << "a COCOTTE run in one go has no step of kind "
+                              << static_cast<int>(s.kind);
+                break;
         }
     }
     // This run has every kind the frames show but a dissolved artifact.

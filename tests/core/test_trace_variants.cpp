@@ -269,6 +269,26 @@ TEST(TraceV2, FilesRoundTripAndAreTheSameRunToRun) {
     }
 }
 
+// Every mode on the arm data: the trace file twice, byte for byte (Release only: a relearn).
+TEST(TraceV2, ArmTraceBytesAreTheSameRunToRunInEveryMode) {
+    COCOTTE_SKIP_WITHOUT_ARM_DATA();
+    const Dataset data = test_support::arm_dataset(100);
+    LearnOptions dropping;
+    dropping.trees = 10;
+    dropping.drop_outliers = true;
+    LearnOptions batches;
+    batches.trees = 10;
+    batches.batches.count = 3;
+    LearnOptions plus_batches = plus_options();
+    plus_batches.batches.count = 2;
+    for (const LearnOptions& options : {plus_options(), batches, plus_batches, dropping}) {
+        const std::string first = trace_to_json(record(data, options));
+        EXPECT_EQ(trace_to_json(record(data, options)), first);
+        Timeline timeline(data, trace_from_json(first, "arm.json"));
+        EXPECT_TRUE(timeline.seek(timeline.steps()).groups[0].classified);
+    }
+}
+
 // A file the version 1 writer wrote (tests/core/data/trace-v1/README.md): it reads, replays to
 // the model COCOTTE learns today, and its steps are written the same way in version 2.
 TEST(TraceV2, VersionOneFilesStillRead) {

@@ -7,7 +7,8 @@ Real files (the step example, the head of arm-2016, models written by `cocotte l
 hostile variants of them (every bad-input class the readers must refuse).
 The model seeds named v1-*.json were written by a program of model format 1 (main at a31e9ff, one
 "forest" per group) and are kept as they are: this script does not write them, and the reader
-still takes that format.
+still takes that format. The trace seed v1-step-8-points.json was written by a program of
+trace version 1 (main at 3e27a2e) and is kept the same way.
 """
 import json
 import pathlib
@@ -156,10 +157,38 @@ def trace_seeds(cocotte):
         step_text = learn("step-8-points.json", *step, "--points", "8", "--trees", "1")
         learn("step-12-points.json", *step, "--points", "12", "--trees", "1")
         learn("arm-10-points.json", *arm, "--points", "10", "--trees", "1")
+        # Version 2's steps: COCOTTE+ pairs, batches and rollbacks, outliers.
+        plus_text = learn("plus-step-10-points.json", *step, "--points", "10", "--trees", "1",
+                          "--mode", "cocotte-plus")
+        batch_text = learn("batches-step-12-points.json", *step, "--points", "12", "--trees", "1",
+                           "--batches", "2")
+        learn("plus-batches-step-10-points.json", *step, "--points", "10", "--trees", "1",
+              "--mode", "cocotte-plus", "--batches", "2")
+        learn("outliers-step-12-points.json", *step, "--points", "12", "--trees", "1",
+              "--drop-outliers", "--outlier-max-points", "2")
 
     write("trace", "truncated.json", step_text[: len(step_text) // 2])
     trace = json.loads(step_text)
-    write("trace", "version-2.json", json.dumps(dict(trace, version=2)))
+    write("trace", "version-3.json", json.dumps(dict(trace, version=3)))
+    # A version 1 file cannot hold version 2's steps.
+    write("trace", "pair-in-version-1.json", json.dumps(dict(json.loads(plus_text), version=1)))
+    broken = json.loads(plus_text)
+    pairs = [s for s in broken["steps"] if s["kind"] == "pair"]
+    pairs[0]["outcome"] = "swap"
+    write("trace", "unknown-pair-outcome.json", json.dumps(broken))
+    broken = json.loads(plus_text)
+    pairs = [s for s in broken["steps"] if s["kind"] == "pair"]
+    pairs[0]["p"], pairs[0]["q"] = pairs[0]["q"], pairs[0]["p"]
+    write("trace", "pair-p-after-q.json", json.dumps(broken))
+    broken = json.loads(batch_text)
+    rollbacks = [s for s in broken["steps"] if s["kind"] == "rollback"]
+    if rollbacks:
+        rollbacks[0]["step"] = "closed"
+        write("trace", "unknown-rollback-step.json", json.dumps(broken))
+    broken = json.loads(batch_text)
+    batches = [s for s in broken["steps"] if s["kind"] == "batch"]
+    batches[-1]["end_row"] = 0
+    write("trace", "batch-ends-before-it-starts.json", json.dumps(broken))
     write("trace", "model-format.json", json.dumps(dict(trace, format="cocotte-model")))
     broken = json.loads(step_text)
     broken["steps"][0]["kind"] = "split"

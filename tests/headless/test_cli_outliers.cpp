@@ -106,7 +106,7 @@ TEST(CliOutliers, DroppedTheyAreNoSkillAndTheRecordSaysSo) {
     EXPECT_NE(dropped.out.find("from 300 points"), std::string::npos);
 }
 
-TEST(CliOutliers, BadValuesAndATraceOfDroppedOutliersAreRefusedClearly) {
+TEST(CliOutliers, BadValuesAreRefusedClearlyAndDroppedOutliersAreTraced) {
     const ScratchDir scratch;
     const PiecewiseFiles files(scratch);
     for (const std::string value : {"0", "-1", "two", "1001"}) {
@@ -121,9 +121,10 @@ TEST(CliOutliers, BadValuesAndATraceOfDroppedOutliersAreRefusedClearly) {
     }
     const CliResult traced =
         learn(scratch, files, "--drop-outliers --trace " + quote(scratch / "trace.json"));
-    EXPECT_EQ(traced.exit_code, 2) << traced.err;
-    EXPECT_NE(traced.err.find("--drop-outliers cannot be traced yet"), std::string::npos)
-        << traced.err;
+    ASSERT_EQ(traced.exit_code, 0) << traced.err;
+    const std::string trace = read_text(scratch / "trace.json");
+    EXPECT_NE(trace.find("\"kind\": \"outliers\""), std::string::npos);
+    EXPECT_NE(trace.find("\"dropped\": true"), std::string::npos);
     const CliResult unwritable =
         learn(scratch, files, "--outliers " + quote(scratch / "no-such-folder/out.csv"));
     EXPECT_NE(unwritable.exit_code, 0);

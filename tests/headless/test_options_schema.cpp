@@ -102,7 +102,7 @@ TEST(OptionsSchema, GenerateSeedIsTheSceneSeed) {
 
 // --mode picks the learner and the model file records it; COCOTTE+'s steals are not trace
 // events yet, so every command that would write or replay a trace refuses that mode up front.
-TEST(OptionsSchema, ModeSelectsTheLearnerAndCocottePlusIsNotTraced) {
+TEST(OptionsSchema, ModeSelectsTheLearnerAndCocottePlusIsTracedAndRendered) {
     ScratchDir scratch("schema-mode");
     const std::string model = " -o " + quote(scratch / "model.json");
     expect_refused(run_cli("learn " + kStep + " --mode cocotte++" + model, scratch),
@@ -119,20 +119,22 @@ TEST(OptionsSchema, ModeSelectsTheLearnerAndCocottePlusIsNotTraced) {
         run_cli("learn " + kStep + " --mode cocotte-plus -o " + quote(scratch / "traced.json") +
                     " --trace " + quote(scratch / "trace.json"),
                 scratch);
-    EXPECT_EQ(traced.exit_code, 2) << traced.err;
-    EXPECT_NE(traced.err.find("--mode cocotte-plus cannot be traced yet"), std::string::npos)
-        << traced.err;
-    EXPECT_FALSE(std::filesystem::exists(scratch / "traced.json"));
-    EXPECT_FALSE(std::filesystem::exists(scratch / "trace.json"));
+    ASSERT_EQ(traced.exit_code, 0) << traced.err;
+    const std::string trace = read_text(scratch / "trace.json");
+    EXPECT_NE(trace.find("\"version\": 2"), std::string::npos);
+    EXPECT_NE(trace.find("\"kind\": \"pair\""), std::string::npos);
+    EXPECT_EQ(read_text(scratch / "traced.json"), read_text(scratch / "model.json"));
 
-    const CliResult rendered = run_cli(
-        "render " + kStep + " --mode cocotte-plus --out " + quote(scratch / "frames"), scratch);
-    EXPECT_EQ(rendered.exit_code, 2) << rendered.err;
-    EXPECT_NE(rendered.err.find("--mode cocotte-plus cannot be traced yet"), std::string::npos)
-        << rendered.err;
+    // Two frames (the start and the end) of a COCOTTE+ run.
+    const CliResult rendered =
+        run_cli("render " + kStep + " --mode cocotte-plus --every 100000 --out " +
+                    quote(scratch / "frames"),
+                scratch);
+    ASSERT_EQ(rendered.exit_code, 0) << rendered.err;
+    EXPECT_NE(read_text(scratch / "frames/frames.csv").find(",classified,"), std::string::npos);
 }
 
-TEST(OptionsSchema, BatchesAreCheckedNotTracedAndWriteAModelEach) {
+TEST(OptionsSchema, BatchesAreCheckedTracedAndWriteAModelEach) {
     ScratchDir scratch("schema-batches");
     const std::string model = " -o " + quote(scratch / "model.json");
     expect_refused(run_cli("learn " + kStep + " --batches 0" + model, scratch),
@@ -144,10 +146,10 @@ TEST(OptionsSchema, BatchesAreCheckedNotTracedAndWriteAModelEach) {
     const CliResult traced =
         run_cli("learn " + kStep + " --batches 2 --trace " + quote(scratch / "trace.json") + model,
                 scratch);
-    EXPECT_EQ(traced.exit_code, 2) << traced.err;
-    EXPECT_NE(traced.err.find("--batches and --batches-every cannot be traced yet"),
-              std::string::npos)
-        << traced.err;
+    ASSERT_EQ(traced.exit_code, 0) << traced.err;
+    const std::string trace = read_text(scratch / "trace.json");
+    EXPECT_NE(trace.find("\"kind\": \"batch\""), std::string::npos);
+    EXPECT_NE(trace.find("\"kind\": \"rollback\""), std::string::npos);
 
     const CliResult batched = run_cli("learn " + kStep + " --batches-every 15 --batch-models " +
                                           quote(scratch / "batches") + model,

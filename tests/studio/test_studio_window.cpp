@@ -56,14 +56,6 @@ TEST_F(StudioRun, AnUnknownFlagIsBadUsageNamedLikeCocottesOwn) {
         << range.err;
 }
 
-// The studio replays the trace, which cannot show COCOTTE+'s steals yet: refused up front.
-TEST_F(StudioRun, CocottePlusIsBadUsageUntilTheTraceHasSteals) {
-    const StudioResult result = run("--mode cocotte-plus", false);
-    EXPECT_EQ(result.exit_code, 2) << result.err;
-    EXPECT_NE(result.err.find("--mode cocotte-plus cannot be traced yet"), std::string::npos)
-        << result.err;
-}
-
 TEST_F(StudioRun, AnUnknownLayoutIsBadUsage) {
     const StudioResult result = run("--layout presentatoin", false);
     EXPECT_EQ(result.exit_code, 2) << result.err;

@@ -60,6 +60,17 @@ ImU32 marker_colour(const TraceStep& step) {
             return t.artifact;
         case TraceStep::Kind::classifier:
             return t.classifier;
+        case TraceStep::Kind::pair:
+            return step.pair.outcome == PlusPairStep::Outcome::steal ? t.steal
+                   : step.pair.outcome == PlusPairStep::Outcome::merge
+                       ? t.accepted
+                       : with_alpha(t.refused, 0.55f);
+        case TraceStep::Kind::batch:
+            return t.batch;
+        case TraceStep::Kind::rollback:
+            return t.rollback;
+        case TraceStep::Kind::outliers:
+            return t.outlier;
     }
     return t.accepted;
 }
@@ -196,6 +207,13 @@ LearningPhase step_phase(const TraceStep& step) {
             return LearningPhase::artifacts;
         case TraceStep::Kind::classifier:
             return LearningPhase::classifier;
+        // COCOTTE+'s pairs and the batches' steps are merging; outliers come after artifacts.
+        case TraceStep::Kind::pair:
+        case TraceStep::Kind::batch:
+        case TraceStep::Kind::rollback:
+            return LearningPhase::merging;
+        case TraceStep::Kind::outliers:
+            return LearningPhase::artifacts;
     }
     return LearningPhase::merging;
 }

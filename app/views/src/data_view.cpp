@@ -234,6 +234,34 @@ Badge step_badge(const Frame& frame) {
             return {step->artifact.dissolved ? "artifact dissolved" : "artifact kept", t.artifact};
         case TraceStep::Kind::classifier:
             return {"classifier trained", t.classifier};
+        case TraceStep::Kind::pair:
+            switch (step->pair.outcome) {
+                case PlusPairStep::Outcome::refused:
+                    return Badge{"refused", t.refused};
+                case PlusPairStep::Outcome::merge:
+                    return Badge{"merged", t.accepted};
+                case PlusPairStep::Outcome::steal:
+                    return Badge{"stolen", t.steal};
+            }
+            return {};
+        case TraceStep::Kind::batch:
+            return {"batch " + std::to_string(step->batch.batch) + " of " +
+                        std::to_string(step->batch.batches),
+                    t.batch};
+        case TraceStep::Kind::rollback:
+            switch (step->rollback.kind) {
+                case RollbackStep::Kind::opened:
+                    return {"merge opened", t.rollback};
+                case RollbackStep::Kind::kept:
+                    return {"set kept closed", with_alpha(t.rollback, 0.6f)};
+                case RollbackStep::Kind::validated:
+                    return {"merge replayed", t.rollback};
+                case RollbackStep::Kind::rolled_back:
+                    return {"merge rolled back", t.rollback};
+            }
+            return {};
+        case TraceStep::Kind::outliers:
+            return {step->outliers.dropped ? "outliers dropped" : "outliers found", t.outlier};
     }
     return {};
 }
@@ -264,6 +292,45 @@ void draw_step_highlight(ImDrawList* draw, const Frame& frame, const TimelineGro
             points = points_of(step->artifact.set);
         }
         ring_points(draw, frame, s, m, points, t.artifact, 2.5f);
+    } else if (step->kind == TraceStep::Kind::pair) {
+        const PlusPairStep& pair = step->pair;
+        if (pair.outcome == PlusPairStep::Outcome::refused) {
+            const double pulse = 0.5 + 0.5 * std::cos(frame.phase * 2.0 * std::numbers::pi * 1.5);
+            const ImU32 red = with_alpha(t.refused, static_cast<float>(0.35 + 0.65 * pulse));
+            for (SetId id : pair.removed) ring_points(draw, frame, s, m, points_of(id), red, 2.5f);
+        } else if (!pair.added.empty()) {
+            ring_points(draw, frame, s, m, points_of(pair.added.front()), t.accepted, 2.0f);
+        }
+        // A steal: the stolen submodel's points, thick, in the steal colour.
+        if (pair.outcome == PlusPairStep::Outcome::steal) {
+            ring_points(draw, frame, s, m, pair.stolen_points, t.steal, 3.5f);
+        }
+    } else if (step->kind == TraceStep::Kind::batch) {
+        std::vector<PointIndex> rows;
+        for (std::size_t p = step->batch.first_row; p < step->batch.end_row; ++p) {
+            rows.push_back(static_cast<PointIndex>(p));
+        }
+        ring_points(draw, frame, s, m, rows, t.batch, 1.5f);
+    } else if (step->kind == TraceStep::Kind::rollback) {
+        const RollbackStep& r = step->rollback;
+        // The old merge's points as it was made: gone from the sets once opened or rolled back.
+        const TimelineSet* node = frame.timeline->node(frame.group, r.node);
+        const std::vector<PointIndex> points = node ? node->points : points_of(r.node);
+        if (r.kind == RollbackStep::Kind::rolled_back) {
+            const double pulse = 0.5 + 0.5 * std::cos(frame.phase * 2.0 * std::numbers::pi * 1.5);
+            ring_points(draw, frame, s, m, points,
+                        with_alpha(t.rollback, static_cast<float>(0.35 + 0.65 * pulse)), 3.0f);
+            ring_points(draw, frame, s, m, points_of(r.consumer), t.accepted, 1.5f);
+        } else {
+            ring_points(
+                draw, frame, s, m, points,
+                r.kind == RollbackStep::Kind::kept ? with_alpha(t.rollback, 0.5f) : t.rollback,
+                2.5f);
+        }
+    } else if (step->kind == TraceStep::Kind::outliers) {
+        std::vector<PointIndex> points;
+        for (const Outlier& outlier : step->outliers.outliers) points.push_back(outlier.point);
+        ring_points(draw, frame, s, m, points, t.outlier, 3.0f);
     }
 }
 

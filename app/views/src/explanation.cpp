@@ -1,6 +1,8 @@
 // The explanation line: the current step in words (plain for a class, or in detail), and the
 // strip that shows it.
 #include <algorithm>
+#include <array>
+#include <cmath>
 #include <map>
 #include <sstream>
 
@@ -112,11 +114,18 @@ std::map<SetId, std::size_t> set_sizes_before(const Trace& trace, std::size_t gr
                                               std::size_t steps) {
     std::map<SetId, std::size_t> sizes;
     for (std::size_t p = 0; p < trace.points; ++p) sizes[static_cast<SetId>(p)] = 1;
+    // Merges as made, for the batches' replays: children and size.
+    std::map<SetId, std::pair<std::array<SetId, 2>, std::size_t>> made;
+    const auto made_size = [&](SetId id) {
+        const auto it = made.find(id);
+        return it == made.end() ? std::size_t{1} : it->second.second;
+    };
     for (std::size_t i = 0; i + 1 < steps && i < trace.steps.size(); ++i) {
         const TraceStep& step = trace.steps[i];
         if (step.group() != group) continue;
         if (step.kind == TraceStep::Kind::merge && step.merge.accepted) {
             const std::size_t size = sizes[step.merge.candidate.a] + sizes[step.merge.candidate.b];
+            made[step.merge.merged] = {{step.merge.candidate.a, step.merge.candidate.b}, size};
             sizes.erase(step.merge.candidate.a);
             sizes.erase(step.merge.candidate.b);
             sizes[step.merge.merged] = size;
@@ -126,6 +135,42 @@ std::map<SetId, std::size_t> set_sizes_before(const Trace& trace, std::size_t gr
                 ++sizes[target];
             }
             sizes.erase(step.artifact.set);
+        } else if (step.kind == TraceStep::Kind::pair &&
+                   step.pair.outcome != PlusPairStep::Outcome::refused &&
+                   step.pair.removed.size() == 2) {
+            const PlusPairStep& pair = step.pair;
+            const std::size_t a = sizes[pair.removed[0]];
+            const std::size_t b = sizes[pair.removed[1]];
+            sizes.erase(pair.removed[0]);
+            sizes.erase(pair.removed[1]);
+            if (pair.outcome == PlusPairStep::Outcome::merge && pair.added.size() == 1) {
+                sizes[pair.added[0]] = a + b;
+            } else if (pair.added.size() == 2) {
+                const std::size_t stolen = pair.stolen_points.size();
+                const std::size_t victim = pair.victim == pair.removed[0] ? a : b;
+                sizes[pair.added[0]] = a + b - victim + stolen;
+                sizes[pair.added[1]] = victim > stolen ? victim - stolen : 0;
+            }
+        } else if (step.kind == TraceStep::Kind::rollback) {
+            const RollbackStep& r = step.rollback;
+            const auto node = made.find(r.node);
+            if (node == made.end()) continue;
+            if (r.kind == RollbackStep::Kind::opened) {
+                sizes.erase(r.node);
+                for (SetId child : node->second.first) sizes[child] = made_size(child);
+            } else if (r.kind == RollbackStep::Kind::validated) {
+                for (SetId child : node->second.first) sizes.erase(child);
+                sizes[r.node] = node->second.second;
+            }
+        } else if (step.kind == TraceStep::Kind::outliers && step.outliers.dropped) {
+            for (SetId id : step.outliers.sets) sizes.erase(id);
+            for (const auto& [point, target] : step.outliers.moves) {
+                if (target == point) {
+                    sizes[target] = 1;
+                } else {
+                    ++sizes[target];
+                }
+            }
         }
     }
     return sizes;
@@ -231,6 +276,193 @@ std::string plain_classifier(const ClassifierTrained& c, const run::SkillNames* 
            " applies, from their points";
 }
 
+// ---- COCOTTE+, batches, outliers ------------------------------------------------------------
+
+std::string points_word(std::size_t n) {
+    return std::to_string(n) + (n == 1 ? " point" : " points");
+}
+
+// "x: constant, y: line in q1" -- the family of every output of a submodel, for the detail line.
+std::string families(const Trace& trace, std::size_t group,
+                     const std::vector<DimensionModel>& models) {
+    std::string text;
+    for (std::size_t j = 0; j < models.size(); ++j) {
+        if (!text.empty()) text += ", ";
+        text += output_name(trace, group, j) + " " +
+                run::family_in_words(models[j].form.family, trace.input_names);
+    }
+    return text;
+}
+
+const char* remainder_words(PlusChange::Remainder remainder) {
+    switch (remainder) {
+        case PlusChange::Remainder::orphan:
+            return "what is left is one submodel, kept as it was";
+        case PlusChange::Remainder::refit:
+            return "what is left is refit as one node";
+        case PlusChange::Remainder::fallback:
+            return "what is left could not be refit within the victim's budget and keeps the "
+                   "victim's functions (fallback)";
+        case PlusChange::Remainder::none:
+            break;
+    }
+    return "";
+}
+
+const char* remainder_name(PlusChange::Remainder remainder) {
+    switch (remainder) {
+        case PlusChange::Remainder::orphan:
+            return "orphan";
+        case PlusChange::Remainder::refit:
+            return "refit";
+        case PlusChange::Remainder::fallback:
+            return "fallback";
+        case PlusChange::Remainder::none:
+            break;
+    }
+    return "none";
+}
+
+std::string detail_pair(const Trace& trace, const PlusPairStep& pair,
+                        const run::SkillNames* names) {
+    std::ostringstream text;
+    text << "pair " << pair.p << "-" << pair.q << " (distance "
+         << detail::format_3_digits(pair.distance) << "), models "
+         << (pair.removed.size() == 2 ? join_ids(pair.removed, names) : std::string("?")) << ": ";
+    switch (pair.outcome) {
+        case PlusPairStep::Outcome::refused:
+            text << "no merge fits and no steal is cheaper (" << pair.steals_tried
+                 << " submodels tried) \u2014 refused";
+            break;
+        case PlusPairStep::Outcome::merge:
+            text << "merged into "
+                 << (pair.added.empty() ? std::string("?") : set_label(pair.added[0], names))
+                 << ", cost " << pair.cost_before << " -> " << pair.cost_after << ", models "
+                 << pair.roots_before << " -> " << pair.roots_after << " (" << pair.steals_tried
+                 << " steals tried, none cheaper) \u2014 merged";
+            break;
+        case PlusPairStep::Outcome::steal:
+            text << "model " << set_label(pair.thief, names) << " steals submodel " << pair.stolen
+                 << " (" << points_word(pair.stolen_points.size()) << "; "
+                 << families(trace, pair.group, pair.stolen_models) << ") from model "
+                 << set_label(pair.victim, names) << " into "
+                 << (pair.added.empty() ? std::string("?") : set_label(pair.added[0], names))
+                 << ", remainder " << remainder_name(pair.remainder)
+                 << (pair.added.size() == 2 ? " " + set_label(pair.added[1], names) : "")
+                 << ", cost " << pair.cost_before << " -> " << pair.cost_after << " ("
+                 << pair.steals_tried << " steals tried) \u2014 stolen";
+            break;
+    }
+    return text.str();
+}
+
+std::string plain_pair(const Trace& trace, const PlusPairStep& pair, std::size_t step,
+                       const run::SkillNames* names) {
+    const std::map<SetId, std::size_t> sizes = set_sizes_before(trace, pair.group, step);
+    const auto size_of = [&](SetId id) {
+        const auto it = sizes.find(id);
+        return it == sizes.end() ? std::size_t{0} : it->second;
+    };
+    const std::size_t a = pair.removed.empty() ? 0 : size_of(pair.removed.front());
+    const std::size_t b = pair.removed.size() < 2 ? 0 : size_of(pair.removed[1]);
+    const std::string both = pair_in_words(a, b);
+    switch (pair.outcome) {
+        case PlusPairStep::Outcome::refused:
+            return both +
+                   " neither fit one model together nor get cheaper by moving a "
+                   "submodel, so they stay apart";
+        case PlusPairStep::Outcome::merge:
+            return both +
+                   " fit one model together, no simpler than their two, so they merge "
+                   "(total cost " +
+                   std::to_string(pair.cost_before) + " -> " + std::to_string(pair.cost_after) +
+                   ")";
+        case PlusPairStep::Outcome::steal: {
+            const std::string thief = run::skill_name(names, pair.thief);
+            return "Set " + (thief.empty() ? std::to_string(pair.thief) : thief) + " takes " +
+                   points_word(pair.stolen_points.size()) + " from set " +
+                   std::to_string(pair.victim) + ": together they cost less (total " +
+                   std::to_string(pair.cost_before) + " -> " + std::to_string(pair.cost_after) +
+                   "), and " + remainder_words(pair.remainder);
+        }
+    }
+    return both;
+}
+
+std::string explain_batch(const BatchAdded& batch, bool plain) {
+    const std::string rows =
+        std::to_string(batch.first_row + 1) + " to " + std::to_string(batch.end_row);
+    if (plain) {
+        return "Batch " + std::to_string(batch.batch) + " of " + std::to_string(batch.batches) +
+               ": rows " + rows + " join what was learned so far";
+    }
+    return "batch " + std::to_string(batch.batch) + "/" + std::to_string(batch.batches) +
+           ": rows [" + std::to_string(batch.first_row) + ", " + std::to_string(batch.end_row) +
+           ") added";
+}
+
+std::string distance_text(double value) {
+    return std::isfinite(value) ? detail::format_3_digits(value) : std::string("none");
+}
+
+std::string explain_rollback(const RollbackStep& r, bool plain) {
+    const std::string node = std::to_string(r.node);
+    switch (r.kind) {
+        case RollbackStep::Kind::opened:
+            return plain
+                       ? "A new point comes within " + distance_text(r.distance) + " of set " +
+                             node + ", closer than its merges were made (" +
+                             distance_text(r.bound) +
+                             "): it is opened, its old merges to be replayed or undone"
+                       : "set " + node + " opened: closest new point " + distance_text(r.distance) +
+                             " < B(m) " + distance_text(r.bound) + " \u2014 opened";
+        case RollbackStep::Kind::kept:
+            return plain ? "Set " + node + " stays closed: no new point comes closer than " +
+                               distance_text(r.bound)
+                         : "set " + node + " kept: closest new point " + distance_text(r.distance) +
+                               " >= B(m) " + distance_text(r.bound) + " \u2014 kept";
+        case RollbackStep::Kind::validated:
+            return plain ? "The old merge that made set " + node +
+                               " is replayed as it was: no new point took one of its sides "
+                               "first"
+                         : "merge " + node + " replayed at delta " + distance_text(r.distance) +
+                               ", old functions, no refit \u2014 replayed";
+        case RollbackStep::Kind::rolled_back:
+            return plain ? "The old merge that made set " + node + " is rolled back: set " +
+                               std::to_string(r.consumer) + " took its side " +
+                               std::to_string(r.child) + " first"
+                         : "merge " + node + " rolled back: its child " + std::to_string(r.child) +
+                               " was consumed by " + std::to_string(r.consumer) +
+                               " \u2014 rolled back";
+    }
+    return {};
+}
+
+std::string explain_outliers(const OutlierReport& report, bool plain) {
+    std::vector<std::string> points;
+    for (const Outlier& outlier : report.outliers) points.push_back(std::to_string(outlier.point));
+    const std::size_t n = report.outliers.size();
+    if (n == 0) {
+        return plain ? "No outliers: every point is in a set larger than " +
+                           std::to_string(report.max_points) + " or taken in by one"
+                     : "outliers: none (sets of at most " + std::to_string(report.max_points) +
+                           " points)";
+    }
+    const std::string list = run::join_in_words(points);
+    if (plain) {
+        return std::to_string(n) + (n == 1 ? " point is an outlier" : " points are outliers") +
+               " (" + list + "): every larger set nearby refuses " + (n == 1 ? "it" : "them") +
+               (report.dropped
+                    ? std::string(n == 1 ? ", so it is" : ", so they are") +
+                          " left out of the skills and the classifier"
+                    : std::string(n == 1 ? "; it stays in its" : "; they stay in their") +
+                          " small set" + (n == 1 ? "" : "s"));
+    }
+    return "outliers: point" + std::string(n == 1 ? " " : "s ") + list + " in sets of at most " +
+           std::to_string(report.max_points) + " points, refused by every larger set" +
+           (report.dropped ? " \u2014 dropped" : " \u2014 reported");
+}
+
 std::string group_prefix(const Trace& trace, std::size_t group) {
     if (trace.groups.size() <= 1 || group >= trace.groups.size()) return {};
     std::string prefix = "group";
@@ -279,6 +511,15 @@ std::string explain_step(const Trace& trace, std::size_t step, Explanation expla
         case TraceStep::Kind::classifier:
             return prefix + (plain ? plain_classifier(s.classifier, names)
                                    : detail_classifier(s.classifier, names));
+        case TraceStep::Kind::pair:
+            return prefix + (plain ? plain_pair(trace, s.pair, step, names)
+                                   : detail_pair(trace, s.pair, names));
+        case TraceStep::Kind::batch:
+            return prefix + explain_batch(s.batch, plain);
+        case TraceStep::Kind::rollback:
+            return prefix + explain_rollback(s.rollback, plain);
+        case TraceStep::Kind::outliers:
+            return prefix + explain_outliers(s.outliers, plain);
     }
     return prefix;
 }
@@ -293,6 +534,32 @@ std::string_view step_event(const Trace& trace, std::size_t step) {
             return s.artifact.dissolved ? "dissolved" : "kept";
         case TraceStep::Kind::classifier:
             return "classified";
+        case TraceStep::Kind::pair:
+            switch (s.pair.outcome) {
+                case PlusPairStep::Outcome::refused:
+                    return "refused";
+                case PlusPairStep::Outcome::merge:
+                    return "merged";
+                case PlusPairStep::Outcome::steal:
+                    return "stolen";
+            }
+            return "refused";
+        case TraceStep::Kind::batch:
+            return "batch added";
+        case TraceStep::Kind::rollback:
+            switch (s.rollback.kind) {
+                case RollbackStep::Kind::opened:
+                    return "opened";
+                case RollbackStep::Kind::kept:
+                    return "kept";
+                case RollbackStep::Kind::validated:
+                    return "replayed";
+                case RollbackStep::Kind::rolled_back:
+                    return "rolled back";
+            }
+            return "kept";
+        case TraceStep::Kind::outliers:
+            return s.outliers.dropped ? "dropped" : "reported";
     }
     return "start";
 }

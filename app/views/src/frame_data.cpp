@@ -1,8 +1,10 @@
 // The data a frame needs that costs more than drawing: set colours, complexity history, domains.
 #include <algorithm>
+#include <array>
 #include <deque>
 #include <map>
 #include <optional>
+#include <set>
 #include <tuple>
 
 #include <cocotte/views/theme.hpp>
@@ -34,6 +36,55 @@ SetColours compute_set_colours(const Trace& trace, std::size_t group) {
             alive.erase(it);
         }
         sizes.erase(id);
+    };
+    // Sets that were alive once: one that comes back (a COCOTTE+ orphan, an opened merge's
+    // side) keeps the colour it had, or is grey up to now.
+    std::set<SetId> seen;
+    for (const auto& [id, size] : sizes) seen.insert(id);
+    // COCOTTE's merges as made (children, size), for the batches' opened and replayed merges.
+    std::map<SetId, std::pair<std::array<SetId, 2>, std::size_t>> made;
+    const auto made_size = [&](SetId id) {
+        const auto it = made.find(id);
+        return it == made.end() ? std::size_t{1} : it->second.second;
+    };
+    // `removed` leave; `added` (id, size) arrive, the i-th taking the colour of `heirs[i]` (the
+    // others' colours are freed).
+    const auto pass_colours = [&](const std::vector<SetId>& removed,
+                                  const std::vector<SetId>& heirs,
+                                  const std::vector<std::pair<SetId, std::size_t>>& added,
+                                  std::size_t applied) {
+        std::vector<int> inherited;
+        for (SetId heir : heirs) inherited.push_back(colour_of(heir));
+        for (SetId id : removed) {
+            const int own = colour_of(id);
+            if (own >= 0 && std::find(inherited.begin(), inherited.end(), own) == inherited.end())
+                free.push_back(own);
+            alive.erase(id);
+            sizes.erase(id);
+        }
+        for (std::size_t i = 0; i < added.size(); ++i) {
+            const auto [id, size] = added[i];
+            sizes[id] = size;
+            int colour = i < inherited.size() ? inherited[i] : -1;
+            const auto known = colours.index.find(id);
+            if (known != colours.index.end() && known->second != colour) {
+                // Back with the colour it had: the inherited one is free again.
+                if (colour >= 0) free.push_back(colour);
+                colour = known->second;
+                std::erase(free, colour);
+            }
+            if (colour < 0 || size <= 1) {
+                if (colour >= 0 && known == colours.index.end()) free.push_back(colour);
+                seen.insert(id);
+                continue;
+            }
+            if (known == colours.index.end()) {
+                colours.index[id] = colour;
+                if (seen.count(id)) colours.coloured_from[id] = applied;
+            }
+            alive[id] = colour;
+            seen.insert(id);
+        }
     };
     for (std::size_t applied = 1; applied <= trace.steps.size(); ++applied) {
         const TraceStep& step = trace.steps[applied - 1];
@@ -69,6 +120,61 @@ SetColours compute_set_colours(const Trace& trace, std::size_t group) {
                 ++sizes[target];
             }
             forget(step.artifact.set);
+        } else if (step.kind == TraceStep::Kind::pair &&
+                   step.pair.outcome != PlusPairStep::Outcome::refused &&
+                   step.pair.removed.size() == 2 && !step.pair.added.empty()) {
+            // A merge passes colours on as COCOTTE's; a steal leaves the thief's colour to its
+            // new node and the victim's to what is left of it.
+            const PlusPairStep& pair = step.pair;
+            const SetId a = pair.removed[0];
+            const SetId b = pair.removed[1];
+            const std::size_t size_a = sizes[a];
+            const std::size_t size_b = sizes[b];
+            std::vector<std::pair<SetId, std::size_t>> added;
+            std::vector<SetId> heirs;
+            if (pair.outcome == PlusPairStep::Outcome::merge) {
+                heirs.push_back(size_a != size_b ? (size_a > size_b ? a : b) : std::min(a, b));
+                added.emplace_back(pair.added[0], size_a + size_b);
+            } else if (pair.added.size() == 2) {
+                const std::size_t stolen = pair.stolen_points.size();
+                const std::size_t victim = pair.victim == a ? size_a : size_b;
+                heirs = {pair.thief, pair.victim};
+                added.emplace_back(pair.added[0], size_a + size_b - victim + stolen);
+                added.emplace_back(pair.added[1], victim > stolen ? victim - stolen : 0);
+            }
+            pass_colours({a, b}, heirs, added, applied);
+        } else if (step.kind == TraceStep::Kind::rollback) {
+            const RollbackStep& r = step.rollback;
+            const auto node = made.find(r.node);
+            if (node != made.end() && r.kind == RollbackStep::Kind::opened) {
+                const auto [children, size] = node->second;
+                const std::size_t first = made_size(children[0]);
+                const std::size_t second = made_size(children[1]);
+                const SetId larger = first >= second ? children[0] : children[1];
+                pass_colours({r.node}, {r.node},
+                             {{larger, made_size(larger)},
+                              {larger == children[0] ? children[1] : children[0],
+                               larger == children[0] ? second : first}},
+                             applied);
+            } else if (node != made.end() && r.kind == RollbackStep::Kind::validated) {
+                const auto [children, size] = node->second;
+                const SetId heir =
+                    sizes[children[0]] >= sizes[children[1]] ? children[0] : children[1];
+                pass_colours({children[0], children[1]}, {heir}, {{r.node, size}}, applied);
+            }
+        } else if (step.kind == TraceStep::Kind::outliers && step.outliers.dropped) {
+            for (SetId id : step.outliers.sets) forget(id);
+            for (const auto& [point, target] : step.outliers.moves) {
+                if (target == point) {
+                    sizes[target] = 1;
+                } else {
+                    ++sizes[target];
+                }
+            }
+        }
+        if (step.kind == TraceStep::Kind::merge && step.merge.accepted) {
+            const MergeAttempt& m = step.merge;
+            made[m.merged] = {{m.candidate.a, m.candidate.b}, sizes[m.merged]};
         }
         // A freed entry goes to the largest set still without one (ties: the smaller id), from
         // this step on: a set is grey only while every entry is taken.

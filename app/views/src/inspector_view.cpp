@@ -5,6 +5,7 @@
 
 #include "plot.hpp"
 #include "sets.hpp"
+#include "submodel_tree.hpp"
 
 namespace cocotte::views {
 namespace {
@@ -39,6 +40,25 @@ InspectedSet step_named_set(const TraceStep& step, const TimelineGroupState& sta
         if (a.dissolved && !a.updated.empty() && alive(a.updated.front().first)) {
             chosen.set = a.updated.front().first;
             chosen.dissolved = a.set;
+            return chosen;
+        }
+    } else if (step.kind == TraceStep::Kind::pair) {
+        const PlusPairStep& pair = step.pair;
+        // A change: the first new model (the union, or the thief's node); a refusal: both.
+        if (!pair.added.empty() && alive(pair.added.front())) {
+            chosen.set = pair.added.front();
+            return chosen;
+        }
+        if (pair.removed.size() == 2 && alive(pair.removed[0])) {
+            chosen.set = pair.removed[0];
+            if (alive(pair.removed[1])) chosen.partner = pair.removed[1];
+            return chosen;
+        }
+    } else if (step.kind == TraceStep::Kind::rollback) {
+        const RollbackStep& r = step.rollback;
+        const SetId shown = r.kind == RollbackStep::Kind::rolled_back ? r.consumer : r.node;
+        if (alive(shown)) {
+            chosen.set = shown;
             return chosen;
         }
     }
@@ -85,6 +105,22 @@ std::string step_reason(const InspectedSet& chosen, std::size_t step, const Fram
                        " was refused";
             if (frame.timeline->last_step()->kind == TraceStep::Kind::artifact)
                 return at + "kept by the artifact check";
+            if (const TraceStep* last = frame.timeline->last_step();
+                last->kind == TraceStep::Kind::pair &&
+                last->pair.outcome == PlusPairStep::Outcome::steal) {
+                return at + "model " + std::to_string(last->pair.thief) + " stole submodel " +
+                       std::to_string(last->pair.stolen) + " from model " +
+                       std::to_string(last->pair.victim);
+            }
+            if (const TraceStep* last = frame.timeline->last_step();
+                last->kind == TraceStep::Kind::rollback) {
+                if (last->rollback.kind == RollbackStep::Kind::rolled_back) {
+                    return at + "took side " + std::to_string(last->rollback.child) +
+                           " of old merge " + std::to_string(last->rollback.node) +
+                           " first: that merge is rolled back";
+                }
+                return at + "an old merge, replayed as it was";
+            }
             return at + "the union just made";
         case InspectedSet::Reason::largest:
             return step == 0 ? "the start: the first set" : "the largest set";
@@ -158,6 +194,23 @@ void draw_inspector(ImDrawList* draw, const Frame& frame, const ViewSettings& se
     paragraph(t.text_dim,
               step_reason(chosen, frame.timeline->state().step, frame, settings.pinned_point),
               0.0f);
+    // COCOTTE+: the model's tree of submodels, the one a steal just took marked.
+    {
+        std::vector<std::string> outputs;
+        for (std::size_t o : data.groups[frame.group].outputs)
+            outputs.push_back(data.output_names[o]);
+        const auto tree = detail::submodel_tree(*frame.timeline, frame.group, set.id, outputs, 9);
+        if (!tree.empty()) paragraph(t.text_dim, "Submodels:", 0.0f);
+        for (const detail::SubmodelLine& node : tree) {
+            const ImU32 colour = node.stolen ? t.steal : node.depth == 0 ? t.text : t.text_dim;
+            paragraph(colour,
+                      (node.stolen  ? "stolen: "
+                       : node.thief ? "thief: "
+                                    : "") +
+                          node.text,
+                      12.0f + 14.0f * static_cast<float>(std::min<std::size_t>(node.depth, 6)));
+        }
+    }
     if (set.models) {
         const auto& outputs = data.groups[frame.group].outputs;
         for (std::size_t d = 0; d < set.models->size() && d < outputs.size(); ++d) {

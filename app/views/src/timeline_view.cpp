@@ -19,7 +19,10 @@ Rect track(Rect rect) {
                 ImVec2(rect.max.x - t.padding * 2, rect.max.y - t.padding)};
 }
 
-// The four kinds of marker: accepted merge, refusal, artifact, classifier.
+// The kinds of marker: accepted merge, refusal, artifact, classifier, steal, batch, an old merge
+// opened or kept, replayed, rolled back, outliers.
+constexpr std::size_t kMarkerKinds = 10;
+
 std::size_t marker_kind(const TraceStep& s) {
     switch (s.kind) {
         case TraceStep::Kind::merge:
@@ -28,8 +31,40 @@ std::size_t marker_kind(const TraceStep& s) {
             return 2;
         case TraceStep::Kind::classifier:
             return 3;
+        case TraceStep::Kind::pair:
+            return s.pair.outcome == PlusPairStep::Outcome::steal   ? 4
+                   : s.pair.outcome == PlusPairStep::Outcome::merge ? 0
+                                                                    : 1;
+        case TraceStep::Kind::batch:
+            return 5;
+        case TraceStep::Kind::rollback:
+            switch (s.rollback.kind) {
+                case RollbackStep::Kind::opened:
+                case RollbackStep::Kind::kept:
+                    return 6;
+                case RollbackStep::Kind::validated:
+                    return 7;
+                case RollbackStep::Kind::rolled_back:
+                    return 8;
+            }
+            return 6;
+        case TraceStep::Kind::outliers:
+            return 9;
     }
     return 0;
+}
+
+// A refused pair: a merge or a COCOTTE+ pair that changed nothing.
+bool is_refusal(const TraceStep& s) {
+    return (s.kind == TraceStep::Kind::merge && !s.merge.accepted) ||
+           (s.kind == TraceStep::Kind::pair && s.pair.outcome == PlusPairStep::Outcome::refused);
+}
+
+// Which kinds a trace holds: the key names only those (a COCOTTE run's key is today's).
+std::vector<bool> kinds_present(const std::vector<TraceStep>& steps) {
+    std::vector<bool> present(kMarkerKinds, false);
+    for (const TraceStep& s : steps) present[marker_kind(s)] = true;
+    return present;
 }
 
 float step_x(Rect bar, std::size_t step, std::size_t steps) {
@@ -59,16 +94,17 @@ void draw_timeline(ImDrawList* draw, const Frame& frame, Rect rect) {
     // Refusals first and short, so the rarer accepted merges and artifacts stay visible on top.
     // One marker per pixel column and kind: tens of thousands of steps draw as the same bar.
     const auto columns = static_cast<std::size_t>(std::max(1.0f, bar.width() + 2.0f));
-    std::vector<std::uint8_t> drawn(columns * 4, 0);
+    std::vector<std::uint8_t> drawn(columns * kMarkerKinds, 0);
     for (int pass = 0; pass < 2; ++pass) {
         for (std::size_t i = 0; i < trace.size(); ++i) {
             const TraceStep& s = trace[i];
-            const bool refused = s.kind == TraceStep::Kind::merge && !s.merge.accepted;
+            const bool refused = is_refusal(s);
             if ((pass == 0) != refused) continue;
             const float x = step_x(bar, i + 1, steps) + 0.5f;
             const auto column = std::min(
                 columns - 1, static_cast<std::size_t>(std::max(0.0f, std::floor(x - bar.min.x))));
-            std::uint8_t& seen = drawn[column * 4 + marker_kind(s)];
+            const std::size_t kind = marker_kind(s);
+            std::uint8_t& seen = drawn[column * kMarkerKinds + kind];
             if (seen) continue;
             seen = 1;
             ImU32 colour = t.accepted;
@@ -78,6 +114,22 @@ void draw_timeline(ImDrawList* draw, const Frame& frame, Rect rect) {
                 colour = with_alpha(t.refused, 0.55f);
                 top = mid;
                 bottom = bar.max.y - bar.height() * 0.2f;
+            } else if (kind == 4) {  // a steal: above the track, as tall as an artifact
+                colour = t.steal;
+                top = bar.min.y;
+                bottom = mid;
+            } else if (kind == 5) {  // a batch: the whole track and beyond, a boundary
+                colour = t.batch;
+                top = bar.min.y - 4;
+                bottom = bar.max.y + 4;
+            } else if (kind >= 6 && kind <= 8) {  // rollback steps: below the track
+                colour = kind == 6 ? with_alpha(t.rollback, 0.45f) : t.rollback;
+                top = mid;
+                bottom = kind == 8 ? bar.max.y : bar.max.y - bar.height() * 0.35f;
+            } else if (kind == 9) {
+                colour = t.outlier;
+                top = bar.min.y;
+                bottom = bar.max.y;
             } else if (s.kind == TraceStep::Kind::artifact) {
                 colour = t.artifact;
                 top = bar.min.y;
@@ -87,8 +139,8 @@ void draw_timeline(ImDrawList* draw, const Frame& frame, Rect rect) {
                 top = bar.min.y - 2;
                 bottom = bar.max.y + 2;
             }
-            draw->AddLine(ImVec2(x, top), ImVec2(x, bottom), colour,
-                          s.kind == TraceStep::Kind::classifier ? 3.0f : 1.0f);
+            const bool wide = s.kind == TraceStep::Kind::classifier || kind == 5 || kind == 9;
+            draw->AddLine(ImVec2(x, top), ImVec2(x, bottom), colour, wide ? 3.0f : 1.0f);
         }
     }
     const std::size_t current = frame.timeline->state().step;
@@ -116,9 +168,18 @@ void draw_timeline(ImDrawList* draw, const Frame& frame, Rect rect) {
                            Rect{ImVec2(x, y), ImVec2(x + 8 + width, y + h)});
         x += width + 22;
     };
+    const std::vector<bool> present = kinds_present(trace);
     key(t.accepted, "merged");
     key(t.refused, "refused");
-    key(t.artifact, "artifact");
+    if (present[4]) key(t.steal, "steal");
+    // COCOTTE+ has no artifact step; COCOTTE's key names artifacts even before any is tried.
+    const bool plus = std::any_of(trace.begin(), trace.end(), [](const TraceStep& s) {
+        return s.kind == TraceStep::Kind::pair;
+    });
+    if (present[2] || !plus) key(t.artifact, "artifact");
+    if (present[5]) key(t.batch, "batch");
+    if (present[6] || present[7] || present[8]) key(t.rollback, "rollback");
+    if (present[9]) key(t.outlier, "outliers");
     key(t.classifier, "classifier");
 }
 

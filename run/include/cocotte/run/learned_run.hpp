@@ -70,14 +70,10 @@ struct LearnedRun {
     const Trace* trace() const { return timeline ? &timeline->trace() : nullptr; }
 };
 
-// Throws UsageError for a mode the trace cannot represent yet (COCOTTE+: its steals are not
-// trace events): what `learn --trace`, render and the studio call before learning.
-void refuse_untraceable_mode(const LearnOptions& options);
-
 // Learns `source.data` with `options`. Progress and cancellation go through `observer` (may be
 // null); the model and trace carry the options and the scene in `learned_with`. Throws as
-// refuse_untraceable_mode() when recording, and as learn() does (LearnCancelled when the observer
-// asks to stop).
+// learn() does (LearnCancelled when the observer asks to stop). Every mode is traced: COCOTTE+,
+// batches and outliers have trace steps of their own (trace version 2).
 LearnedRun learn_run(SourceData source, const LearnOptions& options, LearnObserver* observer,
                      TraceRecording recording = TraceRecording::record);
 LearnedRun learn_run(const DataSource& source, const LearnOptions& options, LearnObserver* observer,

@@ -26,6 +26,10 @@ struct Theme {
     ImU32 static_body;
     ImU32 kinematic_body;
     ImU32 dynamic_body;
+    ImU32 steal;     // COCOTTE+: a submodel changed models
+    ImU32 batch;     // a batch of rows joined
+    ImU32 rollback;  // an old merge opened, replayed or rolled back
+    ImU32 outlier;
     float title_scale;    // panel titles, relative to the font's size
     float caption_scale;  // the explanation line (why this value: views::caption_font_size)
     float label_scale;    // axis labels and legend

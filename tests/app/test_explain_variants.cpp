@@ -1,0 +1,127 @@
+// explain_step and step_event for trace version 2's steps: COCOTTE+ pairs (a steal with its
+// stolen submodel), batches, rollback steps and outliers, learned on small data.
+#include <gtest/gtest.h>
+
+#include <cocotte/learner.hpp>
+#include <cocotte/timeline.hpp>
+#include <cocotte/views/views.hpp>
+
+#include "../core/rule_helpers.hpp"
+
+namespace cocotte::views {
+namespace {
+
+Trace record(const Dataset& data, const LearnOptions& options) {
+    TraceRecorder recorder(data);
+    learn(data, options, &recorder);
+    return recorder.take();
+}
+
+// The first step (counted from 1) matching `pick`, or 0.
+template <typename Pick>
+std::size_t first_step(const Trace& trace, Pick pick) {
+    for (std::size_t k = 0; k < trace.steps.size(); ++k) {
+        if (pick(trace.steps[k])) return k + 1;
+    }
+    return 0;
+}
+
+TEST(ExplainVariants, AStealNamesThiefVictimStolenPointsAndCosts) {
+    // VARIANTS.md A.8: p2 (point 1) takes p3 (point 2) from {p3, p4} (set 6).
+    const Dataset data =
+        rules::columns({{1.0, 2.0, 2.9, 3.0, 4.1, 5.3}}, {{0.0, 0.0, 0.0, 0.5, 0.5, 0.5}}, 0.1);
+    LearnOptions options;
+    options.mode = LearnMode::cocotte_plus;
+    options.trees = 5;
+    const Trace trace = record(data, options);
+    const std::size_t steal = first_step(trace, [](const TraceStep& s) {
+        return s.kind == TraceStep::Kind::pair && s.pair.outcome == PlusPairStep::Outcome::steal;
+    });
+    ASSERT_EQ(steal, 2u);
+    EXPECT_EQ(step_event(trace, steal), "stolen");
+    EXPECT_EQ(step_event(trace, 1), "merged");
+    EXPECT_EQ(explain_step(trace, steal, Explanation::plain, nullptr),
+              "Set 1 takes 1 point from set 6: together they cost less (total 6 -> 5), and what "
+              "is left is one submodel, kept as it was");
+    const std::string detail = explain_step(trace, steal, Explanation::detail, nullptr);
+    EXPECT_NE(detail.find("pair 1-2 (distance 0.9"), std::string::npos) << detail;
+    EXPECT_NE(detail.find("model 1 steals submodel 2 (1 point; y0 constant) from model 6"),
+              std::string::npos)
+        << detail;
+    EXPECT_NE(detail.find("remainder orphan 3, cost 6 -> 5"), std::string::npos) << detail;
+    const std::size_t refused = first_step(trace, [](const TraceStep& s) {
+        return s.kind == TraceStep::Kind::pair && s.pair.outcome == PlusPairStep::Outcome::refused;
+    });
+    ASSERT_GT(refused, 0u);
+    EXPECT_EQ(step_event(trace, refused), "refused");
+    EXPECT_NE(explain_step(trace, refused, Explanation::plain, nullptr).find("stay apart"),
+              std::string::npos);
+}
+
+TEST(ExplainVariants, BatchesSayTheRowsAndWhatTheRollbackDid) {
+    std::vector<double> x;
+    std::vector<double> y;
+    for (int i = 0; i <= 10; ++i) {
+        x.push_back(0.1 * i);
+        y.push_back(0.0);
+    }
+    x.push_back(0.55);
+    y.push_back(0.0);
+    for (int i = 0; i < 10; ++i) {
+        x.push_back(10.0 + 0.1 * i);
+        y.push_back(5.0);
+    }
+    LearnOptions options;
+    options.trees = 5;
+    options.batches.every = 11;
+    const Trace trace = record(rules::columns({x}, {y}, 0.1), options);
+    const std::size_t second = first_step(trace, [](const TraceStep& s) {
+        return s.kind == TraceStep::Kind::batch && s.batch.batch == 2;
+    });
+    ASSERT_GT(second, 0u);
+    EXPECT_EQ(step_event(trace, second), "batch added");
+    EXPECT_EQ(explain_step(trace, second, Explanation::plain, nullptr),
+              "Batch 2 of 2: rows 12 to 22 join what was learned so far");
+    const std::size_t rolled = first_step(trace, [](const TraceStep& s) {
+        return s.kind == TraceStep::Kind::rollback &&
+               s.rollback.kind == RollbackStep::Kind::rolled_back;
+    });
+    ASSERT_GT(rolled, 0u);
+    EXPECT_EQ(step_event(trace, rolled), "rolled back");
+    const RollbackStep& r = trace.steps[rolled - 1].rollback;
+    EXPECT_EQ(explain_step(trace, rolled, Explanation::plain, nullptr),
+              "The old merge that made set " + std::to_string(r.node) + " is rolled back: set " +
+                  std::to_string(r.consumer) + " took its side " + std::to_string(r.child) +
+                  " first");
+    const std::size_t opened = first_step(trace, [](const TraceStep& s) {
+        return s.kind == TraceStep::Kind::rollback && s.rollback.kind == RollbackStep::Kind::opened;
+    });
+    ASSERT_GT(opened, 0u);
+    EXPECT_NE(explain_step(trace, opened, Explanation::detail, nullptr).find("< B(m)"),
+              std::string::npos);
+}
+
+TEST(ExplainVariants, OutliersNameTheirPoints) {
+    std::vector<double> x;
+    std::vector<double> y;
+    for (int i = 0; i <= 10; ++i) {
+        x.push_back(0.1 * i);
+        y.push_back(0.0);
+    }
+    x.push_back(0.5);
+    y.push_back(3.0);  // far off the constant
+    LearnOptions options;
+    options.trees = 5;
+    options.drop_outliers = true;
+    const Trace trace = record(rules::columns({x}, {y}, 0.1), options);
+    const std::size_t found =
+        first_step(trace, [](const TraceStep& s) { return s.kind == TraceStep::Kind::outliers; });
+    ASSERT_GT(found, 0u);
+    EXPECT_EQ(step_event(trace, found), "dropped");
+    EXPECT_EQ(explain_step(trace, found, Explanation::plain, nullptr),
+              "1 point is an outlier (11): every larger set nearby refuses it, so it is left "
+              "out of the skills and the classifier");
+}
+
+}  // namespace
+}  // namespace cocotte::views
