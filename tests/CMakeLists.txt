@@ -35,6 +35,7 @@ string(CONCAT release_only_core_tests
     ":Learner.SameInputsGiveTheSameModelOnAnyThread"
     ":Batches.ModelBytesAreTheSameRunToRunInBothModes:Batches.OneBatchIsOneGoExactly"
     ":ModelFileTest.TheSameFileOnAnyThreadCount"
+    ":TraceV2.ArmTraceBytesAreTheSameRunToRunInEveryMode"
     # The reference fit's LPs on all points (2.6x the default's time) on the arm: the sanitizers
     # check the reference fit on the step and piecewise data of ReferenceFitGivesTheSamePartition.
     ":Learner.ReferenceFitGivesTheSamePartitionOnTheArm")
@@ -101,7 +102,8 @@ if(COCOTTE_SANITIZE)
   # function name, so no suppression can match them. Those tests check memory errors and
   # undefined behaviour only; every other test checks leaks too (tests/lsan.supp).
   set(studio_window_tests
-      "StudioRun.*:StudioScript.*:StudioOneRun.*:StudioCompare.*:StudioAnalysis.*:StudioExplore.*")
+      "StudioRun.*:StudioScript.*:StudioOneRun.*:StudioCompare.*:StudioAnalysis.*"
+      ":StudioExplore.*:StudioVariants.*")
   # Two studios learning the arm data only to read their default axis and output (about 100 s
   # under the sanitizers); the other StudioScript tests open the same studio on the arm data.
   set(release_only_studio_window_tests "StudioScript.OutputFlagAndDefaultAxisShowTheStory")
