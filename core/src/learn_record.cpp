@@ -28,6 +28,8 @@ json learn_record_to_json(const LearnRecord& record) {
                {"forest_seed", o.forest_seed}}}};
     // Written only when set, so that files learned with the authors' depth stay as they were.
     if (o.forest_depth != 0) out["options"]["forest_depth"] = o.forest_depth;
+    // Written only when set: files learned at the data's own precision stay as they were.
+    if (o.precision_scale != 1.0) out["options"]["precision_scale"] = o.precision_scale;
     // Written only for batches: a file learned in one go reads as before.
     if (o.batches.every > 0) {
         out["options"]["batches_every"] = o.batches.every;
@@ -95,6 +97,14 @@ std::optional<LearnRecord> read_learn_record(const Reader& reader, const json& d
             reader.integer(*depth, options_path + ".forest_depth", 1, kMaxForestDepth));
     }
     const auto has = [&](const char* key) { return options.find(key) != options.end(); };
+    // Files without it were learned at the data's own precision.
+    if (has("precision_scale")) {
+        const std::string scale_path = options_path + ".precision_scale";
+        o.precision_scale = reader.number(options.at("precision_scale"), scale_path);
+        if (!(o.precision_scale >= kMinPrecisionScale && o.precision_scale <= kMaxPrecisionScale)) {
+            reader.fail(scale_path, "expected a number from 0.001 to 10");
+        }
+    }
     if (has("batches") && has("batches_every")) {
         reader.fail(options_path, "batches and batches_every exclude each other");
     }

@@ -24,6 +24,7 @@ std::string describe_options(const LearnOptions& options) {
     // run with the paper's settings in one go stays what earlier files hold.
     if (options.mode != LearnMode::cocotte) text << " mode=" << to_string(options.mode);
     if (options.forest_depth != 0) text << " forest_depth=" << options.forest_depth;
+    if (options.precision_scale != 1.0) text << " precision_scale=" << options.precision_scale;
     if (options.batches.every > 0) {
         text << " batches_every=" << options.batches.every;
     } else if (options.batches.count > 1) {
@@ -151,9 +152,20 @@ GroupRun finish_copy(const Dataset& data, const LearnOptions& options, const Fit
     return result;
 }
 
-Run run_pipeline(const Dataset& data, const LearnOptions& options, LearnObserver* observer,
+Run run_pipeline(const Dataset& given, const LearnOptions& options, LearnObserver* observer,
                  LearnStats& stats, std::size_t step_limit) {
-    data.validate();
+    given.validate();
+    if (!(options.precision_scale >= kMinPrecisionScale &&
+          options.precision_scale <= kMaxPrecisionScale)) {
+        throw std::invalid_argument("learn: the precision scale must be from 0.001 to 10");
+    }
+    // Every phase reads the precisions from the data, so the learner sees them scaled.
+    std::optional<Dataset> scaled;
+    if (options.precision_scale != 1.0) {
+        scaled.emplace(given);
+        scaled->precisions *= options.precision_scale;
+    }
+    const Dataset& data = scaled ? *scaled : given;
     if (data.size() == 0) throw std::invalid_argument("learn: the dataset has no points");
     if (options.trees < 1) throw std::invalid_argument("learn: --trees must be at least 1");
     const std::vector<std::size_t> ends = batch_ends(data.size(), options.batches);

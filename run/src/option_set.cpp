@@ -96,6 +96,8 @@ std::string describe_learn_options(const LearnOptions& options) {
     // The schema has only the flags that leave a default: the filter on, the reference fit off.
     if (!options.artifact_filter) add("--no-artifact-filter");
     if (options.reference_fit) add("--reference-fit");
+    if (options.precision_scale != defaults.precision_scale)
+        add("--precision-scale " + format_number(options.precision_scale));
     if (options.forest_seed != defaults.forest_seed)
         add("--forest-seed " + std::to_string(options.forest_seed));
     return text;

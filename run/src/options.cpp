@@ -14,12 +14,31 @@ constexpr std::int64_t kMaxRows = 1'000'000'000;
 // A set of more points than this is a skill, not "a few" points.
 constexpr std::int64_t kMaxOutlierSetPoints = 1000;
 
+}  // namespace
+
+std::string format_number(double value) {
+    char text[32];
+    const auto result = std::to_chars(text, text + sizeof text, value);
+    return std::string(text, result.ptr);
+}
+
+namespace {
+
 double parse_number(const std::string& option, const std::string& text) {
     double value = 0.0;
     const char* end = text.data() + text.size();
     const auto [stop, error] = std::from_chars(text.data(), end, value);
     if (text.empty() || error != std::errc() || stop != end) {
         throw std::invalid_argument(option + " must be a number, got '" + text + "'");
+    }
+    return value;
+}
+
+double parse_number(const std::string& option, const std::string& text, double low, double high) {
+    const double value = parse_number(option, text);
+    if (!(value >= low && value <= high)) {
+        throw std::invalid_argument(option + " must be a number from " + format_number(low) +
+                                    " to " + format_number(high) + ", got '" + text + "'");
     }
     return value;
 }
@@ -130,6 +149,12 @@ void add_shared_options(CLI::App& app, SharedOptions& values) {
                  "solve every LP on all points (slow baseline)");
     app.add_flag("--no-artifact-filter", values.no_artifact_filter,
                  "try to dissolve every set, not only those already explained elsewhere");
+    app.add_option("--precision-scale", values.precision_scale,
+                   "learn as if every precision were S times the data's, S from " +
+                       format_number(kMinPrecisionScale) + " to " +
+                       format_number(kMaxPrecisionScale) +
+                       "; below 1 the models keep a margin for unseen points (default 1, the "
+                       "paper's rule)");
     app.add_option("--batches", values.batches,
                    "learn in K batches of the next rows in file order, floor(n/K) each, the rest "
                    "in the last (default " +
@@ -182,6 +207,10 @@ LearnOptions learn_options(const SharedOptions& values, LearnOptions base) {
     if (values.distance_outputs) base.distance.use_outputs = *values.distance_outputs;
     if (values.reference_fit) base.reference_fit = true;
     if (values.no_artifact_filter) base.artifact_filter = false;
+    if (!values.precision_scale.empty()) {
+        base.precision_scale = parse_number("--precision-scale", values.precision_scale,
+                                            kMinPrecisionScale, kMaxPrecisionScale);
+    }
     if (!values.batches.empty() && !values.batches_every.empty()) {
         throw std::invalid_argument(
             "--batches and --batches-every are two ways to say the same: give one of them");

@@ -42,6 +42,7 @@ LearnRecord sample_record() {
     record.options.forest_seed = 123456789012345ULL;
     record.options.mode = LearnMode::cocotte_plus;
     record.options.forest_depth = 4;
+    record.options.precision_scale = 0.97;
     record.scene = SceneRecord{"step", {{"points", 20.0}, {"seed", 3.0}, {"noise", 0.04}}};
     return record;
 }
@@ -55,6 +56,7 @@ void expect_equal(const LearnRecord& a, const LearnRecord& b) {
     EXPECT_EQ(a.options.reference_fit, b.options.reference_fit);
     EXPECT_EQ(a.options.forest_seed, b.options.forest_seed);
     EXPECT_EQ(a.options.forest_depth, b.options.forest_depth);
+    EXPECT_EQ(a.options.precision_scale, b.options.precision_scale);
     ASSERT_EQ(a.scene.has_value(), b.scene.has_value());
     if (a.scene) {
         EXPECT_EQ(a.scene->name, b.scene->name);
@@ -122,6 +124,23 @@ TEST(LearnRecord, ARecordWithoutTheModeReadsAsCocotte) {
     const Model older = model_from_json(document.dump(), "m.json");
     ASSERT_TRUE(older.learned_with.has_value());
     EXPECT_EQ(older.learned_with->options.mode, LearnMode::cocotte);
+}
+
+TEST(LearnRecord, TheDataPrecisionIsNotWrittenAndAScaleOutOfRangeIsRefused) {
+    Model model = learned().model;
+    model.learned_with = sample_record();
+    model.learned_with->options.precision_scale = 1.0;
+    json document = json::parse(model_to_json(model));
+    EXPECT_EQ(document["learned_with"]["options"].count("precision_scale"), 0u);
+    const Model back = model_from_json(document.dump(), "m.json");
+    ASSERT_TRUE(back.learned_with.has_value());
+    EXPECT_EQ(back.learned_with->options.precision_scale, 1.0);
+    document["learned_with"]["options"]["precision_scale"] = 0;
+    EXPECT_NE(model_error(document.dump()).find("learned_with.options.precision_scale"),
+              std::string::npos);
+    document["learned_with"]["options"]["precision_scale"] = "half";
+    EXPECT_NE(model_error(document.dump()).find("learned_with.options.precision_scale"),
+              std::string::npos);
 }
 
 TEST(LearnRecord, TheAuthorsForestDepthIsNotWrittenAndReadsBackAsIt) {

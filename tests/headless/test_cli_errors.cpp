@@ -271,6 +271,15 @@ TEST(CliErrors, LearnZeroTrees) {
     c.expect_no_output();
 }
 
+TEST(CliErrors, LearnPrecisionScaleOutOfRange) {
+    Case c("err-precision-scale");
+    expect_error(c.learn(kStepData, "--precision-scale 0"),
+                 {"--precision-scale", "from 0.001 to 10", "got '0'"});
+    expect_error(c.learn(kStepData, "--precision-scale half"),
+                 {"--precision-scale", "a number", "got 'half'"});
+    c.expect_no_output();
+}
+
 TEST(CliErrors, LearnForestDepthOutOfRange) {
     Case c("err-forest-depth");
     expect_error(c.learn(kStepData, "--forest-depth 0"),

@@ -26,6 +26,11 @@ std::optional<LearnMode> parse_learn_mode(const std::string& text);
 // The deepest forest `--forest-depth` accepts: far beyond any tree a few thousand points grow.
 inline constexpr int kMaxForestDepth = 64;
 
+// The range `--precision-scale` accepts: a tighter band than a thousandth of the precision, or
+// a looser one than ten times it, says more about the data's precision than about the learner.
+inline constexpr double kMinPrecisionScale = 0.001;
+inline constexpr double kMaxPrecisionScale = 10.0;
+
 // Learning in batches (../shared/docs/VARIANTS.md, section B): the rows in file order, batch k
 // taking the next ones (the authors' executable takes them from the end of the file). COCOTTE
 // rolls old merges back where new points come close (B.2), COCOTTE+ adds the points and reruns
@@ -57,6 +62,11 @@ struct LearnOptions {
     int forest_depth = 0;
     bool reference_fit = false;   // every LP on all points, from scratch (the baseline)
     bool artifact_filter = true;  // the authors' cheap pre-check before trying to dissolve
+    // The learner explains a point when its error is within this many times its precision
+    // (README, "Precision scale"); 1 is the paper's rule. Below 1, the stored models keep a
+    // margin inside the band that the held-out points, which the training points do not
+    // cover, need. Evaluating a model always uses the data's own precision.
+    double precision_scale = 1.0;
     BatchOptions batches;
     // Outliers (README, "Outliers"): found after merging when asked (the observer gets them), and
     // left out of the classifier and the skills when dropped (dropping implies finding).

@@ -44,6 +44,7 @@ struct SharedOptions {
     std::string threads;
     std::string forest_depth;
     bool no_artifact_filter = false;
+    std::string precision_scale;
     bool reference_fit = false;
     std::string batches;        // --batches K
     std::string batches_every;  // --batches-every N
@@ -63,6 +64,9 @@ void add_shared_options(CLI::App& app, SharedOptions& values);
 // `values`' learner options over `base`. Throws std::invalid_argument naming the option and its
 // range, e.g. "--trees must be a whole number from 1 to 100000, got '0'".
 LearnOptions learn_options(const SharedOptions& values, LearnOptions base = {});
+
+// The shortest text that reads back as `value` ("0.97", "10"), as options are written.
+std::string format_number(double value);
 
 // --points as a row count of a file: the first N rows; empty text means all of them.
 std::optional<std::size_t> parse_row_count(const std::string& text);
