@@ -31,7 +31,7 @@ TEST(ChosenExperiments, EveryExplorableSceneGivesGeneratesResultsAtItsInputs) {
         const Dataset ran = scene->run_experiments(generated.inputs, 5);
         EXPECT_EQ(format_csv(ran), format_csv(generated));
     }
-    EXPECT_GE(explorable, 3);  // pusher-table, pusher-table-1d, step
+    EXPECT_GE(explorable, 4);  // pusher-table, pusher-table-1d, step, planar-arm
 }
 
 TEST(ChosenExperiments, NoiseIsSeededAndInputsOutsideTheRangesAreRefused) {
