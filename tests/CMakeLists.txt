@@ -101,7 +101,7 @@ if(COCOTTE_SANITIZE)
   # the studio exits, leaves 2 x 56 bytes that LeakSanitizer reports without a module or
   # function name, so no suppression can match them. Those tests check memory errors and
   # undefined behaviour only; every other test checks leaks too (tests/lsan.supp).
-  set(studio_window_tests
+  string(CONCAT studio_window_tests
       "StudioRun.*:StudioScript.*:StudioOneRun.*:StudioCompare.*:StudioAnalysis.*"
       ":StudioExplore.*:StudioVariants.*")
   # Two studios learning the arm data only to read their default axis and output (about 100 s

@@ -1,12 +1,14 @@
 // Cocotte Studio: poll, step the playback, draw the views and panels, render, swap.
 #include <imgui.h>
 
+#include <chrono>
 #include <cmath>
 #include <exception>
 #include <iostream>
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "analysis.hpp"
@@ -294,6 +296,8 @@ int run(const studio::StudioOptions& options) {
         const bool holding = script && script->holding(session.job() != nullptr ||
                                                        analysis.running() || explore.busy());
         const int frame = learned && !holding ? frames_after_learning + 1 - held_frames : 0;
+        // A held frame records nothing: sleeping leaves the cores to the workers it waits for.
+        if (holding) std::this_thread::sleep_for(std::chrono::milliseconds(5));
         window.begin_frame([&](ImGuiIO& io) {
             if (scripted) io.DeltaTime = static_cast<float>(cocotte::views::kFrameSeconds);
             if (script) script->inject(io, frame);
