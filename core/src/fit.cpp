@@ -402,6 +402,33 @@ std::vector<PointIndex> binding_points(const std::vector<PointIndex>& points,
 // A subset whose optimum is above this refuses the family (explained.hpp's margin).
 constexpr double kRefusalBound = 1.0 + kRejectMargin;
 
+// A decide fit on a set at least this many times its probe's size asks the probe first (see
+// fit_family): below it, the probe's LP would cost about what the whole set's factorisation
+// saves.
+constexpr std::size_t kProbeSetFactor = 4;
+
+// The points of a refused subset at the edge of its objective, at most `limit` of them, sorted:
+// the few that make the refusal. A solve stopped early (`stopped_at_bound`) leaves points beyond
+// its objective too, which the optimum would bring down to it: the edge is then the points at
+// the objective.
+std::vector<PointIndex> refusing_core_of(const std::vector<PointIndex>& subset,
+                                         const Eigen::VectorXd& errors, double objective,
+                                         bool stopped_at_bound, std::size_t limit) {
+    std::vector<std::pair<double, PointIndex>> edge;
+    for (std::size_t k = 0; k < subset.size(); ++k) {
+        const double error = errors[static_cast<Eigen::Index>(k)];
+        if (error >= objective - kBindingTolerance &&
+            !(stopped_at_bound && error > objective + kBindingTolerance))
+            edge.emplace_back(-error, subset[k]);
+    }
+    std::sort(edge.begin(), edge.end());
+    if (edge.size() > limit) edge.resize(limit);
+    std::vector<PointIndex> core;
+    for (const auto& point : edge) core.push_back(point.second);
+    std::sort(core.begin(), core.end());
+    return core;
+}
+
 }  // namespace
 
 std::shared_ptr<LpBackend> make_glpk_backend() {
@@ -436,6 +463,95 @@ FitResult fit_family(const Dataset& data, std::size_t output, const std::vector<
         targets[i] = (data.outputs(points[i], output) - offset) / scale;
         weights[i] = data.precisions(points[i], output) / scale;
     }
+    // Told to the sink for every solve of this fit, with what the fit did next.
+    std::size_t rounds = 0;
+    const auto report = [&](LpSolveRecord& record, const ChebyshevProblem::Solution& solution,
+                            std::size_t rows, std::size_t columns, LpOutcome outcome) {
+        if (!context.lp_sink) return;
+        record.fit = fit_number;
+        record.round = ++rounds;
+        record.phase = context.phase;
+        record.goal = goal;
+        record.points = n;
+        record.family = form.family;
+        record.monomials = m;
+        record.lp_rows = rows;
+        record.lp_columns = columns;
+        record.iterations = solution.iterations;
+        record.attempt = solution.attempt;
+        record.outcome = outcome;
+        context.lp_sink->lp_solved(record);
+    };
+    const auto timed_solve = [&](ChebyshevProblem& problem, LpSolveRecord& record) {
+        record.sequence = context.counters ? ++context.counters->lp_solves : 0;
+        const auto solve_start = std::chrono::steady_clock::now();
+        // A subset that already fails decides "cannot"; the best fit goes on to the optimum.
+        auto solution =
+            goal != FitGoal::best ? problem.solve_or_refuse(kRefusalBound) : problem.solve();
+        record.microseconds = std::chrono::duration<double, std::micro>(
+                                  std::chrono::steady_clock::now() - solve_start)
+                                  .count();
+        return solution;
+    };
+
+    // The probe: a decide fit on a large set first solves the LP of a subset alone (the seeds
+    // and the first round's spread points), on that subset's own independent terms. A refusal
+    // there proves the family cannot explain the set without the set's basis matrix and its
+    // pivoted QR, which on thousands of points and a hundred terms cost more than the LP (issue
+    // 13: most refusals on the arm's large unions come in the first round). The subset's terms
+    // span what the set's kept terms can do on the subset, up to directions below
+    // kIndependenceThreshold there (fitting them takes coefficients 1e7 times the others'), so
+    // its optimum is at most the set's LP optimum on the subset: the probe refuses only what
+    // the whole fit would. When it does not refuse, the whole fit answers, its first round
+    // joined by the points the probe's fit misses most (`probe_terms`, on the raw terms the
+    // probe kept, and their coefficients): the probe was a first round, on other columns.
+    std::vector<Eigen::Index> probe_terms;
+    Eigen::VectorXd probe_term_coefficients;
+    if (goal == FitGoal::decide && !context.reference && m > 1) {
+        std::vector<PointIndex> probe;
+        for (std::size_t k : initial_active(points, seed, m)) probe.push_back(points[k]);
+        if (n >= kProbeSetFactor * probe.size()) {
+            const LpColumns probe_columns =
+                lp_columns_of(basis_matrix(form, data.inputs, probe), true);
+            const Eigen::Index probe_count = static_cast<Eigen::Index>(probe.size());
+            Eigen::VectorXd probe_targets(probe_count), probe_weights(probe_count);
+            for (Eigen::Index k = 0; k < probe_count; ++k) {
+                probe_targets[k] = (data.outputs(probe[k], output) - offset) / scale;
+                probe_weights[k] = data.precisions(probe[k], output) / scale;
+            }
+            auto problem = context.backend->create(probe_columns.terms.size());
+            problem->add_rows(probe_columns.values, probe_targets, probe_weights);
+            LpSolveRecord record;
+            const auto solution = timed_solve(*problem, record);
+            const std::size_t rows = 2 * probe.size();
+            const std::size_t columns = probe_columns.terms.size() + 1;
+            if ((solution.optimal || solution.exceeds_bound) &&
+                solution.objective > kRefusalBound) {
+                report(record, solution, rows, columns, LpOutcome::refused);
+                const Eigen::VectorXd fitted = probe_columns.values * solution.coefficients;
+                Eigen::VectorXd probe_errors(probe_count);
+                for (Eigen::Index k = 0; k < probe_count; ++k) {
+                    probe_errors[k] =
+                        normalised_error(fitted[k], probe_targets[k], probe_weights[k]);
+                }
+                result.status = FitResult::Status::cannot_explain;
+                result.max_error = solution.objective;
+                result.active = probe;
+                result.refusing_core =
+                    refusing_core_of(probe, probe_errors, solution.objective,
+                                     solution.exceeds_bound, probe_columns.terms.size() + 1);
+                return result;
+            }
+            // Not refused (or not solved: the whole fit answers then): the whole set's LP
+            // follows.
+            report(record, solution, rows, columns, LpOutcome::added_rows);
+            if (solution.optimal) {
+                probe_terms = probe_columns.terms;
+                probe_term_coefficients = probe_columns.term_coefficients(solution.coefficients);
+            }
+        }
+    }
+
     const Eigen::MatrixXd full_basis = basis_matrix(form, data.inputs, points);
     const LpColumns columns = lp_columns_of(full_basis, goal == FitGoal::decide);
     const Eigen::MatrixXd& basis = columns.values;
@@ -450,10 +566,28 @@ FitResult fit_family(const Dataset& data, std::size_t output, const std::vector<
     } else {
         pending = initial_active(points, seed, lp_columns);
     }
+    const std::size_t batch = std::max<std::size_t>(lp_columns + 1, 8);
+    if (!probe_terms.empty()) {
+        // As a second round would add them after the probe's.
+        const Eigen::VectorXd probe_fitted =
+            full_basis(Eigen::all, probe_terms) * probe_term_coefficients;
+        std::vector<char> pending_already(n, 0);
+        for (std::size_t k : pending) pending_already[k] = 1;
+        std::vector<std::pair<double, std::size_t>> missed;
+        for (std::size_t i = 0; i < n; ++i) {
+            const double error = normalised_error(probe_fitted[static_cast<Eigen::Index>(i)],
+                                                  targets[static_cast<Eigen::Index>(i)],
+                                                  weights[static_cast<Eigen::Index>(i)]);
+            if (!pending_already[i] && error > 1.0 + kExplainTolerance)
+                missed.emplace_back(-error, i);
+        }
+        // The most missed first; ties by position keep the run deterministic.
+        std::sort(missed.begin(), missed.end());
+        if (missed.size() > batch) missed.resize(batch);
+        for (const auto& point : missed) pending.push_back(point.second);
+    }
     std::vector<std::size_t> active;
     Eigen::VectorXd errors(n);
-    const std::size_t batch = std::max<std::size_t>(lp_columns + 1, 8);
-    std::size_t rounds = 0;
 
     while (true) {
         Eigen::MatrixXd rows(static_cast<Eigen::Index>(pending.size()),
@@ -468,34 +602,13 @@ FitResult fit_family(const Dataset& data, std::size_t output, const std::vector<
         }
         problem->add_rows(rows, row_targets, row_weights);
         LpSolveRecord record;
-        record.sequence = context.counters ? ++context.counters->lp_solves : 0;
-        const auto solve_start = std::chrono::steady_clock::now();
-        // A subset that already fails decides "cannot"; the best fit goes on to the optimum.
+        const auto solution = timed_solve(*problem, record);
         const bool stop_at_refusal = goal != FitGoal::best;
-        const auto solution =
-            stop_at_refusal ? problem->solve_or_refuse(kRefusalBound) : problem->solve();
-        record.microseconds = std::chrono::duration<double, std::micro>(
-                                  std::chrono::steady_clock::now() - solve_start)
-                                  .count();
-        // Told to the sink on every way out of this round, with what the fit did next.
-        const auto report = [&](LpOutcome outcome) {
-            if (!context.lp_sink) return;
-            record.fit = fit_number;
-            record.round = ++rounds;
-            record.phase = context.phase;
-            record.goal = goal;
-            record.points = n;
-            record.family = form.family;
-            record.monomials = m;
-            record.lp_rows = 2 * active.size();
-            record.lp_columns = lp_columns + 1;
-            record.iterations = solution.iterations;
-            record.attempt = solution.attempt;
-            record.outcome = outcome;
-            context.lp_sink->lp_solved(record);
+        const auto report_round = [&](LpOutcome outcome) {
+            report(record, solution, 2 * active.size(), lp_columns + 1, outcome);
         };
         if (!solution.optimal && !solution.exceeds_bound) {
-            report(LpOutcome::failed);
+            report_round(LpOutcome::failed);
             if (context.counters) ++context.counters->failures;
             result.status = FitResult::Status::failed;
             result.failure = solution.failure;
@@ -504,26 +617,20 @@ FitResult fit_family(const Dataset& data, std::size_t output, const std::vector<
         // The optimum on the subset, or a lower bound of it above kRefusalBound.
         const double subset_optimum = solution.objective;
         if (subset_optimum > kRefusalBound && stop_at_refusal) {
-            report(LpOutcome::refused);
+            report_round(LpOutcome::refused);
             result.status = FitResult::Status::cannot_explain;
             result.max_error = subset_optimum;
             for (std::size_t k : active) result.active.push_back(points[k]);
             std::sort(result.active.begin(), result.active.end());
-            // The subset's points on the edge of its optimum: the few that make the refusal. A
-            // solve stopped early leaves points beyond its objective too, which the optimum
-            // would bring down to it: the edge is then the points at the objective.
-            std::vector<std::pair<double, PointIndex>> edge;
+            std::vector<PointIndex> subset;
+            Eigen::VectorXd subset_errors(static_cast<Eigen::Index>(active.size()));
             for (std::size_t k : active) {
-                const double error = normalised_error(basis.row(k).dot(solution.coefficients),
-                                                      targets[k], weights[k]);
-                if (error >= subset_optimum - kBindingTolerance &&
-                    !(solution.exceeds_bound && error > subset_optimum + kBindingTolerance))
-                    edge.emplace_back(-error, points[k]);
+                subset_errors[static_cast<Eigen::Index>(subset.size())] = normalised_error(
+                    basis.row(k).dot(solution.coefficients), targets[k], weights[k]);
+                subset.push_back(points[k]);
             }
-            std::sort(edge.begin(), edge.end());
-            if (edge.size() > lp_columns + 1) edge.resize(lp_columns + 1);
-            for (const auto& point : edge) result.refusing_core.push_back(point.second);
-            std::sort(result.refusing_core.begin(), result.refusing_core.end());
+            result.refusing_core = refusing_core_of(subset, subset_errors, subset_optimum,
+                                                    solution.exceeds_bound, lp_columns + 1);
             return result;
         }
         const Eigen::VectorXd fitted = basis * solution.coefficients;
@@ -543,7 +650,7 @@ FitResult fit_family(const Dataset& data, std::size_t output, const std::vector<
             }
         }
         if (pending.empty()) {
-            report(explained ? LpOutcome::explains : LpOutcome::cannot_explain);
+            report_round(explained ? LpOutcome::explains : LpOutcome::cannot_explain);
             result.status =
                 explained ? FitResult::Status::explains : FitResult::Status::cannot_explain;
             result.max_error = worst;
@@ -559,7 +666,7 @@ FitResult fit_family(const Dataset& data, std::size_t output, const std::vector<
             result.active = binding_points(points, errors, worst, in_active, lp_columns + 1);
             return result;
         }
-        report(LpOutcome::added_rows);
+        report_round(LpOutcome::added_rows);
         // The most violated points first; ties by position keep the run deterministic.
         std::stable_sort(pending.begin(), pending.end(),
                          [&](std::size_t a, std::size_t b) { return errors[a] > errors[b]; });

@@ -351,8 +351,11 @@ TEST(FitFamilyTest, DecideOnNearCollinearTermsAgreesWithTheOptimum) {
             EXPECT_TRUE(explains(max_error_of(decided.form, data, 0, points)))
                 << "degree " << degree;
         } else {
-            // A lower bound on the optimum, as the contract says.
-            EXPECT_LE(decided.max_error, optimum.max_error + 1e-6) << "degree " << degree;
+            // A lower bound on the optimum over all points, as the contract says (the optimum
+            // fit's own refusal is a bound from another subset: either can be the larger).
+            const FitResult best = fit_family(data, 0, points, family, {}, FitGoal::best, context);
+            ASSERT_NE(best.status, FitResult::Status::failed) << best.failure;
+            EXPECT_LE(decided.max_error, best.max_error + 1e-6) << "degree " << degree;
         }
     }
 }
@@ -381,6 +384,62 @@ TEST(FitFamilyTest, RefusingCoreRefusesOnItsOwn) {
         EXPECT_NEAR(core.max_error, decided.max_error, 1e-6) << "degree " << degree;
     }
     EXPECT_GT(refusals, 0);
+}
+
+// Keeps every LP solve a fit reports.
+class RecordingSink final : public LpSolveSink {
+  public:
+    void lp_solved(const LpSolveRecord& record) override { records.push_back(record); }
+    std::vector<LpSolveRecord> records;
+};
+
+// A decide fit on a set many times its first LP's size asks a probe first, the LP of the seeds
+// and the spread points alone: a refusal there is the whole fit's answer after one solve, on a
+// subset that refuses the family on its own; otherwise the whole fit answers. Either way the
+// answer is the one of the reference fit, which solves on all points without a probe.
+TEST(FitProbeTest, ProbeRefusesOnlyWhatTheWholeFitRefuses) {
+    const Dataset data = near_collinear_inputs(2000);
+    const auto points = all_points(data);
+    int probe_refusals = 0, past_the_probe = 0, seeded_by_the_probe = 0;
+    for (const Family& family :
+         {Family{1, {0}}, Family{3, {0}}, Family{5, {0}}, Family{9, {0}}, Family{12, {0}},
+          Family{2, {0, 1}}, Family{4, {0, 1}}, Family{3, {0, 1, 2}}}) {
+        RecordingSink sink;
+        FitContext context = glpk_context();
+        context.lp_sink = &sink;
+        const FitResult decided = fit_family(data, 0, points, family, {}, FitGoal::decide, context);
+        const FitResult reference =
+            fit_family(data, 0, points, family, {}, FitGoal::decide, glpk_context(nullptr, true));
+        const std::string name = family.describe(data.input_names);
+        ASSERT_NE(decided.status, FitResult::Status::failed) << decided.failure;
+        ASSERT_NE(reference.status, FitResult::Status::failed) << reference.failure;
+        EXPECT_EQ(decided.status, reference.status) << name;
+        ASSERT_FALSE(sink.records.empty());
+        const std::size_t probe_size =
+            exponent_tuples(family.degree, family.inputs.size()).size() + 1;
+        EXPECT_EQ(sink.records.front().lp_rows, 2 * probe_size) << name;
+        if (sink.records.size() == 1 && decided.status == FitResult::Status::cannot_explain) {
+            ++probe_refusals;
+            EXPECT_EQ(sink.records.front().outcome, LpOutcome::refused) << name;
+            EXPECT_EQ(decided.active.size(), probe_size) << name;
+            expect_subset(decided.refusing_core, decided.active);
+            // The probe's subset refuses the family on its own, as the bound says.
+            const FitResult subset =
+                fit_family(data, 0, decided.active, family, {}, FitGoal::best, glpk_context());
+            EXPECT_GT(subset.max_error, 1.0 + kRejectMargin) << name;
+            EXPECT_GE(subset.max_error, decided.max_error * (1.0 - 1e-6)) << name;
+        } else {
+            ++past_the_probe;
+            EXPECT_EQ(sink.records.front().outcome, LpOutcome::added_rows) << name;
+            // The whole fit's first LP: its spread points (one more than its columns) and the
+            // points the probe's fit missed most.
+            ASSERT_GE(sink.records.size(), 2u) << name;
+            if (sink.records[1].lp_rows > 2 * sink.records[1].lp_columns) ++seeded_by_the_probe;
+        }
+    }
+    EXPECT_GT(probe_refusals, 0);
+    EXPECT_GT(past_the_probe, 0);
+    EXPECT_GT(seeded_by_the_probe, 0);
 }
 
 // ---- Fault injection ----
@@ -461,9 +520,11 @@ TEST(FitFaultTest, FailedSolveIsReportedNotThrown) {
         EXPECT_EQ(fit.failure, "injected: solver gave up");
         EXPECT_TRUE(fit.form.coefficients.empty());
     }
-    EXPECT_EQ(backend->created, 2);
+    // The decide fit's probe (30 points, 4 of them in its LP) fails too and leaves the answer
+    // to the whole fit, whose own failure is the one reported.
+    EXPECT_EQ(backend->created, 3);
     EXPECT_EQ(counters.fits.load(), 2u);
-    EXPECT_EQ(counters.lp_solves.load(), 2u);
+    EXPECT_EQ(counters.lp_solves.load(), 3u);
     EXPECT_EQ(counters.failures.load(), 2u);
 }
 
