@@ -10,6 +10,7 @@
 #include <cmath>
 #include <limits>
 #include <numeric>
+#include <optional>
 
 namespace cocotte {
 namespace {
@@ -495,64 +496,112 @@ FitResult fit_family(const Dataset& data, std::size_t output, const std::vector<
     };
 
     // The probe: a decide fit on a large set first solves the LP of a subset alone (the seeds
-    // and the first round's spread points), on that subset's own independent terms. A refusal
-    // there proves the family cannot explain the set without the set's basis matrix and its
-    // pivoted QR, which on thousands of points and a hundred terms cost more than the LP (issue
-    // 13: most refusals on the arm's large unions come in the first round). The subset's terms
-    // span what the set's kept terms can do on the subset, up to directions below
-    // kIndependenceThreshold there (fitting them takes coefficients 1e7 times the others'), so
-    // its optimum is at most the set's LP optimum on the subset: the probe refuses only what
-    // the whole fit would. When it does not refuse, the whole fit answers, its first round
-    // joined by the points the probe's fit misses most (`probe_terms`, on the raw terms the
-    // probe kept, and their coefficients): the probe was a first round, on other columns.
-    std::vector<Eigen::Index> probe_terms;
-    Eigen::VectorXd probe_term_coefficients;
+    // and spread points), on that subset's own independent terms. A refusal there proves the
+    // family cannot explain the set without the set's pivoted QR, which on thousands of points
+    // and a hundred terms costs more than the LP (issue 13: most refusals on the arm's large
+    // unions come in the first round). The subset's terms span what the set's kept terms can do
+    // on the subset, up to directions below kIndependenceThreshold there (fitting them takes
+    // coefficients 1e7 times the others'), so its optimum is at most the set's LP optimum on
+    // the subset: the probe refuses only what the whole fit would. Otherwise the probe is the
+    // fit's first round: the points its answer misses most join the subset in the whole fit's
+    // first LP, and when it misses none, its answer is the fit's.
+    struct Probe {
+        std::vector<std::size_t> positions;
+        LpSolveRecord record;
+        ChebyshevProblem::Solution solution;
+        std::size_t columns = 0;  // its LP's, the error's included
+        std::vector<Eigen::Index> terms;
+        Eigen::VectorXd term_coefficients;  // on `terms`, when the solution is optimal
+    };
+    std::optional<Probe> probe;
     if (goal == FitGoal::decide && !context.reference && m > 1) {
-        std::vector<PointIndex> probe;
-        for (std::size_t k : initial_active(points, seed, m)) probe.push_back(points[k]);
-        if (n >= kProbeSetFactor * probe.size()) {
+        std::vector<std::size_t> positions = initial_active(points, seed, m);
+        if (n >= kProbeSetFactor * positions.size()) {
+            std::vector<PointIndex> subset;
+            for (std::size_t k : positions) subset.push_back(points[k]);
             const LpColumns probe_columns =
-                lp_columns_of(basis_matrix(form, data.inputs, probe), true);
-            const Eigen::Index probe_count = static_cast<Eigen::Index>(probe.size());
-            Eigen::VectorXd probe_targets(probe_count), probe_weights(probe_count);
-            for (Eigen::Index k = 0; k < probe_count; ++k) {
-                probe_targets[k] = (data.outputs(probe[k], output) - offset) / scale;
-                probe_weights[k] = data.precisions(probe[k], output) / scale;
+                lp_columns_of(basis_matrix(form, data.inputs, subset), true);
+            const auto count = static_cast<Eigen::Index>(subset.size());
+            Eigen::VectorXd subset_targets(count), subset_weights(count);
+            for (Eigen::Index k = 0; k < count; ++k) {
+                subset_targets[k] = targets[static_cast<Eigen::Index>(positions[k])];
+                subset_weights[k] = weights[static_cast<Eigen::Index>(positions[k])];
             }
             auto problem = context.backend->create(probe_columns.terms.size());
-            problem->add_rows(probe_columns.values, probe_targets, probe_weights);
+            problem->add_rows(probe_columns.values, subset_targets, subset_weights);
             LpSolveRecord record;
             const auto solution = timed_solve(*problem, record);
-            const std::size_t rows = 2 * probe.size();
             const std::size_t columns = probe_columns.terms.size() + 1;
             if ((solution.optimal || solution.exceeds_bound) &&
                 solution.objective > kRefusalBound) {
-                report(record, solution, rows, columns, LpOutcome::refused);
+                report(record, solution, 2 * subset.size(), columns, LpOutcome::refused);
                 const Eigen::VectorXd fitted = probe_columns.values * solution.coefficients;
-                Eigen::VectorXd probe_errors(probe_count);
-                for (Eigen::Index k = 0; k < probe_count; ++k) {
-                    probe_errors[k] =
-                        normalised_error(fitted[k], probe_targets[k], probe_weights[k]);
+                Eigen::VectorXd subset_errors(count);
+                for (Eigen::Index k = 0; k < count; ++k) {
+                    subset_errors[k] =
+                        normalised_error(fitted[k], subset_targets[k], subset_weights[k]);
                 }
                 result.status = FitResult::Status::cannot_explain;
                 result.max_error = solution.objective;
-                result.active = probe;
-                result.refusing_core =
-                    refusing_core_of(probe, probe_errors, solution.objective,
-                                     solution.exceeds_bound, probe_columns.terms.size() + 1);
+                result.refusing_core = refusing_core_of(subset, subset_errors, solution.objective,
+                                                        solution.exceeds_bound, columns);
+                result.active = std::move(subset);
                 return result;
             }
-            // Not refused (or not solved: the whole fit answers then): the whole set's LP
-            // follows.
-            report(record, solution, rows, columns, LpOutcome::added_rows);
+            probe = Probe{std::move(positions), record,           solution, columns,
+                          probe_columns.terms,  Eigen::VectorXd()};
             if (solution.optimal) {
-                probe_terms = probe_columns.terms;
-                probe_term_coefficients = probe_columns.term_coefficients(solution.coefficients);
+                probe->term_coefficients = probe_columns.term_coefficients(solution.coefficients);
             }
         }
     }
 
     const Eigen::MatrixXd full_basis = basis_matrix(form, data.inputs, points);
+    std::vector<std::size_t> probe_missed;  // positions, the most missed first
+    if (probe && probe->solution.optimal) {
+        const Eigen::VectorXd fitted =
+            full_basis(Eigen::all, probe->terms) * probe->term_coefficients;
+        Eigen::VectorXd probe_errors(n);
+        std::vector<char> in_probe(n, 0);
+        for (std::size_t k : probe->positions) in_probe[k] = 1;
+        std::vector<std::pair<double, std::size_t>> missed;
+        for (std::size_t i = 0; i < n; ++i) {
+            const auto row = static_cast<Eigen::Index>(i);
+            probe_errors[row] = normalised_error(fitted[row], targets[row], weights[row]);
+            if (!in_probe[i] && probe_errors[row] > 1.0 + kExplainTolerance)
+                missed.emplace_back(-probe_errors[row], i);
+        }
+        if (missed.empty()) {
+            // Every other point is within the precision: the probe's answer is the whole
+            // fit's (a bound above 1 on its subset, or a form that explains every point).
+            const double worst = probe_errors.maxCoeff();
+            const bool explained = explains(worst);
+            report(probe->record, probe->solution, 2 * probe->positions.size(), probe->columns,
+                   explained ? LpOutcome::explains : LpOutcome::cannot_explain);
+            result.status =
+                explained ? FitResult::Status::explains : FitResult::Status::cannot_explain;
+            result.max_error = worst;
+            if (explained) {
+                form.coefficients.assign(m, 0.0);
+                for (std::size_t k = 0; k < probe->terms.size(); ++k) {
+                    form.coefficients[probe->terms[k]] = probe->term_coefficients[k] * scale;
+                }
+                form.coefficients[0] += offset;  // the first tuple is the constant term
+                result.form = std::move(form);
+            }
+            result.active = binding_points(points, probe_errors, worst, in_probe, probe->columns);
+            return result;
+        }
+        // The most missed first; ties by position keep the run deterministic.
+        std::sort(missed.begin(), missed.end());
+        for (const auto& point : missed) probe_missed.push_back(point.second);
+    }
+    // Not refused (or not solved: the whole fit answers then): the whole set's LP follows.
+    if (probe) {
+        report(probe->record, probe->solution, 2 * probe->positions.size(), probe->columns,
+               LpOutcome::added_rows);
+    }
+
     const LpColumns columns = lp_columns_of(full_basis, goal == FitGoal::decide);
     const Eigen::MatrixXd& basis = columns.values;
     const std::size_t lp_columns = columns.terms.size();
@@ -560,31 +609,17 @@ FitResult fit_family(const Dataset& data, std::size_t output, const std::vector<
     auto problem = context.backend->create(lp_columns);
     std::vector<char> in_active(n, 0);
     std::vector<std::size_t> pending;
+    const std::size_t batch = std::max<std::size_t>(lp_columns + 1, 8);
     if (context.reference) {
         pending.resize(n);
         std::iota(pending.begin(), pending.end(), 0);
+    } else if (!probe_missed.empty()) {
+        // The probe's points and those it misses most, as a second round would add them.
+        pending = probe->positions;
+        if (probe_missed.size() > batch) probe_missed.resize(batch);
+        pending.insert(pending.end(), probe_missed.begin(), probe_missed.end());
     } else {
         pending = initial_active(points, seed, lp_columns);
-    }
-    const std::size_t batch = std::max<std::size_t>(lp_columns + 1, 8);
-    if (!probe_terms.empty()) {
-        // As a second round would add them after the probe's.
-        const Eigen::VectorXd probe_fitted =
-            full_basis(Eigen::all, probe_terms) * probe_term_coefficients;
-        std::vector<char> pending_already(n, 0);
-        for (std::size_t k : pending) pending_already[k] = 1;
-        std::vector<std::pair<double, std::size_t>> missed;
-        for (std::size_t i = 0; i < n; ++i) {
-            const double error = normalised_error(probe_fitted[static_cast<Eigen::Index>(i)],
-                                                  targets[static_cast<Eigen::Index>(i)],
-                                                  weights[static_cast<Eigen::Index>(i)]);
-            if (!pending_already[i] && error > 1.0 + kExplainTolerance)
-                missed.emplace_back(-error, i);
-        }
-        // The most missed first; ties by position keep the run deterministic.
-        std::sort(missed.begin(), missed.end());
-        if (missed.size() > batch) missed.resize(batch);
-        for (const auto& point : missed) pending.push_back(point.second);
     }
     std::vector<std::size_t> active;
     Eigen::VectorXd errors(n);

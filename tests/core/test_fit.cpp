@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <memory>
 #include <random>
 #include <string>
@@ -395,51 +396,76 @@ class RecordingSink final : public LpSolveSink {
 
 // A decide fit on a set many times its first LP's size asks a probe first, the LP of the seeds
 // and the spread points alone: a refusal there is the whole fit's answer after one solve, on a
-// subset that refuses the family on its own; otherwise the whole fit answers. Either way the
-// answer is the one of the reference fit, which solves on all points without a probe.
-TEST(FitProbeTest, ProbeRefusesOnlyWhatTheWholeFitRefuses) {
-    const Dataset data = near_collinear_inputs(2000);
-    const auto points = all_points(data);
-    int probe_refusals = 0, past_the_probe = 0, seeded_by_the_probe = 0;
-    for (const Family& family :
-         {Family{1, {0}}, Family{3, {0}}, Family{5, {0}}, Family{9, {0}}, Family{12, {0}},
-          Family{2, {0, 1}}, Family{4, {0, 1}}, Family{3, {0, 1, 2}}}) {
+// subset that refuses the family on its own; a probe whose answer misses no other point is the
+// fit's answer; otherwise the whole fit's first LP has the probe's points and those it missed.
+// Every way, the answer is the reference fit's, which solves on all points without a probe.
+TEST(FitProbeTest, ProbeAnswersOnlyAsTheWholeFitWould) {
+    std::map<LpOutcome, int> first_outcomes;
+    const auto check = [&](const Dataset& data, const Family& family) {
+        const auto points = all_points(data);
+        const std::string name = family.describe(data.input_names);
         RecordingSink sink;
         FitContext context = glpk_context();
         context.lp_sink = &sink;
         const FitResult decided = fit_family(data, 0, points, family, {}, FitGoal::decide, context);
         const FitResult reference =
             fit_family(data, 0, points, family, {}, FitGoal::decide, glpk_context(nullptr, true));
-        const std::string name = family.describe(data.input_names);
         ASSERT_NE(decided.status, FitResult::Status::failed) << decided.failure;
         ASSERT_NE(reference.status, FitResult::Status::failed) << reference.failure;
         EXPECT_EQ(decided.status, reference.status) << name;
         ASSERT_FALSE(sink.records.empty());
+        const LpSolveRecord& first = sink.records.front();
         const std::size_t probe_size =
             exponent_tuples(family.degree, family.inputs.size()).size() + 1;
-        EXPECT_EQ(sink.records.front().lp_rows, 2 * probe_size) << name;
-        if (sink.records.size() == 1 && decided.status == FitResult::Status::cannot_explain) {
-            ++probe_refusals;
-            EXPECT_EQ(sink.records.front().outcome, LpOutcome::refused) << name;
-            EXPECT_EQ(decided.active.size(), probe_size) << name;
-            expect_subset(decided.refusing_core, decided.active);
-            // The probe's subset refuses the family on its own, as the bound says.
-            const FitResult subset =
-                fit_family(data, 0, decided.active, family, {}, FitGoal::best, glpk_context());
-            EXPECT_GT(subset.max_error, 1.0 + kRejectMargin) << name;
-            EXPECT_GE(subset.max_error, decided.max_error * (1.0 - 1e-6)) << name;
-        } else {
-            ++past_the_probe;
-            EXPECT_EQ(sink.records.front().outcome, LpOutcome::added_rows) << name;
-            // The whole fit's first LP: its spread points (one more than its columns) and the
-            // points the probe's fit missed most.
-            ASSERT_GE(sink.records.size(), 2u) << name;
-            if (sink.records[1].lp_rows > 2 * sink.records[1].lp_columns) ++seeded_by_the_probe;
+        EXPECT_EQ(first.lp_rows, 2 * probe_size) << name;
+        ++first_outcomes[first.outcome];
+        switch (first.outcome) {
+            case LpOutcome::refused: {
+                EXPECT_EQ(sink.records.size(), 1u) << name;
+                EXPECT_EQ(decided.active.size(), probe_size) << name;
+                expect_subset(decided.refusing_core, decided.active);
+                // The probe's subset refuses the family on its own, as the bound says.
+                const FitResult subset =
+                    fit_family(data, 0, decided.active, family, {}, FitGoal::best, glpk_context());
+                EXPECT_GT(subset.max_error, 1.0 + kRejectMargin) << name;
+                EXPECT_GE(subset.max_error, decided.max_error * (1.0 - 1e-6)) << name;
+                break;
+            }
+            case LpOutcome::explains:
+                EXPECT_EQ(sink.records.size(), 1u) << name;
+                EXPECT_TRUE(explains(max_error_of(decided.form, data, 0, points))) << name;
+                EXPECT_NEAR(max_error_of(decided.form, data, 0, points), decided.max_error, 1e-9);
+                break;
+            case LpOutcome::added_rows:
+                // The whole fit's first LP: the probe's points and those its answer missed.
+                ASSERT_GE(sink.records.size(), 2u) << name;
+                EXPECT_GT(sink.records[1].lp_rows, first.lp_rows) << name;
+                break;
+            default:
+                ADD_FAILURE() << name << ": outcome " << static_cast<int>(first.outcome);
         }
+    };
+    const Dataset near_collinear = near_collinear_inputs(2000);
+    for (const Family& family :
+         {Family{1, {0}}, Family{3, {0}}, Family{5, {0}}, Family{9, {0}}, Family{12, {0}},
+          Family{2, {0, 1}}, Family{4, {0, 1}}, Family{3, {0, 1, 2}}}) {
+        check(near_collinear, family);
     }
-    EXPECT_GT(probe_refusals, 0);
-    EXPECT_GT(past_the_probe, 0);
-    EXPECT_GT(seeded_by_the_probe, 0);
+    // An exact cubic: the probe's few points already pin it down.
+    std::vector<double> x, y, precision;
+    for (int i = 0; i < 400; ++i) {
+        const double v = -1.0 + 2.0 * i / 399.0;
+        x.push_back(v);
+        y.push_back(0.3 - v + 2.0 * v * v * v);
+        precision.push_back(0.01);
+    }
+    const Dataset cubic = one_input(x, y, precision);
+    for (const Family& family : {Family{3, {0}}, Family{5, {0}}, Family{2, {0}}}) {
+        check(cubic, family);
+    }
+    EXPECT_GT(first_outcomes[LpOutcome::refused], 0);
+    EXPECT_GT(first_outcomes[LpOutcome::explains], 0);
+    EXPECT_GT(first_outcomes[LpOutcome::added_rows], 0);
 }
 
 // ---- Fault injection ----
