@@ -319,7 +319,8 @@ int run_learn(const LearnArguments& arguments) {
                       << " steals_tried=" << stats.steals_tried
                       << " steals_accepted=" << stats.steals_accepted
                       << " remainder_refits=" << stats.remainder_refits
-                      << " remainder_fallbacks=" << stats.remainder_fallbacks;
+                      << " remainder_fallbacks=" << stats.remainder_fallbacks
+                      << " remainder_bounds=" << stats.remainder_bounds;
         }
         std::cout << " peak_rss_mb=" << peak_resident_megabytes() << "\n";
     }

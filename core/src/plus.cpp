@@ -8,6 +8,7 @@
 #include <unordered_map>
 
 #include <cocotte/phase.hpp>
+#include <cocotte/plus_remainder.hpp>
 
 namespace cocotte {
 
@@ -173,16 +174,6 @@ int cost_of(const std::vector<DimensionModel>& models) {
     return total;
 }
 
-// What is left of a victim T once S is taken out (A.4).
-struct Remainder {
-    PlusChange::Remainder kind = PlusChange::Remainder::orphan;
-    std::vector<SetId> orphans;          // in id order
-    std::vector<PointIndex> points;      // sorted
-    std::vector<DimensionModel> models;  // the orphan's, the refit's, or T's (fallback)
-    std::vector<bool> kept_part_function;
-    int cost = 0;
-};
-
 class PlusRun {
   public:
     PlusRun(PhaseContext& context, PlusForest& forest) : context_(context), forest_(forest) {}
@@ -219,7 +210,7 @@ class PlusRun {
         SetId stolen = 0;
         SetId thief = 0;
         Outcome fit;
-        std::shared_ptr<const Remainder> remainder;
+        std::shared_ptr<const PlusRemainder> remainder;
     };
 
     // fit(A, B) with budgets comp_j(A) + comp_j(B) (A.1): search_union's search, remembered by
@@ -248,63 +239,43 @@ class PlusRun {
     }
 
     // T minus S (A.4), remembered by (T, S).
-    std::shared_ptr<const Remainder> remainder(SetId victim, SetId stolen) {
+    std::shared_ptr<const PlusRemainder> remainder(SetId victim, SetId stolen) {
         const Key k = key(victim, stolen);
         if (const auto found = remainders_.find(k); found != remainders_.end()) {
             return found->second;
         }
-        auto rest = std::make_shared<Remainder>();
-        for (SetId below = stolen; below != victim;) {
-            const SetId above = forest_.parent(below);
-            for (SetId child : forest_.node(above).children) {
-                if (child != below) rest->orphans.push_back(child);
-            }
-            below = above;
-        }
-        std::sort(rest->orphans.begin(), rest->orphans.end());
-        if (rest->orphans.size() == 1) {
-            const PlusNode& orphan = forest_.node(rest->orphans.front());
-            rest->kind = PlusChange::Remainder::orphan;
-            rest->points = orphan.points;
-            rest->models = orphan.models;
-        } else {
-            const PlusNode& tree = forest_.node(victim);
-            std::vector<SetView> parts;
-            for (SetId orphan : rest->orphans) {
-                const PlusNode& node = forest_.node(orphan);
-                parts.push_back(node.view());
-                rest->points = sorted_union(rest->points, node.points);
-            }
-            // The budget is comp_j(T), not the orphans' sum (D.3, kept for fidelity), and T's
-            // inputs join the candidates.
-            std::vector<int> budgets;
-            for (const DimensionModel& model : tree.models) budgets.push_back(model.complexity);
-            UnionOutcome refit = search_fit(context_.data, context_.group, parts, rest->points,
-                                            budgets, &tree.models, context_.fit,
-                                            std::numeric_limits<int>::max(), context_.refusals);
-            ++context_.stats.remainder_refits;
-            if (refit.mergeable) {
-                rest->kind = PlusChange::Remainder::refit;
-                rest->models = std::move(refit.models);
-                rest->kept_part_function = std::move(refit.kept_part_function);
-            } else {
-                // T's functions explain a superset of R's points, so they explain R.
-                ++context_.stats.remainder_fallbacks;
-                rest->kind = PlusChange::Remainder::fallback;
-                rest->models = tree.models;
-                rest->kept_part_function.assign(tree.models.size(), true);
-            }
-        }
-        rest->cost = cost_of(rest->models);
+        auto rest = std::make_shared<const PlusRemainder>(
+            plus_remainder(context_.data, context_.group, forest_, victim, stolen, context_.fit,
+                           context_.refusals));
+        if (rest->kind != PlusChange::Remainder::orphan) ++context_.stats.remainder_refits;
+        if (rest->kind == PlusChange::Remainder::fallback) ++context_.stats.remainder_fallbacks;
         remainders_.emplace(k, rest);
         return rest;
     }
 
-    // R's cost when it needs no fit: remembered, or a lone orphan (S's parent is the victim and
-    // has two children).
+    // plus_remainder_costs_the_tree, remembered by (T, S).
+    bool remainder_costs_the_tree(SetId victim, SetId stolen) {
+        const Key k = key(victim, stolen);
+        if (const auto found = costs_the_tree_.find(k); found != costs_the_tree_.end()) {
+            return found->second;
+        }
+        const bool proved =
+            plus_remainder_costs_the_tree(context_.data, context_.group, forest_, victim, stolen,
+                                          context_.fit, context_.refusals);
+        if (proved) ++context_.stats.remainder_bounds;
+        costs_the_tree_.emplace(k, proved);
+        return proved;
+    }
+
+    // R's cost when it needs no fit: remembered, proved to be cost(T), or a lone orphan (S's
+    // parent is the victim and has two children).
     std::optional<int> known_remainder_cost(SetId victim, SetId stolen) {
         if (const auto found = remainders_.find(key(victim, stolen)); found != remainders_.end()) {
             return found->second->cost;
+        }
+        if (const auto found = costs_the_tree_.find(key(victim, stolen));
+            found != costs_the_tree_.end() && found->second) {
+            return forest_.node(victim).cost();
         }
         if (forest_.parent(stolen) == victim && forest_.node(victim).children.size() == 2) {
             return remainder(victim, stolen)->cost;
@@ -333,7 +304,7 @@ class PlusRun {
             ++context_.stats.steals_tried;
             // cost(V) + cost(R) < best with every output of V at least 1 bounds each output of V
             // by best - cost(R) - (n_out - 1). R costs at least n_out; its exact cost is used
-            // when known without a fit (remembered, or a lone orphan): a tighter cap only
+            // when known without a fit (remembered, proved, or a lone orphan): a tighter cap only
             // answers "too complex" sooner for fits that could not win.
             const std::optional<int> rest_cost = known_remainder_cost(victim, stolen);
             const int rest_floor = rest_cost.value_or(n_out);
@@ -343,6 +314,13 @@ class PlusRun {
             const int fit_cost = cost_of(fit->models);
             // R costs at least n_out: the steal cannot be strictly cheaper, no refit needed.
             if (fit_cost + n_out >= best) continue;
+            // R costs at most cost(T): a steal that needs it cheaper than that, where it is
+            // proved not to be, loses without the refit.
+            if (fit_cost + forest_.node(victim).cost() >= best &&
+                !remainders_.contains(key(victim, stolen)) &&
+                remainder_costs_the_tree(victim, stolen)) {
+                continue;
+            }
             auto rest = remainder(victim, stolen);
             const int cost = fit_cost + rest->cost;
             if (cost < best) {
@@ -402,7 +380,7 @@ class PlusRun {
             }
             change.added.push_back(
                 build(std::vector<SetId>{steal->thief, steal->stolen}, *steal->fit));
-            const Remainder& rest = *steal->remainder;
+            const PlusRemainder& rest = *steal->remainder;
             if (rest.kind == PlusChange::Remainder::orphan) {
                 change.added.push_back(rest.orphans.front());
             } else {
@@ -444,7 +422,9 @@ class PlusRun {
         int level_cap;
     };
     std::unordered_map<Key, CachedFit> fits_;
-    std::unordered_map<Key, std::shared_ptr<const Remainder>> remainders_;
+    std::unordered_map<Key, std::shared_ptr<const PlusRemainder>> remainders_;
+    // By (T, S): whether R = T minus S is proved to cost cost(T) (remainder_costs_the_tree).
+    std::unordered_map<Key, bool> costs_the_tree_;
     // Per node: the last (victim, thief, best) its branch was walked up to the victim with,
     // without a steal cheaper than best.
     struct Walked {
@@ -457,6 +437,86 @@ class PlusRun {
 };
 
 }  // namespace
+
+std::vector<SetId> plus_orphans(const PlusForest& forest, SetId victim, SetId stolen) {
+    std::vector<SetId> orphans;
+    for (SetId below = stolen; below != victim;) {
+        const SetId above = forest.parent(below);
+        for (SetId child : forest.node(above).children) {
+            if (child != below) orphans.push_back(child);
+        }
+        below = above;
+    }
+    std::sort(orphans.begin(), orphans.end());
+    return orphans;
+}
+
+PlusRemainder plus_remainder(const Dataset& data, const OutputGroup& group,
+                             const PlusForest& forest, SetId victim, SetId stolen,
+                             const FitContext& fit, RefusalMemory* refusals) {
+    PlusRemainder rest;
+    rest.orphans = plus_orphans(forest, victim, stolen);
+    if (rest.orphans.size() == 1) {
+        const PlusNode& orphan = forest.node(rest.orphans.front());
+        rest.kind = PlusChange::Remainder::orphan;
+        rest.points = orphan.points;
+        rest.models = orphan.models;
+    } else {
+        const PlusNode& tree = forest.node(victim);
+        std::vector<SetView> parts;
+        for (SetId orphan : rest.orphans) {
+            const PlusNode& node = forest.node(orphan);
+            parts.push_back(node.view());
+            rest.points = sorted_union(rest.points, node.points);
+        }
+        // The budget is comp_j(T), not the orphans' sum (D.3, kept for fidelity), and T's
+        // inputs join the candidates.
+        std::vector<int> budgets;
+        for (const DimensionModel& model : tree.models) budgets.push_back(model.complexity);
+        UnionOutcome refit = search_fit(data, group, parts, rest.points, budgets, &tree.models, fit,
+                                        std::numeric_limits<int>::max(), refusals);
+        if (refit.mergeable) {
+            rest.kind = PlusChange::Remainder::refit;
+            rest.models = std::move(refit.models);
+            rest.kept_part_function = std::move(refit.kept_part_function);
+        } else {
+            // T's functions explain a superset of R's points, so they explain R.
+            rest.kind = PlusChange::Remainder::fallback;
+            rest.models = tree.models;
+            rest.kept_part_function.assign(tree.models.size(), true);
+        }
+    }
+    rest.cost = cost_of(rest.models);
+    return rest;
+}
+
+bool plus_remainder_costs_the_tree(const Dataset& data, const OutputGroup& group,
+                                   const PlusForest& forest, SetId victim, SetId stolen,
+                                   const FitContext& fit, RefusalMemory* refusals) {
+    const std::vector<SetId> orphans = plus_orphans(forest, victim, stolen);
+    if (orphans.size() == 1) return false;
+    const PlusNode& tree = forest.node(victim);
+    std::vector<PointIndex> points;
+    for (SetId orphan : orphans) points = sorted_union(points, forest.node(orphan).points);
+    for (std::size_t t = 0; t < tree.models.size(); ++t) {
+        const int budget = tree.models[t].complexity;
+        if (budget <= 1) continue;  // nothing is explained below complexity 1
+        const OutputGroup output{{group.outputs[t]}};
+        std::vector<std::vector<DimensionModel>> models;
+        models.reserve(orphans.size());  // the views below point into it
+        std::vector<SetView> parts;
+        for (SetId orphan : orphans) {
+            const PlusNode& node = forest.node(orphan);
+            models.push_back({node.models[t]});
+            parts.push_back(SetView{&node.points, &models.back()});
+        }
+        const std::vector<DimensionModel> hint{tree.models[t]};
+        const UnionOutcome lower = search_fit(data, output, parts, points, {budget - 1}, &hint, fit,
+                                              std::numeric_limits<int>::max(), refusals);
+        if (lower.mergeable || lower.failed_fits > 0) return false;
+    }
+    return true;
+}
 
 void run_plus_phase(PhaseContext& context, PlusForest& forest) {
     PlusRun(context, forest).run();

@@ -11,6 +11,7 @@
 #include <cocotte/explained.hpp>
 #include <cocotte/learner.hpp>
 #include <cocotte/model_file.hpp>
+#include <cocotte/plus_remainder.hpp>
 
 #include "../support/datasets.hpp"
 #include "rule_helpers.hpp"
@@ -292,6 +293,92 @@ TEST(CocottePlus, InvariantsHoldAcrossFrontiers) {
     }
     EXPECT_GT(steals, 0);
     EXPECT_GT(refits, 0u);
+}
+
+// After every merge, each S on the branches of the popped pair's points in the new tree T: where
+// plus_remainder_costs_the_tree proves R = T minus S costs cost(T), the refit it spares does
+// cost that (so the steals it refuses are the ones the refit would have refused, and the result
+// is the same); and the proofs take fewer LPs than the refits they spare.
+class RemainderBoundChecker final : public LearnObserver {
+  public:
+    explicit RemainderBoundChecker(const Dataset& data) : data_(data) {}
+
+    void plus_changed(const PlusChange& change) override {
+        if (change.kind != PlusChange::Kind::merge) return;
+        const PlusForest& forest = *change.forest;
+        const OutputGroup& group = data_.groups.at(change.group);
+        const SetId tree = change.added.at(0);
+        for (PointIndex p : {change.p, change.q}) {
+            for (SetId stolen = p; forest.parent(stolen) != PlusForest::kNoParent;
+                 stolen = forest.parent(stolen)) {
+                const std::uint64_t before = proof_counters_.lp_solves;
+                const bool proved = plus_remainder_costs_the_tree(data_, group, forest, tree,
+                                                                  stolen, proof_fit_, nullptr);
+                const std::uint64_t refits_before = refit_counters_.lp_solves;
+                const PlusRemainder rest =
+                    plus_remainder(data_, group, forest, tree, stolen, refit_fit_, nullptr);
+                EXPECT_LE(rest.cost, forest.node(tree).cost());
+                if (!proved) {
+                    if (rest.cost < forest.node(tree).cost()) ++cheaper;
+                    continue;
+                }
+                ++proofs;
+                proof_lps += proof_counters_.lp_solves - before;
+                spared_lps += refit_counters_.lp_solves - refits_before;
+                EXPECT_NE(rest.kind, PlusChange::Remainder::orphan);
+                EXPECT_EQ(rest.cost, forest.node(tree).cost())
+                    << "tree " << tree << " minus node " << stolen;
+            }
+        }
+    }
+
+    int proofs = 0;
+    int cheaper = 0;  // remainders cheaper than their tree: the bound must leave them open
+    std::uint64_t proof_lps = 0;
+    std::uint64_t spared_lps = 0;
+
+  private:
+    const Dataset& data_;
+    FitCounters proof_counters_;
+    FitCounters refit_counters_;
+    FitContext proof_fit_{make_glpk_backend(), false, &proof_counters_};
+    FitContext refit_fit_{make_glpk_backend(), false, &refit_counters_};
+};
+
+TEST(CocottePlus, ARemainderProvedToCostItsTreeCostsItWhenRefitted) {
+    int proofs = 0;
+    int cheaper = 0;
+    std::uint64_t proof_lps = 0;
+    std::uint64_t spared_lps = 0;
+    for (const Dataset& data : {six_points(), frontier(40, 1, 0.5, false),
+                                frontier(40, 2, 0.3, true), frontier(40, 3, 0.8, true)}) {
+        RemainderBoundChecker checker(data);
+        learn(data, plus_options(), &checker);
+        proofs += checker.proofs;
+        cheaper += checker.cheaper;
+        proof_lps += checker.proof_lps;
+        spared_lps += checker.spared_lps;
+    }
+    EXPECT_GT(proofs, 0);
+    EXPECT_GT(cheaper, 0);  // the data has remainders the bound must not close
+    EXPECT_LT(proof_lps, spared_lps);
+    RecordProperty("proofs", proofs);
+    RecordProperty("proof_lps", static_cast<int>(proof_lps));
+    RecordProperty("spared_lps", static_cast<int>(spared_lps));
+}
+
+// The learner asks for the proof before a refit whose steal could only win by a remainder
+// cheaper than its tree: on frontier data some are proved and their refits never run.
+TEST(CocottePlus, LearningProvesRemaindersInsteadOfRefittingThem) {
+    LearnStats stats;
+    std::uint64_t bounds = 0;
+    for (std::uint32_t seed : {1u, 2u}) {
+        for (double jump : {0.3, 0.8}) {
+            learn(frontier(40, seed, jump, true), plus_options(), nullptr, &stats);
+            bounds += stats.remainder_bounds;
+        }
+    }
+    EXPECT_GT(bounds, 0u);
 }
 
 TEST(CocottePlus, ModelBytesAreTheSameRunToRun) {

@@ -21,6 +21,7 @@ struct LearnStats {
     std::uint64_t steals_accepted = 0;
     std::uint64_t remainder_refits = 0;     // flat remainder nodes fitted
     std::uint64_t remainder_fallbacks = 0;  // of those, refits that failed: the victim's functions
+    std::uint64_t remainder_bounds = 0;     // remainders proved to cost the tree's without a refit
 };
 
 }  // namespace cocotte
