@@ -149,6 +149,16 @@ foreach(golden_case arm-default arm-euclidean pusher-table step render-pusher-ta
             ${COCOTTE_SHARED_DIR} ${CMAKE_SOURCE_DIR}/assets ${golden_case})
   set_tests_properties(golden.${golden_case} PROPERTIES SKIP_RETURN_CODE 77)
 endforeach()
+# The variants' references relearn the arm only to compare bytes (COCOTTE+ pops 44 850 pairs):
+# Release only, as the release_only_* lists above.
+if(NOT COCOTTE_SANITIZE)
+  foreach(golden_case arm-plus arm-batches-10 arm-plus-batches-3)
+    add_test(NAME golden.${golden_case}
+      COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/golden/check_golden.sh $<TARGET_FILE:cocotte>
+              ${COCOTTE_SHARED_DIR} ${CMAKE_SOURCE_DIR}/assets ${golden_case})
+    set_tests_properties(golden.${golden_case} PROPERTIES SKIP_RETURN_CODE 77)
+  endforeach()
+endif()
 
 # An installed `cocotte render`, run away from the build and source trees, finds the theme font
 # installed beside it (needs cocotte and cocotte-studio built: it runs `cmake --install`).

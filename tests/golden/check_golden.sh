@@ -28,6 +28,15 @@ learn() {  # learn DATA STRUCTURE [options...]: writes model.json and trace.json
 case "$case" in
   arm-default) need_arm; learn "$arm/training.csv" "$arm/structure.txt" ;;
   arm-euclidean) need_arm; learn "$arm/training.csv" "$arm/structure.txt" --metric euclidean ;;
+  # The variants, with every batch's model: their speed-ups must leave every byte as it was.
+  arm-plus) need_arm; learn "$arm/training.csv" "$arm/structure.txt" --mode cocotte-plus ;;
+  arm-batches-10)
+    need_arm; mkdir "$work/batches"
+    learn "$arm/training.csv" "$arm/structure.txt" --batches 10 --batch-models "$work/batches" ;;
+  arm-plus-batches-3)
+    need_arm; mkdir "$work/batches"
+    learn "$arm/training.csv" "$arm/structure.txt" --mode cocotte-plus --batches 3 \
+      --batch-models "$work/batches" ;;
   pusher-table)
     "$cli" generate --scene pusher-table --points 300 --seed 1 -o "$work/scene" >/dev/null
     learn "$work/scene/data.csv" "$work/scene/structure.txt" ;;
