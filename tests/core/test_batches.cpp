@@ -165,6 +165,43 @@ TEST(RollbackBatch, ValidatedNodesAreTheOldSetsWithTheirFunctions) {
     expect_same_set(before, run.partition.at(root));
 }
 
+// Every LP of a batch is a merge attempt's: the replayed old merges (validated steps) reuse the
+// old sets and solve none, and a pair refused in an earlier batch is not tried again.
+class LpsPerAttempt final : public LearnObserver {
+  public:
+    explicit LpsPerAttempt(const FitCounters& counters) : counters_(counters) {}
+    void merge_tried(const MergeCandidate&) override { start_ = counters_.lp_solves; }
+    void merge_accepted(const MergeAttempt&) override {
+        attempt_lps += counters_.lp_solves - start_;
+    }
+    void merge_refused(const MergeAttempt&) override {
+        attempt_lps += counters_.lp_solves - start_;
+    }
+    void rollback_step(const RollbackStep& step) override {
+        if (step.kind == RollbackStep::Kind::validated) ++replays;
+    }
+    std::uint64_t attempt_lps = 0;
+    int replays = 0;
+
+  private:
+    const FitCounters& counters_;
+    std::uint64_t start_ = 0;
+};
+
+TEST(RollbackBatch, ReplayedMergesSolveNoLp) {
+    // The two flat clusters of ValidatedNodesAreTheOldSetsWithTheirFunctions, and a new point
+    // between them that opens their root and joins neither.
+    const Dataset data = rules::columns({{0.0, 0.1, 0.2, 2.0, 2.05, 2.1, 1.1}},
+                                        {{0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.5}}, 0.01);
+    TwoBatches run(data, 6);
+    const std::uint64_t before = run.counters.lp_solves;
+    LpsPerAttempt lps(run.counters);
+    run.add(7, &lps);
+    EXPECT_GT(lps.replays, 0);
+    EXPECT_GT(lps.attempt_lps, 0u);
+    EXPECT_EQ(run.counters.lp_solves - before, lps.attempt_lps);
+}
+
 // A new point next to an old one takes it before the old merges can be replayed: every node
 // above that point is rolled back.
 TEST(RollbackBatch, ANewPointThatTakesAChildRollsTheNodesAboveItBack) {
