@@ -26,7 +26,8 @@ namespace fs = std::filesystem;
 
 const fs::path kData = fs::path(COCOTTE_CORE_TEST_DATA_DIR);
 
-// The files, by a name used in predictions.txt. The fuzz seeds are real files of both versions.
+// The files, by a name used in predictions.txt. The fuzz seeds v1-* and v2-* are real files of
+// both versions, kept as the old program wrote them.
 const std::vector<std::pair<std::string, fs::path>>& model_files() {
     static const std::vector<std::pair<std::string, fs::path>> files = [] {
         const fs::path seeds = kData.parent_path().parent_path() / "fuzz" / "corpus" / "model";
@@ -35,9 +36,9 @@ const std::vector<std::pair<std::string, fs::path>>& model_files() {
             {"arm300-6-trees", kData / "opencv-forests" / "arm300-6-trees.json"},
         };
         for (const char* seed :
-             {"arm-100-points", "v1-arm-100-points", "step-1-tree", "v1-step-1-tree",
-              "step-3-trees", "v1-step-3-trees", "three-sub-forests", "degree-1-in-two-inputs",
-              "v1-degree-1-in-two-inputs"}) {
+             {"v2-arm-100-points", "v1-arm-100-points", "v2-step-1-tree", "v1-step-1-tree",
+              "v2-step-3-trees", "v1-step-3-trees", "v2-three-sub-forests",
+              "v2-degree-1-in-two-inputs", "v1-degree-1-in-two-inputs"}) {
             list.emplace_back(seed, seeds / (std::string(seed) + ".json"));
         }
         return list;
@@ -58,7 +59,8 @@ std::vector<std::vector<double>> thresholds_per_input(const fs::path& file, std:
         }
         for (const std::string& text : texts) {
             if (text.empty()) continue;
-            for (const auto& tree : nlohmann::json::parse(text).at("trees")) {
+            const nlohmann::json forest = nlohmann::json::parse(text);
+            for (const auto& tree : forest.at("trees")) {
                 for (const auto& node : tree.at("nodes")) {
                     if (!node.contains("splits")) continue;
                     const auto& split = node.at("splits").at(0);
@@ -111,13 +113,21 @@ Eigen::MatrixXd points_near_thresholds(const std::vector<std::vector<double>>& t
     return points;
 }
 
-// One line: "NAME POINTS: the set ids of group 0's predictions, then group 1's, ...".
+// One line: "NAME POINTS: SKILL/MARGIN ...", per point of group 0 then of group 1 ...: the set id
+// predicted, and how many more trees voted for it than for the runner-up (a vote that one tree
+// casts otherwise shows there even when the majority holds).
 std::string prediction_line(const std::string& name, const std::string& points, const Model& model,
                             const Eigen::MatrixXd& inputs) {
     std::ostringstream line;
     line << name << ' ' << points << ':';
-    for (const auto& skills : model.predict(inputs).skills) {
-        for (SetId skill : skills) line << ' ' << skill;
+    const Prediction prediction = model.predict(inputs);
+    for (std::size_t g = 0; g < model.groups.size(); ++g) {
+        const Classifier& classifier = model.groups[g].classifier;
+        const std::vector<double> margins = classifier.vote_margins(inputs);
+        for (std::size_t i = 0; i < margins.size(); ++i) {
+            line << ' ' << prediction.skills[g][i] << '/'
+                 << std::lround(margins[i] * classifier.trees());
+        }
     }
     return line.str();
 }
