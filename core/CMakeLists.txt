@@ -20,6 +20,8 @@ add_library(cocotte_core
   src/plus.cpp
   src/batches.cpp
   src/outliers.cpp
+  src/random_forest.cpp
+  src/opencv_forest.cpp
   src/classifier.cpp
   src/learner.cpp
   src/observer.cpp

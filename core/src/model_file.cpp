@@ -16,6 +16,59 @@ namespace {
 
 using namespace json_io;
 
+// A tree in a file: its nodes in preorder as two arrays, "inputs" (the split's input, -1 for a
+// leaf) and "values" (a split's threshold, a leaf's position in the group's skills).
+json tree_to_json(const DecisionForest& forest, std::size_t tree) {
+    json inputs = json::array(), values = json::array();
+    for (std::size_t at = forest.tree_begin(tree); at < forest.tree_end(tree); ++at) {
+        inputs.push_back(forest.nodes[at].input);
+        values.push_back(forest.nodes[at].value);
+    }
+    return json{{"inputs", std::move(inputs)}, {"values", std::move(values)}};
+}
+
+Classifier read_trees(const Reader& reader, const json& object, const std::string& path,
+                      const std::vector<SetId>& classes, std::size_t input_count) {
+    const json& trees = reader.array(object, "trees", path);
+    DecisionForest forest;
+    std::vector<std::int32_t> inputs;
+    std::vector<double> values;
+    for (std::size_t t = 0; t < trees.size(); ++t) {
+        const std::string tree_path = path + ".trees[" + std::to_string(t) + "]";
+        const json& input_array = reader.array(trees[t], "inputs", tree_path);
+        const json& value_array = reader.array(trees[t], "values", tree_path);
+        if (value_array.size() != input_array.size()) {
+            reader.fail(tree_path + ".values", "expected one value per node of 'inputs'");
+        }
+        inputs.clear();
+        values.clear();
+        for (std::size_t k = 0; k < input_array.size(); ++k) {
+            const json& input = input_array[k];
+            if (!input.is_number_integer() || input.get<long long>() < -1 ||
+                input.get<long long>() >= static_cast<long long>(input_count)) {
+                reader.integer(input, tree_path + ".inputs[" + std::to_string(k) + "]", -1,
+                               static_cast<long long>(input_count) - 1);
+            }
+            inputs.push_back(static_cast<std::int32_t>(input.get<long long>()));
+            const json& value = value_array[k];
+            if (!value.is_number() || !std::isfinite(value.get<double>())) {
+                reader.number(value, tree_path + ".values[" + std::to_string(k) + "]");
+            }
+            values.push_back(value.get<double>());
+        }
+        try {
+            forest.add_tree(inputs, values, input_count, classes.size());
+        } catch (const std::invalid_argument& error) {
+            reader.fail(tree_path, error.what());
+        }
+    }
+    try {
+        return Classifier::restore(classes, std::move(forest), input_count);
+    } catch (const std::invalid_argument& error) {
+        reader.fail(path + ".trees", error.what());
+    }
+}
+
 GroupModel read_group(const Reader& reader, const json& object, const std::string& path,
                       const Model& model, int version) {
     GroupModel group;
@@ -56,27 +109,31 @@ GroupModel read_group(const Reader& reader, const json& object, const std::strin
     }
     std::vector<SetId> classes;
     for (const auto& skill : group.skills) classes.push_back(skill.id);
-    if (version == 1) {
-        const std::string forest =
-            reader.string(reader.get(object, "forest", path), path + ".forest");
+    if (version <= 2) {
+        // OpenCV's text: one forest in version 1, a list of sub-forests in version 2.
+        std::vector<std::string> forests;
+        std::string field = path + ".forests";
+        if (version == 1) {
+            field = path + ".forest";
+            std::string forest = reader.string(reader.get(object, "forest", path), field);
+            // A single class has no forest: its empty text is no forest at all.
+            if (!(classes.size() == 1 && forest.empty())) forests.push_back(std::move(forest));
+        } else {
+            const json& forest_texts = reader.array(object, "forests", path);
+            for (std::size_t f = 0; f < forest_texts.size(); ++f) {
+                forests.push_back(
+                    reader.string(forest_texts[f], path + ".forests[" + std::to_string(f) + "]"));
+            }
+        }
         try {
-            group.classifier = Classifier::restore(classes, forest, model.input_names.size());
+            group.classifier =
+                Classifier::restore_opencv(classes, forests, model.input_names.size());
         } catch (const std::invalid_argument& error) {
-            reader.fail(path + ".forest", error.what());
+            reader.fail(field, error.what());
         }
         return group;
     }
-    const json& forest_texts = reader.array(object, "forests", path);
-    std::vector<std::string> forests;
-    for (std::size_t f = 0; f < forest_texts.size(); ++f) {
-        forests.push_back(
-            reader.string(forest_texts[f], path + ".forests[" + std::to_string(f) + "]"));
-    }
-    try {
-        group.classifier = Classifier::restore(classes, forests, model.input_names.size());
-    } catch (const std::invalid_argument& error) {
-        reader.fail(path + ".forests", error.what());
-    }
+    group.classifier = read_trees(reader, object, path, classes, model.input_names.size());
     return group;
 }
 
@@ -96,9 +153,12 @@ std::string model_to_json(const Model& model) {
             }
             skills.push_back(json{{"id", skill.id}, {"points", skill.points}, {"models", models}});
         }
-        groups.push_back(json{{"outputs", outputs},
-                              {"skills", skills},
-                              {"forests", group.classifier.serialized_forests()}});
+        json trees = json::array();
+        const DecisionForest& forest = group.classifier.forest();
+        for (std::size_t t = 0; t < forest.tree_count(); ++t)
+            trees.push_back(tree_to_json(forest, t));
+        groups.push_back(
+            json{{"outputs", outputs}, {"skills", skills}, {"trees", std::move(trees)}});
     }
     json document{{"format", kModelFormat},
                   {"version", kModelVersion},

@@ -1,10 +1,14 @@
-// Tests of the domain classifier: training, determinism, serialisation and restore.
+// Tests of the domain classifier: training, determinism, restore, and reading OpenCV's forests.
 #include <cocotte/classifier.hpp>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <limits>
 #include <random>
 #include <stdexcept>
 #include <string>
@@ -64,7 +68,7 @@ TEST(ClassifierTest, SingleClassNeedsNoForest) {
     const Classifier classifier = Classifier::train(inputs, {7, 7, 7, 7, 7}, options(10), 1);
     EXPECT_EQ(classifier.classes(), (std::vector<SetId>{7}));
     EXPECT_EQ(classifier.trees(), 0);
-    EXPECT_TRUE(classifier.serialized_forests().empty());
+    EXPECT_EQ(classifier.forest().tree_count(), 0u);
     const double far[] = {-100.0, 100.0};
     EXPECT_EQ(classifier.predict(far, 2), 7u);
     EXPECT_EQ(classifier.predict(grid(3)), std::vector<SetId>(9, 7));
@@ -97,7 +101,7 @@ TEST(ClassifierTest, SeparableOneDimensionalProblem) {
     const Classifier classifier = Classifier::train(inputs, labels, options(25), 1);
     EXPECT_EQ(classifier.classes(), (std::vector<SetId>{4, 12}));
     EXPECT_EQ(classifier.trees(), 25);
-    EXPECT_FALSE(classifier.serialized_forests().empty());
+    EXPECT_GT(classifier.forest().tree_count(), 0u);
     EXPECT_EQ(classifier.predict(inputs), labels);
     for (double x : {-5.0, 0.0, 0.1, 0.3}) {
         EXPECT_EQ(classifier.predict(&x, 1), 12u) << x;
@@ -177,202 +181,193 @@ TEST(ClassifierTest, SameSeedGivesTheSameForest) {
     const Problem problem = diagonal_problem(200, true);
     const Classifier first = Classifier::train(problem.inputs, problem.labels, options(20, 42), 1);
     const Classifier second = Classifier::train(problem.inputs, problem.labels, options(20, 42), 1);
-    ASSERT_FALSE(first.serialized_forests().empty());
-    EXPECT_EQ(first.serialized_forests(), second.serialized_forests());
+    ASSERT_EQ(first.forest().tree_count(), 20u);
+    EXPECT_EQ(first.forest(), second.forest());
     // Training with another seed in between must not disturb the next run with seed 42.
-    Classifier::train(problem.inputs, problem.labels, options(20, 7), 1);
+    const Classifier other = Classifier::train(problem.inputs, problem.labels, options(20, 7), 1);
+    EXPECT_NE(other.forest(), first.forest());
     const Classifier third = Classifier::train(problem.inputs, problem.labels, options(20, 42), 1);
-    EXPECT_EQ(first.serialized_forests(), third.serialized_forests());
+    EXPECT_EQ(first.forest(), third.forest());
 }
 
 TEST(ClassifierTest, RestoredForestPredictsTheSame) {
     const Problem problem = diagonal_problem(300, true);
     const Classifier original = Classifier::train(problem.inputs, problem.labels, options(30), 1);
-    const std::vector<std::string> text = original.serialized_forests();
-    ASSERT_EQ(text.size(), 2u);
-    const Classifier restored = Classifier::restore(original.classes(), text, 2);
+    const Classifier restored = Classifier::restore(original.classes(), original.forest(), 2);
     EXPECT_EQ(restored.classes(), original.classes());
-    EXPECT_EQ(restored.trees(), original.trees());
+    EXPECT_EQ(restored.trees(), 30);
     const Eigen::MatrixXd points = grid(41);
     EXPECT_EQ(restored.predict(points), original.predict(points));
     EXPECT_EQ(restored.predict(problem.inputs), original.predict(problem.inputs));
-    // Serialising the restored forest gives the same text again.
-    EXPECT_EQ(restored.serialized_forests(), text);
+    EXPECT_EQ(restored.forest(), original.forest());
 }
 
 TEST(ClassifierTest, RestoreSingleClass) {
-    const Classifier restored = Classifier::restore({11}, "", 2);
+    const Classifier restored = Classifier::restore({11}, DecisionForest{}, 2);
     EXPECT_EQ(restored.classes(), (std::vector<SetId>{11}));
     const double x[] = {1.0, 2.0};
     EXPECT_EQ(restored.predict(x, 2), 11u);
+    EXPECT_EQ(Classifier::restore_opencv({11}, {}, 2).predict(x, 2), 11u);
 }
 
-TEST(ClassifierTest, RestoreRejectsGarbage) {
-    const Problem problem = diagonal_problem(100, false);
-    const Classifier original = Classifier::train(problem.inputs, problem.labels, options(5), 1);
-    const std::string text = original.serialized_forests().at(0);
-    EXPECT_THROW(Classifier::restore({3, 9}, "this is not a forest", 2), std::invalid_argument);
-    EXPECT_THROW(Classifier::restore({3, 9}, "{}", 2), std::invalid_argument);
-    EXPECT_THROW(Classifier::restore({3, 9}, "", 2), std::invalid_argument);
-    EXPECT_THROW(Classifier::restore({3, 9}, text.substr(0, text.size() / 2), 2),
-                 std::invalid_argument);
-    // The classes must be sorted, non-empty, and one class has no forest.
-    EXPECT_THROW(Classifier::restore({9, 3}, text, 2), std::invalid_argument);
-    EXPECT_THROW(Classifier::restore({}, text, 2), std::invalid_argument);
-    EXPECT_THROW(Classifier::restore({3}, text, 2), std::invalid_argument);
+// One tree over one input: x <= `threshold` votes for `below`, above for `above` (positions).
+DecisionForest stumps(int count, double threshold, int below, int above) {
+    DecisionForest forest;
+    for (int t = 0; t < count; ++t)
+        forest.add_tree({0, -1, -1}, {threshold, below * 1.0, above * 1.0}, 1, 2);
+    return forest;
+}
+
+TEST(ClassifierTest, RestoreRejectsDamagedForests) {
+    const DecisionForest good = stumps(2, 0.5, 0, 1);
+    ASSERT_NO_THROW(Classifier::restore({3, 9}, good, 1));
+    const auto rejected = [](std::vector<SetId> classes, const DecisionForest& forest,
+                             std::size_t inputs) {
+        EXPECT_THROW(Classifier::restore(std::move(classes), forest, inputs),
+                     std::invalid_argument);
+    };
+    // The classes must be sorted, non-empty, one class has no forest, several need one.
+    rejected({9, 3}, good, 1);
+    rejected({}, good, 1);
+    rejected({3}, good, 1);
+    rejected({3, 9}, DecisionForest{}, 1);
+    rejected({3, 9}, good, 0);
+    // A leaf for a third class of two.
+    DecisionForest damaged = good;
+    damaged.nodes[2].value = 2;
+    rejected({3, 9}, damaged, 1);
+    // Nodes outside their tree, a split on a missing input, a threshold that is not a number.
+    damaged = good;
+    damaged.nodes[0].second = 7;
+    rejected({3, 9}, damaged, 1);
+    damaged = good;
+    damaged.nodes[3].second = 1;
+    damaged.nodes[3].input = 0;
+    rejected({3, 9}, damaged, 1);
+    damaged = good;
+    damaged.nodes[0].input = 1;
+    rejected({3, 9}, damaged, 1);
+    damaged = good;
+    damaged.nodes[0].value = std::nan("");
+    rejected({3, 9}, damaged, 1);
+    damaged = good;
+    damaged.roots[1] = 2;  // the first tree cut short, the second one node too long
+    rejected({3, 9}, damaged, 1);
+    // add_tree refuses what is not a whole tree.
+    DecisionForest forest;
+    EXPECT_THROW(forest.add_tree({0, -1}, {0.5, 0}, 1, 2), std::invalid_argument);
+    EXPECT_THROW(forest.add_tree({-1, -1}, {0, 0}, 1, 2), std::invalid_argument);
+    EXPECT_THROW(forest.add_tree({0, -1, -1}, {0.5, 0}, 1, 2), std::invalid_argument);
+    EXPECT_THROW(forest.add_tree({-2}, {0}, 1, 2), std::invalid_argument);
+    EXPECT_THROW(forest.add_tree({-1}, {0.5}, 1, 2), std::invalid_argument);
+    EXPECT_EQ(forest.tree_count(), 0u);
 }
 
 TEST(ClassifierTest, RestoreRejectsAForestForOtherClasses) {
     // A forest trained on three classes cannot answer for two.
     const Problem problem = diagonal_problem(300, true);
     const Classifier original = Classifier::train(problem.inputs, problem.labels, options(10), 1);
-    bool threw = false;
-    try {
-        const Classifier restored = Classifier::restore({3, 9}, original.serialized_forests(), 2);
-        // If accepted, every prediction must at least be one of the given classes.
-        for (SetId id : restored.predict(grid(11))) EXPECT_TRUE(id == 3 || id == 9) << id;
-    } catch (const std::invalid_argument&) {
-        threw = true;
-    }
-    EXPECT_TRUE(threw) << "a forest for 3 classes must not restore with 2";
+    EXPECT_THROW(Classifier::restore({3, 9}, original.forest(), 2), std::invalid_argument);
 }
 
 TEST(ClassifierTest, TrainingOnAnotherThreadGivesTheSameForest) {
     const Problem problem = diagonal_problem(200, true);
     const Classifier here = Classifier::train(problem.inputs, problem.labels, options(20, 5), 1);
-    std::vector<std::string> there;
+    DecisionForest there, left, right;
     std::thread worker([&] {
-        there = Classifier::train(problem.inputs, problem.labels, options(20, 5), 1)
-                    .serialized_forests();
+        there = Classifier::train(problem.inputs, problem.labels, options(20, 5), 1).forest();
     });
     worker.join();
-    ASSERT_FALSE(there.empty());
-    EXPECT_EQ(there, here.serialized_forests());
+    ASSERT_EQ(there.tree_count(), 20u);
+    EXPECT_EQ(there, here.forest());
     // And two threads at once agree too.
-    std::vector<std::string> left, right;
     std::thread a([&] {
-        left = Classifier::train(problem.inputs, problem.labels, options(20, 5), 1)
-                   .serialized_forests();
+        left = Classifier::train(problem.inputs, problem.labels, options(20, 5), 1).forest();
     });
     std::thread b([&] {
-        right = Classifier::train(problem.inputs, problem.labels, options(20, 5), 1)
-                    .serialized_forests();
+        right = Classifier::train(problem.inputs, problem.labels, options(20, 5), 1).forest();
     });
     a.join();
     b.join();
-    EXPECT_EQ(left, here.serialized_forests());
-    EXPECT_EQ(right, here.serialized_forests());
+    EXPECT_EQ(left, here.forest());
+    EXPECT_EQ(right, here.forest());
 }
 
-// The number of trees OpenCV's serialisation of one sub-forest holds.
-int trees_in(const std::string& forest) {
-    return nlohmann::json::parse(forest).at("ntrees");
-}
-
-TEST(ClassifierTest, SubForestsAreTheSameOnAnyThreadCount) {
+TEST(ClassifierTest, TheForestIsTheSameOnAnyThreadAndPartCount) {
     const Problem problem = diagonal_problem(300, true);
     ForestOptions forest = options(21, 9);
-    forest.sub_forests = 3;
+    forest.sub_forests = 1;
     const Classifier alone = Classifier::train(problem.inputs, problem.labels, forest, 1);
-    const std::vector<std::string> texts = alone.serialized_forests();
-    ASSERT_EQ(texts.size(), 3u);
     EXPECT_EQ(alone.trees(), 21);
-    for (const std::string& text : texts) EXPECT_EQ(trees_in(text), 7);
-    // Each sub-forest has its own seed.
-    EXPECT_NE(texts[0], texts[1]);
-    EXPECT_NE(texts[1], texts[2]);
-    for (unsigned threads : {2u, 3u, 4u, 0u}) {
-        const Classifier parallel =
-            Classifier::train(problem.inputs, problem.labels, forest, threads);
-        EXPECT_EQ(parallel.serialized_forests(), texts) << threads << " threads";
-        EXPECT_EQ(parallel.predict(grid(21)), alone.predict(grid(21))) << threads << " threads";
+    for (int parts : {2, 3, 21, 40}) {
+        for (unsigned threads : {1u, 2u, 3u, 0u}) {
+            forest.sub_forests = parts;
+            const Classifier parallel =
+                Classifier::train(problem.inputs, problem.labels, forest, threads);
+            EXPECT_EQ(parallel.forest(), alone.forest()) << parts << " parts, " << threads;
+        }
     }
-}
-
-TEST(ClassifierTest, TreesAreSharedOutAmongTheSubForests) {
-    const Problem problem = diagonal_problem(100, false);
-    ForestOptions forest = options(5);
-    const Classifier five = Classifier::train(problem.inputs, problem.labels, forest, 2);
-    ASSERT_EQ(five.serialized_forests().size(), 2u);
-    EXPECT_EQ(trees_in(five.serialized_forests()[0]), 3);
-    EXPECT_EQ(trees_in(five.serialized_forests()[1]), 2);
-    // Fewer trees than sub-forests: one sub-forest per tree.
-    const Classifier one = Classifier::train(problem.inputs, problem.labels, options(1), 2);
-    EXPECT_EQ(one.serialized_forests().size(), 1u);
-    EXPECT_EQ(one.trees(), 1);
     forest.sub_forests = 0;
     EXPECT_THROW(Classifier::train(problem.inputs, problem.labels, forest, 1),
                  std::invalid_argument);
 }
 
-TEST(ClassifierTest, TheFirstSubForestIsTheForestOfTheSeed) {
-    // So a classifier of one sub-forest is the single forest a seed always gave.
+TEST(ClassifierTest, EachTreeHasItsOwnSeed) {
+    // The first ten trees of a forest of twenty are the forest of ten of the same seed, and no
+    // two trees are the same.
     const Problem problem = diagonal_problem(200, true);
-    ForestOptions whole = options(10, 42);
-    whole.sub_forests = 1;
-    ForestOptions halves = options(20, 42);
-    const std::vector<std::string> one =
-        Classifier::train(problem.inputs, problem.labels, whole, 1).serialized_forests();
-    const std::vector<std::string> two =
-        Classifier::train(problem.inputs, problem.labels, halves, 2).serialized_forests();
-    ASSERT_EQ(one.size(), 1u);
-    ASSERT_EQ(two.size(), 2u);
-    EXPECT_EQ(two[0], one[0]);
+    const DecisionForest ten =
+        Classifier::train(problem.inputs, problem.labels, options(10, 42), 2).forest();
+    const DecisionForest twenty =
+        Classifier::train(problem.inputs, problem.labels, options(20, 42), 2).forest();
+    ASSERT_EQ(twenty.tree_count(), 20u);
+    EXPECT_TRUE(std::equal(ten.nodes.begin(), ten.nodes.end(), twenty.nodes.begin()));
+    const auto tree = [&](std::size_t t) {
+        return std::vector<DecisionForest::Node>(
+            twenty.nodes.begin() + twenty.roots[t],
+            twenty.nodes.begin() + static_cast<std::ptrdiff_t>(twenty.tree_end(t)));
+    };
+    for (std::size_t t = 1; t < 20; ++t) EXPECT_NE(tree(t), tree(t - 1)) << t;
 }
 
-TEST(ClassifierTest, VotesAreSummedOverSubForests) {
-    // Two forests that disagree everywhere: `low` says 3 below x = 0.5 and 9 above, `high` the
-    // reverse. Every tree of either is sure far from the boundary.
-    Eigen::MatrixXd inputs(40, 1);
-    std::vector<SetId> low_labels, high_labels;
-    for (int i = 0; i < 40; ++i) {
-        inputs(i, 0) = i / 39.0;
-        low_labels.push_back(i < 20 ? 3 : 9);
-        high_labels.push_back(i < 20 ? 9 : 3);
-    }
-    const auto forest_of = [&](const std::vector<SetId>& labels, int trees) {
-        ForestOptions forest = options(trees, 11);
-        forest.sub_forests = 1;
-        const std::vector<std::string> texts =
-            Classifier::train(inputs, labels, forest, 1).serialized_forests();
-        EXPECT_EQ(texts.size(), 1u);
-        return texts.at(0);
+TEST(ClassifierTest, VotesAreCountedOverTheTrees) {
+    // Stumps at x = 0.5: `low` trees say 3 below and 9 above, `high` trees the reverse.
+    const auto predicted = [](int low, int high, double x) {
+        DecisionForest forest = stumps(low, 0.5, 0, 1);
+        for (int t = 0; t < high; ++t) forest.add_tree({0, -1, -1}, {0.5, 1, 0}, 1, 2);
+        return Classifier::restore({3, 9}, std::move(forest), 1).predict(&x, 1);
     };
-    const std::string low3 = forest_of(low_labels, 3), low2 = forest_of(low_labels, 2);
-    const std::string high3 = forest_of(high_labels, 3), high2 = forest_of(high_labels, 2);
-    const double left = 0.1, right = 0.9;
-    const auto predicted = [&](const std::vector<std::string>& forests, double x) {
-        return Classifier::restore({3, 9}, forests, 1).predict(&x, 1);
-    };
-    ASSERT_EQ(predicted({low2}, left), 3u);
-    ASSERT_EQ(predicted({high2}, left), 9u);
-    // Three votes beat two, in either order of the sub-forests.
-    EXPECT_EQ(predicted({low3, high2}, left), 3u);
-    EXPECT_EQ(predicted({high2, low3}, left), 3u);
-    EXPECT_EQ(predicted({low3, high2}, right), 9u);
-    EXPECT_EQ(predicted({low2, high3}, left), 9u);
-    EXPECT_EQ(predicted({high3, low2}, right), 3u);
-    // Two against two: the smaller set id.
-    EXPECT_EQ(predicted({low2, high2}, left), 3u);
-    EXPECT_EQ(predicted({high2, low2}, right), 3u);
-    // One sub-forest of a damaged pair is named.
-    try {
-        Classifier::restore({3, 9}, std::vector<std::string>{low2, "{}"}, 1);
-        ADD_FAILURE() << "a damaged sub-forest was accepted";
-    } catch (const std::invalid_argument& error) {
-        EXPECT_NE(std::string(error.what()).find("sub-forest 1"), std::string::npos)
-            << error.what();
-    }
-    EXPECT_THROW(Classifier::restore({3, 9}, std::vector<std::string>{}, 1), std::invalid_argument);
+    EXPECT_EQ(predicted(2, 0, 0.1), 3u);
+    EXPECT_EQ(predicted(0, 2, 0.1), 9u);
+    // Three votes beat two.
+    EXPECT_EQ(predicted(3, 2, 0.1), 3u);
+    EXPECT_EQ(predicted(3, 2, 0.9), 9u);
+    EXPECT_EQ(predicted(2, 3, 0.1), 9u);
+    // Two against two: the smaller set id. A value on the threshold goes below.
+    EXPECT_EQ(predicted(2, 2, 0.1), 3u);
+    EXPECT_EQ(predicted(2, 2, 0.9), 3u);
+    EXPECT_EQ(predicted(3, 0, 0.5), 3u);
+    EXPECT_EQ(predicted(3, 0, std::nextafter(0.5, 1.0)), 9u);
 }
 
-// Damaged forests that OpenCV's reader accepts and then reads outside its arrays with: each
-// must be refused on restore, before predict() or write() can see it.
-TEST(ClassifierTest, RestoreRejectsForestsOpenCvWouldMisread) {
-    const Problem problem = diagonal_problem(200, false);
-    const Classifier original = Classifier::train(problem.inputs, problem.labels, options(3), 1);
-    const std::string text = original.serialized_forests().at(0);
-    ASSERT_NO_THROW(Classifier::restore({3, 9}, text, 2));
+// OpenCV's text of a forest, from a version 2 model file of the step example (one input, two
+// skills, three trees in two sub-forests).
+std::string opencv_text() {
+    const std::filesystem::path file = std::filesystem::path(COCOTTE_CORE_TEST_DATA_DIR) / ".." /
+                                       ".." / "fuzz" / "corpus" / "model" / "v2-step-3-trees.json";
+    std::ifstream in(file);
+    const nlohmann::json document = nlohmann::json::parse(in);
+    return document.at("groups").at(0).at("forests").at(0).get<std::string>();
+}
+
+// Damaged forests that OpenCV's reader accepted and then read outside its arrays with: each
+// must be refused on restore.
+TEST(ClassifierTest, RestoreRejectsOpenCvForestsItWouldHaveMisread) {
+    const std::string text = opencv_text();
+    ASSERT_NO_THROW(Classifier::restore_opencv({3, 9}, {text}, 1));
+    const auto rejected = [](const std::string& forest, std::size_t inputs = 1) {
+        EXPECT_THROW(Classifier::restore_opencv({3, 9}, {forest}, inputs), std::invalid_argument);
+    };
     const auto replaced = [&](const std::string& from, const std::string& to) {
         const std::size_t at = text.find(from);
         EXPECT_NE(at, std::string::npos) << from;
@@ -380,46 +375,117 @@ TEST(ClassifierTest, RestoreRejectsForestsOpenCvWouldMisread) {
         if (at != std::string::npos) damaged.replace(at, from.size(), to);
         return damaged;
     };
-    // A tree whose nodes are renamed away: OpenCV makes a root of index -1.
-    EXPECT_THROW(Classifier::restore({3, 9}, replaced("\"nodes\"", "\"nod1es\""), 2),
-                 std::invalid_argument);
+    rejected("this is not a forest");
+    rejected("{}");
+    rejected("");
+    rejected(text.substr(0, text.size() / 2));
+    EXPECT_THROW(Classifier::restore_opencv({9, 3}, {text}, 1), std::invalid_argument);
+    EXPECT_THROW(Classifier::restore_opencv({3}, {text}, 1), std::invalid_argument);
+    EXPECT_THROW(Classifier::restore_opencv({3, 9}, {}, 1), std::invalid_argument);
+    // A tree whose nodes are renamed away.
+    rejected(replaced("\"nodes\"", "\"nod1es\""));
     // A split on an input that does not exist.
-    EXPECT_THROW(Classifier::restore({3, 9}, replaced("\"var\": 0", "\"var\": 7"), 2),
-                 std::invalid_argument);
-    // A forest over two inputs read for a model of three.
-    EXPECT_THROW(Classifier::restore({3, 9}, text, 3), std::invalid_argument);
+    rejected(replaced("\"var\": 0", "\"var\": 7"));
+    // A forest over one input read for a model of three.
+    rejected(text, 3);
     // A tree cut after a split: the split's second child is missing.
     {
         nlohmann::json document = nlohmann::json::parse(text);
         auto& nodes = document["trees"][0]["nodes"];
         ASSERT_GE(nodes.size(), 3u);
         nodes.erase(nodes.size() - 1);
-        EXPECT_THROW(Classifier::restore({3, 9}, document.dump(), 2), std::invalid_argument);
+        rejected(document.dump());
     }
-    // No training parameters: OpenCV would write back a file it cannot read.
-    EXPECT_THROW(
-        Classifier::restore({3, 9}, replaced("\"training_params\"", "\"traileng_params\""), 2),
-        std::invalid_argument);
-    // A threshold beyond a float: OpenCV would keep infinity and write ".Inf", not JSON.
+    // No training parameters: OpenCV would have written back a file it cannot read.
+    rejected(replaced("\"training_params\"", "\"traileng_params\""));
+    // A threshold beyond a float.
     {
         nlohmann::json document = nlohmann::json::parse(text);
         document["trees"][0]["nodes"][0]["splits"][0]["le"] = 5e101;
-        EXPECT_THROW(Classifier::restore({3, 9}, document.dump(), 2), std::invalid_argument);
+        rejected(document.dump());
     }
-    // A key twice in one node: OpenCV would read the first, a JSON library the last.
-    EXPECT_THROW(
-        Classifier::restore(
-            {3, 9},
-            replaced("\"norm_class_idx\": 0", "\"norm_class_idx\": 5, \"norm_class_idx\": 0"), 2),
-        std::invalid_argument);
+    // A key twice in one node: OpenCV read the first, a JSON library the last.
+    rejected(replaced("\"norm_class_idx\": 0", "\"norm_class_idx\": 5, \"norm_class_idx\": 0"));
+    // A class label beyond the classes.
+    rejected(replaced("\"value\": 0", "\"value\": 2"));
     // More trees announced than given.
     {
         nlohmann::json document = nlohmann::json::parse(text);
         document["ntrees"] = 4;
-        EXPECT_THROW(Classifier::restore({3, 9}, document.dump(), 2), std::invalid_argument);
+        rejected(document.dump());
     }
     // The same document re-encoded by another writer is still accepted.
-    EXPECT_NO_THROW(Classifier::restore({3, 9}, nlohmann::json::parse(text).dump(), 2));
+    EXPECT_NO_THROW(Classifier::restore_opencv({3, 9}, {nlohmann::json::parse(text).dump()}, 1));
+    // Of two sub-forests, the damaged one is named.
+    try {
+        Classifier::restore_opencv({3, 9}, {text, "{}"}, 1);
+        ADD_FAILURE() << "a damaged sub-forest was accepted";
+    } catch (const std::invalid_argument& error) {
+        EXPECT_NE(std::string(error.what()).find("sub-forest 1"), std::string::npos)
+            << error.what();
+    }
+}
+
+// OpenCV compared float(x) with a float threshold: for every double x, x <= t says the same.
+TEST(ClassifierTest, AFloatThresholdBecomesTheDoubleThatComparesAlike) {
+    std::mt19937_64 random(3);
+    std::vector<float> thresholds = {0.0f,
+                                     -0.0f,
+                                     1.0f,
+                                     -1.0f,
+                                     0.1f,
+                                     std::numeric_limits<float>::max(),
+                                     -std::numeric_limits<float>::max(),
+                                     std::numeric_limits<float>::denorm_min(),
+                                     std::numeric_limits<float>::min()};
+    std::uniform_real_distribution<float> any(-10.0f, 10.0f);
+    for (int i = 0; i < 2000; ++i) thresholds.push_back(any(random));
+    for (float c : thresholds) {
+        const double t = float_threshold_as_double(c);
+        ASSERT_LE(static_cast<float>(t), c) << c;
+        ASSERT_GT(static_cast<float>(std::nextafter(t, HUGE_VAL)), c) << c;
+        // Doubles around c and around the next float up.
+        const double next = std::nextafter(c, std::numeric_limits<float>::infinity());
+        for (double base : {static_cast<double>(c), next, t}) {
+            double x = base;
+            for (int step = 0; step < 3; ++step) x = std::nextafter(x, -HUGE_VAL);
+            for (int step = 0; step < 7; ++step, x = std::nextafter(x, HUGE_VAL)) {
+                EXPECT_EQ(static_cast<float>(x) <= c, x <= t) << c << " at " << x;
+            }
+        }
+    }
+}
+
+// A split OpenCV wrote as "gt" (inverted) sent a value <= its threshold to the second child.
+TEST(ClassifierTest, AnInvertedOpenCvSplitSendsValuesAtOrBelowToTheSecondChild) {
+    const std::string text = opencv_text();
+    nlohmann::json document = nlohmann::json::parse(text);
+    for (auto& tree : document["trees"]) {
+        for (auto& node : tree["nodes"]) {
+            if (!node.contains("splits")) continue;
+            auto& split = node["splits"][0];
+            split["gt"] = split["le"];
+            split.erase("le");
+        }
+    }
+    const Classifier plain = Classifier::restore_opencv({3, 9}, {text}, 1);
+    const Classifier inverted = Classifier::restore_opencv({3, 9}, {document.dump()}, 1);
+    // Every split turned round: the stumps' votes swap sides wherever a tree has one split.
+    const DecisionForest& a = plain.forest();
+    const DecisionForest& b = inverted.forest();
+    ASSERT_EQ(a.nodes.size(), b.nodes.size());
+    int checked = 0;
+    for (double x = 0.0; x < 40.0; x += 0.25) {
+        for (std::size_t t = 0; t < a.tree_count(); ++t) {
+            if (a.tree_end(t) - a.tree_begin(t) != 3) continue;  // only the one-split trees
+            const DecisionForest::Node& split = a.nodes[a.tree_begin(t)];
+            const double mirror =
+                x <= split.value ? std::nextafter(split.value, HUGE_VAL) : split.value;
+            EXPECT_EQ(a.leaf(t, &x).value, b.leaf(t, &mirror).value) << x;
+            ++checked;
+        }
+    }
+    EXPECT_GT(checked, 0);
 }
 
 }  // namespace

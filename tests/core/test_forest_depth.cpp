@@ -27,15 +27,17 @@ Dataset three_plateaus() {
     return data;
 }
 
-// The depth of the deepest node of any tree in the group's sub-forests (OpenCV's own "depth"
-// field).
+// The depth of the deepest node of any tree in the group's forest.
 int deepest_node(const Model& model) {
+    const DecisionForest& forest = model.groups.at(0).classifier.forest();
     int deepest = 0;
-    for (const std::string& text : model.groups.at(0).classifier.serialized_forests()) {
-        const auto forest = nlohmann::json::parse(text);
-        for (const auto& tree : forest.at("trees")) {
-            for (const auto& node : tree.at("nodes"))
-                deepest = std::max(deepest, node.at("depth").get<int>());
+    for (std::size_t t = 0; t < forest.tree_count(); ++t) {
+        std::vector<int> waiting{0};  // depths of the subtrees still to read, in preorder
+        for (std::size_t at = forest.tree_begin(t); at < forest.tree_end(t); ++at) {
+            const int depth = waiting.back();
+            waiting.pop_back();
+            deepest = std::max(deepest, depth);
+            if (forest.nodes[at].input >= 0) waiting.insert(waiting.end(), {depth + 1, depth + 1});
         }
     }
     return deepest;

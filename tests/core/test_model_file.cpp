@@ -196,7 +196,7 @@ TEST(ModelFileTest, FileCarriesFormatVersionAndFormulas) {
     EXPECT_EQ(left.at("models").at(0).at("dims"), json::array({"a"}));
     EXPECT_EQ(left.at("models").at(0).at("output"), "u");
     EXPECT_TRUE(left.at("models").at(0).at("formula").is_string());
-    EXPECT_EQ(document.at("groups").at(1).at("forests"), json::array());
+    EXPECT_EQ(document.at("groups").at(1).at("trees"), json::array());
 }
 
 // A version 1 file (before the sub-forests): main at a31e9ff learned it from the first 80 rows
@@ -210,7 +210,6 @@ TEST(ModelFileTest, AVersion1FileIsReadAndPredictsAsBefore) {
     const Model model = load_model(version1("model.json"));
     ASSERT_EQ(model.groups.size(), 1u);
     EXPECT_EQ(model.groups[0].classifier.trees(), 7);
-    EXPECT_EQ(model.groups[0].classifier.serialized_forests().size(), 1u);
     const CsvTable table = read_csv(version1("predictions.csv"));
     ASSERT_EQ(table.rows.size(), 200u);
     const Eigen::MatrixXd inputs = select_columns(table, model.input_names);
@@ -229,12 +228,14 @@ TEST(ModelFileTest, AVersion1FileIsReadAndPredictsAsBefore) {
         }
     }
     EXPECT_GE(skills_seen.size(), 3u) << "the forest must choose between skills";
-    // Written again it is a version 2 file with that one forest, which predicts the same.
+    // Written again it is a file of the current version with those trees, which predict the
+    // same.
     const std::string written = model_to_json(model);
     const json document = json::parse(written);
-    EXPECT_EQ(document.at("version"), 2);
-    EXPECT_EQ(document.at("groups").at(0).at("forests").size(), 1u);
+    EXPECT_EQ(document.at("version"), kModelVersion);
+    EXPECT_EQ(document.at("groups").at(0).at("trees").size(), 7u);
     EXPECT_FALSE(document.at("groups").at(0).contains("forest"));
+    EXPECT_FALSE(document.at("groups").at(0).contains("forests"));
     EXPECT_EQ(model_from_json(written, "again.json").predict(inputs).skills, prediction.skills);
 }
 
@@ -250,7 +251,7 @@ TEST(ModelFileTest, TheSameFileOnAnyThreadCount) {
         if (first.empty()) {
             first = text;
             const json document = json::parse(text);
-            EXPECT_EQ(document.at("groups").at(0).at("forests").size(), 2u);
+            EXPECT_EQ(document.at("groups").at(0).at("trees").size(), 100u);
         } else {
             EXPECT_EQ(text, first) << threads << " threads";
         }
@@ -337,8 +338,8 @@ TEST(ModelFileRejectTest, WrongFormat) {
 }
 
 TEST(ModelFileRejectTest, WrongVersion) {
-    expect_rejected(damaged([](json& d) { d["version"] = 3; }), "version", "3");
-    expect_rejected(damaged([](json& d) { d["version"] = 0; }), "version", "1 to 2");
+    expect_rejected(damaged([](json& d) { d["version"] = 4; }), "version", "4");
+    expect_rejected(damaged([](json& d) { d["version"] = 0; }), "version", "1 to 3");
     expect_rejected(damaged([](json& d) { d["version"] = "1"; }), "version", "unsupported");
     expect_rejected(damaged([](json& d) { d.erase("version"); }), "version", "missing");
 }
@@ -376,35 +377,101 @@ TEST(ModelFileRejectTest, DimsNameThatIsNotAnInput) {
                     "groups[0].skills[1].models[0].dims", "'u'");
 }
 
-TEST(ModelFileRejectTest, GarbageForest) {
-    expect_rejected(damaged([](json& d) { d["groups"][0]["forests"] = {"garbage"}; }),
-                    "groups[0].forests", "forest");
-    expect_rejected(damaged([](json& d) { d["groups"][0]["forests"] = {"{}"}; }),
-                    "groups[0].forests", "forest");
-    expect_rejected(damaged([](json& d) { d["groups"][0]["forests"] = "{}"; }), "groups[0].forests",
+TEST(ModelFileRejectTest, DamagedTrees) {
+    // hand_model()'s first group: two skills over inputs a and b, a forest of several trees.
+    const auto first_tree = [](json& d) -> json& { return d["groups"][0]["trees"][0]; };
+    expect_rejected(damaged([](json& d) { d["groups"][0]["trees"] = "{}"; }), "groups[0].trees",
                     "array");
-    expect_rejected(damaged([](json& d) { d["groups"][0]["forests"] = {7}; }),
-                    "groups[0].forests[0]", "string");
-    // Several skills need a forest to choose between them.
-    expect_rejected(damaged([](json& d) { d["groups"][0]["forests"] = json::array(); }),
-                    "groups[0].forests", "forest");
-    // A single-skill group carries no forest.
-    expect_rejected(damaged([](json& d) { d["groups"][1]["forests"] = {"x"}; }),
-                    "groups[1].forests", "forest");
-    // Version 2 keeps no "forest": a version 1 group is not read as version 2.
-    expect_rejected(damaged([](json& d) {
-                        d["groups"][1].erase("forests");
-                        d["groups"][1]["forest"] = "";
+    expect_rejected(damaged([&](json& d) { first_tree(d).erase("inputs"); }),
+                    "groups[0].trees[0].inputs", "missing");
+    expect_rejected(damaged([&](json& d) { first_tree(d)["values"] = 3; }),
+                    "groups[0].trees[0].values", "array");
+    expect_rejected(damaged([&](json& d) { first_tree(d)["values"].push_back(1); }),
+                    "groups[0].trees[0].values", "one value per node");
+    expect_rejected(damaged([&](json& d) { first_tree(d)["inputs"][0] = 2; }),
+                    "groups[0].trees[0].inputs[0]", "[-1, 1]");
+    expect_rejected(damaged([&](json& d) { first_tree(d)["inputs"][0] = -2; }),
+                    "groups[0].trees[0].inputs[0]", "[-1, 1]");
+    expect_rejected(damaged([&](json& d) { first_tree(d)["inputs"][0] = 0.5; }),
+                    "groups[0].trees[0].inputs[0]", "integer");
+    expect_rejected(damaged([&](json& d) { first_tree(d)["values"][0] = "0.5"; }),
+                    "groups[0].trees[0].values[0]", "number");
+    // The nodes must make one whole tree: a root split needs its two subtrees.
+    expect_rejected(damaged([&](json& d) {
+                        first_tree(d)["inputs"] = {0, -1};
+                        first_tree(d)["values"] = {0.5, 0};
                     }),
-                    "groups[1].forests", "missing");
+                    "groups[0].trees[0]", "second child");
+    expect_rejected(damaged([&](json& d) {
+                        first_tree(d)["inputs"] = {-1, -1};
+                        first_tree(d)["values"] = {0, 1};
+                    }),
+                    "groups[0].trees[0]", "after the tree's last leaf");
+    expect_rejected(damaged([&](json& d) {
+                        first_tree(d)["inputs"] = json::array();
+                        first_tree(d)["values"] = json::array();
+                    }),
+                    "groups[0].trees[0]", "a node");
+    // A leaf names a skill by its position in the group's skills: 2 is none of two.
+    expect_rejected(damaged([&](json& d) {
+                        first_tree(d)["inputs"] = {0, -1, -1};
+                        first_tree(d)["values"] = {0.5, 0, 2};
+                    }),
+                    "groups[0].trees[0]", "node 2 is a leaf of class 2");
+    expect_rejected(damaged([&](json& d) {
+                        first_tree(d)["inputs"] = {-1};
+                        first_tree(d)["values"] = {0.5};
+                    }),
+                    "groups[0].trees[0]", "class");
+    // Several skills need trees to choose between them; a single-skill group has none.
+    expect_rejected(damaged([](json& d) { d["groups"][0]["trees"] = json::array(); }),
+                    "groups[0].trees", "forest");
+    expect_rejected(damaged([](json& d) { d["groups"][1]["trees"] = d["groups"][0]["trees"]; }),
+                    "groups[1].trees", "class");
+    // Version 3 keeps neither "forest" nor "forests".
+    expect_rejected(damaged([](json& d) {
+                        d["groups"][1].erase("trees");
+                        d["groups"][1]["forests"] = json::array();
+                    }),
+                    "groups[1].trees", "missing");
 }
 
-TEST(ModelFileRejectTest, LearnedModelGarbageForest) {
-    json document = json::parse(model_to_json(step_model()));
-    ASSERT_EQ(document["groups"][0]["forests"].size(), 2u);
-    std::string forest = document["groups"][0]["forests"][1];
-    document["groups"][0]["forests"][1] = forest.substr(0, forest.size() / 2);
-    expect_rejected(document.dump(), "groups[0].forests", "sub-forest 1");
+// A version 2 file: OpenCV's forest texts, two sub-forests over the arm's 14 inputs.
+json opencv_file() {
+    return json::parse(read_text_file(std::filesystem::path(COCOTTE_CORE_TEST_DATA_DIR) /
+                                      "opencv-forests" / "arm300-6-trees.json"));
+}
+
+TEST(ModelFileRejectTest, GarbageOpenCvForest) {
+    const auto changed = [](const std::function<void(json&)>& change) {
+        json document = opencv_file();
+        change(document);
+        return document.dump(1);
+    };
+    ASSERT_NO_THROW(model_from_json(changed([](json&) {}), kFile));
+    expect_rejected(changed([](json& d) { d["groups"][0]["forests"] = {"garbage"}; }),
+                    "groups[0].forests", "forest");
+    expect_rejected(changed([](json& d) { d["groups"][0]["forests"] = {"{}"}; }),
+                    "groups[0].forests", "forest");
+    expect_rejected(changed([](json& d) { d["groups"][0]["forests"] = "{}"; }), "groups[0].forests",
+                    "array");
+    expect_rejected(changed([](json& d) { d["groups"][0]["forests"] = {7}; }),
+                    "groups[0].forests[0]", "string");
+    // Several skills need a forest to choose between them.
+    expect_rejected(changed([](json& d) { d["groups"][0]["forests"] = json::array(); }),
+                    "groups[0].forests", "forest");
+    // Version 2 keeps no "forest": a version 1 group is not read as version 2.
+    expect_rejected(changed([](json& d) {
+                        d["groups"][0].erase("forests");
+                        d["groups"][0]["forest"] = "";
+                    }),
+                    "groups[0].forests", "missing");
+    // The damaged one of two sub-forests is named.
+    expect_rejected(changed([](json& d) {
+                        std::string forest = d["groups"][0]["forests"][1];
+                        d["groups"][0]["forests"][1] = forest.substr(0, forest.size() / 2);
+                    }),
+                    "groups[0].forests", "sub-forest 1");
 }
 
 TEST(ModelFileRejectTest, OtherDamagedFields) {

@@ -60,7 +60,7 @@ TEST(RuleModelFile, EveryFieldOfAHandBuiltModelIsWrittenLiterally) {
     const std::string text = model_to_json(hand_model());
     const json document = json::parse(text);
     EXPECT_EQ(document.at("format"), "cocotte-model");
-    EXPECT_EQ(document.at("version"), 2);
+    EXPECT_EQ(document.at("version"), 3);
     EXPECT_EQ(document.at("inputs"), json::array({"x"}));
     EXPECT_EQ(document.at("outputs"), json::array({"y", "z"}));
     EXPECT_EQ(document.at("training_points"), 3);
@@ -68,7 +68,7 @@ TEST(RuleModelFile, EveryFieldOfAHandBuiltModelIsWrittenLiterally) {
     ASSERT_EQ(document.at("groups").size(), 1u);
     const json& group = document.at("groups").at(0);
     EXPECT_EQ(group.at("outputs"), json::array({"y", "z"}));
-    EXPECT_EQ(group.at("forests"), json::array());
+    EXPECT_EQ(group.at("trees"), json::array());
     ASSERT_EQ(group.at("skills").size(), 1u);
     const json& skill = group.at("skills").at(0);
     EXPECT_EQ(skill.at("id"), 7);

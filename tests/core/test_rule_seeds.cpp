@@ -31,17 +31,17 @@ Labelled halves(int count, int inputs) {
     return out;
 }
 
-std::vector<std::string> forest(const Labelled& data, std::uint64_t seed, int trees = 10) {
+DecisionForest forest(const Labelled& data, std::uint64_t seed, int trees = 10) {
     ForestOptions options;
     options.trees = trees;
     options.seed = seed;
-    return Classifier::train(data.inputs, data.labels, options, 1).serialized_forests();
+    return Classifier::train(data.inputs, data.labels, options, 1).forest();
 }
 
 TEST(RuleSeeds, AnotherSeedGivesAnotherForestAndTheSameSeedTheSame) {
     const Labelled data = halves(200, 2);
-    const std::vector<std::string> one = forest(data, 1);
-    ASSERT_FALSE(one.empty());
+    const DecisionForest one = forest(data, 1);
+    ASSERT_EQ(one.tree_count(), 10u);
     EXPECT_EQ(forest(data, 1), one);
     EXPECT_NE(forest(data, 2), one);
     EXPECT_NE(forest(data, 3), forest(data, 2));
@@ -64,24 +64,64 @@ TEST(RuleSeeds, LearningWithAnotherSeedGivesAnotherModelFile) {
     EXPECT_NE(two, one);
     // Only the forest (and the recorded options) may differ: the skills are the same.
     auto a = nlohmann::json::parse(one), b = nlohmann::json::parse(two);
-    EXPECT_NE(a["groups"][0]["forests"], b["groups"][0]["forests"]);
+    EXPECT_NE(a["groups"][0]["trees"], b["groups"][0]["trees"]);
     EXPECT_EQ(a["groups"][0]["skills"], b["groups"][0]["skills"]);
 }
 
+// The depth of every node of tree `tree`, in preorder.
+std::vector<int> depths(const DecisionForest& forest, std::size_t tree) {
+    std::vector<int> out;
+    std::vector<int> waiting;  // depths of the subtrees still to read
+    waiting.push_back(0);
+    for (std::size_t at = forest.tree_begin(tree); at < forest.tree_end(tree); ++at) {
+        const int depth = waiting.back();
+        waiting.pop_back();
+        out.push_back(depth);
+        if (forest.nodes[at].input >= 0) {
+            waiting.push_back(depth + 1);
+            waiting.push_back(depth + 1);
+        }
+    }
+    return out;
+}
+
 TEST(RuleForest, SettingsAreTheDocumentedOnes) {
-    // Three inputs, 7 trees: max depth 2 * 3, min sample count 2, every input at each split;
-    // two sub-forests, of 4 and 3 trees.
+    // Three inputs, 7 trees: max depth 2 * 3, min sample count 2, every input a candidate at
+    // each split. Points in [0, 1]^3 are all distinct, so only the depth and the sample count
+    // stop a tree before its leaves are pure.
     const Labelled data = halves(150, 3);
-    const std::vector<std::string> forests = forest(data, 5, 7);
-    ASSERT_EQ(forests.size(), 2u);
-    EXPECT_EQ(nlohmann::json::parse(forests[1]).at("ntrees"), 3);
-    const auto document = nlohmann::json::parse(forests[0]);
-    const auto& parameters = document.at("training_params");
-    EXPECT_EQ(parameters.at("max_depth"), 6);
-    EXPECT_EQ(parameters.at("min_sample_count"), 2);
-    EXPECT_EQ(parameters.at("nactive_vars"), 3);
-    EXPECT_EQ(document.at("ntrees"), 4);
-    EXPECT_EQ(document.at("trees").size(), 4u);
+    const DecisionForest trees = forest(data, 5, 7);
+    ASSERT_EQ(trees.tree_count(), 7u);
+    int deepest = 0;
+    std::vector<int> inputs_used(3, 0);
+    for (std::size_t t = 0; t < trees.tree_count(); ++t) {
+        const std::vector<int> depth = depths(trees, t);
+        for (std::size_t k = 0; k < depth.size(); ++k) {
+            deepest = std::max(deepest, depth[k]);
+            const auto& node = trees.nodes[trees.tree_begin(t) + k];
+            if (node.input >= 0) ++inputs_used[static_cast<std::size_t>(node.input)];
+        }
+    }
+    EXPECT_LE(deepest, 6);
+    EXPECT_GE(deepest, 4);
+    for (int uses : inputs_used) EXPECT_GT(uses, 0);
+    // A tree on 1 allowed level has at most one split.
+    Classifier shallow;
+    {
+        ForestOptions options;
+        options.trees = 4;
+        options.max_depth = 1;
+        shallow = Classifier::train(data.inputs, data.labels, options, 1);
+    }
+    for (std::size_t t = 0; t < shallow.forest().tree_count(); ++t) {
+        EXPECT_EQ(shallow.forest().tree_end(t) - shallow.forest().tree_begin(t), 3u);
+    }
+    // More samples needed to split than there are: every tree is one leaf.
+    ForestOptions options;
+    options.trees = 3;
+    options.min_sample_count = 150;
+    const DecisionForest stumps = Classifier::train(data.inputs, data.labels, options, 1).forest();
+    EXPECT_EQ(stumps.nodes.size(), 3u);
 }
 
 TEST(RuleForest, LearnPassesTheTreeCount) {
@@ -93,10 +133,7 @@ TEST(RuleForest, LearnPassesTheTreeCount) {
     const Model model = learn(data, options);
     ASSERT_EQ(model.groups.size(), 1u);
     EXPECT_EQ(model.groups[0].classifier.trees(), 3);
-    const std::vector<std::string> forests = model.groups[0].classifier.serialized_forests();
-    ASSERT_EQ(forests.size(), 2u);
-    EXPECT_EQ(nlohmann::json::parse(forests[0]).at("ntrees"), 2);
-    EXPECT_EQ(nlohmann::json::parse(forests[1]).at("ntrees"), 1);
+    EXPECT_EQ(model.groups[0].classifier.forest().tree_count(), 3u);
 }
 
 }  // namespace

@@ -58,6 +58,7 @@ find_library(OPENCV_ML_LIBRARY opencv_ml REQUIRED)
 find_library(OPENCV_CORE_LIBRARY opencv_core REQUIRED)
 cocotte_fuzz_target(fuzz_model
   "${CORE}/src/model_file.cpp" "${CORE}/src/json_io.cpp" "${CORE}/src/polynomial.cpp" "${CORE}/src/classifier.cpp"
+  "${CORE}/src/random_forest.cpp" "${CORE}/src/opencv_forest.cpp"
   "${CORE}/src/model.cpp" "${CORE}/src/learn_record.cpp" "${CORE}/src/learn_options.cpp"
   "${CORE}/src/distance_options.cpp")
 target_include_directories(fuzz_model PRIVATE "${OPENCV_INCLUDE_DIR}")

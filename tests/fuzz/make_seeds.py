@@ -6,8 +6,9 @@ Not run by CI: the seeds are committed. Rerun after a change of the file formats
 Real files (the step example, the head of arm-2016, models written by `cocotte learn`) and
 hostile variants of them (every bad-input class the readers must refuse).
 The model seeds named v1-*.json were written by a program of model format 1 (main at a31e9ff, one
-"forest" per group) and are kept as they are: this script does not write them, and the reader
-still takes that format. The trace seed v1-step-8-points.json was written by a program of
+"forest" per group), those named v2-*.json by a program of model format 2 (main at ea6de97,
+OpenCV's sub-forests as text); both are kept as they are: this script does not write them, the
+reader still takes those formats, and tests/core/test_opencv_forests.cpp predicts with them. The trace seed v1-step-8-points.json was written by a program of
 trace version 1 (main at 3e27a2e) and is kept the same way.
 """
 import json
@@ -111,7 +112,7 @@ def model_seeds(cocotte):
 
     write("model", "truncated.json", step_text[: len(step_text) // 2])
     model = json.loads(step_text)
-    write("model", "version-3.json", json.dumps(dict(model, version=3)))
+    write("model", "version-4.json", json.dumps(dict(model, version=4)))
     write("model", "version-1-with-forests.json", json.dumps(dict(model, version=1)))
     write("model", "other-format.json", json.dumps(dict(model, format="cocotte-trace")))
     write("model", "not-an-object.json", "[1, 2, 3]\n")
@@ -119,14 +120,25 @@ def model_seeds(cocotte):
     broken = json.loads(step_text)
     broken["groups"][0]["skills"][0]["points"] = [0, 1, 40]  # beyond training_points
     write("model", "point-out-of-range.json", json.dumps(broken))
+    # The trees (version 3): preorder nodes as "inputs" and "values".
     broken = json.loads(step_text)
-    broken["groups"][0]["forests"][0] = broken["groups"][0]["forests"][0][:200]
-    write("model", "truncated-forest.json", json.dumps(broken))
+    tree = broken["groups"][0]["trees"][0]
+    tree["inputs"], tree["values"] = tree["inputs"][:-1], tree["values"][:-1]
+    write("model", "truncated-tree.json", json.dumps(broken))
     broken = json.loads(step_text)
-    broken["groups"][0]["forests"].append(broken["groups"][0]["forests"][0])
-    write("model", "three-sub-forests.json", json.dumps(broken))
-    broken["groups"][0]["forests"] = []
-    write("model", "no-sub-forest.json", json.dumps(broken))
+    broken["groups"][0]["trees"][0] = {"inputs": [-1, -1], "values": [0, 1]}
+    write("model", "nodes-after-the-last-leaf.json", json.dumps(broken))
+    broken["groups"][0]["trees"][0] = {"inputs": [0, -1, -1], "values": [5.5, 0, 7]}
+    write("model", "leaf-of-no-skill.json", json.dumps(broken))
+    broken["groups"][0]["trees"][0] = {"inputs": [3, -1, -1], "values": [5.5, 0, 1]}
+    write("model", "split-on-no-input.json", json.dumps(broken))
+    broken["groups"][0]["trees"][0] = {"inputs": [0, -1, -1], "values": [5.5, 0]}
+    write("model", "values-fewer-than-nodes.json", json.dumps(broken))
+    broken = json.loads(step_text)
+    broken["groups"][0]["trees"].append(broken["groups"][0]["trees"][0])
+    write("model", "two-trees.json", json.dumps(broken))
+    broken["groups"][0]["trees"] = []
+    write("model", "no-tree.json", json.dumps(broken))
     # A well-formed form of degree 1 in two inputs (the learner rarely writes one).
     model = json.loads(arm_text)
     form = model["groups"][0]["skills"][0]["models"][0]

@@ -60,7 +60,7 @@ TEST_F(OneRun, LearnAndRenderLearnTheSameModel) {
         const auto& left = from_files.at("groups").at(g);
         const auto& right = from_scene.at("groups").at(g);
         EXPECT_EQ(left.at("skills"), right.at("skills")) << "group " << g;
-        EXPECT_EQ(left.at("forests"), right.at("forests")) << "group " << g;
+        EXPECT_EQ(left.at("trees"), right.at("trees")) << "group " << g;
     }
     EXPECT_EQ(without_source(from_files), without_source(from_scene));
 
@@ -81,7 +81,7 @@ TEST_F(OneRun, AnotherForestSeedGivesAnotherForest) {
         load_json(learn("eight.model.json", "--metric euclidean --forest-seed 8"));
     // The same sets and forms: the seed is the forest's only.
     EXPECT_EQ(seven.at("groups").at(0).at("skills"), eight.at("groups").at(0).at("skills"));
-    EXPECT_NE(seven.at("groups").at(0).at("forests"), eight.at("groups").at(0).at("forests"));
+    EXPECT_NE(seven.at("groups").at(0).at("trees"), eight.at("groups").at(0).at("trees"));
 }
 
 // --seed is the shorthand of every seed a command has; for `learn` that is the forest's, and a

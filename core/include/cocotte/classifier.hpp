@@ -1,5 +1,5 @@
-// The domain classifier: seeded random forests from inputs to set id (OpenCV RTrees), trained
-// as sub-forests that may run in parallel and vote together.
+// The domain classifier: a seeded random forest from inputs to set id (random_forest.hpp), its
+// trees grown in parts that may run in parallel.
 #pragma once
 
 #include <cstdint>
@@ -9,6 +9,7 @@
 
 #include <Eigen/Core>
 #include <cocotte/ids.hpp>
+#include <cocotte/random_forest.hpp>
 
 namespace cocotte {
 
@@ -17,10 +18,10 @@ struct ForestOptions {
     int max_depth = 0;  // 0: twice the number of inputs
     int min_sample_count = 2;
     std::uint64_t seed = 1;
-    // The classifier's trees are trained as this many sub-forests, each with its own seed drawn
-    // from `seed`, on as many threads as train() may use: the split and the seeds depend on this
-    // number and `trees` only, never on the threads. Fewer trees than this make one sub-forest
-    // per tree. The regression forest is one forest.
+    // The classifier's trees are grown as this many ranges of trees, on as many threads as
+    // train() may use. Each tree's randomness comes from `seed` and the tree's index only, so
+    // the forest is the same for any count here and any number of threads. The regression
+    // forest grows on one thread.
     int sub_forests = 2;
 };
 
@@ -28,13 +29,12 @@ class Classifier {
   public:
     Classifier();  // no classes yet
     // Trains on `inputs` rows labelled with `labels` (set ids). One distinct label needs no
-    // forest. The sub-forests train on up to `threads` threads at once (0: as many as the
-    // hardware has); the forests are the same for a given seed whatever `threads` is and on
-    // whichever thread it runs.
+    // forest. The trees grow on up to `threads` threads at once (0: as many as the hardware
+    // has); the forest is the same for a given seed whatever `threads` is.
     static Classifier train(const Eigen::MatrixXd& inputs, const std::vector<SetId>& labels,
                             const ForestOptions& options, unsigned threads);
-    // The class with the most votes summed over the trees of every sub-forest; of classes with
-    // as many votes, the first in classes().
+    // The class with the most votes of the trees; of classes with as many votes, the first in
+    // classes().
     SetId predict(const double* inputs, std::size_t count) const;
     std::vector<SetId> predict(const Eigen::MatrixXd& inputs) const;
 
@@ -44,27 +44,31 @@ class Classifier {
     std::vector<double> vote_margins(const Eigen::MatrixXd& inputs) const;
 
     const std::vector<SetId>& classes() const { return classes_; }
-    int trees() const;  // summed over the sub-forests
-    // OpenCV's own serialisation of each sub-forest, in order (none for a single class).
-    std::vector<std::string> serialized_forests() const;
-    // Throws std::invalid_argument when a text is not a forest for these classes over this
-    // many inputs, or a single class comes with forests, or several classes with none.
-    static Classifier restore(std::vector<SetId> classes, const std::vector<std::string>& forests,
+    int trees() const;
+    // The trees (none for a single class); a leaf's value is a position in classes().
+    const DecisionForest& forest() const;
+    // Throws std::invalid_argument when the forest is not one over `input_count` inputs whose
+    // leaves are positions in `classes`, or a single class comes with trees, or several with
+    // none, or the classes are not sorted.
+    static Classifier restore(std::vector<SetId> classes, DecisionForest forest,
                               std::size_t input_count);
-    // One forest, as a version 1 model file holds it (empty text for a single class).
-    static Classifier restore(std::vector<SetId> classes, const std::string& forest,
-                              std::size_t input_count);
+    // The forests OpenCV's RTrees wrote as text (model files of versions 1 and 2), which then
+    // predict as OpenCV predicted; none for a single class. Throws std::invalid_argument as
+    // restore() does, or when a text is not such a forest.
+    static Classifier restore_opencv(std::vector<SetId> classes,
+                                     const std::vector<std::string>& forests,
+                                     std::size_t input_count);
 
   private:
-    struct Forest;
-    // Per class of classes(), the trees voting for it at `inputs`, over every sub-forest.
+    // Per class of classes(), the trees voting for it at `inputs`.
     std::vector<int> votes(const double* inputs, std::size_t count) const;
     std::vector<SetId> classes_;
-    std::vector<std::shared_ptr<const Forest>> forests_;  // empty for a single class
+    std::shared_ptr<const DecisionForest> forest_;  // no trees for a single class
+    std::size_t input_count_ = 0;
 };
 
-// A random forest regressor of one output (OpenCV RTrees in regression mode) with the
-// classifier's settings and seeding: the `forest-regression` baseline of `cocotte sweep`.
+// A random forest regressor of one output with the classifier's settings and seeding, its trees
+// split on squared error: the `forest-regression` baseline of `cocotte sweep`.
 class RegressionForest {
   public:
     // Deterministic for a given seed, on whichever thread it runs.
@@ -76,8 +80,7 @@ class RegressionForest {
     int trees() const;
 
   private:
-    struct Forest;
-    std::shared_ptr<const Forest> forest_;
+    std::shared_ptr<const DecisionForest> forest_;
 };
 
 }  // namespace cocotte

@@ -9,9 +9,10 @@
 namespace cocotte {
 
 inline constexpr const char* kModelFormat = "cocotte-model";
-// Version 2 keeps each output group's classifier as a list of sub-forests ("forests"); version 1
-// kept one forest ("forest"), and is still read: a one-forest classifier, predicting as it did.
-inline constexpr int kModelVersion = 2;
+// Version 3 keeps each output group's classifier as its trees ("trees", arrays of numbers).
+// Versions 1 and 2 kept OpenCV's text of one forest ("forest") or of sub-forests ("forests"),
+// and are still read: they predict as OpenCV predicted.
+inline constexpr int kModelVersion = 3;
 inline constexpr int kOldestModelVersion = 1;
 
 // Always the current version.
