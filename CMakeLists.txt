@@ -38,15 +38,6 @@ add_library(glpk::glpk UNKNOWN IMPORTED)
 set_target_properties(glpk::glpk PROPERTIES IMPORTED_LOCATION "${GLPK_LIBRARY}"
                       INTERFACE_INCLUDE_DIRECTORIES "${GLPK_INCLUDE_DIR}")
 
-# libopencv-ml-dev ships no CMake or pkg-config file.
-find_path(OPENCV_INCLUDE_DIR opencv2/ml.hpp PATH_SUFFIXES opencv4 REQUIRED)
-find_library(OPENCV_ML_LIBRARY opencv_ml REQUIRED)
-find_library(OPENCV_CORE_LIBRARY opencv_core REQUIRED)
-add_library(opencv::ml INTERFACE IMPORTED)
-set_target_properties(opencv::ml PROPERTIES
-                      INTERFACE_INCLUDE_DIRECTORIES "${OPENCV_INCLUDE_DIR}"
-                      INTERFACE_LINK_LIBRARIES "${OPENCV_ML_LIBRARY};${OPENCV_CORE_LIBRARY}")
-
 enable_testing()
 # Tests find ../shared relative to the repository root.
 set(COCOTTE_SHARED_DIR "${CMAKE_SOURCE_DIR}/../shared")

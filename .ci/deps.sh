@@ -3,7 +3,7 @@
 set -euo pipefail
 packages=(
   cmake g++ make pkg-config
-  libglpk-dev libeigen3-dev libopencv-ml-dev nlohmann-json3-dev libcli11-dev libgtest-dev
+  libglpk-dev libeigen3-dev nlohmann-json3-dev libcli11-dev libgtest-dev
   clang libclang-rt-14-dev
   libbox2d-dev
   xvfb xauth

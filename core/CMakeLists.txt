@@ -35,4 +35,4 @@ add_library(cocotte_core
 target_include_directories(cocotte_core PUBLIC include)
 target_link_libraries(cocotte_core
   PUBLIC Eigen3::Eigen
-  PRIVATE glpk::glpk opencv::ml nlohmann_json::nlohmann_json)
+  PRIVATE glpk::glpk nlohmann_json::nlohmann_json)

@@ -37,9 +37,9 @@ void expect_whole(const nlohmann::json& object, const char* name, long long valu
     }
 }
 
-// OpenCV keeps a forest's numbers as floats: a double beyond float range becomes infinity,
-// which it then writes as ".Inf", and the saved model is no longer JSON. The forests written
-// here nest five levels deep; far deeper is damage, refused before it can exhaust the stack.
+// OpenCV kept a forest's numbers as floats: a threshold beyond float range was infinity to it,
+// never something its training wrote. Its forests nest five levels deep; far deeper is damage,
+// refused before it can exhaust the stack.
 void check_numbers_fit_a_float(const nlohmann::json& value, int depth) {
     constexpr int kNestingLimit = 16;
     if (depth > kNestingLimit) damaged("nested deeper than a forest");
@@ -124,9 +124,8 @@ nlohmann::json check_forest_document(const std::string& text, std::size_t class_
     expect_whole(document, "var_count", n);
     expect_whole(document, "ord_var_count", n);
     expect_whole(document, "cat_var_count", 1);
-    // Without its training parameters OpenCV reads the forest with its own defaults, then
-    // writes a cross-validation count that it refuses to read back: a model file that loads
-    // but cannot be saved and loaded again.
+    // The training parameters, as OpenCV's training wrote them: the OpenCV program refused a
+    // forest without them (it would have written one it could not read back), and so does this.
     const nlohmann::json& parameters = field(document, "training_params");
     if (!parameters.is_object()) damaged("'training_params' is not an object");
     expect_whole(parameters, "use_surrogates", 0);

@@ -488,5 +488,30 @@ TEST(ClassifierTest, AnInvertedOpenCvSplitSendsValuesAtOrBelowToTheSecondChild) 
     EXPECT_GT(checked, 0);
 }
 
+TEST(RegressionForestTest, FitsAStepAndIsSeeded) {
+    // y = 1 below x = 0.5, 3 above, with a second input that carries nothing.
+    std::mt19937 random(8);
+    std::uniform_real_distribution<double> unit(0.0, 1.0);
+    Eigen::MatrixXd inputs(200, 2);
+    Eigen::VectorXd values(200);
+    for (int i = 0; i < 200; ++i) {
+        inputs(i, 0) = unit(random);
+        inputs(i, 1) = unit(random);
+        values[i] = inputs(i, 0) < 0.5 ? 1.0 : 3.0;
+    }
+    const RegressionForest forest = RegressionForest::train(inputs, values, options(20, 3));
+    EXPECT_EQ(forest.trees(), 20);
+    EXPECT_GE(forest.leaves(), 40u);  // at least the two sides in every tree
+    Eigen::MatrixXd points(2, 2);
+    points << 0.2, 0.7, 0.8, 0.1;
+    const Eigen::VectorXd predicted = forest.predict(points);
+    EXPECT_NEAR(predicted[0], 1.0, 1e-12);
+    EXPECT_NEAR(predicted[1], 3.0, 1e-12);
+    EXPECT_EQ(RegressionForest::train(inputs, values, options(20, 3)).predict(inputs),
+              forest.predict(inputs));
+    values[7] = std::nan("");
+    EXPECT_THROW(RegressionForest::train(inputs, values, options(20, 3)), std::invalid_argument);
+}
+
 }  // namespace
 }  // namespace cocotte

@@ -51,19 +51,14 @@ cocotte_fuzz_target(fuzz_structure)
 cocotte_fuzz_target(fuzz_dataset)
 
 # The model loader needs the JSON field readers (json_io.cpp), the forms (polynomial.cpp), the
-# classifier over OpenCV's forest and nlohmann_json; OpenCV itself is not instrumented.
+# classifier and its forests (ours, and the reader of OpenCV's old text) and nlohmann_json.
 find_package(nlohmann_json REQUIRED)
-find_path(OPENCV_INCLUDE_DIR opencv2/ml.hpp PATH_SUFFIXES opencv4 REQUIRED)
-find_library(OPENCV_ML_LIBRARY opencv_ml REQUIRED)
-find_library(OPENCV_CORE_LIBRARY opencv_core REQUIRED)
 cocotte_fuzz_target(fuzz_model
   "${CORE}/src/model_file.cpp" "${CORE}/src/json_io.cpp" "${CORE}/src/polynomial.cpp" "${CORE}/src/classifier.cpp"
   "${CORE}/src/random_forest.cpp" "${CORE}/src/opencv_forest.cpp"
   "${CORE}/src/model.cpp" "${CORE}/src/learn_record.cpp" "${CORE}/src/learn_options.cpp"
   "${CORE}/src/distance_options.cpp")
-target_include_directories(fuzz_model PRIVATE "${OPENCV_INCLUDE_DIR}")
-target_link_libraries(fuzz_model PRIVATE nlohmann_json::nlohmann_json "${OPENCV_ML_LIBRARY}"
-                      "${OPENCV_CORE_LIBRARY}")
+target_link_libraries(fuzz_model PRIVATE nlohmann_json::nlohmann_json)
 
 # The trace loader: the same JSON field readers and forms, no classifier.
 cocotte_fuzz_target(fuzz_trace

@@ -64,7 +64,7 @@ TEST(OptionsSchema, TheThreadCountChangesNoByteOfTheModel) {
             run_cli("learn " + kStep + " --threads " + threads + " -o " + quote(model), scratch);
         ASSERT_EQ(result.exit_code, 0) << result.err;
         const std::string text = read_text_file(model);
-        EXPECT_NE(text.find("\"forests\""), std::string::npos);
+        EXPECT_NE(text.find("\"trees\""), std::string::npos);
         if (first.empty()) {
             first = text;
         } else {
