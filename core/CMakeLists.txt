@@ -20,6 +20,8 @@ add_library(cocotte_core
   src/plus.cpp
   src/batches.cpp
   src/outliers.cpp
+  src/random_forest.cpp
+  src/opencv_forest.cpp
   src/classifier.cpp
   src/learner.cpp
   src/observer.cpp
@@ -33,4 +35,4 @@ add_library(cocotte_core
 target_include_directories(cocotte_core PUBLIC include)
 target_link_libraries(cocotte_core
   PUBLIC Eigen3::Eigen
-  PRIVATE glpk::glpk opencv::ml nlohmann_json::nlohmann_json)
+  PRIVATE glpk::glpk nlohmann_json::nlohmann_json)
