@@ -24,6 +24,8 @@ add_library(cocotte_core
   src/learner.cpp
   src/observer.cpp
   src/model.cpp
+  src/neighbour_rule.cpp
+  src/neighbour_rule_file.cpp
   src/json_io.cpp
   src/learn_record.cpp
   src/model_file.cpp

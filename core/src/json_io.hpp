@@ -6,6 +6,7 @@
 #include <cocotte/complexity.hpp>
 #include <cocotte/errors.hpp>
 #include <cocotte/learn_options.hpp>
+#include <cocotte/neighbour_rule.hpp>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
@@ -110,5 +111,14 @@ DimensionModel read_form(const Reader& reader, const json& object, const std::st
 inline constexpr const char* kLearnedWith = "learned_with";
 json learn_record_to_json(const LearnRecord& record);
 std::optional<LearnRecord> read_learn_record(const Reader& reader, const json& document);
+
+// A group's neighbour rule in the model file (neighbour_rule_file.cpp): absent for a model that
+// predicts with the forest alone, so that such files stay as they were.
+inline constexpr const char* kNeighbourRule = "neighbour_rule";
+json neighbour_rule_to_json(const NeighbourRule& rule);
+std::optional<NeighbourRule> read_neighbour_rule(const Reader& reader, const json& group,
+                                                 const std::string& path,
+                                                 const std::vector<SetId>& skills,
+                                                 const std::vector<std::string>& input_names);
 
 }  // namespace cocotte::json_io

@@ -2,6 +2,8 @@
 #include <limits>
 #include <nlohmann/json.hpp>
 
+#include <cocotte/neighbour_rule.hpp>
+
 #include "json_io.hpp"
 
 namespace cocotte::json_io {
@@ -30,6 +32,11 @@ json learn_record_to_json(const LearnRecord& record) {
     if (o.forest_depth != 0) out["options"]["forest_depth"] = o.forest_depth;
     // Written only when set: files learned at the data's own precision stay as they were.
     if (o.precision_scale != 1.0) out["options"]["precision_scale"] = o.precision_scale;
+    // Written only when set: files predicting with the forest alone stay as they were.
+    if (o.neighbours != 0) {
+        out["options"]["neighbours"] = o.neighbours;
+        out["options"]["neighbour_margin"] = o.neighbour_margin;
+    }
     // Written only for batches: a file learned in one go reads as before.
     if (o.batches.every > 0) {
         out["options"]["batches_every"] = o.batches.every;
@@ -103,6 +110,18 @@ std::optional<LearnRecord> read_learn_record(const Reader& reader, const json& d
         o.precision_scale = reader.number(options.at("precision_scale"), scale_path);
         if (!(o.precision_scale >= kMinPrecisionScale && o.precision_scale <= kMaxPrecisionScale)) {
             reader.fail(scale_path, "expected a number from 0.001 to 10");
+        }
+    }
+    // Files without it predict with the forest alone.
+    if (has("neighbours")) {
+        o.neighbours = static_cast<std::size_t>(
+            reader.integer(options.at("neighbours"), options_path + ".neighbours", 1,
+                           static_cast<long long>(kMaxNeighbours)));
+        const std::string margin_path = options_path + ".neighbour_margin";
+        o.neighbour_margin =
+            reader.number(reader.get(options, "neighbour_margin", options_path), margin_path);
+        if (!(o.neighbour_margin >= 0.0 && o.neighbour_margin <= 1.0)) {
+            reader.fail(margin_path, "expected a number from 0 to 1");
         }
     }
     if (has("batches") && has("batches_every")) {

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <chrono>
 #include <limits>
+#include <numeric>
 #include <optional>
 #include <sstream>
 #include <stdexcept>
@@ -25,6 +26,10 @@ std::string describe_options(const LearnOptions& options) {
     if (options.mode != LearnMode::cocotte) text << " mode=" << to_string(options.mode);
     if (options.forest_depth != 0) text << " forest_depth=" << options.forest_depth;
     if (options.precision_scale != 1.0) text << " precision_scale=" << options.precision_scale;
+    if (options.neighbours != 0) {
+        text << " neighbours=" << options.neighbours
+             << " neighbour_margin=" << options.neighbour_margin;
+    }
     if (options.batches.every > 0) {
         text << " batches_every=" << options.batches.every;
     } else if (options.batches.count > 1) {
@@ -82,6 +87,15 @@ Model make_model(const Dataset& data, const LearnOptions& options, std::vector<G
             group.skills.push_back(Skill{id, std::move(set.points), std::move(set.models)});
         }
         group.classifier = std::move(*groups[g].classifier);
+        if (options.neighbours != 0) {
+            const std::size_t points_held = std::accumulate(
+                group.skills.begin(), group.skills.end(), std::size_t{0},
+                [](std::size_t sum, const Skill& s) { return sum + s.points.size(); });
+            // A rule over fewer points than asked for asks all of them.
+            group.neighbour_rule = NeighbourRule::build(data, data.groups[g], group.skills,
+                                                        std::min(options.neighbours, points_held),
+                                                        options.neighbour_margin);
+        }
         model.groups.push_back(std::move(group));
     }
     return model;

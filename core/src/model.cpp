@@ -17,6 +17,11 @@ const Skill& GroupModel::skill(SetId id) const {
     return *it;
 }
 
+std::vector<SetId> GroupModel::choose_skills(const Eigen::MatrixXd& inputs) const {
+    return neighbour_rule ? neighbour_rule->predict(classifier, inputs)
+                          : classifier.predict(inputs);
+}
+
 int GroupModel::total_complexity(std::size_t dimension) const {
     int total = 0;
     for (const auto& skill : skills) total += skill.models.at(dimension).complexity;
@@ -33,12 +38,10 @@ Prediction Model::predict(const Eigen::MatrixXd& inputs) const {
         Eigen::MatrixXd::Zero(inputs.rows(), static_cast<Eigen::Index>(output_names.size()));
     std::vector<double> row;
     for (const auto& group : groups) {
-        std::vector<SetId> chosen(static_cast<std::size_t>(inputs.rows()));
+        std::vector<SetId> chosen = group.choose_skills(inputs);
         for (Eigen::Index i = 0; i < inputs.rows(); ++i) {
             copy_row(inputs, i, row);
-            const SetId id = group.classifier.predict(row.data(), row.size());
-            chosen[i] = id;
-            const Skill& skill = group.skill(id);
+            const Skill& skill = group.skill(chosen[static_cast<std::size_t>(i)]);
             for (std::size_t t = 0; t < group.outputs.size(); ++t) {
                 prediction.outputs(i, static_cast<Eigen::Index>(group.outputs[t])) =
                     skill.models[t].form.evaluate(row.data());

@@ -66,6 +66,7 @@ GroupModel read_group(const Reader& reader, const json& object, const std::strin
         }
         return group;
     }
+    group.neighbour_rule = read_neighbour_rule(reader, object, path, classes, model.input_names);
     const json& forest_texts = reader.array(object, "forests", path);
     std::vector<std::string> forests;
     for (std::size_t f = 0; f < forest_texts.size(); ++f) {
@@ -99,6 +100,9 @@ std::string model_to_json(const Model& model) {
         groups.push_back(json{{"outputs", outputs},
                               {"skills", skills},
                               {"forests", group.classifier.serialized_forests()}});
+        if (group.neighbour_rule) {
+            groups.back()[kNeighbourRule] = neighbour_rule_to_json(*group.neighbour_rule);
+        }
     }
     json document{{"format", kModelFormat},
                   {"version", kModelVersion},

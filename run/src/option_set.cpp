@@ -98,6 +98,10 @@ std::string describe_learn_options(const LearnOptions& options) {
     if (options.reference_fit) add("--reference-fit");
     if (options.precision_scale != defaults.precision_scale)
         add("--precision-scale " + format_number(options.precision_scale));
+    if (options.neighbours != defaults.neighbours)
+        add("--neighbours " + std::to_string(options.neighbours));
+    if (options.neighbour_margin != defaults.neighbour_margin)
+        add("--neighbour-margin " + format_number(options.neighbour_margin));
     if (options.forest_seed != defaults.forest_seed)
         add("--forest-seed " + std::to_string(options.forest_seed));
     return text;

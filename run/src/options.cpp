@@ -1,6 +1,8 @@
 // The options schema: declarations (CLI11), range checks and their messages.
 #include <cocotte/run/options.hpp>
 
+#include <cocotte/neighbour_rule.hpp>
+
 #include <charconv>
 #include <limits>
 #include <stdexcept>
@@ -155,6 +157,17 @@ void add_shared_options(CLI::App& app, SharedOptions& values) {
                        format_number(kMaxPrecisionScale) +
                        "; below 1 the models keep a margin for unseen points (default 1, the "
                        "paper's rule)");
+    app.add_option("--neighbours", values.neighbours,
+                   "predict with the neighbour rule: where the forest's vote margin is at most "
+                   "--neighbour-margin, the skill explaining most of the K nearest training "
+                   "points, 1 to " +
+                       std::to_string(kMaxNeighbours) + " (default " +
+                       std::to_string(defaults.neighbours) + ": the forest alone, the paper)");
+    app.add_option("--neighbour-margin", values.neighbour_margin,
+                   "the forest's vote margin (share of trees for its choice minus the "
+                   "runner-up's), 0 to 1, at or below which the neighbour rule decides "
+                   "(default " +
+                       format_number(defaults.neighbour_margin) + ")");
     app.add_option("--batches", values.batches,
                    "learn in K batches of the next rows in file order, floor(n/K) each, the rest "
                    "in the last (default " +
@@ -210,6 +223,14 @@ LearnOptions learn_options(const SharedOptions& values, LearnOptions base) {
     if (!values.precision_scale.empty()) {
         base.precision_scale = parse_number("--precision-scale", values.precision_scale,
                                             kMinPrecisionScale, kMaxPrecisionScale);
+    }
+    if (!values.neighbours.empty()) {
+        base.neighbours = static_cast<std::size_t>(parse_integer(
+            "--neighbours", values.neighbours, 0, static_cast<std::int64_t>(kMaxNeighbours)));
+    }
+    if (!values.neighbour_margin.empty()) {
+        base.neighbour_margin =
+            parse_number("--neighbour-margin", values.neighbour_margin, 0.0, 1.0);
     }
     if (!values.batches.empty() && !values.batches_every.empty()) {
         throw std::invalid_argument(

@@ -59,7 +59,8 @@ find_library(OPENCV_CORE_LIBRARY opencv_core REQUIRED)
 cocotte_fuzz_target(fuzz_model
   "${CORE}/src/model_file.cpp" "${CORE}/src/json_io.cpp" "${CORE}/src/polynomial.cpp" "${CORE}/src/classifier.cpp"
   "${CORE}/src/model.cpp" "${CORE}/src/learn_record.cpp" "${CORE}/src/learn_options.cpp"
-  "${CORE}/src/distance_options.cpp")
+  "${CORE}/src/distance_options.cpp"
+  "${CORE}/src/neighbour_rule.cpp" "${CORE}/src/neighbour_rule_file.cpp")
 target_include_directories(fuzz_model PRIVATE "${OPENCV_INCLUDE_DIR}")
 target_link_libraries(fuzz_model PRIVATE nlohmann_json::nlohmann_json "${OPENCV_ML_LIBRARY}"
                       "${OPENCV_CORE_LIBRARY}")

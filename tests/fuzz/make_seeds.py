@@ -108,8 +108,13 @@ def model_seeds(cocotte):
         step_text = learn("step-1-tree.json", *step, "--trees", "1")
         learn("step-3-trees.json", *step, "--trees", "3")
         arm_text = learn("arm-100-points.json", *arm, "--points", "100", "--trees", "1")
+        rule_text = learn("step-neighbour-rule.json", *step, "--trees", "3", "--neighbours", "3",
+                          "--neighbour-margin", "0.3")
 
     write("model", "truncated.json", step_text[: len(step_text) // 2])
+    broken = json.loads(rule_text)
+    broken["groups"][0]["neighbour_rule"]["explained_by"][0] = [123456]
+    write("model", "neighbour-rule-unknown-skill.json", json.dumps(broken))
     model = json.loads(step_text)
     write("model", "version-3.json", json.dumps(dict(model, version=3)))
     write("model", "version-1-with-forests.json", json.dumps(dict(model, version=1)))

@@ -237,8 +237,8 @@ DomainMap compute_domain_map(const Dataset& data, const Model& model, std::size_
             }
         }
     }
-    map.cells = model.groups[group].classifier.predict(grid);
-    map.point_sets = model.groups[group].classifier.predict(data.inputs);
+    map.cells = model.groups[group].choose_skills(grid);
+    map.point_sets = model.groups[group].choose_skills(data.inputs);
     return map;
 }
 

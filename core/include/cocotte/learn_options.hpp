@@ -67,6 +67,11 @@ struct LearnOptions {
     // margin inside the band that the held-out points, which the training points do not
     // cover, need. Evaluating a model always uses the data's own precision.
     double precision_scale = 1.0;
+    // The neighbour rule (README, "Neighbour rule"): 0 predicts with the forest alone (the
+    // paper); k >= 1 lets the skill explaining most of a query's k nearest training points
+    // override the forest where its vote margin is at most `neighbour_margin`.
+    std::size_t neighbours = 0;
+    double neighbour_margin = 1.0;
     BatchOptions batches;
     // Outliers (README, "Outliers"): found after merging when asked (the observer gets them), and
     // left out of the classifier and the skills when dropped (dropping implies finding).

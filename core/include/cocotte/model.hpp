@@ -10,6 +10,7 @@
 #include <cocotte/complexity.hpp>
 #include <cocotte/ids.hpp>
 #include <cocotte/learn_options.hpp>
+#include <cocotte/neighbour_rule.hpp>
 
 namespace cocotte {
 
@@ -23,8 +24,12 @@ struct GroupModel {
     std::vector<std::size_t> outputs;  // indices into Model::output_names
     std::vector<Skill> skills;         // ordered by id
     Classifier classifier;
+    // When learned with `--neighbours`: overrides the classifier where its vote is close.
+    std::optional<NeighbourRule> neighbour_rule;
 
     const Skill& skill(SetId id) const;  // throws std::out_of_range
+    // The skill of every row of `inputs`: the classifier's, or the neighbour rule's.
+    std::vector<SetId> choose_skills(const Eigen::MatrixXd& inputs) const;
     int total_complexity(std::size_t dimension) const;
 };
 

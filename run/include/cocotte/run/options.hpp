@@ -45,6 +45,8 @@ struct SharedOptions {
     std::string forest_depth;
     bool no_artifact_filter = false;
     std::string precision_scale;
+    std::string neighbours;        // --neighbours K
+    std::string neighbour_margin;  // --neighbour-margin M
     bool reference_fit = false;
     std::string batches;        // --batches K
     std::string batches_every;  // --batches-every N
