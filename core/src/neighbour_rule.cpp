@@ -19,13 +19,7 @@ NeighbourRule::NeighbourRule(std::size_t neighbours, double margin, Eigen::Matri
     : neighbours_(neighbours),
       margin_(margin),
       inputs_(std::move(inputs)),
-      explained_by_(std::move(explained_by)),
-      inverse_range_(Eigen::RowVectorXd::Zero(inputs_.cols())) {
-    for (Eigen::Index c = 0; c < inputs_.cols(); ++c) {
-        const double range = inputs_.col(c).maxCoeff() - inputs_.col(c).minCoeff();
-        if (range > 0.0) inverse_range_[c] = 1.0 / range;
-    }
-}
+      explained_by_(std::move(explained_by)) {}
 
 NeighbourRule NeighbourRule::build(const Dataset& data, const OutputGroup& group,
                                    const std::vector<Skill>& skills, std::size_t neighbours,
@@ -107,8 +101,7 @@ SetId NeighbourRule::choose(const double* inputs, SetId forest_choice, double vo
     const Eigen::Map<const Eigen::RowVectorXd> query(inputs, columns);
     std::vector<std::pair<double, std::size_t>> nearest(static_cast<std::size_t>(inputs_.rows()));
     for (Eigen::Index r = 0; r < inputs_.rows(); ++r) {
-        const double distance =
-            ((inputs_.row(r) - query).cwiseProduct(inverse_range_)).squaredNorm();
+        const double distance = (inputs_.row(r) - query).squaredNorm();
         nearest[static_cast<std::size_t>(r)] = {distance, static_cast<std::size_t>(r)};
     }
     // (distance, training order) is a total order: the same neighbours on every run.

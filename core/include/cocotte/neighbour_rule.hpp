@@ -40,8 +40,9 @@ class NeighbourRule {
     // The forest's choice, or where its margin is at most margin(): the skill that explains
     // the most of the query's neighbours() nearest training points, the forest's choice when
     // it explains as many as any other (of other skills with as many, the smallest id).
-    // Distances are Euclidean over the inputs divided by their range on the training points;
-    // of points at the same distance the first in training order is nearer.
+    // Distances are Euclidean over the raw inputs, as the learner's own distance takes them
+    // (scaled by their ranges, the arm's and pusher-table's held-out errors were higher:
+    // QUALITY.md); of points at the same distance the first in training order is nearer.
     SetId choose(const double* inputs, SetId forest_choice, double vote_margin) const;
     // Every row of `inputs`: the classifier's choice, overridden by the rule where it applies.
     std::vector<SetId> predict(const Classifier& classifier, const Eigen::MatrixXd& inputs) const;
@@ -59,7 +60,6 @@ class NeighbourRule {
     double margin_ = 1.0;
     Eigen::MatrixXd inputs_;
     std::vector<std::vector<SetId>> explained_by_;  // per point of inputs_, increasing ids
-    Eigen::RowVectorXd inverse_range_;              // 0 for an input constant over inputs_
 };
 
 }  // namespace cocotte
