@@ -133,6 +133,7 @@ GroupModel read_group(const Reader& reader, const json& object, const std::strin
         }
         return group;
     }
+    group.neighbour_rule = read_neighbour_rule(reader, object, path, classes, model.input_names);
     group.classifier = read_trees(reader, object, path, classes, model.input_names.size());
     return group;
 }
@@ -159,6 +160,9 @@ std::string model_to_json(const Model& model) {
             trees.push_back(tree_to_json(forest, t));
         groups.push_back(
             json{{"outputs", outputs}, {"skills", skills}, {"trees", std::move(trees)}});
+        if (group.neighbour_rule) {
+            groups.back()[kNeighbourRule] = neighbour_rule_to_json(*group.neighbour_rule);
+        }
     }
     json document{{"format", kModelFormat},
                   {"version", kModelVersion},
