@@ -51,20 +51,6 @@ const char* outcome_name(PlusPairStep::Outcome outcome) {
     return "";
 }
 
-const char* remainder_name(PlusChange::Remainder remainder) {
-    switch (remainder) {
-        case PlusChange::Remainder::none:
-            return "none";
-        case PlusChange::Remainder::orphan:
-            return "orphan";
-        case PlusChange::Remainder::refit:
-            return "refit";
-        case PlusChange::Remainder::fallback:
-            return "fallback";
-    }
-    return "";
-}
-
 const char* rollback_name(RollbackStep::Kind kind) {
     switch (kind) {
         case RollbackStep::Kind::opened:

@@ -309,20 +309,6 @@ const char* remainder_words(PlusChange::Remainder remainder) {
     return "";
 }
 
-const char* remainder_name(PlusChange::Remainder remainder) {
-    switch (remainder) {
-        case PlusChange::Remainder::orphan:
-            return "orphan";
-        case PlusChange::Remainder::refit:
-            return "refit";
-        case PlusChange::Remainder::fallback:
-            return "fallback";
-        case PlusChange::Remainder::none:
-            break;
-    }
-    return "none";
-}
-
 std::string detail_pair(const Trace& trace, const PlusPairStep& pair,
                         const run::SkillNames* names) {
     std::ostringstream text;

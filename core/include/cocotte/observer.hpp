@@ -80,6 +80,21 @@ struct PlusChange {
     const PlusForest* forest = nullptr;  // the trees after the change
 };
 
+// The remainder kind as the trace file and the explanation line spell it.
+inline const char* remainder_name(PlusChange::Remainder remainder) {
+    switch (remainder) {
+        case PlusChange::Remainder::none:
+            return "none";
+        case PlusChange::Remainder::orphan:
+            return "orphan";
+        case PlusChange::Remainder::refit:
+            return "refit";
+        case PlusChange::Remainder::fallback:
+            return "fallback";
+    }
+    return "none";
+}
+
 // A batch of rows joins a group's learner (VARIANTS.md B): rows [first_row, end_row).
 struct BatchAdded {
     std::size_t group = 0;
