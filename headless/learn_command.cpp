@@ -316,6 +316,7 @@ int run_learn(const LearnArguments& arguments) {
         if (options.mode == LearnMode::cocotte_plus) {
             std::cout << " pairs_popped=" << stats.pairs_popped
                       << " pairs_skipped=" << stats.pairs_skipped
+                      << " plus_passes=" << stats.plus_passes
                       << " steals_tried=" << stats.steals_tried
                       << " steals_accepted=" << stats.steals_accepted
                       << " remainder_refits=" << stats.remainder_refits

@@ -15,6 +15,16 @@ std::optional<LearnMode> parse_learn_mode(const std::string& text) {
     return std::nullopt;
 }
 
+std::string to_string(PlusPasses passes) {
+    return passes == PlusPasses::until_stable ? "until-stable" : "once";
+}
+
+std::optional<PlusPasses> parse_plus_passes(const std::string& text) {
+    if (text == "once") return PlusPasses::once;
+    if (text == "until-stable") return PlusPasses::until_stable;
+    return std::nullopt;
+}
+
 std::vector<std::size_t> batch_ends(std::size_t points, const BatchOptions& batches) {
     std::vector<std::size_t> ends;
     if (batches.every > 0) {

@@ -26,6 +26,8 @@ json learn_record_to_json(const LearnRecord& record) {
                {"artifact_filter", o.artifact_filter},
                {"reference_fit", o.reference_fit},
                {"forest_seed", o.forest_seed}}}};
+    // Written only when set: files of the authors' single COCOTTE+ pass stay as they were.
+    if (o.plus_passes != PlusPasses::once) out["options"]["plus_passes"] = to_string(o.plus_passes);
     // Written only when set, so that files learned with the authors' depth stay as they were.
     if (o.forest_depth != 0) out["options"]["forest_depth"] = o.forest_depth;
     // Written only when set: files learned at the data's own precision stay as they were.
@@ -70,6 +72,17 @@ std::optional<LearnRecord> read_learn_record(const Reader& reader, const json& d
                         "unknown mode '" + text + "' (cocotte or cocotte-plus)");
         }
         o.mode = *parsed_mode;
+    }
+    // Files without it were learned with the authors' single pass.
+    const auto passes = options.find("plus_passes");
+    if (passes != options.end()) {
+        const std::string text = reader.string(*passes, options_path + ".plus_passes");
+        const auto parsed_passes = parse_plus_passes(text);
+        if (!parsed_passes) {
+            reader.fail(options_path + ".plus_passes",
+                        "unknown passes '" + text + "' (once or until-stable)");
+        }
+        o.plus_passes = *parsed_passes;
     }
     o.distance.metric = *parsed;
     o.distance.use_outputs = read_bool(reader, options, "distance_outputs", options_path);

@@ -23,6 +23,8 @@ std::string describe_options(const LearnOptions& options) {
     // Only COCOTTE+ says its mode, a set depth its depth and batches their plan: the text of a
     // run with the paper's settings in one go stays what earlier files hold.
     if (options.mode != LearnMode::cocotte) text << " mode=" << to_string(options.mode);
+    if (options.plus_passes != PlusPasses::once)
+        text << " plus_passes=" << to_string(options.plus_passes);
     if (options.forest_depth != 0) text << " forest_depth=" << options.forest_depth;
     if (options.precision_scale != 1.0) text << " precision_scale=" << options.precision_scale;
     if (options.batches.every > 0) {
@@ -203,7 +205,7 @@ Run run_pipeline(const Dataset& given, const LearnOptions& options, LearnObserve
                 } else {
                     learner.forest->add_points(end);
                 }
-                run_plus_phase(context, *learner.forest);
+                run_plus_phase(context, *learner.forest, options.plus_passes);
             } else if (k == 0) {
                 // The first batch learns its points as in one go (the queue over them only).
                 learner.partition = initial_partition(data, group, end);

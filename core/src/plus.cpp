@@ -187,7 +187,25 @@ class PlusRun {
   public:
     PlusRun(PhaseContext& context, PlusForest& forest) : context_(context), forest_(forest) {}
 
-    void run() {
+    // Passes until one changes nothing, when asked; a pass the step limit cut short is the last.
+    void run(PlusPasses passes) {
+        for (;;) {
+            const std::uint64_t changes_before = changes();
+            ++context_.stats.plus_passes;
+            run_pass();
+            if (passes == PlusPasses::once || changes() == changes_before ||
+                context_.out_of_steps()) {
+                return;
+            }
+        }
+    }
+
+  private:
+    std::uint64_t changes() const {
+        return context_.stats.merges_accepted + context_.stats.steals_accepted;
+    }
+
+    void run_pass() {
         PairQueue queue(context_.distance, forest_.point_count());
         const std::size_t n = forest_.point_count();
         const double pairs = std::max(1.0, static_cast<double>(n) * static_cast<double>(n - 1) / 2);
@@ -209,7 +227,6 @@ class PlusRun {
         }
     }
 
-  private:
     using Outcome = std::shared_ptr<const UnionOutcome>;
     using Key = std::uint64_t;
     static Key key(SetId a, SetId b) { return (static_cast<Key>(a) << 32) | b; }
@@ -458,8 +475,8 @@ class PlusRun {
 
 }  // namespace
 
-void run_plus_phase(PhaseContext& context, PlusForest& forest) {
-    PlusRun(context, forest).run();
+void run_plus_phase(PhaseContext& context, PlusForest& forest, PlusPasses passes) {
+    PlusRun(context, forest).run(passes);
 }
 
 }  // namespace cocotte

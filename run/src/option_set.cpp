@@ -86,6 +86,9 @@ std::string describe_learn_options(const LearnOptions& options) {
     const LearnOptions defaults;
     std::string text;
     const auto add = [&](const std::string& words) { text += (text.empty() ? "" : " ") + words; };
+    if (options.mode != defaults.mode) add("--mode " + to_string(options.mode));
+    if (options.plus_passes != defaults.plus_passes)
+        add("--plus-passes " + to_string(options.plus_passes));
     if (options.distance.metric != defaults.distance.metric)
         add("--metric " + to_string(options.distance.metric));
     if (options.distance.use_outputs != defaults.distance.use_outputs)

@@ -134,6 +134,10 @@ void add_shared_options(CLI::App& app, SharedOptions& values) {
                    "the learner: cocotte (the paper's merging and artifact elimination) or "
                    "cocotte-plus (the authors' later point stealing) (default " +
                        to_string(defaults.mode) + ")");
+    app.add_option("--plus-passes", values.plus_passes,
+                   "COCOTTE+'s passes over its pairs: once (the authors') or until-stable (again "
+                   "until a whole pass changes nothing; a deviation from the authors) (default " +
+                       to_string(defaults.plus_passes) + ")");
     app.add_option("--metric", values.metric,
                    "set distance: euclidean or manhattan (default " +
                        to_string(defaults.distance.metric) + ")");
@@ -195,6 +199,14 @@ LearnOptions learn_options(const SharedOptions& values, LearnOptions base) {
                                         values.mode + "'");
         }
         base.mode = *mode;
+    }
+    if (!values.plus_passes.empty()) {
+        const auto passes = parse_plus_passes(values.plus_passes);
+        if (!passes) {
+            throw std::invalid_argument("--plus-passes must be once or until-stable, got '" +
+                                        values.plus_passes + "'");
+        }
+        base.plus_passes = *passes;
     }
     if (!values.metric.empty()) {
         const auto metric = parse_metric(values.metric);

@@ -188,16 +188,19 @@ struct Checked {
     std::vector<PlusChange> changes;
 };
 
-Checked learn_checked(const Dataset& data) {
+Checked learn_checked(const Dataset& data, const LearnOptions& options = plus_options()) {
     InvariantChecker checker(data);
     Checked result;
-    result.model = learn(data, plus_options(), &checker, &result.stats);
+    result.model = learn(data, options, &checker, &result.stats);
     result.steals = checker.steals;
     result.merges = checker.merges;
     result.changes = checker.changes;
-    // 5. Every pair once.
+    // 5. Every pair once a pass.
     const std::uint64_t n = data.size();
-    EXPECT_EQ(result.stats.pairs_popped, n * (n - 1) / 2);
+    if (options.plus_passes == PlusPasses::once) {
+        EXPECT_EQ(result.stats.plus_passes, 1u);
+    }
+    EXPECT_EQ(result.stats.pairs_popped, result.stats.plus_passes * n * (n - 1) / 2);
     EXPECT_EQ(result.stats.merges_accepted, static_cast<std::uint64_t>(checker.merges));
     EXPECT_EQ(result.stats.steals_accepted, static_cast<std::uint64_t>(checker.steals));
     return result;
@@ -340,6 +343,61 @@ TEST(CocottePlus, ACappedUnionSearchGivesTheUncappedAnswerOrRefuses) {
     EXPECT_EQ(within.models[0].form.coefficients, free.models[0].form.coefficients);
     const UnionOutcome past = search_fit(data, group, {leaf, line}, all, budgets, nullptr, fit, 2);
     EXPECT_FALSE(past.mergeable);
+}
+
+LearnOptions until_stable() {
+    LearnOptions options = plus_options();
+    options.plus_passes = PlusPasses::until_stable;
+    return options;
+}
+
+// Seven points (x; y), eps = 0.1: the first pass leaves {3.0; 0.5} and {1.9; 1} alone, each
+// refused by the level's set of five; their own pair was popped before either was alone, so
+// only a second pass merges them (a line, cost 2 = 1 + 1).
+Dataset second_pass_merges() {
+    return rules::columns({{3.0, 4.2, 0.1, 1.8, 1.9, 0.2, 2.0}},
+                          {{0.5, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0}}, 0.1);
+}
+
+TEST(CocottePlus, ASecondPassMergesWhatTheFirstLeftApart) {
+    const Checked once = learn_checked(second_pass_merges());
+    ASSERT_EQ(once.model.groups.at(0).skills.size(), 3u);
+    const Checked repeated = learn_checked(second_pass_merges(), until_stable());
+    // Pass 2 merges the two points, pass 3 changes nothing.
+    EXPECT_EQ(repeated.stats.plus_passes, 3u);
+    const GroupModel& group = repeated.model.groups.at(0);
+    ASSERT_EQ(group.skills.size(), 2u);
+    EXPECT_EQ(group.total_complexity(0), 3);
+    const PlusChange& last = repeated.changes.back();
+    EXPECT_EQ(last.kind, PlusChange::Kind::merge);
+    EXPECT_EQ(last.p, 0u);  // {3.0; 0.5}
+    EXPECT_EQ(last.q, 4u);  // {1.9; 1}
+    // The first pass is the single pass, change for change.
+    ASSERT_EQ(repeated.changes.size(), once.changes.size() + 1);
+    for (std::size_t i = 0; i < once.changes.size(); ++i) {
+        EXPECT_EQ(repeated.changes[i].added, once.changes[i].added) << i;
+    }
+    const auto bytes = [] {
+        Model model = learn(second_pass_merges(), until_stable());
+        model.learned_with = LearnRecord{until_stable(), std::nullopt};
+        return model_to_json(model);
+    };
+    const std::string first = bytes();
+    EXPECT_EQ(first, bytes());
+    EXPECT_NE(first.find("\"plus_passes\": \"until-stable\""), std::string::npos);
+    EXPECT_EQ(model_from_json(first, "passes.json").learned_with->options.plus_passes,
+              PlusPasses::until_stable);
+}
+
+TEST(CocottePlus, ASecondPassThatChangesNothingEndsTheLoop) {
+    const Checked once = learn_checked(six_points());
+    const Checked repeated = learn_checked(six_points(), until_stable());
+    EXPECT_EQ(repeated.stats.plus_passes, 2u);
+    EXPECT_EQ(repeated.changes.size(), once.changes.size());
+    const auto& a = once.model.groups.at(0).skills;
+    const auto& b = repeated.model.groups.at(0).skills;
+    ASSERT_EQ(a.size(), b.size());
+    for (std::size_t i = 0; i < a.size(); ++i) EXPECT_EQ(a[i].points, b[i].points);
 }
 
 TEST(CocottePlus, StopsWhereTheStepLimitSays) {

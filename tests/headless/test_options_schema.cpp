@@ -28,7 +28,7 @@ TEST(OptionsSchema, EachCommandListsTheOptionsOfItsParts) {
     for (const char* option :
          {"--points", "--seed", "--forest-seed", "--trees", "--threads", "--mode", "--metric",
           "--inputs-only-distance", "--no-artifact-filter", "--reference-fit", "--drop-outliers",
-          "--outlier-max-points", "--precision-scale"}) {
+          "--outlier-max-points", "--precision-scale", "--plus-passes"}) {
         EXPECT_NE(learn.find(option), std::string::npos) << option;
         EXPECT_NE(render.find(option), std::string::npos) << option;
     }

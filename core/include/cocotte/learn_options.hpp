@@ -23,6 +23,17 @@ enum class LearnMode { cocotte, cocotte_plus };
 std::string to_string(LearnMode mode);
 std::optional<LearnMode> parse_learn_mode(const std::string& text);
 
+// How many times COCOTTE+ goes over its pairs. The authors' loop makes one pass (VARIANTS.md
+// A.3.5), whose result need not be a fixed point: a pair refused early can fit once the trees
+// have changed. `until_stable` repeats whole passes until one changes nothing -- a deviation
+// from the authors (D.5). It ends: a merge lowers |L| and never raises the total cost, a steal
+// lowers the total cost.
+enum class PlusPasses { once, until_stable };
+
+// "once" and "until-stable", as the command line and the files spell them.
+std::string to_string(PlusPasses passes);
+std::optional<PlusPasses> parse_plus_passes(const std::string& text);
+
 // The deepest forest `--forest-depth` accepts: far beyond any tree a few thousand points grow.
 inline constexpr int kMaxForestDepth = 64;
 
@@ -50,6 +61,7 @@ std::vector<std::size_t> batch_ends(std::size_t points, const BatchOptions& batc
 // from this struct.
 struct LearnOptions {
     LearnMode mode = LearnMode::cocotte;
+    PlusPasses plus_passes = PlusPasses::once;  // COCOTTE+ only
     DistanceOptions distance;
     std::uint64_t forest_seed = 1;  // the classifier's random forest
     int trees = 100;

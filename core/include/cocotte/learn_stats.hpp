@@ -15,7 +15,8 @@ struct LearnStats {
     std::uint64_t artifacts_tried = 0;
     std::uint64_t artifacts_dissolved = 0;
     // COCOTTE+ only (merges_tried counts its pairs that crossed two models).
-    std::uint64_t pairs_popped = 0;   // every pair of points, once
+    std::uint64_t pairs_popped = 0;   // every pair of points, once a pass
+    std::uint64_t plus_passes = 0;    // passes over the pairs, every batch's
     std::uint64_t pairs_skipped = 0;  // both points already in one model
     std::uint64_t steals_tried = 0;   // thief fits looked at
     std::uint64_t steals_accepted = 0;

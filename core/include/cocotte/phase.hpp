@@ -9,6 +9,7 @@
 
 #include <cocotte/dataset.hpp>
 #include <cocotte/fit.hpp>
+#include <cocotte/learn_options.hpp>
 #include <cocotte/learn_stats.hpp>
 #include <cocotte/linkage.hpp>
 #include <cocotte/observer.hpp>
@@ -93,8 +94,10 @@ void remove_artifacts(PhaseContext& context, Partition& partition, bool use_filt
 
 // COCOTTE+ (VARIANTS.md A.3-A.5): every pair of points in different top-level models, once,
 // closest first; a merge, or a strictly cheaper steal of a submodel. Replaces both steps above.
-// Over the pairs of the forest's points so far (its added points, PlusForest::add_points).
-void run_plus_phase(PhaseContext& context, PlusForest& forest);
+// Over the pairs of the forest's points so far (its added points, PlusForest::add_points); once,
+// or again until a whole pass changes nothing.
+void run_plus_phase(PhaseContext& context, PlusForest& forest,
+                    PlusPasses passes = PlusPasses::once);
 
 // After either: the points of sets of at most `max_points` points that no larger set takes in
 // under the rule for one point (README, "Outliers"). Reads the partition, changes nothing.

@@ -38,6 +38,7 @@ struct SharedOptions {
     // scene.
     std::string points;
     std::string mode;
+    std::string plus_passes;
     std::string metric;
     std::optional<bool> distance_outputs;
     std::string trees;
