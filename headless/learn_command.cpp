@@ -28,6 +28,7 @@ struct LearnArguments {
     run::SharedOptions shared{run::OptionGroups{.learner = true}};
     std::string output;
     std::string trace;
+    bool trace_steals = false;
     std::string profile_lp;
     std::string batch_models;
     std::string outliers;  // CSV of the outliers, when given
@@ -263,6 +264,9 @@ void print_skills_table(const Model& model, const Dataset& data, std::ostream& o
 }
 
 int run_learn(const LearnArguments& arguments) {
+    if (arguments.trace_steals && arguments.trace.empty()) {
+        throw std::invalid_argument("--trace-steals needs --trace FILE");
+    }
     LearnOptions options = run::learn_options(arguments.shared);
     if (!arguments.outliers.empty()) options.find_outliers = true;
     const run::FileSource source{
@@ -285,9 +289,11 @@ int run_learn(const LearnArguments& arguments) {
     if (options.find_outliers || options.drop_outliers) observers.push_back(&outliers);
     ObserverFanout observer(observers);
     // The trace holds every step's models: recorded only when asked for.
-    const run::LearnedRun learned = run::learn_run(
-        std::move(loaded), options, &observer,
-        arguments.trace.empty() ? run::TraceRecording::skip : run::TraceRecording::record);
+    const run::LearnedRun learned =
+        run::learn_run(std::move(loaded), options, &observer,
+                       arguments.trace.empty()  ? run::TraceRecording::skip
+                       : arguments.trace_steals ? run::TraceRecording::record_steals
+                                                : run::TraceRecording::record);
     const Dataset& data = learned.data;
     const Model& model = *learned.model;
     const LearnStats& stats = learned.stats;
@@ -347,6 +353,9 @@ Command add_learn_command(CLI::App& app) {
     app.add_option("-o,--output", arguments->output, "model file to write (JSON)")->required();
     app.add_option("--trace", arguments->trace,
                    "also write every step the learner took (JSON, see README)");
+    app.add_flag("--trace-steals", arguments->trace_steals,
+                 "COCOTTE+: the trace also holds every steal tried, as a step of its own (else "
+                 "each pair counts them)");
     app.add_option("--profile-lp", arguments->profile_lp,
                    "also write one CSV row per LP solve: purpose, set size, family, rows, "
                    "iterations, time (see README)");

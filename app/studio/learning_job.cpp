@@ -69,7 +69,9 @@ void LearningJob::run(const LearnRequest& request) {
         auto session = std::make_unique<LearnedSession>();
         session->title = request.title;
         Observer progress(*this);
-        session->run = run::learn_run(std::move(source), request.options, &progress);
+        // The studio shows every steal COCOTTE+ tries as a step of its own.
+        session->run = run::learn_run(std::move(source), request.options, &progress,
+                                      run::TraceRecording::record_steals);
         set_phase("preparing the views", 1.0);
         session->views = views::compute_view_caches(session->run, 0, request.view_settings);
         result_ = std::move(session);

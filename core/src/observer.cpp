@@ -39,6 +39,10 @@ void ObserverFanout::plus_refused(const PlusChange& change) {
     for (auto* o : observers_) o->plus_refused(change);
 }
 
+void ObserverFanout::steal_tried(const StealTry& tried) {
+    for (auto* o : observers_) o->steal_tried(tried);
+}
+
 void ObserverFanout::batch_added(const BatchAdded& added) {
     for (auto* o : observers_) o->batch_added(added);
 }

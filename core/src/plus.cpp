@@ -329,6 +329,10 @@ class PlusRun {
         return std::nullopt;
     }
 
+    void report(const StealTry& tried) {
+        if (context_.observer) context_.observer->steal_tried(tried);
+    }
+
     // A.3.3 b/c: S on p's branch, from leaf(p) up to the child of the victim.
     void try_steals(PointIndex p, SetId victim, SetId thief, int& best,
                     std::optional<Steal>& choice) {
@@ -348,20 +352,39 @@ class PlusRun {
             if (seen.victim == victim && seen.thief == thief && seen.best >= best) break;
             walk_.push_back(stolen);
             ++context_.stats.steals_tried;
+            StealTry tried{context_.group_index,     victim, stolen, thief,
+                           StealTry::Verdict::bound, best};
             // cost(V) + cost(R) < best with every output of V at least 1 bounds each output of V
             // by best - cost(R) - (n_out - 1). R costs at least n_out; its exact cost is used
             // when known without a fit (remembered, or a lone orphan): a tighter cap only
             // answers "too complex" sooner for fits that could not win.
             const std::optional<int> rest_cost = known_remainder_cost(victim, stolen);
             const int rest_floor = rest_cost.value_or(n_out);
-            if (rest_floor + n_out >= best) continue;
+            tried.remainder_cost = rest_cost.value_or(-1);
+            if (rest_floor + n_out >= best) {
+                report(tried);
+                continue;
+            }
             Outcome fit = union_fit(thief, stolen, best - rest_floor - (n_out - 1));
-            if (!fit->mergeable) continue;
+            if (!fit->mergeable) {
+                tried.verdict = StealTry::Verdict::thief_refused;
+                report(tried);
+                continue;
+            }
             const int fit_cost = cost_of(fit->models);
+            tried.thief_cost = fit_cost;
+            tried.verdict = StealTry::Verdict::not_cheaper;
             // R costs at least n_out: the steal cannot be strictly cheaper, no refit needed.
-            if (fit_cost + n_out >= best) continue;
+            if (fit_cost + n_out >= best) {
+                report(tried);
+                continue;
+            }
             auto rest = remainder(victim, stolen);
             const int cost = fit_cost + rest->cost;
+            tried.remainder_cost = rest->cost;
+            tried.remainder = rest->kind;
+            if (cost < best) tried.verdict = StealTry::Verdict::cheaper;
+            report(tried);
             if (cost < best) {
                 best = cost;
                 choice = Steal{victim, stolen, thief, std::move(fit), std::move(rest)};

@@ -46,7 +46,8 @@ void put_set(TimelineGroupState& group, TimelineSet set, std::size_t step) {
 
 bool needs_made_sets(const Trace& trace) {
     return std::any_of(trace.steps.begin(), trace.steps.end(), [](const TraceStep& step) {
-        return step.kind == TraceStep::Kind::pair || step.kind == TraceStep::Kind::rollback;
+        return step.kind == TraceStep::Kind::pair || step.kind == TraceStep::Kind::rollback ||
+               step.kind == TraceStep::Kind::steal;
     });
 }
 
@@ -298,6 +299,20 @@ void Timeline::apply_outliers(TimelineGroupState& group, const OutlierReport& re
     }
 }
 
+void Timeline::check_steal(TimelineGroupState& group, const StealTry& tried,
+                           std::size_t index) const {
+    // A try changes nothing, but must name two top-level models and a submodel of the victim.
+    const TimelineSet& victim = find_set(group, tried.victim, index);
+    find_set(group, tried.thief, index);
+    const TimelineSet stolen = made_set(tried.group, tried.stolen, index);
+    if (stolen.points.size() >= victim.points.size() ||
+        !std::includes(victim.points.begin(), victim.points.end(), stolen.points.begin(),
+                       stolen.points.end())) {
+        inconsistent(index, "the stolen set " + std::to_string(tried.stolen) +
+                                " is not a submodel of set " + std::to_string(tried.victim));
+    }
+}
+
 void Timeline::apply(TimelineState& state) const {
     const std::size_t index = state.step;
     const TraceStep& step = trace_.steps[index];
@@ -378,6 +393,9 @@ void Timeline::apply(TimelineState& state) const {
             break;
         case TraceStep::Kind::outliers:
             apply_outliers(group, step.outliers, index);
+            break;
+        case TraceStep::Kind::steal:
+            check_steal(group, step.steal, index);
             break;
     }
     ++state.step;

@@ -103,6 +103,31 @@ json pair_to_json(const PlusPairStep& pair, const Trace& trace) {
     return out;
 }
 
+// A cost the learner did not compute is null.
+json known_cost(int cost) {
+    return cost < 0 ? json(nullptr) : json(cost);
+}
+
+// Refused pairs and steals tried are most of a COCOTTE+ trace (arm-2016: 29 863 of its 30 160
+// steps): they are written as one line each, in a `rows` step per run of them.
+bool is_row(const TraceStep& step) {
+    return step.kind == TraceStep::Kind::steal ||
+           (step.kind == TraceStep::Kind::pair &&
+            step.pair.outcome == PlusPairStep::Outcome::refused);
+}
+
+json row_of(const TraceStep& step) {
+    if (step.kind == TraceStep::Kind::steal) {
+        const StealTry& s = step.steal;
+        return json::array({"steal", s.victim, s.stolen, s.thief, verdict_name(s.verdict), s.best,
+                            known_cost(s.thief_cost), known_cost(s.remainder_cost),
+                            remainder_name(s.remainder)});
+    }
+    const PlusPairStep& pair = step.pair;
+    return json::array({"refused", pair.p, pair.q, pair.distance, pair.removed.at(0),
+                        pair.removed.at(1), pair.steals_tried});
+}
+
 json outliers_to_json(const OutlierReport& report, const Trace& trace) {
     json outliers = json::array();
     for (const Outlier& outlier : report.outliers) {
@@ -198,8 +223,44 @@ json step_to_json(const TraceStep& step, const Trace& trace) {
         }
         case TraceStep::Kind::outliers:
             return outliers_to_json(step.outliers, trace);
+        case TraceStep::Kind::steal:
+            return row_of(step);
     }
     return {};
+}
+
+// The steps array as dump(1) indents it inside the document, a `rows` step's rows on one line
+// each: a v1 or v2 step is written as those versions wrote it.
+std::string steps_text(const Trace& trace) {
+    if (trace.steps.empty()) return "[]";
+    std::string out = "[\n";
+    const auto indented = [&out](const std::string& text) {
+        out += "  ";
+        for (char c : text) {
+            out += c;
+            if (c == '\n') out += "  ";
+        }
+    };
+    const std::size_t n = trace.steps.size();
+    for (std::size_t i = 0; i < n;) {
+        if (i > 0) out += ",\n";
+        const TraceStep& step = trace.steps[i];
+        if (!is_row(step)) {
+            indented(step_to_json(step, trace).dump(1));
+            ++i;
+            continue;
+        }
+        const std::size_t group = step.group();
+        out += "  {\n   \"group\": " + std::to_string(group) +
+               ",\n   \"kind\": \"rows\",\n   \"rows\": [\n";
+        for (std::size_t first = i;
+             i < n && is_row(trace.steps[i]) && trace.steps[i].group() == group; ++i) {
+            if (i > first) out += ",\n";
+            out += "    " + row_of(trace.steps[i]).dump();
+        }
+        out += "\n   ]\n  }";
+    }
+    return out + "\n ]";
 }
 
 std::vector<int> read_ints(const Reader& reader, const json& object, const std::string& key,
@@ -314,16 +375,27 @@ Enum read_name(const Reader& reader, const json& object, const std::string& key,
     reader.fail(path + "." + key, "expected one of " + expected + ", found '" + name + "'");
 }
 
+PlusChange::Remainder read_remainder(const Reader& reader, const json& value,
+                                     const std::string& path, bool none_allowed) {
+    static constexpr std::pair<const char*, PlusChange::Remainder> kRemainders[] = {
+        {"orphan", PlusChange::Remainder::orphan},
+        {"refit", PlusChange::Remainder::refit},
+        {"fallback", PlusChange::Remainder::fallback},
+        {"none", PlusChange::Remainder::none}};
+    const json holder{{"remainder", value}};
+    const PlusChange::Remainder remainder =
+        read_name(reader, holder, "remainder", path, kRemainders);
+    if (!none_allowed && remainder == PlusChange::Remainder::none)
+        reader.fail(path + ".remainder", "expected orphan, refit or fallback");
+    return remainder;
+}
+
 PlusPairStep read_pair(const Reader& reader, const json& object, const std::string& path,
                        const Trace& trace, std::size_t group) {
     static constexpr std::pair<const char*, PlusPairStep::Outcome> kOutcomes[] = {
         {"refused", PlusPairStep::Outcome::refused},
         {"merge", PlusPairStep::Outcome::merge},
         {"steal", PlusPairStep::Outcome::steal}};
-    static constexpr std::pair<const char*, PlusChange::Remainder> kRemainders[] = {
-        {"orphan", PlusChange::Remainder::orphan},
-        {"refit", PlusChange::Remainder::refit},
-        {"fallback", PlusChange::Remainder::fallback}};
     PlusPairStep pair;
     pair.group = group;
     pair.outcome = read_name(reader, object, "outcome", path, kOutcomes);
@@ -341,6 +413,8 @@ PlusPairStep read_pair(const Reader& reader, const json& object, const std::stri
     if (pair.added.size() != added)
         reader.fail(path + ".added", "expected " + std::to_string(added) + " models");
     const json& nodes = reader.array(object, "nodes", path);
+    if (pair.outcome == PlusPairStep::Outcome::refused && !nodes.empty())
+        reader.fail(path + ".nodes", "a refused pair builds no node");
     for (std::size_t i = 0; i < nodes.size(); ++i) {
         const std::string node_path = path + ".nodes[" + std::to_string(i) + "]";
         TraceNode node;
@@ -366,7 +440,7 @@ PlusPairStep read_pair(const Reader& reader, const json& object, const std::stri
     pair.victim = read_id(reader, object, "victim", path);
     pair.stolen = read_id(reader, object, "stolen", path);
     pair.thief = read_id(reader, object, "thief", path);
-    pair.remainder = read_name(reader, object, "remainder", path, kRemainders);
+    pair.remainder = read_remainder(reader, reader.get(object, "remainder", path), path, false);
     const json& stolen = reader.array(object, "stolen_points", path);
     for (std::size_t i = 0; i < stolen.size(); ++i) {
         pair.stolen_points.push_back(read_point(
@@ -413,6 +487,82 @@ BatchAdded read_batch(const Reader& reader, const json& object, const std::strin
         reader.integer(reader.get(object, "end_row", path), path + ".end_row",
                        static_cast<long long>(batch.first_row), points));
     return batch;
+}
+
+int read_known_cost(const Reader& reader, const json& value, const std::string& path) {
+    if (value.is_null()) return -1;
+    return static_cast<int>(reader.integer(value, path, 0, 1LL << 30));
+}
+
+// A `rows` step (version 3): each row a refused pair or a steal tried, appended to `steps`.
+void read_rows(const Reader& reader, const json& object, const std::string& path,
+               const Trace& trace, int version, std::vector<TraceStep>& steps) {
+    if (version < 3) {
+        reader.fail(path + ".kind",
+                    "'rows' steps need trace version 3, the file says " + std::to_string(version));
+    }
+    const auto group = static_cast<std::size_t>(
+        reader.integer(reader.get(object, "group", path), path + ".group", 0,
+                       static_cast<long long>(trace.groups.size()) - 1));
+    const json& rows = reader.array(object, "rows", path);
+    if (rows.empty()) reader.fail(path + ".rows", "expected at least one row");
+    static constexpr std::pair<const char*, StealTry::Verdict> kVerdicts[] = {
+        {"bound", StealTry::Verdict::bound},
+        {"thief-refused", StealTry::Verdict::thief_refused},
+        {"not-cheaper", StealTry::Verdict::not_cheaper},
+        {"cheaper", StealTry::Verdict::cheaper}};
+    for (std::size_t r = 0; r < rows.size(); ++r) {
+        const std::string row_path = path + ".rows[" + std::to_string(r) + "]";
+        const json& row = rows[r];
+        const auto at = [&](std::size_t k) { return row_path + "[" + std::to_string(k) + "]"; };
+        if (!row.is_array() || row.empty() || !row[0].is_string())
+            reader.fail(row_path, "expected a row: [\"refused\", ...] or [\"steal\", ...]");
+        const std::string kind = row[0].get<std::string>();
+        const auto id = [&](std::size_t k) {
+            return static_cast<SetId>(reader.integer(row[k], at(k), 0, 0xffffffffLL));
+        };
+        TraceStep step;
+        if (kind == "refused") {
+            if (row.size() != 7)
+                reader.fail(row_path,
+                            "expected [\"refused\", p, q, distance, t_p, t_q, "
+                            "steals_tried]");
+            step.kind = TraceStep::Kind::pair;
+            PlusPairStep& pair = step.pair;
+            pair.group = group;
+            pair.p = read_point(reader, row[1], at(1), trace);
+            pair.q = read_point(reader, row[2], at(2), trace);
+            if (pair.p >= pair.q) reader.fail(at(2), "expected p < q");
+            pair.distance = reader.number(row[3], at(3));
+            pair.removed = {id(4), id(5)};
+            if (pair.removed[0] == pair.removed[1])
+                reader.fail(at(5), "expected the pair's two top-level models");
+            pair.steals_tried =
+                static_cast<std::size_t>(reader.integer(row[6], at(6), 0, 1LL << 40));
+        } else if (kind == "steal") {
+            if (row.size() != 9)
+                reader.fail(row_path,
+                            "expected [\"steal\", victim, stolen, thief, verdict, "
+                            "best, thief_cost, remainder_cost, remainder]");
+            step.kind = TraceStep::Kind::steal;
+            StealTry& s = step.steal;
+            s.group = group;
+            s.victim = id(1);
+            s.stolen = id(2);
+            s.thief = id(3);
+            if (s.victim == s.thief) reader.fail(at(3), "the thief is the victim");
+            if (s.stolen == s.victim) reader.fail(at(2), "a steal takes a proper submodel");
+            const json verdict{{"verdict", row[4]}};
+            s.verdict = read_name(reader, verdict, "verdict", at(4), kVerdicts);
+            s.best = static_cast<int>(reader.integer(row[5], at(5), 0, 1LL << 30));
+            s.thief_cost = read_known_cost(reader, row[6], at(6));
+            s.remainder_cost = read_known_cost(reader, row[7], at(7));
+            s.remainder = read_remainder(reader, row[8], at(8), true);
+        } else {
+            reader.fail(at(0), "expected refused or steal, found '" + kind + "'");
+        }
+        steps.push_back(std::move(step));
+    }
 }
 
 OutlierReport read_outliers(const Reader& reader, const json& object, const std::string& path,
@@ -560,6 +710,8 @@ std::size_t TraceStep::group() const {
             return rollback.group;
         case Kind::outliers:
             return outliers.group;
+        case Kind::steal:
+            return steal.group;
     }
     return 0;
 }
@@ -575,13 +727,14 @@ bool TraceStep::counts_as_learner_step() const {
             return rollback.kind == RollbackStep::Kind::validated;
         case Kind::batch:
         case Kind::outliers:
+        case Kind::steal:
             return false;
     }
     return false;
 }
 
-TraceRecorder::TraceRecorder(const Dataset& data)
-    : next_node_(data.groups.size(), static_cast<SetId>(data.size())) {
+TraceRecorder::TraceRecorder(const Dataset& data, StealDetail steals)
+    : steals_(steals), next_node_(data.groups.size(), static_cast<SetId>(data.size())) {
     trace_.points = data.size();
     trace_.input_names = data.input_names;
     trace_.output_names = data.output_names;
@@ -645,6 +798,13 @@ void TraceRecorder::plus_refused(const PlusChange& change) {
     trace_.steps.push_back(std::move(step));
 }
 
+void TraceRecorder::steal_tried(const StealTry& tried) {
+    if (steals_ != StealDetail::recorded) return;
+    TraceStep step = step_of(TraceStep::Kind::steal);
+    step.steal = tried;
+    trace_.steps.push_back(std::move(step));
+}
+
 void TraceRecorder::batch_added(const BatchAdded& added) {
     TraceStep step = step_of(TraceStep::Kind::batch);
     step.batch = added;
@@ -698,17 +858,17 @@ std::string trace_to_json(const Trace& trace) {
     for (std::size_t g = 0; g < trace.groups.size(); ++g) {
         groups.push_back(json{{"outputs", group_output_names(trace, g)}});
     }
-    json steps = json::array();
-    for (const TraceStep& step : trace.steps) steps.push_back(step_to_json(step, trace));
-    json document{{"format", kTraceFormat},
-                  {"version", kTraceVersion},
-                  {"points", trace.points},
-                  {"inputs", trace.input_names},
-                  {"outputs", trace.output_names},
-                  {"groups", groups},
-                  {"steps", steps}};
+    json document{{"format", kTraceFormat},        {"version", kTraceVersion},
+                  {"points", trace.points},        {"inputs", trace.input_names},
+                  {"outputs", trace.output_names}, {"groups", groups},
+                  {"steps", json::array()}};
     if (trace.learned_with) document[kLearnedWith] = learn_record_to_json(*trace.learned_with);
-    return document.dump(1) + "\n";
+    std::string text = document.dump(1) + "\n";
+    // A top-level key is the only one at one space of indent, and no string holds a raw newline.
+    const std::string key = "\n \"steps\": ";
+    const std::size_t at = text.find(key);
+    text.replace(at + key.size(), 2, steps_text(trace));
+    return text;
 }
 
 Trace trace_from_json(const std::string& text, const std::string& file_name) {
@@ -737,8 +897,15 @@ Trace trace_from_json(const std::string& text, const std::string& file_name) {
     if (trace.groups.empty()) reader.fail("groups", "a trace needs a group");
     const json& steps = reader.array(document, "steps", "");
     for (std::size_t i = 0; i < steps.size(); ++i) {
-        trace.steps.push_back(
-            read_step(reader, steps[i], "steps[" + std::to_string(i) + "]", trace, version));
+        const std::string path = "steps[" + std::to_string(i) + "]";
+        if (steps[i].is_object()) {
+            const auto kind = steps[i].find("kind");
+            if (kind != steps[i].end() && kind->is_string() && kind->get<std::string>() == "rows") {
+                read_rows(reader, steps[i], path, trace, version, trace.steps);
+                continue;
+            }
+        }
+        trace.steps.push_back(read_step(reader, steps[i], path, trace, version));
     }
     trace.learned_with = read_learn_record(reader, document);
     return trace;

@@ -58,14 +58,17 @@ LearnedRun learn_run(SourceData source, const LearnOptions& options, LearnObserv
     run.data = std::move(source.data);
     run.scene = std::move(source.scene);
     const LearnRecord record{options, std::move(source.record)};
-    TraceRecorder recorder(run.data);
+    const bool recorded = recording != TraceRecording::skip;
+    TraceRecorder recorder(run.data, recording == TraceRecording::record_steals
+                                         ? StealDetail::recorded
+                                         : StealDetail::counted);
     std::vector<LearnObserver*> observers;
     if (observer != nullptr) observers.push_back(observer);
-    if (recording == TraceRecording::record) observers.push_back(&recorder);
+    if (recorded) observers.push_back(&recorder);
     ObserverFanout fanout(observers);
     run.model = learn(run.data, options, &fanout, &run.stats);
     run.model->learned_with = record;
-    if (recording == TraceRecording::record) {
+    if (recorded) {
         Trace trace = recorder.take();
         trace.learned_with = record;
         run.timeline.emplace(run.data, std::move(trace));

@@ -58,6 +58,44 @@ TEST(ExplainVariants, AStealNamesThiefVictimStolenPointsAndCosts) {
               std::string::npos);
 }
 
+TEST(ExplainVariants, AStealTriedSaysWhatWasTriedAndWhy) {
+    const Dataset data =
+        rules::columns({{1.0, 2.0, 2.9, 3.0, 4.1, 5.3}}, {{0.0, 0.0, 0.0, 0.5, 0.5, 0.5}}, 0.1);
+    LearnOptions options;
+    options.mode = LearnMode::cocotte_plus;
+    options.trees = 5;
+    TraceRecorder recorder(data, StealDetail::recorded);
+    learn(data, options, &recorder);
+    const Trace trace = recorder.take();
+    // A.8's winning try: leaf p3 (2) of A (6) into p2 (1), cost 1 + 1 against the quadratic's 3.
+    const std::size_t cheaper = first_step(trace, [](const TraceStep& s) {
+        return s.kind == TraceStep::Kind::steal && s.steal.verdict == StealTry::Verdict::cheaper;
+    });
+    ASSERT_GT(cheaper, 0u);
+    EXPECT_EQ(step_event(trace, cheaper), "steal tried");
+    EXPECT_EQ(explain_step(trace, cheaper, Explanation::detail, nullptr),
+              "steal tried: submodel 2 of model 6 by model 1, thief fit cost 1, the rest 1 "
+              "(orphan) vs best 3 \u2014 cheaper");
+    EXPECT_EQ(explain_step(trace, cheaper, Explanation::plain, nullptr),
+              "Set 1 tries taking submodel 2 from set 6: together they cost 1, the rest 1 "
+              "(orphan): less than 3, the best so far");
+    // The steal it led to is the next step.
+    EXPECT_EQ(step_event(trace, cheaper + 1), "stolen");
+    // A thief fit that failed says so, with no cost.
+    Trace refused = trace;
+    StealTry& tried = refused.steps[cheaper - 1].steal;
+    tried.verdict = StealTry::Verdict::thief_refused;
+    tried.thief_cost = -1;
+    tried.remainder_cost = -1;
+    tried.remainder = PlusChange::Remainder::none;
+    EXPECT_EQ(explain_step(refused, cheaper, Explanation::detail, nullptr),
+              "steal tried: submodel 2 of model 6 by model 1, thief fit refused vs best 3 "
+              "\u2014 thief-refused");
+    EXPECT_EQ(explain_step(refused, cheaper, Explanation::plain, nullptr),
+              "Set 1 tries taking submodel 2 from set 6: no model simple enough explains them "
+              "together");
+}
+
 TEST(ExplainVariants, BatchesSayTheRowsAndWhatTheRollbackDid) {
     std::vector<double> x;
     std::vector<double> y;

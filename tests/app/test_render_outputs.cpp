@@ -190,6 +190,7 @@ TEST(RenderFramesCsv, EventsNameWhatEachKindOfStepDid) {
             case TraceStep::Kind::batch:
             case TraceStep::Kind::rollback:
             case TraceStep::Kind::outliers:
+            case TraceStep::Kind::steal:
                 ADD_FAILURE() << "a COCOTTE run in one go has no step of kind "
                               << static_cast<int>(s.kind);
                 break;

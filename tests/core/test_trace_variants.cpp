@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include <cocotte/errors.hpp>
+#include <cocotte/io.hpp>
 #include <cocotte/learner.hpp>
 #include <cocotte/timeline.hpp>
 #include <cocotte/trace.hpp>
@@ -91,8 +92,9 @@ Dataset frontier(std::size_t n) {
     return rules::columns({x}, {y}, 0.1);
 }
 
-Trace record(const Dataset& data, const LearnOptions& options) {
-    TraceRecorder recorder(data);
+Trace record(const Dataset& data, const LearnOptions& options,
+             StealDetail steals = StealDetail::counted) {
+    TraceRecorder recorder(data, steals);
     learn(data, options, &recorder);
     return recorder.take();
 }
@@ -261,7 +263,7 @@ TEST(TraceV2, FilesRoundTripAndAreTheSameRunToRun) {
     for (const Case& c : cases) {
         const std::string text = trace_to_json(record(c.data, c.options));
         EXPECT_EQ(trace_to_json(record(c.data, c.options)), text) << c.name;
-        EXPECT_NE(text.find("\"version\": 2"), std::string::npos) << c.name;
+        EXPECT_NE(text.find("\"version\": 3"), std::string::npos) << c.name;
         const Trace loaded = trace_from_json(text, c.name + ".json");
         EXPECT_EQ(trace_to_json(loaded), text) << c.name;
         Timeline replayed(c.data, loaded);
@@ -305,7 +307,7 @@ TEST(TraceV2, VersionOneFilesStillRead) {
     Trace today = record(data, options);
     today.learned_with = old.learned_with;
     std::string text = trace_to_json(today);
-    const auto version = text.find("\"version\": 2");
+    const auto version = text.find("\"version\": 3");
     ASSERT_NE(version, std::string::npos);
     text.replace(version, 12, "\"version\": 1");
     std::ifstream file(folder / "step.trace.json");
@@ -341,9 +343,9 @@ TEST(TraceV2, MalformedVersionTwoStepsNameTheFileAndField) {
     error = edit("\"stolen_points\": [", "\"stolen_points\": [99, ");
     EXPECT_NE(error.find("stolen_points"), std::string::npos) << error;
     // A version 1 file has no COCOTTE+ steps.
-    error = edit("\"version\": 2", "\"version\": 1");
+    error = edit("\"version\": 3", "\"version\": 1");
     EXPECT_NE(error.find("need trace version 2"), std::string::npos) << error;
-    error = edit("\"version\": 2", "\"version\": 3");
+    error = edit("\"version\": 3", "\"version\": 4");
     EXPECT_NE(error.find("version"), std::string::npos) << error;
 
     const std::string batches = trace_to_json(record(rolled_back_data(), batch_options(11)));
@@ -363,6 +365,175 @@ TEST(TraceV2, AnInconsistentStealIsRefusedByTheTimeline) {
         if (step.kind == TraceStep::Kind::pair &&
             step.pair.outcome == PlusPairStep::Outcome::steal) {
             step.pair.added[1] = step.pair.added[0];  // the remainder lost
+            break;
+        }
+    }
+    EXPECT_THROW(Timeline(data, trace), std::invalid_argument);
+}
+
+// Version 3: every steal tried is a step of its own when asked, and refused pairs and steals
+// tried are written as compact rows.
+
+std::size_t count_rows(const std::string& text, const std::string& kind) {
+    std::size_t count = 0;
+    const std::string key = "[\"" + kind + "\",";
+    for (auto at = text.find(key); at != std::string::npos; at = text.find(key, at + 1)) ++count;
+    return count;
+}
+
+TEST(TraceV3, EveryStealTriedIsAStepBeforeItsPair) {
+    const Dataset data = six_points();
+    const Trace counted = record(data, plus_options());
+    const Trace trace = record(data, plus_options(), StealDetail::recorded);
+    EXPECT_EQ(count_steps(counted, TraceStep::Kind::steal), 0u);
+    // The same learner steps, with the tries between them.
+    std::vector<std::string> pairs;
+    std::size_t tries = 0;
+    std::size_t tries_counted = 0;
+    bool cheaper_seen = false;
+    for (const TraceStep& step : trace.steps) {
+        if (step.kind == TraceStep::Kind::steal) {
+            ++tries;
+            const StealTry& s = step.steal;
+            // A.8: p2 (point 1) tries p3 (leaf 2) of A = {p3, p4} (node 6) for pair p2 p3: a
+            // constant, the rest {p4} a constant, 2 < the merge's quadratic 3.
+            if (s.verdict == StealTry::Verdict::cheaper) {
+                EXPECT_FALSE(cheaper_seen);
+                cheaper_seen = true;
+                EXPECT_EQ(s.victim, 6u);
+                EXPECT_EQ(s.stolen, 2u);
+                EXPECT_EQ(s.thief, 1u);
+                EXPECT_EQ(s.best, 3);
+                EXPECT_EQ(s.thief_cost, 1);
+                EXPECT_EQ(s.remainder_cost, 1);
+                EXPECT_EQ(s.remainder, PlusChange::Remainder::orphan);
+            }
+            continue;
+        }
+        if (step.kind != TraceStep::Kind::pair) continue;
+        EXPECT_EQ(tries, step.pair.steals_tried) << "pair " << step.pair.p << "-" << step.pair.q;
+        tries_counted += step.pair.steals_tried;
+        tries = 0;
+        pairs.push_back(std::to_string(step.pair.p) + "-" + std::to_string(step.pair.q));
+    }
+    EXPECT_TRUE(cheaper_seen);
+    EXPECT_GT(tries_counted, 0u);
+    EXPECT_EQ(count_steps(trace, TraceStep::Kind::steal), tries_counted);
+    std::vector<std::string> counted_pairs;
+    for (const TraceStep& step : counted.steps) {
+        if (step.kind == TraceStep::Kind::pair) {
+            counted_pairs.push_back(std::to_string(step.pair.p) + "-" +
+                                    std::to_string(step.pair.q));
+        }
+    }
+    EXPECT_EQ(pairs, counted_pairs);
+}
+
+// Every position of the timeline, the steals tried included, equals a learner stopped after the
+// learner steps before it; with repeated passes too.
+TEST(TraceV3, EveryPositionWithStealsTriedEqualsALearnerStoppedThere) {
+    LearnOptions until_stable = plus_options();
+    until_stable.plus_passes = PlusPasses::until_stable;
+    // Seven points a second pass changes (test_plus.cpp's second_pass_merges).
+    const Dataset second_pass = rules::columns({{3.0, 4.2, 0.1, 1.8, 1.9, 0.2, 2.0}},
+                                               {{0.5, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0}}, 0.1);
+    struct Case {
+        Dataset data;
+        LearnOptions options;
+    };
+    for (const Case& c : {Case{six_points(), plus_options()}, Case{second_pass, until_stable}}) {
+        const Trace trace = record(c.data, c.options, StealDetail::recorded);
+        ASSERT_GT(count_steps(trace, TraceStep::Kind::steal), 0u);
+        Timeline timeline(c.data, trace_from_json(trace_to_json(trace), "steals.json"), 4);
+        for (std::size_t position = 0; position <= timeline.steps(); ++position) {
+            const std::size_t k = timeline.learner_steps(position);
+            expect_state_matches(timeline.seek(position), partitions_after(c.data, c.options, k),
+                                 "position " + std::to_string(position));
+        }
+        // Backwards too: a keyframe then forward.
+        for (std::size_t position = timeline.steps() + 1; position-- > 0;) {
+            EXPECT_EQ(timeline.seek(position).step, position);
+        }
+    }
+}
+
+TEST(TraceV3, RefusedPairsAndStealsTriedAreWrittenAsRows) {
+    const Dataset data = frontier(40);
+    const Trace trace = record(data, plus_options(), StealDetail::recorded);
+    std::size_t refused = 0;
+    for (const TraceStep& step : trace.steps) {
+        refused += step.kind == TraceStep::Kind::pair &&
+                   step.pair.outcome == PlusPairStep::Outcome::refused;
+    }
+    const std::string text = trace_to_json(trace);
+    EXPECT_EQ(text, trace_to_json(record(data, plus_options(), StealDetail::recorded)));
+    EXPECT_EQ(count_rows(text, "refused"), refused);
+    EXPECT_EQ(count_rows(text, "steal"), count_steps(trace, TraceStep::Kind::steal));
+    EXPECT_EQ(text.find("\"outcome\": \"refused\""), std::string::npos);
+    const Trace loaded = trace_from_json(text, "rows.json");
+    ASSERT_EQ(loaded.steps.size(), trace.steps.size());
+    EXPECT_EQ(trace_to_json(loaded), text);
+    // Counted only, the file is smaller still and has no steal row.
+    const std::string counted = trace_to_json(record(data, plus_options()));
+    EXPECT_EQ(count_rows(counted, "steal"), 0u);
+    EXPECT_LT(counted.size(), text.size());
+}
+
+// Files the version 2 writer wrote (tests/core/data/trace-v2/README.md) read, replay to what
+// COCOTTE+ learns today, and hold the steps today's learner records.
+TEST(TraceV3, VersionTwoFilesStillRead) {
+    const std::filesystem::path folder =
+        std::filesystem::path(COCOTTE_CORE_TEST_DATA_DIR) / "trace-v2";
+    struct Case {
+        const char* file;
+        LearnOptions options;
+    };
+    LearnOptions batches = plus_options();
+    batches.batches.count = 2;
+    for (const Case& c :
+         {Case{"six.trace.json", plus_options()}, Case{"six-batches.trace.json", batches}}) {
+        const Trace old = load_trace(folder / c.file);
+        const Dataset data = read_dataset(folder / "six.csv", folder / "six.structure.txt");
+        Timeline timeline(data, old);
+        expect_state_matches(timeline.seek(timeline.steps()),
+                             partitions_after(data, c.options, timeline.steps()), c.file);
+        Trace today = record(data, c.options);
+        today.learned_with = old.learned_with;
+        EXPECT_EQ(trace_to_json(old), trace_to_json(today)) << c.file;
+    }
+}
+
+TEST(TraceV3, MalformedRowsNameTheFileAndField) {
+    const std::string text =
+        trace_to_json(record(six_points(), plus_options(), StealDetail::recorded));
+    const auto edit = [&](const std::string& from, const std::string& to) {
+        std::string changed = text;
+        const auto at = changed.find(from);
+        EXPECT_NE(at, std::string::npos) << from;
+        if (at != std::string::npos) changed.replace(at, from.size(), to);
+        return error_of(changed);
+    };
+    std::string error = edit("\"cheaper\"", "\"cheapest\"");
+    EXPECT_NE(error.find("bad.json"), std::string::npos) << error;
+    EXPECT_NE(error.find(".rows["), std::string::npos) << error;
+    EXPECT_NE(error.find("cheapest"), std::string::npos) << error;
+    error = edit("[\"steal\",", "[\"swap\",");
+    EXPECT_NE(error.find("expected refused or steal"), std::string::npos) << error;
+    error = edit("[\"refused\",", "[\"refused\",1,");
+    EXPECT_NE(error.find("rows["), std::string::npos) << error;
+    EXPECT_NE(error.find("steals_tried"), std::string::npos) << error;
+    error = edit("\"version\": 3", "\"version\": 2");
+    EXPECT_NE(error.find("'rows' steps need trace version 3"), std::string::npos) << error;
+    error = edit("\"rows\": [", "\"rows\": [[], ");
+    EXPECT_NE(error.find("expected a row"), std::string::npos) << error;
+}
+
+TEST(TraceV3, AStealTriedOfNoSubmodelIsRefusedByTheTimeline) {
+    const Dataset data = six_points();
+    Trace trace = record(data, plus_options(), StealDetail::recorded);
+    for (TraceStep& step : trace.steps) {
+        if (step.kind == TraceStep::Kind::steal) {
+            step.steal.stolen = step.steal.thief;  // the thief is no part of the victim
             break;
         }
     }

@@ -71,6 +71,8 @@ ImU32 marker_colour(const TraceStep& step) {
             return t.rollback;
         case TraceStep::Kind::outliers:
             return t.outlier;
+        case TraceStep::Kind::steal:
+            return with_alpha(t.steal, 0.45f);
     }
     return t.accepted;
 }
@@ -211,6 +213,7 @@ LearningPhase step_phase(const TraceStep& step) {
         case TraceStep::Kind::pair:
         case TraceStep::Kind::batch:
         case TraceStep::Kind::rollback:
+        case TraceStep::Kind::steal:
             return LearningPhase::merging;
         case TraceStep::Kind::outliers:
             return LearningPhase::artifacts;

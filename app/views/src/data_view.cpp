@@ -262,6 +262,10 @@ Badge step_badge(const Frame& frame) {
             return {};
         case TraceStep::Kind::outliers:
             return {step->outliers.dropped ? "outliers dropped" : "outliers found", t.outlier};
+        case TraceStep::Kind::steal:
+            return {step->steal.verdict == StealTry::Verdict::cheaper ? "steal tried: cheaper"
+                                                                      : "steal tried",
+                    with_alpha(t.steal, 0.7f)};
     }
     return {};
 }
@@ -331,6 +335,17 @@ void draw_step_highlight(ImDrawList* draw, const Frame& frame, const TimelineGro
         std::vector<PointIndex> points;
         for (const Outlier& outlier : step->outliers.outliers) points.push_back(outlier.point);
         ring_points(draw, frame, s, m, points, t.outlier, 3.0f);
+    } else if (step->kind == TraceStep::Kind::steal) {
+        // The submodel S tried, thick in the steal colour (faint when it could not win), and
+        // the thief it would join.
+        const StealTry& tried = step->steal;
+        const TimelineSet* stolen = frame.timeline->node(frame.group, tried.stolen);
+        const bool cheaper = tried.verdict == StealTry::Verdict::cheaper;
+        ring_points(draw, frame, s, m, points_of(tried.thief), with_alpha(t.accepted, 0.6f), 1.5f);
+        if (stolen != nullptr) {
+            ring_points(draw, frame, s, m, stolen->points,
+                        cheaper ? t.steal : with_alpha(t.steal, 0.55f), cheaper ? 3.5f : 2.5f);
+        }
     }
 }
 

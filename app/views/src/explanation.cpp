@@ -375,6 +375,45 @@ std::string plain_pair(const Trace& trace, const PlusPairStep& pair, std::size_t
     return both;
 }
 
+std::string explain_steal_try(const StealTry& s, bool plain, const run::SkillNames* names) {
+    const std::string thief = set_label(s.thief, names);
+    const std::string victim = set_label(s.victim, names);
+    const std::string best = std::to_string(s.best);
+    const std::string rest =
+        s.remainder_cost < 0 ? std::string()
+                             : "the rest " + std::to_string(s.remainder_cost) +
+                                   (s.remainder == PlusChange::Remainder::none
+                                        ? std::string()
+                                        : std::string(" (") + remainder_name(s.remainder) + ")");
+    if (plain) {
+        const std::string head = "Set " + thief + " tries taking submodel " +
+                                 std::to_string(s.stolen) + " from set " + victim + ": ";
+        switch (s.verdict) {
+            case StealTry::Verdict::bound:
+                return head + "even at the least each could cost, it would not be cheaper than " +
+                       best + ", so nothing is fitted";
+            case StealTry::Verdict::thief_refused:
+                return head + "no model simple enough explains them together";
+            case StealTry::Verdict::not_cheaper:
+                return head + "together they cost " + std::to_string(s.thief_cost) +
+                       (rest.empty() ? "" : ", " + rest) + ", not less than " + best;
+            case StealTry::Verdict::cheaper:
+                return head + "together they cost " + std::to_string(s.thief_cost) + ", " + rest +
+                       ": less than " + best + ", the best so far";
+        }
+        return head;
+    }
+    std::string text = "steal tried: submodel " + std::to_string(s.stolen) + " of model " + victim +
+                       " by model " + thief + ", thief fit ";
+    text +=
+        s.thief_cost < 0
+            ? std::string(s.verdict == StealTry::Verdict::thief_refused ? "refused" : "not needed")
+            : "cost " + std::to_string(s.thief_cost);
+    if (!rest.empty()) text += ", " + rest;
+    text += " vs best " + best + " \u2014 " + verdict_name(s.verdict);
+    return text;
+}
+
 std::string explain_batch(const BatchAdded& batch, bool plain) {
     const std::string rows =
         std::to_string(batch.first_row + 1) + " to " + std::to_string(batch.end_row);
@@ -506,6 +545,8 @@ std::string explain_step(const Trace& trace, std::size_t step, Explanation expla
             return prefix + explain_rollback(s.rollback, plain);
         case TraceStep::Kind::outliers:
             return prefix + explain_outliers(s.outliers, plain);
+        case TraceStep::Kind::steal:
+            return prefix + explain_steal_try(s.steal, plain, names);
     }
     return prefix;
 }
@@ -546,6 +587,8 @@ std::string_view step_event(const Trace& trace, std::size_t step) {
             return "kept";
         case TraceStep::Kind::outliers:
             return s.outliers.dropped ? "dropped" : "reported";
+        case TraceStep::Kind::steal:
+            return "steal tried";
     }
     return "start";
 }

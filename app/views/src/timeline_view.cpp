@@ -20,8 +20,9 @@ Rect track(Rect rect) {
 }
 
 // The kinds of marker: accepted merge, refusal, artifact, classifier, steal, batch, an old merge
-// opened or kept, replayed, rolled back, outliers.
-constexpr std::size_t kMarkerKinds = 10;
+// opened or kept, replayed, rolled back, outliers, a steal tried.
+constexpr std::size_t kMarkerKinds = 11;
+constexpr std::size_t kStealTried = 10;
 
 std::size_t marker_kind(const TraceStep& s) {
     switch (s.kind) {
@@ -50,8 +51,17 @@ std::size_t marker_kind(const TraceStep& s) {
             return 6;
         case TraceStep::Kind::outliers:
             return 9;
+        case TraceStep::Kind::steal:
+            return kStealTried;
     }
     return 0;
+}
+
+// Drawn first and short, under the rarer changes: a refusal or a steal tried.
+bool is_background(const TraceStep& s) {
+    return s.kind == TraceStep::Kind::steal ||
+           (s.kind == TraceStep::Kind::merge && !s.merge.accepted) ||
+           (s.kind == TraceStep::Kind::pair && s.pair.outcome == PlusPairStep::Outcome::refused);
 }
 
 // A refused pair: a merge or a COCOTTE+ pair that changed nothing.
@@ -99,7 +109,7 @@ void draw_timeline(ImDrawList* draw, const Frame& frame, Rect rect) {
         for (std::size_t i = 0; i < trace.size(); ++i) {
             const TraceStep& s = trace[i];
             const bool refused = is_refusal(s);
-            if ((pass == 0) != refused) continue;
+            if ((pass == 0) != is_background(s)) continue;
             const float x = step_x(bar, i + 1, steps) + 0.5f;
             const auto column = std::min(
                 columns - 1, static_cast<std::size_t>(std::max(0.0f, std::floor(x - bar.min.x))));
@@ -114,6 +124,11 @@ void draw_timeline(ImDrawList* draw, const Frame& frame, Rect rect) {
                 colour = with_alpha(t.refused, 0.55f);
                 top = mid;
                 bottom = bar.max.y - bar.height() * 0.2f;
+            } else if (kind == kStealTried) {  // above the track, shorter than a steal
+                colour = with_alpha(t.steal,
+                                    s.steal.verdict == StealTry::Verdict::cheaper ? 0.9f : 0.45f);
+                top = bar.min.y + bar.height() * 0.3f;
+                bottom = mid;
             } else if (kind == 4) {  // a steal: above the track, as tall as an artifact
                 colour = t.steal;
                 top = bar.min.y;
@@ -172,6 +187,7 @@ void draw_timeline(ImDrawList* draw, const Frame& frame, Rect rect) {
     key(t.accepted, "merged");
     key(t.refused, "refused");
     if (present[4]) key(t.steal, "steal");
+    if (present[kStealTried]) key(with_alpha(t.steal, 0.45f), "steal tried");
     // COCOTTE+ has no artifact step; COCOTTE's key names artifacts even before any is tried.
     const bool plus = std::any_of(trace.begin(), trace.end(), [](const TraceStep& s) {
         return s.kind == TraceStep::Kind::pair;

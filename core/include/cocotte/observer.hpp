@@ -95,6 +95,43 @@ inline const char* remainder_name(PlusChange::Remainder remainder) {
     return "none";
 }
 
+// One submodel S COCOTTE+ looked at as a steal while evaluating a popped pair (VARIANTS.md
+// A.3.3 b, c; E's steal-tried): S taken from top-level model `victim` by top-level model `thief`,
+// against the cheapest option so far. Reported before the pair's plus_changed or plus_refused.
+struct StealTry {
+    enum class Verdict {
+        bound,          // cannot be strictly cheaper whatever the fits (each model costs n_out
+                        // or more, R's exact cost when known): no fit was tried
+        thief_refused,  // no family within the budgets (capped at what could win) explains V
+        not_cheaper,    // cost(V) + cost(R) >= best (R is not refitted once V alone loses)
+        cheaper,        // the cheapest so far: taken unless a later steal is cheaper still
+    };
+    std::size_t group = 0;
+    SetId victim = 0;
+    SetId stolen = 0;
+    SetId thief = 0;
+    Verdict verdict = Verdict::bound;
+    int best = 0;             // the cost to beat: no change's, the merge's or a cheaper steal's
+    int thief_cost = -1;      // cost(V) = cost(fit(thief, S)), when fitted
+    int remainder_cost = -1;  // cost(R), when known
+    PlusChange::Remainder remainder = PlusChange::Remainder::none;  // when R was made
+};
+
+// A verdict as the trace file and the explanation line spell it.
+inline const char* verdict_name(StealTry::Verdict verdict) {
+    switch (verdict) {
+        case StealTry::Verdict::bound:
+            return "bound";
+        case StealTry::Verdict::thief_refused:
+            return "thief-refused";
+        case StealTry::Verdict::not_cheaper:
+            return "not-cheaper";
+        case StealTry::Verdict::cheaper:
+            return "cheaper";
+    }
+    return "bound";
+}
+
 // A batch of rows joins a group's learner (VARIANTS.md B): rows [first_row, end_row).
 struct BatchAdded {
     std::size_t group = 0;
@@ -137,6 +174,7 @@ class LearnObserver {
     virtual void lp_solved(const LpSolveRecord&) {}
     virtual void plus_changed(const PlusChange&) {}
     virtual void plus_refused(const PlusChange&) {}
+    virtual void steal_tried(const StealTry&) {}
     virtual void batch_added(const BatchAdded&) {}
     virtual void rollback_step(const RollbackStep&) {}
     // True to get batch_model after every batch but the last (the last one is learn()'s
@@ -165,6 +203,7 @@ class ObserverFanout final : public LearnObserver {
     void lp_solved(const LpSolveRecord& record) override;
     void plus_changed(const PlusChange& change) override;
     void plus_refused(const PlusChange& change) override;
+    void steal_tried(const StealTry& tried) override;
     void batch_added(const BatchAdded& added) override;
     void rollback_step(const RollbackStep& step) override;
     bool wants_batch_models() override;

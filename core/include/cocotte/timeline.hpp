@@ -77,6 +77,7 @@ class Timeline {
     void apply_pair(TimelineGroupState& group, const PlusPairStep& pair, std::size_t index) const;
     void apply_rollback(TimelineGroupState& group, const RollbackStep& rollback,
                         std::size_t index) const;
+    void check_steal(TimelineGroupState& group, const StealTry& tried, std::size_t index) const;
     void apply_outliers(TimelineGroupState& group, const OutlierReport& report,
                         std::size_t index) const;
     // The sets made by merges and COCOTTE+ nodes, from the steps alone (before any is applied).

@@ -13,9 +13,11 @@
 namespace cocotte {
 
 inline constexpr const char* kTraceFormat = "cocotte-trace";
-// Version 2 adds COCOTTE+'s pairs, batches, rollback steps and outliers; version 1 files (merges,
-// artifacts and the classifier only) are still read.
-inline constexpr int kTraceVersion = 2;
+// Version 2 adds COCOTTE+'s pairs, batches, rollback steps and outliers; version 3 the steals
+// tried, and writes refused pairs and steals tried as compact rows (a `rows` step holds a run of
+// them). Version 1 files (merges, artifacts and the classifier only) and version 2 files are
+// still read.
+inline constexpr int kTraceVersion = 3;
 inline constexpr int kOldestTraceVersion = 1;
 
 // A node COCOTTE+ built at a step (VARIANTS.md A.1): its children and functions; its points are
@@ -53,9 +55,10 @@ struct PlusPairStep {
 
 struct TraceStep {
     // merge, artifact, classifier and (COCOTTE+) pair steps are learner steps, as is a rollback
-    // step that validates an old merge; batch, the other rollback steps and outliers are events
-    // between them (see counts_as_learner_step).
-    enum class Kind { merge, artifact, classifier, pair, batch, rollback, outliers };
+    // step that validates an old merge; batch, the other rollback steps, outliers and the steals
+    // tried (before the pair they were tried for) are events between them (see
+    // counts_as_learner_step).
+    enum class Kind { merge, artifact, classifier, pair, batch, rollback, outliers, steal };
     Kind kind = Kind::merge;
     MergeAttempt merge;            // kind == merge
     ArtifactAttempt artifact;      // kind == artifact
@@ -64,6 +67,7 @@ struct TraceStep {
     BatchAdded batch;              // kind == batch
     RollbackStep rollback;         // kind == rollback
     OutlierReport outliers;        // kind == outliers
+    StealTry steal;                // kind == steal
 
     std::size_t group() const;
     // True for the steps a learner stopped after `step_limit` steps counts (PhaseContext).
@@ -79,10 +83,15 @@ struct Trace {
     std::optional<LearnRecord> learned_with;  // the options and source, when they were recorded
 };
 
+// What a trace records beyond every learner step and event: every steal COCOTTE+ tries is a
+// step of its own when asked (the studio, `learn --trace-steals`); else each pair counts them
+// (`steals_tried`). An arm-2016 run tries 84 643 steals for 30 159 pairs.
+enum class StealDetail { counted, recorded };
+
 // Records a learning run; pass it as the learner's observer (it forwards nothing).
 class TraceRecorder final : public LearnObserver {
   public:
-    explicit TraceRecorder(const Dataset& data);
+    explicit TraceRecorder(const Dataset& data, StealDetail steals = StealDetail::counted);
     void merge_accepted(const MergeAttempt& attempt) override;
     void merge_refused(const MergeAttempt& attempt) override;
     void artifact_dissolved(const ArtifactAttempt& attempt) override;
@@ -90,6 +99,7 @@ class TraceRecorder final : public LearnObserver {
     void classifier_trained(const ClassifierTrained& trained) override;
     void plus_changed(const PlusChange& change) override;
     void plus_refused(const PlusChange& change) override;
+    void steal_tried(const StealTry& tried) override;
     void batch_added(const BatchAdded& added) override;
     void rollback_step(const RollbackStep& step) override;
     void outliers_found(const OutlierReport& report) override;
@@ -98,11 +108,12 @@ class TraceRecorder final : public LearnObserver {
 
   private:
     Trace trace_;
+    StealDetail steals_;
     std::vector<SetId> next_node_;  // per group: the first COCOTTE+ node id not yet recorded
 };
 
 std::string trace_to_json(const Trace& trace);
-// Writes version 2. Throws InputError naming `file_name` and the field for anything malformed.
+// Writes version 3. Throws InputError naming `file_name` and the field for anything malformed.
 Trace trace_from_json(const std::string& text, const std::string& file_name);
 void save_trace(const Trace& trace, const std::filesystem::path& path);
 Trace load_trace(const std::filesystem::path& path);

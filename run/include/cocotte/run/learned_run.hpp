@@ -55,8 +55,9 @@ const scenes::SceneEntry& scene_entry(const std::string& name);
 SourceData load_source(const DataSource& source);
 
 // Whether the run records the learner's steps: the timeline needs them, `cocotte learn` only
-// when --trace asks.
-enum class TraceRecording { record, skip };
+// when --trace asks. `record_steals` also records every steal COCOTTE+ tries as a step of its
+// own (the studio; `learn --trace-steals`), `record` counts them per pair.
+enum class TraceRecording { record, record_steals, skip };
 
 struct LearnedRun {
     Dataset data;
@@ -73,7 +74,7 @@ struct LearnedRun {
 // Learns `source.data` with `options`. Progress and cancellation go through `observer` (may be
 // null); the model and trace carry the options and the scene in `learned_with`. Throws as
 // learn() does (LearnCancelled when the observer asks to stop). Every mode is traced: COCOTTE+,
-// batches and outliers have trace steps of their own (trace version 2).
+// batches and outliers have trace steps of their own (trace version 2; 3 for the steals tried).
 LearnedRun learn_run(SourceData source, const LearnOptions& options, LearnObserver* observer,
                      TraceRecording recording = TraceRecording::record);
 LearnedRun learn_run(const DataSource& source, const LearnOptions& options, LearnObserver* observer,
