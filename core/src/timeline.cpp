@@ -201,6 +201,12 @@ TimelineState Timeline::initial_state(const Dataset& data) const {
         }
         state.groups.push_back(std::move(group_state));
     }
+    // Learning in batches, no row is added before the first batch.
+    for (const TraceStep& step : trace_.steps) {
+        if (step.kind != TraceStep::Kind::batch || step.group() >= state.groups.size()) continue;
+        TimelineGroupState& group = state.groups[step.group()];
+        if (group.batches == 0) group.batches = step.batch.batches;
+    }
     return state;
 }
 

@@ -171,7 +171,9 @@ SkillsTable describe_sets(const TimelineGroupState& state, const Dataset& data, 
         const TimelineSet& set = state.sets.at(id);
         sets.push_back({id, &set.points, set.models.get()});
     }
-    const std::size_t singletons = state.sets.size() - sets.size();
+    // Rows of later batches are alone but not data yet.
+    const std::size_t singletons =
+        state.sets.size() - sets.size() - state.rows_to_come(data.size());
     SkillsTable table = describe(std::move(sets), data, group, names, limit);
     table.singletons = singletons;
     return table;

@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 #include <stb_image.h>
 
+#include <array>
+#include <cmath>
 #include <filesystem>
 
 #include <cocotte/learner.hpp>
@@ -156,6 +158,76 @@ TEST_F(ImGuiFixture, PointPixelHasItsSetsColour) {
         }
     }
     EXPECT_GE(checked, 2) << "one point of each final set";
+}
+
+// Learning in 3 batches, a frame in batch 1 draws its rows and none of the later ones: the pixel
+// at a later row's place is the plot's background, at an added row's a point's colour.
+TEST_F(ImGuiFixture, RowsOfLaterBatchesAreNotDrawn) {
+    ScratchDir scratch("render-batches");
+    ASSERT_EQ(run_cli("render --scene step --points 30 --seed 1 --batches 3 --trees 5 --every 5 "
+                      "--out " +
+                          quote(scratch / "f"),
+                      scratch)
+                  .exit_code,
+              0);
+    auto scene = scenes::find_scene("step")->create();
+    scene->set_parameter("points", 30);
+    scene->set_parameter("seed", 1);
+    const Dataset data = scene->generate();
+    TraceRecorder recorder(data);
+    LearnOptions options;
+    options.trees = 5;
+    options.batches.count = 3;
+    learn(data, options, &recorder);
+    Timeline timeline(data, recorder.take());
+    const TimelineGroupState& state = timeline.seek(5).groups[0];
+    ASSERT_EQ(state.batch, 1u);
+    ASSERT_EQ(state.rows, 10u);
+    const Pixels image = decode(fs::path(scratch / "f") / "step_000005.png");
+    ASSERT_EQ(image.width, 1280);
+    views::Frame frame;
+    frame.data = &data;
+    frame.timeline = &timeline;
+    views::ViewSettings settings;
+    const views::Layout layout =
+        views::compute_layout("studio", views::Rect{ImVec2(0, 0), ImVec2(1280, 720)}, false);
+    ASSERT_TRUE(layout.data.has_value());
+    const auto pixel = [&](PointIndex p) {
+        const ImVec2 at = views::point_position(frame, settings.data, *layout.data, p);
+        const auto x = static_cast<int>(at.x), y = static_cast<int>(at.y);
+        const unsigned char* px = &image.rgb[(static_cast<std::size_t>(y) * 1280 + x) * 3];
+        return std::array<int, 3>{px[0], px[1], px[2]};
+    };
+    // Clear of every other point, so no outline or ring crosses the centre.
+    const auto apart = [&](PointIndex p) {
+        const ImVec2 at = views::point_position(frame, settings.data, *layout.data, p);
+        for (std::size_t q = 0; q < data.size(); ++q) {
+            if (q == p) continue;
+            const ImVec2 other = views::point_position(frame, settings.data, *layout.data,
+                                                       static_cast<PointIndex>(q));
+            if (std::hypot(other.x - at.x, other.y - at.y) < 14.0f) return false;
+        }
+        return true;
+    };
+    const auto is_background = [&](const std::array<int, 3>& px) {
+        // The plot's white or the panel's grey; grid lines are lighter than any point colour.
+        return px[0] > 225 && px[1] > 225 && px[2] > 225;
+    };
+    int hidden = 0;
+    int drawn = 0;
+    for (std::size_t i = 0; i < data.size(); ++i) {
+        const auto p = static_cast<PointIndex>(i);
+        if (!apart(p)) continue;
+        if (state.added(p)) {
+            EXPECT_FALSE(is_background(pixel(p))) << "added row " << p << " is drawn";
+            ++drawn;
+        } else {
+            EXPECT_TRUE(is_background(pixel(p))) << "row " << p << " of a later batch is drawn";
+            ++hidden;
+        }
+    }
+    EXPECT_GE(hidden, 5);
+    EXPECT_GE(drawn, 2);
 }
 
 TEST(Render, PusherTableWithReplayAndEveryLayout) {

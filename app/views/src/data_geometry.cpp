@@ -123,8 +123,10 @@ std::optional<PointIndex> hit_test_point(const Frame& frame, const DataViewSetti
     if (!m.plot.contains(mouse)) return std::nullopt;
     std::optional<PointIndex> best;
     float best_distance = radius * radius;
+    const TimelineGroupState* state = detail::group_state(frame);
     for (std::size_t i = 0; i < frame.data->size(); ++i) {
         const auto p = static_cast<PointIndex>(i);
+        if (state != nullptr && !state->added(p)) continue;  // not drawn: a later batch's row
         const ImVec2 at = detail::point_at(*frame.data, m, frame.group, settings, p);
         const float dx = at.x - mouse.x;
         const float dy = at.y - mouse.y;

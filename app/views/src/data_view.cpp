@@ -160,8 +160,9 @@ void draw_crowded_points(ImDrawList* draw, const Frame& frame, const TimelineGro
     std::vector<bool> in_union(data.size(), false);
     for (SetId id : state.grouped)
         for (PointIndex p : state.sets.at(id).points) in_union[p] = true;
+    // Rows of later batches are not data yet: not drawn.
     for (PointIndex p = 0; p < data.size(); ++p)
-        if (!in_union[p]) add(p, p, theme().singleton);
+        if (!in_union[p] && state.added(p)) add(p, p, theme().singleton);
     for (SetId id : state.grouped) {
         const TimelineSet& set = state.sets.at(id);
         const ImU32 colour = detail::set_colour(frame, set);
@@ -185,6 +186,8 @@ void draw_points(ImDrawList* draw, const Frame& frame, const TimelineGroupState&
     const float r = theme().point_radius;
     const LightnessScale lightness = lightness_scale(frame, s);
     for (const auto& [id, set] : state.sets) {
+        // A row of a later batch is alone and not data yet: not drawn.
+        if (set.points.size() == 1 && !state.added(set.points[0])) continue;
         const ImU32 colour = detail::set_colour(frame, set);
         for (PointIndex p : set.points) {
             const ImVec2 at = detail::point_at(data, m, frame.group, s, p);
@@ -397,7 +400,9 @@ void draw_legend(ImDrawList* draw, const Frame& frame, const TimelineGroupState&
     const Theme& t = theme();
     std::vector<const TimelineSet*> sets;
     for (SetId id : state.grouped) sets.push_back(&state.sets.at(id));
-    const std::size_t alone = state.sets.size() - sets.size();
+    // Rows of later batches are alone but not counted as sets: they are not data yet.
+    const std::size_t later = state.rows_to_come(frame.data->size());
+    const std::size_t alone = state.sets.size() - sets.size() - later;
     // Largest first: the sets a viewer is watching grow; ties by id keep the order stable.
     std::stable_sort(sets.begin(), sets.end(), [](const TimelineSet* a, const TimelineSet* b) {
         return a->points.size() > b->points.size();
@@ -406,10 +411,10 @@ void draw_legend(ImDrawList* draw, const Frame& frame, const TimelineGroupState&
     const float x = m.plot.max.x + 14;
     float y = m.plot.min.y;
     const float width = rect.max.x - x - 20;
-    detail::draw_fitted_text(
-        draw, frame, ImVec2(x, y), t.text, t.label_scale,
-        std::to_string(state.sets.size()) + (state.sets.size() == 1 ? " set" : " sets"), width + 16,
-        "data.legend_entry", "data.legend");
+    detail::draw_fitted_text(draw, frame, ImVec2(x, y), t.text, t.label_scale,
+                             std::to_string(state.sets.size() - later) +
+                                 (state.sets.size() - later == 1 ? " set" : " sets"),
+                             width + 16, "data.legend_entry", "data.legend");
     y += line * 1.2f;
     const auto entry = [&](ImU32 colour, const std::string& text) {
         draw->AddCircleFilled(ImVec2(x + 6, y + line * 0.4f), 5.5f, colour, 12);
@@ -447,6 +452,13 @@ void draw_legend(ImDrawList* draw, const Frame& frame, const TimelineGroupState&
     }
     if (alone > 0)
         entry(t.singleton, std::to_string(alone) + (alone == 1 ? " singleton" : " singletons"));
+    if (later > 0) {
+        // No dot: they are not drawn.
+        detail::draw_fitted_text(draw, frame, ImVec2(x + 16, y), t.text_dim, t.tick_scale,
+                                 std::to_string(later) + " rows to come", width,
+                                 "data.legend_entry", "data.legend");
+        y += line;
+    }
     detail::record_box(frame, "data.legend", "data", data_view_legend_rect(frame, settings, rect));
 }
 

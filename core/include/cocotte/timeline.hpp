@@ -1,6 +1,7 @@
 // The full state of learning at any step, forward or backward, from a dataset and its trace.
 #pragma once
 
+#include <algorithm>
 #include <map>
 #include <memory>
 #include <set>
@@ -28,11 +29,17 @@ struct TimelineGroupState {
     std::set<SetId> grouped;
     std::vector<int> total_complexity;  // per output of the group
     bool classified = false;
-    // Learning in batches: the latest batch begun (1-based; 0 before any or in one go), of how
-    // many, and the rows learned from so far (the later rows are shown alone, not yet added).
+    // Learning in batches: the latest batch begun (1-based; 0 before the first or in one go), of
+    // how many (known from the start: 0 only in one go), and the rows learned from so far. The
+    // later rows are alone in `sets` but not yet data: views do not draw them (`added`).
     std::size_t batch = 0;
     std::size_t batches = 0;
     std::size_t rows = 0;
+    bool added(PointIndex p) const { return batches == 0 || p < rows; }
+    // How many of the data's `points` rows are not added yet (each alone in `sets`).
+    std::size_t rows_to_come(std::size_t points) const {
+        return batches == 0 ? 0 : points - std::min(rows, points);
+    }
     // The outliers found (sorted), once the outlier step is passed; dropped ones are in no set.
     std::vector<PointIndex> outliers;
     bool outliers_dropped = false;
