@@ -217,8 +217,9 @@ int render_compare(const RenderArguments& arguments, render::RenderJob& job, run
                   << ")\n";
         StderrProgress progress("cocotte render");
         // The second run learns a copy of the same points: both see exactly the same data.
+        // Every steal tried is a step, as in the studio: the frames are the studio's steps.
         learned[r] = run::learn_run(r == 0 ? run::SourceData(source) : std::move(source),
-                                    sets[r].options, &progress);
+                                    sets[r].options, &progress, run::TraceRecording::record_steals);
     }
     // One x axis for both halves, chosen from the first run's models, so both plot alike.
     if (arguments.projection.empty()) {
@@ -300,7 +301,9 @@ int run_render(const RenderArguments& arguments) {
     if (comparing) return render_compare(arguments, job, std::move(source), compare_sets);
     std::cerr << "cocotte render: learning " << data.size() << " points\n";
     StderrProgress progress("cocotte render");
-    run::LearnedRun learned = run::learn_run(std::move(source), options, &progress);
+    // Every steal tried is a step, as in the studio: the frames are the studio's steps.
+    run::LearnedRun learned =
+        run::learn_run(std::move(source), options, &progress, run::TraceRecording::record_steals);
     if (arguments.projection.empty()) {
         job.data_view.input_x =
             views::default_input_x(*learned.model, job.group, job.data_view.output);

@@ -163,7 +163,8 @@ TEST_F(StudioVariants, AStealIsShownWithTheStolenPointsAndTheTree) {
     ASSERT_EQ(frames.exit_code, 0) << frames.out << frames.err;
     const std::optional<std::size_t> steal = step_of_event(dir_ / "frames/frames.csv", "stolen");
     ASSERT_TRUE(steal.has_value()) << read_text(dir_ / "frames/frames.csv");
-    EXPECT_EQ(*steal, 2u);
+    // After the tries of the second pair popped, the steal of A.8.
+    EXPECT_GT(*steal, 2u);
     const Outcome shot = studio_at(options, *steal, "steal.png");
     ASSERT_EQ(shot.exit_code, 0) << shot.out << shot.err;
     const Image window = decode(dir_ / "steal.png");
@@ -175,6 +176,37 @@ TEST_F(StudioVariants, AStealIsShownWithTheStolenPointsAndTheTree) {
     EXPECT_GT(pixels_near(headless, 230, 110, 0), 40u);
     if (const char* keep = std::getenv("COCOTTE_KEEP_SHOTS")) {
         fs::copy_file(dir_ / "steal.png", fs::path(keep) / "studio-steal.png",
+                      fs::copy_options::overwrite_existing);
+    }
+}
+
+// The same six points: the try that wins (leaf p3 of A into p2), a step before the steal, as the
+// headless render draws it; and the first batch of two, its later rows hidden.
+TEST_F(StudioVariants, AStealTriedAndALaterBatchsRowsAreShownAsRender) {
+    ASSERT_TRUE(fs::exists(cocotte_cli())) << cocotte_cli() << ": build the cocotte target too";
+    const std::string data =
+        write_data({{1.0, 0.0}, {2.0, 0.0}, {2.9, 0.0}, {3.0, 0.5}, {4.1, 0.5}, {5.3, 0.5}});
+    const std::string options = data + " --mode cocotte-plus --trees 10 --explain detail";
+    ASSERT_EQ(render(options, 1).exit_code, 0);
+    const std::optional<std::size_t> steal = step_of_event(dir_ / "frames/frames.csv", "stolen");
+    ASSERT_TRUE(steal.has_value());
+    const std::size_t tried = *steal - 1;
+    ASSERT_EQ(step_of_event(dir_ / "frames/frames.csv", "steal tried").has_value(), true);
+    const Outcome shot = studio_at(options, tried, "tried.png");
+    ASSERT_EQ(shot.exit_code, 0) << shot.out << shot.err;
+    char name[32];
+    std::snprintf(name, sizeof name, "step_%06zu.png", tried);
+    expect_same_as_render(decode(dir_ / "tried.png"), decode(dir_ / "frames" / name));
+    const std::string batches = data + " --mode cocotte-plus --batches 2 --trees 10";
+    fs::remove_all(dir_ / "frames");
+    ASSERT_EQ(render(batches, 1).exit_code, 0);
+    const Outcome first = studio_at(batches, 2, "batch.png");
+    ASSERT_EQ(first.exit_code, 0) << first.out << first.err;
+    expect_same_as_render(decode(dir_ / "batch.png"), decode(dir_ / "frames/step_000002.png"));
+    if (const char* keep = std::getenv("COCOTTE_KEEP_SHOTS")) {
+        fs::copy_file(dir_ / "tried.png", fs::path(keep) / "studio-steal-tried.png",
+                      fs::copy_options::overwrite_existing);
+        fs::copy_file(dir_ / "batch.png", fs::path(keep) / "studio-batch-1.png",
                       fs::copy_options::overwrite_existing);
     }
 }
