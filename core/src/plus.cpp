@@ -178,7 +178,25 @@ class PlusRun {
   public:
     PlusRun(PhaseContext& context, PlusForest& forest) : context_(context), forest_(forest) {}
 
-    void run() {
+    // Passes until one changes nothing, when asked; a pass the step limit cut short is the last.
+    void run(PlusPasses passes) {
+        for (;;) {
+            const std::uint64_t changes_before = changes();
+            ++context_.stats.plus_passes;
+            run_pass();
+            if (passes == PlusPasses::once || changes() == changes_before ||
+                context_.out_of_steps()) {
+                return;
+            }
+        }
+    }
+
+  private:
+    std::uint64_t changes() const {
+        return context_.stats.merges_accepted + context_.stats.steals_accepted;
+    }
+
+    void run_pass() {
         PairQueue queue(context_.distance, forest_.point_count());
         const std::size_t n = forest_.point_count();
         const double pairs = std::max(1.0, static_cast<double>(n) * static_cast<double>(n - 1) / 2);
@@ -200,7 +218,6 @@ class PlusRun {
         }
     }
 
-  private:
     using Outcome = std::shared_ptr<const UnionOutcome>;
     using Key = std::uint64_t;
     static Key key(SetId a, SetId b) { return (static_cast<Key>(a) << 32) | b; }
@@ -283,6 +300,10 @@ class PlusRun {
         return std::nullopt;
     }
 
+    void report(const StealTry& tried) {
+        if (context_.observer) context_.observer->steal_tried(tried);
+    }
+
     // A.3.3 b/c: S on p's branch, from leaf(p) up to the child of the victim.
     void try_steals(PointIndex p, SetId victim, SetId thief, int& best,
                     std::optional<Steal>& choice) {
@@ -302,27 +323,48 @@ class PlusRun {
             if (seen.victim == victim && seen.thief == thief && seen.best >= best) break;
             walk_.push_back(stolen);
             ++context_.stats.steals_tried;
+            StealTry tried{context_.group_index,     victim, stolen, thief,
+                           StealTry::Verdict::bound, best};
             // cost(V) + cost(R) < best with every output of V at least 1 bounds each output of V
             // by best - cost(R) - (n_out - 1). R costs at least n_out; its exact cost is used
             // when known without a fit (remembered, proved, or a lone orphan): a tighter cap only
             // answers "too complex" sooner for fits that could not win.
             const std::optional<int> rest_cost = known_remainder_cost(victim, stolen);
             const int rest_floor = rest_cost.value_or(n_out);
-            if (rest_floor + n_out >= best) continue;
+            tried.remainder_cost = rest_cost.value_or(-1);
+            if (rest_floor + n_out >= best) {
+                report(tried);
+                continue;
+            }
             Outcome fit = union_fit(thief, stolen, best - rest_floor - (n_out - 1));
-            if (!fit->mergeable) continue;
+            if (!fit->mergeable) {
+                tried.verdict = StealTry::Verdict::thief_refused;
+                report(tried);
+                continue;
+            }
             const int fit_cost = cost_of(fit->models);
+            tried.thief_cost = fit_cost;
+            tried.verdict = StealTry::Verdict::not_cheaper;
             // R costs at least n_out: the steal cannot be strictly cheaper, no refit needed.
-            if (fit_cost + n_out >= best) continue;
+            if (fit_cost + n_out >= best) {
+                report(tried);
+                continue;
+            }
             // R costs at most cost(T): a steal that needs it cheaper than that, where it is
             // proved not to be, loses without the refit.
             if (fit_cost + forest_.node(victim).cost() >= best &&
                 !remainders_.contains(key(victim, stolen)) &&
                 remainder_costs_the_tree(victim, stolen)) {
+                tried.remainder_cost = forest_.node(victim).cost();
+                report(tried);
                 continue;
             }
             auto rest = remainder(victim, stolen);
             const int cost = fit_cost + rest->cost;
+            tried.remainder_cost = rest->cost;
+            tried.remainder = rest->kind;
+            if (cost < best) tried.verdict = StealTry::Verdict::cheaper;
+            report(tried);
             if (cost < best) {
                 best = cost;
                 choice = Steal{victim, stolen, thief, std::move(fit), std::move(rest)};
@@ -518,8 +560,8 @@ bool plus_remainder_costs_the_tree(const Dataset& data, const OutputGroup& group
     return true;
 }
 
-void run_plus_phase(PhaseContext& context, PlusForest& forest) {
-    PlusRun(context, forest).run();
+void run_plus_phase(PhaseContext& context, PlusForest& forest, PlusPasses passes) {
+    PlusRun(context, forest).run(passes);
 }
 
 }  // namespace cocotte

@@ -28,7 +28,7 @@ TEST(OptionsSchema, EachCommandListsTheOptionsOfItsParts) {
     for (const char* option :
          {"--points", "--seed", "--forest-seed", "--trees", "--threads", "--mode", "--metric",
           "--inputs-only-distance", "--no-artifact-filter", "--reference-fit", "--drop-outliers",
-          "--outlier-max-points", "--precision-scale"}) {
+          "--outlier-max-points", "--precision-scale", "--plus-passes"}) {
         EXPECT_NE(learn.find(option), std::string::npos) << option;
         EXPECT_NE(render.find(option), std::string::npos) << option;
     }
@@ -121,7 +121,7 @@ TEST(OptionsSchema, ModeSelectsTheLearnerAndCocottePlusIsTracedAndRendered) {
                 scratch);
     ASSERT_EQ(traced.exit_code, 0) << traced.err;
     const std::string trace = read_text(scratch / "trace.json");
-    EXPECT_NE(trace.find("\"version\": 2"), std::string::npos);
+    EXPECT_NE(trace.find("\"version\": 3"), std::string::npos);
     EXPECT_NE(trace.find("\"kind\": \"pair\""), std::string::npos);
     EXPECT_EQ(read_text(scratch / "traced.json"), read_text(scratch / "model.json"));
 
