@@ -117,6 +117,12 @@ TEST(ExplainVariants, BatchesSayTheRowsAndWhatTheRollbackDid) {
         return s.kind == TraceStep::Kind::batch && s.batch.batch == 2;
     });
     ASSERT_GT(second, 0u);
+    // Before the first batch step no row is in (the timeline draws none): the start says so.
+    EXPECT_EQ(explain_step(trace, 0, Explanation::plain, nullptr),
+              "At the start no experiment is in yet: the 22 come in 2 batches of the next rows "
+              "in file order");
+    EXPECT_EQ(explain_step(trace, 0, Explanation::detail, nullptr),
+              "the start: no row yet; 22 rows in 2 batches, in file order");
     EXPECT_EQ(step_event(trace, second), "batch added");
     EXPECT_EQ(explain_step(trace, second, Explanation::plain, nullptr),
               "Batch 2 of 2: rows 12 to 22 join what was learned so far");

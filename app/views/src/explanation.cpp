@@ -517,6 +517,17 @@ std::string explain_step(const Trace& trace, std::size_t step, Explanation expla
     const bool plain = explanation == Explanation::plain;
     if (step == 0 || trace.steps.empty()) {
         const std::string points = std::to_string(trace.points);
+        // Learning in batches, no row is in before the first batch step (Timeline's rule).
+        const auto first_batch =
+            std::find_if(trace.steps.begin(), trace.steps.end(),
+                         [](const TraceStep& s) { return s.kind == TraceStep::Kind::batch; });
+        if (first_batch != trace.steps.end()) {
+            const std::string batches = std::to_string(first_batch->batch.batches);
+            return plain ? "At the start no experiment is in yet: the " + points + " come in " +
+                               batches + " batches of the next rows in file order"
+                         : "the start: no row yet; " + points + " rows in " + batches +
+                               " batches, in file order";
+        }
         return plain ? "At the start each of the " + points +
                            " points is a set of its own: one point is always explained by a "
                            "constant"
