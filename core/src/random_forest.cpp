@@ -115,31 +115,48 @@ class GiniImpurity {
     double leaf_value() const {
         return static_cast<double>(std::max_element(node_.begin(), node_.end()) - node_.begin());
     }
-    void start_scan() {
+    // The running sums of one input's scan, as a value of its own: kept in registers while
+    // the scan writes the left counts.
+    class Scan {
+      public:
+        Scan(const std::int32_t* classes, const std::int64_t* node, std::int64_t* left,
+             std::int64_t total, std::int64_t right_squares)
+            : classes_(classes),
+              node_(node),
+              left_(left),
+              total_(total),
+              right_squares_(right_squares) {}
+        void move_left(std::int32_t point, std::uint32_t weight) {
+            const auto k = static_cast<std::size_t>(classes_[point]);
+            const std::int64_t w = weight;
+            const std::int64_t left = left_[k], right = node_[k] - left;
+            left_squares_ += 2 * left * w + w * w;
+            right_squares_ -= 2 * right * w - w * w;
+            left_[k] = left + w;
+            left_total_ += w;
+        }
+        double score() const {
+            return static_cast<double>(left_squares_) / static_cast<double>(left_total_) +
+                   static_cast<double>(right_squares_) / static_cast<double>(total_ - left_total_);
+        }
+
+      private:
+        const std::int32_t* classes_;
+        const std::int64_t* node_;
+        std::int64_t* left_;
+        std::int64_t total_, left_total_ = 0, left_squares_ = 0, right_squares_;
+    };
+    Scan start_scan() {
         std::fill(left_.begin(), left_.end(), 0);
-        left_total_ = 0;
-        left_squares_ = 0;
-        right_squares_ = 0;
-        for (std::int64_t c : node_) right_squares_ += c * c;
-    }
-    void move_left(std::int32_t point, std::uint32_t weight) {
-        const auto k = static_cast<std::size_t>(classes_[point]);
-        const std::int64_t w = weight;
-        const std::int64_t left = left_[k], right = node_[k] - left;
-        left_squares_ += 2 * left * w + w * w;
-        right_squares_ -= 2 * right * w - w * w;
-        left_[k] = left + w;
-        left_total_ += w;
-    }
-    double score() const {
-        return static_cast<double>(left_squares_) / static_cast<double>(left_total_) +
-               static_cast<double>(right_squares_) / static_cast<double>(total_ - left_total_);
+        std::int64_t right_squares = 0;
+        for (std::int64_t c : node_) right_squares += c * c;
+        return Scan(classes_, node_.data(), left_.data(), total_, right_squares);
     }
 
   private:
     const std::int32_t* classes_;
     std::vector<std::int64_t> node_, left_;
-    std::int64_t total_ = 0, left_total_ = 0, left_squares_ = 0, right_squares_ = 0;
+    std::int64_t total_ = 0;
 };
 
 // The squared-error criterion: a split maximises S_left^2 / L + S_right^2 / R (S the sums of
@@ -164,24 +181,32 @@ class SquaredError {
     std::int64_t total() const { return total_; }
     bool pure() const { return low_ == high_; }
     double leaf_value() const { return sum_ / static_cast<double>(total_); }
-    void start_scan() {
-        left_sum_ = 0.0;
-        left_total_ = 0;
-    }
-    void move_left(std::int32_t point, std::uint32_t weight) {
-        left_sum_ += weight * values_[point];
-        left_total_ += weight;
-    }
-    double score() const {
-        const double right_sum = sum_ - left_sum_;
-        return left_sum_ * left_sum_ / static_cast<double>(left_total_) +
-               right_sum * right_sum / static_cast<double>(total_ - left_total_);
-    }
+    // The running sums of one input's scan (see GiniImpurity::Scan).
+    class Scan {
+      public:
+        Scan(const double* values, double sum, std::int64_t total)
+            : values_(values), sum_(sum), total_(total) {}
+        void move_left(std::int32_t point, std::uint32_t weight) {
+            left_sum_ += weight * values_[point];
+            left_total_ += weight;
+        }
+        double score() const {
+            const double right_sum = sum_ - left_sum_;
+            return left_sum_ * left_sum_ / static_cast<double>(left_total_) +
+                   right_sum * right_sum / static_cast<double>(total_ - left_total_);
+        }
+
+      private:
+        const double* values_;
+        double sum_, left_sum_ = 0.0;
+        std::int64_t total_, left_total_ = 0;
+    };
+    Scan start_scan() const { return Scan(values_, sum_, total_); }
 
   private:
     const double* values_;
-    double sum_ = 0.0, low_ = 0.0, high_ = 0.0, left_sum_ = 0.0;
-    std::int64_t total_ = 0, left_total_ = 0;
+    double sum_ = 0.0, low_ = 0.0, high_ = 0.0;
+    std::int64_t total_ = 0;
 };
 
 // Grows trees one after another, reusing its buffers: one per part of the forest.
@@ -211,8 +236,10 @@ class TreeGrower {
             const std::int32_t* order = data_.order.data() + j * n;
             std::int32_t* sorted = sorted_.data() + j * n;
             std::size_t m = 0;
+            // Written always, kept when drawn: a third of the points are not, at random.
             for (std::size_t p = 0; p < n; ++p) {
-                if (weight_[static_cast<std::size_t>(order[p])] > 0) sorted[m++] = order[p];
+                sorted[m] = order[p];
+                m += weight_[static_cast<std::size_t>(order[p])] > 0 ? 1 : 0;
             }
             drawn = m;
         }
@@ -237,11 +264,11 @@ class TreeGrower {
         for (std::size_t j = 0; j < data_.inputs; ++j) {
             const std::int32_t* sorted = sorted_.data() + j * n;
             const double* x = data_.columns + j * n;
-            impurity_.start_scan();
+            auto scan = impurity_.start_scan();
             for (std::size_t p = begin; p + 1 < end; ++p) {
-                impurity_.move_left(sorted[p], weight_[static_cast<std::size_t>(sorted[p])]);
+                scan.move_left(sorted[p], weight_[static_cast<std::size_t>(sorted[p])]);
                 if (!(x[sorted[p]] < x[sorted[p + 1]])) continue;
-                const double score = impurity_.score();
+                const double score = scan.score();
                 if (score > best) {
                     best = score;
                     best_input = j;
@@ -264,13 +291,14 @@ class TreeGrower {
             if (j == best_input) continue;
             std::int32_t* sorted = sorted_.data() + j * n;
             std::size_t first = begin, second = 0;
+            // Both writes, one kept: the side of a point is a coin toss to the branch predictor.
             for (std::size_t p = begin; p < end; ++p) {
                 const std::int32_t point = sorted[p];
-                if (first_side_[static_cast<std::size_t>(point)]) {
-                    sorted[first++] = point;
-                } else {
-                    scratch_[second++] = point;
-                }
+                const std::size_t side = first_side_[static_cast<std::size_t>(point)];
+                sorted[first] = point;
+                scratch_[second] = point;
+                first += side;
+                second += 1 - side;
             }
             std::copy(scratch_.begin(), scratch_.begin() + static_cast<std::ptrdiff_t>(second),
                       sorted + first);
