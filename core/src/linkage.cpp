@@ -34,6 +34,30 @@ double PointDistance::operator()(PointIndex a, PointIndex b) const {
     return sum;
 }
 
+void PointDistance::distances_from(PointIndex a, PointIndex first, std::size_t count, float* out,
+                                   std::vector<double>& sums) const {
+    const auto dims = static_cast<std::size_t>(coordinates_.rows());
+    const double* pa = coordinates_.data() + static_cast<std::size_t>(a) * dims;
+    const double* points = coordinates_.data() + static_cast<std::size_t>(first) * dims;
+    sums.assign(count, 0.0);
+    // Coordinate by coordinate over all the points: the sums do not wait on each other.
+    for (std::size_t k = 0; k < dims; ++k) {
+        const double x = pa[k];
+        const double* column = points + k;
+        if (metric_ == Metric::euclidean) {
+            for (std::size_t j = 0; j < count; ++j) {
+                const double t = x - column[j * dims];
+                sums[j] += t * t;
+            }
+        } else {
+            for (std::size_t j = 0; j < count; ++j) sums[j] += std::abs(x - column[j * dims]);
+        }
+    }
+    for (std::size_t j = 0; j < count; ++j) {
+        out[j] = static_cast<float>(metric_ == Metric::euclidean ? std::sqrt(sums[j]) : sums[j]);
+    }
+}
+
 namespace {
 
 constexpr std::uint32_t kLeafSize = 8;
@@ -42,7 +66,7 @@ constexpr std::uint32_t kLeafSize = 8;
 
 // The best partner of one point: the smallest (float distance, set id) over the points of
 // other sets that are not refused with the point's set.
-struct LinkageQueue::Search {
+struct TreeLinkageQueue::Search {
     PointIndex point;
     const double* x;
     PointIndex root;
@@ -60,14 +84,14 @@ struct LinkageQueue::Search {
 };
 
 // Heap order: the smallest key on top; the point only makes the order total.
-bool LinkageQueue::entry_after(const Entry& a, const Entry& b) {
+bool TreeLinkageQueue::entry_after(const Entry& a, const Entry& b) {
     if (a.distance != b.distance) return a.distance > b.distance;
     if (a.low != b.low) return a.low > b.low;
     if (a.high != b.high) return a.high > b.high;
     return a.point > b.point;
 }
 
-LinkageQueue::LinkageQueue(const PointDistance& distance)
+TreeLinkageQueue::TreeLinkageQueue(const PointDistance& distance)
     : distance_(distance),
       dims_(static_cast<std::size_t>(distance.coordinates().rows())),
       live_count_(distance.size()) {
@@ -102,7 +126,7 @@ LinkageQueue::LinkageQueue(const PointDistance& distance)
     settle();
 }
 
-std::uint32_t LinkageQueue::build(std::uint32_t begin, std::uint32_t end) {
+std::uint32_t TreeLinkageQueue::build(std::uint32_t begin, std::uint32_t end) {
     const auto index = static_cast<std::uint32_t>(nodes_.size());
     nodes_.push_back(Node{begin, end, kLeaf, kLeaf, false, 0});
     const Eigen::MatrixXd& c = distance_.coordinates();
@@ -146,7 +170,7 @@ std::uint32_t LinkageQueue::build(std::uint32_t begin, std::uint32_t end) {
 // Computed term by term in PointDistance's order: every operation is monotone, so the bound
 // never exceeds the distance PointDistance computes for a point in the box. The small margin
 // keeps that true should the compiler fuse multiplications and additions differently.
-float LinkageQueue::lower_bound(std::uint32_t node, const double* x) const {
+float TreeLinkageQueue::lower_bound(std::uint32_t node, const double* x) const {
     const double* lo = box_.data() + static_cast<std::size_t>(node) * 2 * dims_;
     const double* hi = lo + dims_;
     double sum = 0.0;
@@ -164,7 +188,7 @@ float LinkageQueue::lower_bound(std::uint32_t node, const double* x) const {
     return static_cast<float>(sum * (1.0 - 1e-12));
 }
 
-PointIndex LinkageQueue::find(PointIndex p) {
+PointIndex TreeLinkageQueue::find(PointIndex p) {
     PointIndex root = p;
     while (parent_[root] != root) root = parent_[root];
     while (parent_[p] != root) {
@@ -175,12 +199,12 @@ PointIndex LinkageQueue::find(PointIndex p) {
     return root;
 }
 
-bool LinkageQueue::is_refused(SetId a, SetId b) const {
+bool TreeLinkageQueue::is_refused(SetId a, SetId b) const {
     if (a > b) std::swap(a, b);
     return refused_.count((std::uint64_t{a} << 32) | b) > 0;
 }
 
-void LinkageQueue::search(std::uint32_t index, float bound, Search& s) {
+void TreeLinkageQueue::search(std::uint32_t index, float bound, Search& s) {
     Node& node = nodes_[index];
     // Ids only grow, so a stale smallest id still bounds the node's keys from below.
     if (!s.improves(bound, node.min_id)) return;
@@ -247,7 +271,7 @@ void LinkageQueue::search(std::uint32_t index, float bound, Search& s) {
     if (!node.uniform) node.min_id = std::min(nodes_[near].min_id, nodes_[far].min_id);
 }
 
-LinkageQueue::Search LinkageQueue::best_partner(PointIndex p) {
+TreeLinkageQueue::Search TreeLinkageQueue::best_partner(PointIndex p) {
     const PointIndex root = find(p);
     Search s{p, distance_.coordinates().data() + static_cast<std::size_t>(p) * dims_, root,
              id_of_root_[root], refusals_of_id_[id_of_root_[root]] > 0};
@@ -260,7 +284,7 @@ LinkageQueue::Search LinkageQueue::best_partner(PointIndex p) {
     return s;
 }
 
-void LinkageQueue::rescan(PointIndex p) {
+void TreeLinkageQueue::rescan(PointIndex p) {
     const Search s = best_partner(p);
     const std::uint32_t version = ++version_[p];
     if (!s.found) return;
@@ -274,7 +298,7 @@ void LinkageQueue::rescan(PointIndex p) {
 // Keys only grow (sets grow, ids grow, refusals add) except where a refused partner merges into
 // a new set; the point at the other end of that closest pair searched after both sides existed,
 // or is flagged and searches again when its own set merges.
-void LinkageQueue::settle() {
+void TreeLinkageQueue::settle() {
     if (heap_.size() > 4 * version_.size() + 1024) {
         std::erase_if(heap_, [&](const Entry& e) { return e.version != version_[e.point]; });
         std::make_heap(heap_.begin(), heap_.end(), entry_after);
@@ -304,7 +328,7 @@ void LinkageQueue::settle() {
     }
 }
 
-void LinkageQueue::merged(SetId a, SetId b, SetId merged_id) {
+void TreeLinkageQueue::merged(SetId a, SetId b, SetId merged_id) {
     PointIndex ra = root_of_id_.at(a);
     PointIndex rb = root_of_id_.at(b);
     if (size_[ra] < size_[rb]) std::swap(ra, rb);
@@ -328,12 +352,185 @@ void LinkageQueue::merged(SetId a, SetId b, SetId merged_id) {
     settle();
 }
 
-void LinkageQueue::refused(SetId a, SetId b) {
+void TreeLinkageQueue::refused(SetId a, SetId b) {
     if (a > b) std::swap(a, b);
     refused_.insert((std::uint64_t{a} << 32) | b);
     ++refusals_of_id_.at(a);
     ++refusals_of_id_.at(b);
     settle();
 }
+
+DenseLinkageQueue::DenseLinkageQueue(const PointDistance& distance)
+    : slots_(distance.size()), live_count_(slots_) {
+    distances_.resize(slots_ * (slots_ - (slots_ > 0 ? 1 : 0)) / 2);
+    id_of_slot_.resize(slots_);
+    slot_of_id_.resize(slots_);
+    live_.assign(slots_, 1);
+    nearest_.assign(slots_, kNone);
+    nearest_distance_.assign(slots_, std::numeric_limits<float>::infinity());
+    nearest_ties_.assign(slots_, 0);
+    for (Slot i = 0; i < slots_; ++i) {
+        id_of_slot_[i] = i;
+        slot_of_id_[i] = i;
+    }
+    const auto take = [this](Slot s, Slot partner, float d) {
+        if (d < nearest_distance_[s]) {
+            nearest_distance_[s] = d;
+            nearest_[s] = partner;
+            nearest_ties_[s] = 1;
+        } else if (d == nearest_distance_[s]) {
+            ++nearest_ties_[s];  // the first of equal distances has the smaller id
+        }
+    };
+    float* cell = distances_.data();
+    std::vector<double> sums;
+    for (Slot i = 0; i < slots_; ++i) {
+        distance.distances_from(i, i + 1, slots_ - i - 1, cell, sums);
+        for (Slot j = i + 1; j < slots_; ++j, ++cell) {
+            take(i, j, *cell);
+            take(j, i, *cell);
+        }
+    }
+}
+
+float& DenseLinkageQueue::at(Slot i, Slot j) {
+    if (i > j) std::swap(i, j);
+    return distances_[static_cast<std::size_t>(i) * (2 * slots_ - i - 1) / 2 + (j - i - 1)];
+}
+
+bool DenseLinkageQueue::is_refused(SetId a, SetId b) const {
+    if (a > b) std::swap(a, b);
+    return refused_.count((std::uint64_t{a} << 32) | b) > 0;
+}
+
+namespace {
+
+// The order of pair keys (distance, smaller id, larger id).
+bool key_before(float d1, SetId a1, SetId b1, float d2, SetId a2, SetId b2) {
+    if (a1 > b1) std::swap(a1, b1);
+    if (a2 > b2) std::swap(a2, b2);
+    if (d1 != d2) return d1 < d2;
+    if (a1 != a2) return a1 < a2;
+    return b1 < b2;
+}
+
+}  // namespace
+
+std::optional<LinkageCandidate> DenseLinkageQueue::next() const {
+    Slot best = kNone;
+    for (Slot s = 0; s < slots_; ++s) {
+        if (!live_[s] || nearest_[s] == kNone) continue;
+        if (best == kNone ||
+            key_before(nearest_distance_[s], id_of_slot_[s], id_of_slot_[nearest_[s]],
+                       nearest_distance_[best], id_of_slot_[best], id_of_slot_[nearest_[best]])) {
+            best = s;
+        }
+    }
+    if (best == kNone) return std::nullopt;
+    SetId a = id_of_slot_[best];
+    SetId b = id_of_slot_[nearest_[best]];
+    if (a > b) std::swap(a, b);
+    return LinkageCandidate{a, b, static_cast<double>(nearest_distance_[best])};
+}
+
+void DenseLinkageQueue::merged(SetId a, SetId b, SetId merged_id) {
+    const Slot sa = slot_of_id_.at(a);
+    const Slot sb = slot_of_id_.at(b);
+    live_[sb] = 0;
+    --live_count_;
+    nearest_[sb] = kNone;
+    id_of_slot_[sa] = merged_id;
+    if (slot_of_id_.size() <= merged_id) slot_of_id_.resize(merged_id + 1, kNone);
+    slot_of_id_[merged_id] = sa;
+    std::vector<Slot> rescan;
+    for (Slot t = 0; t < slots_; ++t) {
+        if (!live_[t] || t == sa) continue;
+        const float da = at(sa, t);
+        const float db = at(sb, t);
+        const float d = std::min(da, db);
+        at(sa, t) = d;
+        const Slot previous = nearest_[t];
+        // The union is refused with nobody: it can come closer than t's nearest.
+        if (previous == kNone || d < nearest_distance_[t]) {
+            nearest_[t] = sa;
+            nearest_distance_[t] = d;
+            nearest_ties_[t] = 1;
+            continue;
+        }
+        if (d > nearest_distance_[t]) continue;
+        // At t's nearest distance: the union replaces whichever of a and b counted there.
+        const SetId t_id = id_of_slot_[t];
+        std::uint32_t ties = nearest_ties_[t] + 1;
+        if (da == d && !is_refused(t_id, a)) --ties;
+        if (db == d && !is_refused(t_id, b)) --ties;
+        nearest_ties_[t] = ties;
+        if (previous == sa || previous == sb) {
+            // The union's id is the largest: among other ties it loses, so search again.
+            if (ties == 1) {
+                nearest_[t] = sa;
+            } else {
+                rescan.push_back(t);
+            }
+        } else if (key_before(d, t_id, merged_id, nearest_distance_[t], t_id,
+                              id_of_slot_[previous])) {
+            nearest_[t] = sa;
+        }
+    }
+    find_nearest(sa);
+    for (Slot t : rescan) find_nearest(t);
+}
+
+void DenseLinkageQueue::refused(SetId a, SetId b) {
+    if (a > b) std::swap(a, b);
+    refused_.insert((std::uint64_t{a} << 32) | b);
+    find_nearest(slot_of_id_.at(a));
+    find_nearest(slot_of_id_.at(b));
+}
+
+void DenseLinkageQueue::find_nearest(Slot s) {
+    Slot best = kNone;
+    float best_distance = std::numeric_limits<float>::infinity();
+    std::uint32_t ties = 0;
+    const SetId id = id_of_slot_[s];
+    for (Slot t = 0; t < slots_; ++t) {
+        if (t == s || !live_[t]) continue;
+        const float d = at(s, t);
+        if (d > best_distance) continue;
+        if (is_refused(id, id_of_slot_[t])) continue;
+        if (d < best_distance) {
+            best = t;
+            best_distance = d;
+            ties = 1;
+        } else {
+            ++ties;
+            if (key_before(d, id, id_of_slot_[t], best_distance, id, id_of_slot_[best])) best = t;
+        }
+    }
+    nearest_[s] = best;
+    nearest_distance_[s] = best_distance;
+    nearest_ties_[s] = ties;
+}
+
+namespace {
+
+std::variant<DenseLinkageQueue, TreeLinkageQueue> queue_for(const PointDistance& distance) {
+    const std::size_t n = distance.size();
+    if (n > kMaxLinkagePoints) {
+        throw std::invalid_argument("learning takes at most " + std::to_string(kMaxLinkagePoints) +
+                                    " points per run (" + std::to_string(n) +
+                                    " given): beyond that a run takes hours (its LP solves grow "
+                                    "about as n^1.5); take fewer with --points");
+    }
+    if (n <= kDenseLinkagePoints) {
+        return std::variant<DenseLinkageQueue, TreeLinkageQueue>(
+            std::in_place_type<DenseLinkageQueue>, distance);
+    }
+    return std::variant<DenseLinkageQueue, TreeLinkageQueue>(std::in_place_type<TreeLinkageQueue>,
+                                                             distance);
+}
+
+}  // namespace
+
+LinkageQueue::LinkageQueue(const PointDistance& distance) : queue_(queue_for(distance)) {}
 
 }  // namespace cocotte

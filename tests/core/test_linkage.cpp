@@ -5,6 +5,8 @@
 
 #include <cmath>
 #include <optional>
+#include <random>
+#include <string>
 #include <vector>
 
 namespace cocotte {
@@ -94,10 +96,52 @@ TEST(PointDistanceTest, ManhattanWithTheGroupsOutputs) {
     EXPECT_DOUBLE_EQ(both(1, 0), 3.0 + 4.0 + 100.0 + 4.0);
 }
 
-TEST(LinkageQueueTest, ClosestPairFirst) {
+TEST(PointDistanceTest, DistancesFromAreTheSameFloatsAsOneByOne) {
+    // Random points in 14 inputs and 3 outputs, as the arm: every metric, with and without the
+    // outputs; the batch must round exactly as the single distance does.
+    std::mt19937_64 random(42);
+    std::uniform_real_distribution<double> uniform(-2.0, 2.0);
+    Dataset data;
+    for (char k = 0; k < 14; ++k) data.input_names.emplace_back(1, static_cast<char>('a' + k));
+    data.output_names = {"x", "y", "z"};
+    data.groups = {OutputGroup{{0, 1, 2}}};
+    const Eigen::Index n = 61;
+    data.inputs.resize(n, 14);
+    data.outputs.resize(n, 3);
+    for (Eigen::Index i = 0; i < n; ++i) {
+        for (Eigen::Index k = 0; k < 14; ++k) data.inputs(i, k) = uniform(random);
+        for (Eigen::Index k = 0; k < 3; ++k) data.outputs(i, k) = uniform(random);
+    }
+    data.precisions = Eigen::MatrixXd::Constant(n, 3, 0.1);
+    std::vector<double> sums;
+    for (const Metric metric : {Metric::euclidean, Metric::manhattan}) {
+        for (const bool outputs : {false, true}) {
+            const PointDistance distance(data, data.groups[0], DistanceOptions{metric, outputs});
+            for (PointIndex a = 0; a < n; a += 7) {
+                const PointIndex first = a / 2;
+                const std::size_t count = static_cast<std::size_t>(n) - first;
+                std::vector<float> out(count);
+                distance.distances_from(a, first, count, out.data(), sums);
+                for (std::size_t j = 0; j < count; ++j) {
+                    EXPECT_EQ(out[j], static_cast<float>(distance(a, first + j)))
+                        << to_string(metric) << (outputs ? " with outputs" : "") << " from " << a
+                        << " to " << first + j;
+                }
+            }
+        }
+    }
+}
+
+// Every queue: the learner's, and the dense and tree ones it picks from by the point count.
+template <class Queue>
+class LinkageQueueTest : public ::testing::Test {};
+using Queues = ::testing::Types<LinkageQueue, DenseLinkageQueue, TreeLinkageQueue>;
+TYPED_TEST_SUITE(LinkageQueueTest, Queues);
+
+TYPED_TEST(LinkageQueueTest, ClosestPairFirst) {
     const Dataset data = on_a_line({0.0, 10.0, 3.0, 4.5});
     const PointDistance distance(data, data.groups[0], kInputsOnly);
-    LinkageQueue queue(distance);
+    TypeParam queue(distance);
     EXPECT_EQ(queue.live_sets(), 4u);
     expect_candidate(queue.next(), 2, 3, 1.5);
     // next() does not consume: the same pair until it is merged or refused.
@@ -117,11 +161,11 @@ TEST(LinkageQueueTest, ClosestPairFirst) {
     EXPECT_EQ(queue.live_sets(), 4u);
 }
 
-TEST(LinkageQueueTest, TiesBySmallerIdThenLargerId) {
+TYPED_TEST(LinkageQueueTest, TiesBySmallerIdThenLargerId) {
     // Point 0 at 0, point 1 at -1, point 2 at 1: (0, 1) and (0, 2) both at 1, (1, 2) at 2.
     const Dataset data = on_a_line({0.0, -1.0, 1.0});
     const PointDistance distance(data, data.groups[0], kInputsOnly);
-    LinkageQueue queue(distance);
+    TypeParam queue(distance);
     expect_candidate(queue.next(), 0, 1, 1.0);
     queue.refused(0, 1);
     expect_candidate(queue.next(), 0, 2, 1.0);
@@ -131,17 +175,17 @@ TEST(LinkageQueueTest, TiesBySmallerIdThenLargerId) {
     EXPECT_FALSE(queue.next().has_value());
 }
 
-TEST(LinkageQueueTest, TiesPreferTheSmallerFirstIdOverTheSmallerSecond) {
+TYPED_TEST(LinkageQueueTest, TiesPreferTheSmallerFirstIdOverTheSmallerSecond) {
     // (1, 3) and (0, 2) both at distance 1: (0, 2) first; then (1, 3).
     const Dataset data = on_a_line({0.0, 5.0, 1.0, 6.0});
     const PointDistance distance(data, data.groups[0], kInputsOnly);
-    LinkageQueue queue(distance);
+    TypeParam queue(distance);
     expect_candidate(queue.next(), 0, 2, 1.0);
     queue.refused(0, 2);
     expect_candidate(queue.next(), 1, 3, 1.0);
 }
 
-TEST(LinkageQueueTest, TiesHoldAmongManyEqualDistances) {
+TYPED_TEST(LinkageQueueTest, TiesHoldAmongManyEqualDistances) {
     // Four points at the corners of a unit square: four pairs at 1, two at sqrt(2).
     Dataset data;
     data.input_names = {"a", "b"};
@@ -152,7 +196,7 @@ TEST(LinkageQueueTest, TiesHoldAmongManyEqualDistances) {
     data.outputs = Eigen::MatrixXd::Zero(4, 1);
     data.precisions = Eigen::MatrixXd::Constant(4, 1, 0.1);
     const PointDistance distance(data, data.groups[0], kInputsOnly);
-    LinkageQueue queue(distance);
+    TypeParam queue(distance);
     const std::vector<std::pair<SetId, SetId>> expected = {{0, 2}, {0, 3}, {1, 2},
                                                            {1, 3}, {0, 1}, {2, 3}};
     for (const auto& [a, b] : expected) {
@@ -165,11 +209,11 @@ TEST(LinkageQueueTest, TiesHoldAmongManyEqualDistances) {
     EXPECT_FALSE(queue.next().has_value());
 }
 
-TEST(LinkageQueueTest, MergedSetTakesTheSmallerDistanceOfItsParts) {
+TYPED_TEST(LinkageQueueTest, MergedSetTakesTheSmallerDistanceOfItsParts) {
     // x = 0, 1, 5, 7.
     const Dataset data = on_a_line({0.0, 1.0, 5.0, 7.0});
     const PointDistance distance(data, data.groups[0], kInputsOnly);
-    LinkageQueue queue(distance);
+    TypeParam queue(distance);
     expect_candidate(queue.next(), 0, 1, 1.0);
     queue.merged(0, 1, 4);
     EXPECT_EQ(queue.live_sets(), 3u);
@@ -183,11 +227,11 @@ TEST(LinkageQueueTest, MergedSetTakesTheSmallerDistanceOfItsParts) {
     EXPECT_FALSE(queue.next().has_value());
 }
 
-TEST(LinkageQueueTest, UnionIsOfferedEvenWhereAPartWasRefused) {
+TYPED_TEST(LinkageQueueTest, UnionIsOfferedEvenWhereAPartWasRefused) {
     // x = 0, 1, 3: (0, 1) refused, then 1 and 2 merge; {1, 2} is 1 from 0 and must be offered.
     const Dataset data = on_a_line({0.0, 1.0, 3.0});
     const PointDistance distance(data, data.groups[0], kInputsOnly);
-    LinkageQueue queue(distance);
+    TypeParam queue(distance);
     expect_candidate(queue.next(), 0, 1, 1.0);
     queue.refused(0, 1);
     expect_candidate(queue.next(), 1, 2, 2.0);
@@ -198,10 +242,10 @@ TEST(LinkageQueueTest, UnionIsOfferedEvenWhereAPartWasRefused) {
     EXPECT_FALSE(queue.next().has_value());
 }
 
-TEST(LinkageQueueTest, MergedPartsAreNeverOfferedAgain) {
+TYPED_TEST(LinkageQueueTest, MergedPartsAreNeverOfferedAgain) {
     const Dataset data = on_a_line({0.0, 1.0, 3.0, 6.0, 10.0});
     const PointDistance distance(data, data.groups[0], kInputsOnly);
-    LinkageQueue queue(distance);
+    TypeParam queue(distance);
     // Single linkage along a line with growing gaps: each step adds the next point.
     const std::vector<std::tuple<SetId, SetId, double>> expected = {
         {0, 1, 1.0}, {2, 5, 2.0}, {3, 6, 3.0}, {4, 7, 4.0}};
@@ -216,11 +260,11 @@ TEST(LinkageQueueTest, MergedPartsAreNeverOfferedAgain) {
     EXPECT_FALSE(queue.next().has_value());
 }
 
-TEST(LinkageQueueTest, MergedIdsKeepTheirOrderInTies) {
+TYPED_TEST(LinkageQueueTest, MergedIdsKeepTheirOrderInTies) {
     // x = 0, 2, 10, 12, 20: 0-1 merge into 5, 2-3 into 6; {0,1}-{2,3} at 8 ties with {2,3}-4 at 8.
     const Dataset data = on_a_line({0.0, 2.0, 10.0, 12.0, 20.0});
     const PointDistance distance(data, data.groups[0], kInputsOnly);
-    LinkageQueue queue(distance);
+    TypeParam queue(distance);
     expect_candidate(queue.next(), 0, 1, 2.0);
     queue.merged(0, 1, 5);
     expect_candidate(queue.next(), 2, 3, 2.0);
@@ -233,10 +277,10 @@ TEST(LinkageQueueTest, MergedIdsKeepTheirOrderInTies) {
     expect_candidate(queue.next(), 4, 7, 8.0);
 }
 
-TEST(LinkageQueueTest, SinglePointHasNoPair) {
+TYPED_TEST(LinkageQueueTest, SinglePointHasNoPair) {
     const Dataset data = on_a_line({3.0});
     const PointDistance distance(data, data.groups[0], kInputsOnly);
-    LinkageQueue queue(distance);
+    TypeParam queue(distance);
     EXPECT_EQ(queue.live_sets(), 1u);
     EXPECT_FALSE(queue.next().has_value());
 }

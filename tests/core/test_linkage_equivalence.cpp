@@ -1,5 +1,6 @@
-// The kd-tree linkage queue against the dense one it replaced, and both against brute force:
-// identical candidates at every step under random merge and refuse decisions.
+// The kd-tree linkage queue against the dense one, the learner's LinkageQueue against both, and
+// all of them against brute force: identical candidates at every step under random merge and
+// refuse decisions.
 #include <cocotte/linkage.hpp>
 
 #include <gtest/gtest.h>
@@ -14,174 +15,6 @@
 
 namespace cocotte {
 namespace {
-
-// The former implementation, kept as the oracle: a condensed distance matrix, every nearest
-// partner kept per slot, O(n) per step.
-class DenseLinkageQueue {
-  public:
-    using Candidate = LinkageQueue::Candidate;
-
-    explicit DenseLinkageQueue(const PointDistance& distance)
-        : slots_(distance.size()), live_count_(slots_) {
-        distances_.resize(slots_ * (slots_ - (slots_ > 0 ? 1 : 0)) / 2);
-        id_of_slot_.resize(slots_);
-        slot_of_id_.resize(slots_);
-        live_.assign(slots_, 1);
-        nearest_.assign(slots_, kNone);
-        nearest_distance_.assign(slots_, std::numeric_limits<float>::infinity());
-        nearest_ties_.assign(slots_, 0);
-        for (Slot i = 0; i < slots_; ++i) {
-            id_of_slot_[i] = i;
-            slot_of_id_[i] = i;
-        }
-        float* cell = distances_.data();
-        for (Slot i = 0; i < slots_; ++i) {
-            for (Slot j = i + 1; j < slots_; ++j, ++cell) {
-                const float d = static_cast<float>(distance(i, j));
-                *cell = d;
-                update_initial_nearest(i, j, d);
-                update_initial_nearest(j, i, d);
-            }
-        }
-    }
-
-    std::optional<Candidate> next() const {
-        Slot best = kNone;
-        for (Slot s = 0; s < slots_; ++s) {
-            if (!live_[s] || nearest_[s] == kNone) continue;
-            if (best == kNone ||
-                better(nearest_distance_[s], id_of_slot_[s], id_of_slot_[nearest_[s]],
-                       nearest_distance_[best], id_of_slot_[best], id_of_slot_[nearest_[best]])) {
-                best = s;
-            }
-        }
-        if (best == kNone) return std::nullopt;
-        SetId a = id_of_slot_[best];
-        SetId b = id_of_slot_[nearest_[best]];
-        if (a > b) std::swap(a, b);
-        return Candidate{a, b, static_cast<double>(nearest_distance_[best])};
-    }
-
-    void merged(SetId a, SetId b, SetId merged_id) {
-        const Slot sa = slot_of_id_.at(a);
-        const Slot sb = slot_of_id_.at(b);
-        live_[sb] = 0;
-        --live_count_;
-        nearest_[sb] = kNone;
-        id_of_slot_[sa] = merged_id;
-        if (slot_of_id_.size() <= merged_id) slot_of_id_.resize(merged_id + 1, kNone);
-        slot_of_id_[merged_id] = sa;
-        std::vector<Slot> rescan;
-        for (Slot t = 0; t < slots_; ++t) {
-            if (!live_[t] || t == sa) continue;
-            const float da = at(sa, t);
-            const float db = at(sb, t);
-            const float d = std::min(da, db);
-            at(sa, t) = d;
-            const Slot previous = nearest_[t];
-            if (previous == kNone || d < nearest_distance_[t]) {
-                nearest_[t] = sa;
-                nearest_distance_[t] = d;
-                nearest_ties_[t] = 1;
-                continue;
-            }
-            if (d > nearest_distance_[t]) continue;
-            const SetId t_id = id_of_slot_[t];
-            std::uint32_t ties = nearest_ties_[t] + 1;
-            if (da == d && !is_refused(t_id, a)) --ties;
-            if (db == d && !is_refused(t_id, b)) --ties;
-            nearest_ties_[t] = ties;
-            if (previous == sa || previous == sb) {
-                if (ties == 1) {
-                    nearest_[t] = sa;
-                } else {
-                    rescan.push_back(t);
-                }
-            } else if (better(d, t_id, merged_id, nearest_distance_[t], t_id,
-                              id_of_slot_[previous])) {
-                nearest_[t] = sa;
-            }
-        }
-        find_nearest(sa);
-        for (Slot t : rescan) find_nearest(t);
-    }
-
-    void refused(SetId a, SetId b) {
-        if (a > b) std::swap(a, b);
-        refused_.insert((std::uint64_t{a} << 32) | b);
-        find_nearest(slot_of_id_.at(a));
-        find_nearest(slot_of_id_.at(b));
-    }
-
-    std::size_t live_sets() const { return live_count_; }
-
-  private:
-    using Slot = std::uint32_t;
-    static constexpr Slot kNone = std::numeric_limits<Slot>::max();
-
-    float& at(Slot i, Slot j) {
-        if (i > j) std::swap(i, j);
-        return distances_[static_cast<std::size_t>(i) * (2 * slots_ - i - 1) / 2 + (j - i - 1)];
-    }
-
-    bool is_refused(SetId a, SetId b) const {
-        if (a > b) std::swap(a, b);
-        return refused_.count((std::uint64_t{a} << 32) | b) > 0;
-    }
-
-    static bool better(float d1, SetId a1, SetId b1, float d2, SetId a2, SetId b2) {
-        if (a1 > b1) std::swap(a1, b1);
-        if (a2 > b2) std::swap(a2, b2);
-        if (d1 != d2) return d1 < d2;
-        if (a1 != a2) return a1 < a2;
-        return b1 < b2;
-    }
-
-    void update_initial_nearest(Slot s, Slot partner, float d) {
-        if (d < nearest_distance_[s]) {
-            nearest_distance_[s] = d;
-            nearest_[s] = partner;
-            nearest_ties_[s] = 1;
-        } else if (d == nearest_distance_[s]) {
-            ++nearest_ties_[s];
-        }
-    }
-
-    void find_nearest(Slot s) {
-        Slot best = kNone;
-        float best_distance = std::numeric_limits<float>::infinity();
-        std::uint32_t ties = 0;
-        const SetId id = id_of_slot_[s];
-        for (Slot t = 0; t < slots_; ++t) {
-            if (t == s || !live_[t]) continue;
-            const float d = at(s, t);
-            if (d > best_distance) continue;
-            if (is_refused(id, id_of_slot_[t])) continue;
-            if (d < best_distance) {
-                best = t;
-                best_distance = d;
-                ties = 1;
-            } else {
-                ++ties;
-                if (better(d, id, id_of_slot_[t], best_distance, id, id_of_slot_[best])) best = t;
-            }
-        }
-        nearest_[s] = best;
-        nearest_distance_[s] = best_distance;
-        nearest_ties_[s] = ties;
-    }
-
-    std::size_t slots_;
-    std::vector<float> distances_;
-    std::vector<SetId> id_of_slot_;
-    std::vector<Slot> slot_of_id_;
-    std::vector<char> live_;
-    std::vector<Slot> nearest_;
-    std::vector<float> nearest_distance_;
-    std::vector<std::uint32_t> nearest_ties_;
-    std::unordered_set<std::uint64_t> refused_;
-    std::size_t live_count_;
-};
 
 // The definition itself, recomputed at every step: only for small point counts.
 class BruteForceLinkage {
@@ -292,6 +125,7 @@ void run_scenario(const Scenario& scenario, std::uint64_t seed, std::size_t max_
     const PointDistance distance(data, data.groups[0],
                                  DistanceOptions{scenario.metric, scenario.use_outputs});
     DenseLinkageQueue dense(distance);
+    TreeLinkageQueue tree(distance);
     LinkageQueue queue(distance);
     std::optional<BruteForceLinkage> brute;
     if (scenario.points <= 40) brute.emplace(distance);
@@ -300,12 +134,15 @@ void run_scenario(const Scenario& scenario, std::uint64_t seed, std::size_t max_
     for (std::size_t step = 0; step < max_steps; ++step) {
         const auto expected = dense.next();
         const std::string where = describe(scenario, step);
-        expect_same(expected, queue.next(), where);
+        expect_same(expected, tree.next(), where + " (tree)");
+        expect_same(expected, queue.next(), where + " (LinkageQueue)");
         if (brute) expect_same(brute->next(), expected, where + " (brute force)");
+        ASSERT_EQ(dense.live_sets(), tree.live_sets()) << where;
         ASSERT_EQ(dense.live_sets(), queue.live_sets()) << where;
         if (::testing::Test::HasFatalFailure() || !expected) return;
         if (merge(random)) {
             dense.merged(expected->a, expected->b, next_id);
+            tree.merged(expected->a, expected->b, next_id);
             queue.merged(expected->a, expected->b, next_id);
             if (brute) brute->merged(expected->a, expected->b, next_id);
             ++next_id;
@@ -315,6 +152,7 @@ void run_scenario(const Scenario& scenario, std::uint64_t seed, std::size_t max_
             const SetId a = swap ? expected->b : expected->a;
             const SetId b = swap ? expected->a : expected->b;
             dense.refused(a, b);
+            tree.refused(a, b);
             queue.refused(a, b);
             if (brute) brute->refused(a, b);
         }

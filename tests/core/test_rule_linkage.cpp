@@ -26,9 +26,10 @@ Dataset on_a_line(const std::vector<double>& x) {
 
 const DistanceOptions kInputsOnly{Metric::euclidean, false};
 
+template <class Queue>
 std::vector<std::pair<SetId, SetId>> refuse_all(const Dataset& data, std::size_t count) {
     const PointDistance distance(data, data.groups[0], kInputsOnly);
-    LinkageQueue queue(distance);
+    Queue queue(distance);
     std::vector<std::pair<SetId, SetId>> order;
     for (std::size_t k = 0; k < count; ++k) {
         const auto candidate = queue.next();
@@ -39,16 +40,22 @@ std::vector<std::pair<SetId, SetId>> refuse_all(const Dataset& data, std::size_t
     return order;
 }
 
-TEST(RuleLinkageTies, APairReachableFromOneSideOnly) {
+// Every queue: the learner's, and the dense and tree ones it picks from by the point count.
+template <class Queue>
+class RuleLinkageTies : public ::testing::Test {};
+using Queues = ::testing::Types<LinkageQueue, DenseLinkageQueue, TreeLinkageQueue>;
+TYPED_TEST_SUITE(RuleLinkageTies, Queues);
+
+TYPED_TEST(RuleLinkageTies, APairReachableFromOneSideOnly) {
     // Ids along the line: 3 1 0 2 4, one apart. Point 0 ties between 1 and 2; point 1 ties
     // between 0 and 3, point 2 between 0 and 4: only the smaller-id choice at both 0 and 1
     // yields (0, 1) first.
     const Dataset data = on_a_line({0.0, -1.0, 1.0, -2.0, 2.0});
-    EXPECT_EQ(refuse_all(data, 4),
+    EXPECT_EQ(refuse_all<TypeParam>(data, 4),
               (std::vector<std::pair<SetId, SetId>>{{0, 1}, {0, 2}, {1, 3}, {2, 4}}));
 }
 
-TEST(RuleLinkageTies, EqualGapsAcrossTheTreeComeInIdOrder) {
+TYPED_TEST(RuleLinkageTies, EqualGapsAcrossTheTreeComeInIdOrder) {
     // 40 points one apart, ids shuffled along the line (more than a kd-tree leaf holds): every
     // neighbouring pair is at distance 1, so they must come exactly in (smaller, larger) order.
     const std::size_t n = 40;
@@ -63,15 +70,15 @@ TEST(RuleLinkageTies, EqualGapsAcrossTheTreeComeInIdOrder) {
     }
     std::sort(expected.begin(), expected.end());
     ASSERT_EQ(expected.size(), n - 1);
-    EXPECT_EQ(refuse_all(data, n - 1), expected);
+    EXPECT_EQ(refuse_all<TypeParam>(data, n - 1), expected);
 }
 
-TEST(RuleLinkageTies, AMergedSetKeepsItsNewIdInTies) {
+TYPED_TEST(RuleLinkageTies, AMergedSetKeepsItsNewIdInTies) {
     // x: 0 -> 0, 1 -> 10, 2 -> 11, 3 -> 21. After 1 and 2 merge into 4, point 0 and point 3
     // are both 10 from the union: (0, 4) before (3, 4), and nothing else at that distance.
     const Dataset data = on_a_line({0.0, 10.0, 11.0, 21.0});
     const PointDistance distance(data, data.groups[0], kInputsOnly);
-    LinkageQueue queue(distance);
+    TypeParam queue(distance);
     auto candidate = queue.next();
     ASSERT_TRUE(candidate);
     EXPECT_EQ(candidate->a, 1u);

@@ -6,6 +6,7 @@
 #include <optional>
 #include <string>
 #include <unordered_set>
+#include <variant>
 #include <vector>
 
 #include <cocotte/dataset.hpp>
@@ -20,6 +21,10 @@ class PointDistance {
   public:
     PointDistance(const Dataset& data, const OutputGroup& group, DistanceOptions options);
     double operator()(PointIndex a, PointIndex b) const;
+    // The distances from `a` to the `count` points from `first` on, rounded to float, into `out`:
+    // operator()'s values (each sum in the same order), many points at a time. `sums` is scratch.
+    void distances_from(PointIndex a, PointIndex first, std::size_t count, float* out,
+                        std::vector<double>& sums) const;
     std::size_t size() const { return static_cast<std::size_t>(coordinates_.cols()); }
     const Eigen::MatrixXd& coordinates() const { return coordinates_; }  // coordinates x points
     Metric metric() const { return metric_; }
@@ -33,21 +38,34 @@ class PointDistance {
 // (its LP solves grow about as n^1.5): refused up front.
 inline constexpr std::size_t kMaxLinkagePoints = 200000;
 
-// Candidate pairs of live sets, closest first. Starts with one set per point (set id =
-// point index). A refused pair is not offered again until one of its sides changes; ties are
-// broken by the smaller set id, then the larger. Set distances are single linkage over the
-// point distances rounded to float.
-class LinkageQueue {
-  public:
-    struct Candidate {
-        SetId a = 0;  // a < b
-        SetId b = 0;
-        double distance = 0.0;
-    };
+// Up to this many points LinkageQueue keeps every point distance (a float each, n(n - 1) / 2 of
+// them: 2 MiB here) and answers in O(n) per step; beyond, the kd-tree. On the 14-input arm (300
+// points) the dense queue costs a third of the tree's instructions: in 14 dimensions the tree
+// prunes little and each search recomputes bounds that the matrix keeps.
+inline constexpr std::size_t kDenseLinkagePoints = 1024;
 
-    explicit LinkageQueue(const PointDistance& distance);
+// A pair of live sets, a < b, and their single-linkage distance.
+struct LinkageCandidate {
+    SetId a = 0;
+    SetId b = 0;
+    double distance = 0.0;
+};
+
+// What every queue below does: candidate pairs of live sets, closest first. Starts with one set
+// per point (set id = point index). A refused pair is not offered again until one of its sides
+// changes; ties are broken by the smaller set id, then the larger. Set distances are single
+// linkage over the point distances rounded to float. `merged_id` (larger than every id so far)
+// replaces both `a` and `b`; its distance to a set is the smaller of theirs. The queues give the
+// same candidates at every step (tests/core/test_linkage_equivalence.cpp); LinkageQueue picks
+// one by the point count.
+
+// Over a kd-tree of the points: memory linear in the points.
+class TreeLinkageQueue {
+  public:
+    using Candidate = LinkageCandidate;
+
+    explicit TreeLinkageQueue(const PointDistance& distance);
     std::optional<Candidate> next() const { return top_; }
-    // `merged_id` replaces both `a` and `b`; its distance to a set is the smaller of theirs.
     void merged(SetId a, SetId b, SetId merged_id);
     void refused(SetId a, SetId b);
     std::size_t live_sets() const { return live_count_; }
@@ -102,6 +120,63 @@ class LinkageQueue {
     std::vector<Entry> heap_;
     std::optional<Candidate> top_;
     std::size_t live_count_;
+};
+
+// Over the condensed matrix of set distances, one slot per live set with its nearest partner:
+// O(n^2) memory, O(n) per step.
+class DenseLinkageQueue {
+  public:
+    using Candidate = LinkageCandidate;
+
+    explicit DenseLinkageQueue(const PointDistance& distance);
+    std::optional<Candidate> next() const;
+    void merged(SetId a, SetId b, SetId merged_id);
+    void refused(SetId a, SetId b);
+    std::size_t live_sets() const { return live_count_; }
+
+  private:
+    using Slot = std::uint32_t;
+    static constexpr Slot kNone = std::numeric_limits<Slot>::max();
+
+    float& at(Slot i, Slot j);
+    bool is_refused(SetId a, SetId b) const;
+    void find_nearest(Slot s);
+
+    std::size_t slots_;
+    std::vector<float> distances_;  // condensed: (i, j), i < j, row by row
+    std::vector<SetId> id_of_slot_;
+    std::vector<Slot> slot_of_id_;
+    std::vector<char> live_;
+    // Per slot: its nearest partner not refused (kNone: none), at what distance, and how many
+    // partners are at that distance (so that a merge knows when the nearest must be searched).
+    std::vector<Slot> nearest_;
+    std::vector<float> nearest_distance_;
+    std::vector<std::uint32_t> nearest_ties_;
+    std::unordered_set<std::uint64_t> refused_;
+    std::size_t live_count_;
+};
+
+// The queue the learner uses: the dense one up to kDenseLinkagePoints points, the tree beyond.
+class LinkageQueue {
+  public:
+    using Candidate = LinkageCandidate;
+
+    explicit LinkageQueue(const PointDistance& distance);
+    std::optional<Candidate> next() const {
+        return std::visit([](const auto& queue) { return queue.next(); }, queue_);
+    }
+    void merged(SetId a, SetId b, SetId merged_id) {
+        std::visit([&](auto& queue) { queue.merged(a, b, merged_id); }, queue_);
+    }
+    void refused(SetId a, SetId b) {
+        std::visit([&](auto& queue) { queue.refused(a, b); }, queue_);
+    }
+    std::size_t live_sets() const {
+        return std::visit([](const auto& queue) { return queue.live_sets(); }, queue_);
+    }
+
+  private:
+    std::variant<DenseLinkageQueue, TreeLinkageQueue> queue_;
 };
 
 }  // namespace cocotte
