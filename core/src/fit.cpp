@@ -8,9 +8,12 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <iterator>
 #include <limits>
+#include <memory>
 #include <numeric>
 #include <optional>
+#include <vector>
 
 namespace cocotte {
 namespace {
@@ -36,11 +39,6 @@ constexpr double kBoundSlack = 1e-9;
 // "unbounded" for an LP whose objective is bounded by 0.
 constexpr double kIndependenceThreshold = 1e-7;
 
-struct GlpProblemDeleter {
-    void operator()(glp_prob* problem) const { glp_delete_prob(problem); }
-};
-using GlpProblem = std::unique_ptr<glp_prob, GlpProblemDeleter>;
-
 // GLPK keeps one environment per thread, made by the thread's first glp_* call and never freed
 // by itself: every learning thread (the studio's worker, a learn() on a std::thread) would leak
 // it, about 5 KB. The first problem made on a thread therefore plants this thread_local, whose
@@ -53,15 +51,82 @@ struct GlpEnvironmentOwner {
     GlpEnvironmentOwner& operator=(const GlpEnvironmentOwner&) = delete;
 };
 
-glp_prob* create_glp_problem() {
+// The last few problems a thread finished with, emptied for the next one of as many columns:
+// making and freeing a problem (its rows, columns and basis factorization) costs more than the
+// small LPs solved on most of them (arm-2016: 1 247 problems for 1 655 solves, a third of the
+// instructions of their solves). An emptied problem keeps its columns with their bounds and
+// objective, has no rows, no scaling and the standard basis: GLPK solves from it what it
+// solves from a new problem given the same rows.
+class GlpProblemPool {
+  public:
+    GlpProblemPool() = default;
+    GlpProblemPool(const GlpProblemPool&) = delete;
+    GlpProblemPool& operator=(const GlpProblemPool&) = delete;
+    ~GlpProblemPool() {
+        for (glp_prob* problem : kept_) glp_delete_prob(problem);
+    }
+
+    // A kept problem of `columns` columns (the latest kept), or null.
+    glp_prob* take(int columns) {
+        for (auto it = kept_.rbegin(); it != kept_.rend(); ++it) {
+            if (glp_get_num_cols(*it) != columns) continue;
+            glp_prob* problem = *it;
+            kept_.erase(std::next(it).base());
+            return problem;
+        }
+        return nullptr;
+    }
+
+    void give(glp_prob* problem) {
+        // GLPK keeps the memory of a problem's deleted elements for its next ones: a problem
+        // of many is freed instead. At 5 000 arm rows, keeping every problem raised the peak
+        // memory from 39 to 51 MiB, and those of up to 20 000 elements to 43 MiB; this bound
+        // keeps 39 MiB, and arm-2016's learning as few instructions as with no bound.
+        if (glp_get_num_nz(problem) > kKeptElements) {
+            glp_delete_prob(problem);
+            return;
+        }
+        const int rows = glp_get_num_rows(problem);
+        if (rows > 0) {
+            std::vector<int> numbers(static_cast<std::size_t>(rows) + 1);
+            std::iota(numbers.begin() + 1, numbers.end(), 1);
+            glp_del_rows(problem, rows, numbers.data());
+        }
+        glp_unscale_prob(problem);
+        glp_std_basis(problem);
+        if (kept_.size() == kKept) {
+            glp_delete_prob(kept_.front());
+            kept_.erase(kept_.begin());
+        }
+        kept_.push_back(problem);
+    }
+
+  private:
+    // A decision's fits and a set's stored fits alternate between a few term counts.
+    static constexpr std::size_t kKept = 4;
+    static constexpr int kKeptElements = 5000;
+    std::vector<glp_prob*> kept_;  // the oldest first
+};
+
+// The thread's pool, made after (so destroyed before) the thread's environment.
+GlpProblemPool& problem_pool() {
     thread_local GlpEnvironmentOwner environment;
-    return glp_create_prob();
+    thread_local GlpProblemPool pool;
+    return pool;
 }
+
+struct GlpProblemDeleter {
+    void operator()(glp_prob* problem) const { problem_pool().give(problem); }
+};
+using GlpProblem = std::unique_ptr<glp_prob, GlpProblemDeleter>;
 
 class GlpkChebyshevProblem final : public ChebyshevProblem {
   public:
     explicit GlpkChebyshevProblem(std::size_t coefficient_count)
-        : problem_(create_glp_problem()), coefficients_(static_cast<int>(coefficient_count)) {
+        : problem_(problem_pool().take(static_cast<int>(coefficient_count) + 1)),
+          coefficients_(static_cast<int>(coefficient_count)) {
+        if (problem_) return;
+        problem_.reset(glp_create_prob());
         glp_set_obj_dir(problem_.get(), GLP_MIN);
         glp_add_cols(problem_.get(), coefficients_ + 1);
         for (int j = 1; j <= coefficients_; ++j) glp_set_col_bnds(problem_.get(), j, GLP_FR, 0, 0);

@@ -11,6 +11,7 @@
 #include <memory>
 #include <random>
 #include <string>
+#include <thread>
 #include <vector>
 
 namespace cocotte {
@@ -755,6 +756,67 @@ TEST(FitRefusalBoundTest, StoppedSolveAnswersAsTheOptimum) {
     // of the stop, not of solves that never use it.
     EXPECT_GT(refused, compared / 2);
     EXPECT_GT(stopped, refused / 4);
+}
+
+// A problem is kept for reuse when its fit ends (fit.cpp's pool): the next problem of as many
+// columns on that thread is the kept one, emptied. It must solve exactly as a new problem does,
+// after a use that left it a factorized basis, scaling-free or not, and rows to delete: the same
+// objectives, coefficients and iteration counts, bit for bit, round after round.
+TEST(GlpkBackendTest, AReusedProblemSolvesAsANewOne) {
+    COCOTTE_SKIP_WITHOUT_ARM_DATA();
+    const Dataset data = test_support::arm_dataset();
+    const double bound = 1.0 + kRejectMargin;
+    const std::vector<Family> families = {{2, {0, 7}}, {3, {1, 8}}, {2, {2, 3, 4}}};
+    int reused_solves = 0;
+    // A thread of its own: its pool starts empty, so the first problem made there is new.
+    std::thread([&] {
+        const auto backend = make_glpk_backend();
+        for (std::size_t output = 0; output < data.output_names.size(); ++output) {
+            for (const Family& family : families) {
+                const ArmLp lp = arm_lp(data, output, data.size(), family);
+                const auto columns = static_cast<std::size_t>(lp.basis.cols());
+                const ArmLp other =
+                    arm_lp(data, (output + 1) % data.output_names.size(), data.size() / 2, family);
+                auto fresh = backend->create(columns);
+                {
+                    // A use before: other rows, solved both ways, then handed back.
+                    auto used = backend->create(columns);
+                    used->add_rows(other.basis, other.targets, other.weights);
+                    ASSERT_TRUE(used->solve_or_refuse(bound).failure.empty());
+                    ASSERT_TRUE(used->solve().optimal);
+                }
+                auto reused = backend->create(columns);
+                const Eigen::Index block = 40;
+                for (Eigen::Index first = 0; first < lp.basis.rows(); first += block) {
+                    const Eigen::Index rows = std::min(block, lp.basis.rows() - first);
+                    for (auto* problem : {fresh.get(), reused.get()}) {
+                        problem->add_rows(lp.basis.middleRows(first, rows),
+                                          lp.targets.segment(first, rows),
+                                          lp.weights.segment(first, rows));
+                    }
+                    const bool refuse = (first / block) % 2 == 0;
+                    const auto expected = refuse ? fresh->solve_or_refuse(bound) : fresh->solve();
+                    const auto actual = refuse ? reused->solve_or_refuse(bound) : reused->solve();
+                    const std::string where = family.describe(data.input_names) + " output " +
+                                              std::to_string(output) + " rows " +
+                                              std::to_string(first + rows);
+                    ASSERT_TRUE(expected.failure.empty()) << where << ": " << expected.failure;
+                    EXPECT_EQ(actual.optimal, expected.optimal) << where;
+                    EXPECT_EQ(actual.exceeds_bound, expected.exceeds_bound) << where;
+                    EXPECT_EQ(actual.objective, expected.objective) << where;
+                    EXPECT_EQ(actual.iterations, expected.iterations) << where;
+                    EXPECT_EQ(actual.attempt, expected.attempt) << where;
+                    ASSERT_EQ(actual.coefficients.size(), expected.coefficients.size()) << where;
+                    for (Eigen::Index k = 0; k < expected.coefficients.size(); ++k) {
+                        EXPECT_EQ(actual.coefficients[k], expected.coefficients[k])
+                            << where << " coefficient " << k;
+                    }
+                    ++reused_solves;
+                }
+            }
+        }
+    }).join();
+    EXPECT_GT(reused_solves, 50);
 }
 
 // Solves every LP to the optimum: the answers a fit gave before the objective limit.
