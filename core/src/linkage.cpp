@@ -1,4 +1,5 @@
-// Point distances and the single-linkage candidate queue over a kd-tree of the points.
+// Point distances and the single-linkage candidate queues: over a kd-tree of the points, and over
+// the matrix of set distances for few points.
 #include <cocotte/linkage.hpp>
 
 #include <algorithm>
