@@ -102,8 +102,11 @@ class GlpProblemPool {
     }
 
   private:
-    // A decision's fits and a set's stored fits alternate between a few term counts.
-    static constexpr std::size_t kKept = 4;
+    // A decision's fits and a set's stored fits alternate between a few term counts. Each kept
+    // problem holds memory that the next ones would otherwise reuse: on arm-2016, four kept
+    // took 1 % fewer instructions than two but 40 more page faults (513 against 473 a run; 416
+    // on main) and, at 2 400 dev rows, 0.7 MiB more peak memory.
+    static constexpr std::size_t kKept = 2;
     static constexpr int kKeptElements = 5000;
     std::vector<glp_prob*> kept_;  // the oldest first
 };
