@@ -48,6 +48,7 @@ class BatchModelWriter final : public LearnObserver {
   public:
     BatchModelWriter(std::string directory, LearnOptions options)
         : directory_(std::move(directory)), options_(std::move(options)) {}
+    bool records_merge_models() override { return false; }
     bool wants_batch_models() override { return true; }
     void batch_model(std::size_t batch, const Model& model) override {
         Model recorded = model;
@@ -110,6 +111,8 @@ class LpProfile final : public LearnObserver {
             "iterations,microseconds,attempt,outcome\n";
     }
 
+    // The LPs the run solves: a stored fit nothing reads is not one of them.
+    bool records_merge_models() override { return false; }
     void lp_solved(const LpSolveRecord& record) override {
         std::string inputs;
         for (int dim : record.family.inputs) {
@@ -136,6 +139,7 @@ class LpProfile final : public LearnObserver {
 // `learn --outliers`: every group's outlier report, as the learner found them.
 class OutlierCollector final : public LearnObserver {
   public:
+    bool records_merge_models() override { return false; }
     void outliers_found(const OutlierReport& report) override { reports_.push_back(report); }
     const std::vector<OutlierReport>& reports() const { return reports_; }
 

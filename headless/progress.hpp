@@ -13,6 +13,7 @@ class StderrProgress final : public LearnObserver {
   public:
     // `program` starts every line, e.g. "cocotte" or "cocotte render".
     explicit StderrProgress(std::string program) : program_(std::move(program)) {}
+    bool records_merge_models() override { return false; }
 
     void progress(std::string_view phase, double fraction) override {
         const auto now = Clock::now();

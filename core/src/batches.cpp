@@ -18,6 +18,18 @@ void MergeHistory::record(SetId a, SetId b, float delta, const PointSet& merged)
     nodes_.insert_or_assign(merged.id, Node{{a, b}, delta, bound, merged});
 }
 
+void MergeHistory::record_fit(const PointSet& set, std::size_t t) {
+    const auto found = nodes_.find(set.id);
+    if (found == nodes_.end()) return;
+    PointSet& kept = found->second.set;
+    if (kept.unfitted.empty() || !kept.unfitted[t]) return;
+    kept.models[t] = set.models[t];
+    kept.unfitted[t] = false;
+    if (std::none_of(kept.unfitted.begin(), kept.unfitted.end(), [](bool u) { return u; })) {
+        kept.unfitted.clear();
+    }
+}
+
 void MergeHistory::record_refusal(SetId a, SetId b) {
     refused_.insert(code(a, b));
 }

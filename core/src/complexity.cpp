@@ -311,8 +311,8 @@ UnionOutcome search_fit(const Dataset& data, const OutputGroup& group,
         int high = budget;
         std::optional<DimensionModel> part_model;
         for (std::size_t k = 0; k < order.size() && !part_model; ++k) {
-            const DimensionModel& candidate = (*parts[order[k]].models)[t];
-            if (candidate.complexity > budget) continue;
+            if ((*parts[order[k]].models)[t].complexity > budget) continue;
+            const DimensionModel& candidate = parts[order[k]].model(t);
             double worst = candidate.max_error;
             bool explained = true;
             for (std::size_t other = 0; other < parts.size() && explained; ++other) {
@@ -337,7 +337,7 @@ UnionOutcome search_fit(const Dataset& data, const OutputGroup& group,
         std::vector<PointIndex> seed;
         std::vector<int> part_inputs;
         for (const SetView& part : parts) {
-            const DimensionModel& model = (*part.models)[t];
+            const DimensionModel& model = part.model(t);
             seed.insert(seed.end(), model.active.begin(), model.active.end());
             part_inputs = sorted_union(part_inputs, model.form.family.inputs);
         }

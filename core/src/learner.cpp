@@ -243,8 +243,10 @@ Run run_pipeline(const Dataset& given, const LearnOptions& options, LearnObserve
             if (learner.forest) {
                 result.partition = learner.forest->partition();
             } else {
-                // Artifacts after the last batch only, as the authors' executable.
+                // Artifacts after the last batch only, as the authors' executable. They read
+                // every set's models, as the model file does: all are fitted now.
                 result.partition = std::move(learner.partition);
+                fit_stored_models(data, group, fit, nullptr, result.partition);
                 remove_artifacts(context, result.partition, options.artifact_filter);
             }
             if (!context.out_of_steps() && (options.find_outliers || options.drop_outliers)) {
@@ -266,6 +268,10 @@ Run run_pipeline(const Dataset& given, const LearnOptions& options, LearnObserve
         if (steps_taken >= step_limit || observer->cancel_requested()) continue;
         std::vector<GroupRun> groups;
         for (std::size_t g = 0; g < data.groups.size(); ++g) {
+            // The model after the batch shows every set's fit; the history keeps them for the
+            // next batch's kept and replayed sets.
+            fit_stored_models(data, data.groups[g], fit, &learners[g].history,
+                              learners[g].partition);
             groups.push_back(finish_copy(data, options, fit, refusals, g, learners[g]));
         }
         observer->batch_model(k + 1, make_model(data, options, std::move(groups), end));

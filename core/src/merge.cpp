@@ -1,6 +1,9 @@
 // Step 1a, the merging phase: closest pairs first, merged when the complexity rule holds.
 #include <cocotte/phase.hpp>
 
+#include <algorithm>
+#include <functional>
+
 namespace cocotte {
 
 Partition initial_partition(const Dataset& data, const OutputGroup& group, std::size_t count) {
@@ -12,6 +15,29 @@ Partition initial_partition(const Dataset& data, const OutputGroup& group, std::
     return partition;
 }
 
+void fit_stored_model(const Dataset& data, const OutputGroup& group, const FitContext& fit,
+                      MergeHistory* history, PointSet& set, std::size_t t) {
+    if (set.unfitted.empty() || !set.unfitted[t]) return;
+    // A failed fit is in the run's counters already; the kept function stays, it explains.
+    std::size_t failed_fits = 0;
+    set.models[t] =
+        chebyshev_model(data, group.outputs[t], set.points, set.models[t], fit, failed_fits);
+    set.unfitted[t] = false;
+    if (std::none_of(set.unfitted.begin(), set.unfitted.end(), [](bool u) { return u; })) {
+        set.unfitted.clear();
+    }
+    if (history) history->record_fit(set, t);
+}
+
+void fit_stored_models(const Dataset& data, const OutputGroup& group, const FitContext& fit,
+                       MergeHistory* history, Partition& partition) {
+    for (auto& [id, set] : partition) {
+        for (std::size_t t = 0; t < set.unfitted.size(); ++t) {
+            fit_stored_model(data, group, fit, history, set, t);
+        }
+    }
+}
+
 std::optional<SetId> attempt_merge(PhaseContext& context, Partition& partition, SetId a_id,
                                    SetId b_id, double distance) {
     const std::size_t output_count = context.group.outputs.size();
@@ -20,11 +46,24 @@ std::optional<SetId> attempt_merge(PhaseContext& context, Partition& partition, 
     if (context.observer) context.observer->merge_tried(tried);
     ++context.stats.merges_tried;
 
-    const PointSet& a = partition.at(a_id);
-    const PointSet& b = partition.at(b_id);
+    PointSet& a = partition.at(a_id);
+    PointSet& b = partition.at(b_id);
+    // A side's stored fit not made yet is made when the search reads that output's function:
+    // the simpler side's function often decides alone, and the other's fit is then never made.
+    const auto fit_when_read = [&](PointSet& side) {
+        return [&context, &side](std::size_t t) {
+            fit_stored_model(context.data, context.group, context.fit, context.history, side, t);
+        };
+    };
+    const std::function<void(std::size_t)> fit_a = fit_when_read(a);
+    const std::function<void(std::size_t)> fit_b = fit_when_read(b);
+    SetView view_a = a.view();
+    SetView view_b = b.view();
+    if (!a.unfitted.empty()) view_a.fit_when_read = &fit_a;
+    if (!b.unfitted.empty()) view_b.fit_when_read = &fit_b;
     const auto union_points = sorted_union(a.points, b.points);
-    UnionOutcome outcome = search_union(context.data, context.group, a.view(), b.view(),
-                                        union_points, context.fit, context.refusals);
+    UnionOutcome outcome = search_union(context.data, context.group, view_a, view_b, union_points,
+                                        context.fit, context.refusals);
 
     MergeAttempt attempt;
     attempt.candidate = tried;
@@ -41,16 +80,25 @@ std::optional<SetId> attempt_merge(PhaseContext& context, Partition& partition, 
         if (context.observer) context.observer->merge_refused(attempt);
         return std::nullopt;
     }
-    // Only on acceptance: most unions tried are refused, and a refused one needs no fit.
-    store_chebyshev_models(context.data, context.group, union_points, outcome.models,
-                           outcome.kept_part_function, context.fit, attempt.failed_fits);
+    // Only on acceptance: most unions tried are refused, and a refused one needs no fit. Made
+    // now when an observer records the merge's models, else when first read.
+    std::vector<bool> unfitted;
+    if (context.observer && context.observer->records_merge_models()) {
+        store_chebyshev_models(context.data, context.group, union_points, outcome.models,
+                               outcome.kept_part_function, context.fit, attempt.failed_fits);
+    } else if (std::any_of(outcome.kept_part_function.begin(), outcome.kept_part_function.end(),
+                           [](bool kept) { return kept; })) {
+        unfitted = outcome.kept_part_function;
+    }
     const SetId id = context.next_id++;
     attempt.models = outcome.models;
     attempt.merged = id;
     partition.erase(a_id);
     partition.erase(b_id);
     const PointSet& merged =
-        partition.emplace(id, PointSet{id, union_points, std::move(outcome.models)}).first->second;
+        partition
+            .emplace(id, PointSet{id, union_points, std::move(outcome.models), std::move(unfitted)})
+            .first->second;
     if (context.history) {
         context.history->record(a_id, b_id, static_cast<float>(distance), merged);
     }

@@ -49,6 +49,11 @@ void ObserverFanout::batch_added(const BatchAdded& added) {
 void ObserverFanout::rollback_step(const RollbackStep& step) {
     for (auto* o : observers_) o->rollback_step(step);
 }
+bool ObserverFanout::records_merge_models() {
+    bool recorded = false;
+    for (auto* o : observers_) recorded = o->records_merge_models() || recorded;
+    return recorded;
+}
 bool ObserverFanout::wants_batch_models() {
     bool wanted = false;
     for (auto* o : observers_) wanted = o->wants_batch_models() || wanted;

@@ -111,6 +111,7 @@ void append(Dataset& data, const Dataset& more) {
 class StopWhen final : public LearnObserver {
   public:
     explicit StopWhen(const std::atomic<bool>& cancel) : cancel_(cancel) {}
+    bool records_merge_models() override { return false; }
     bool cancel_requested() override { return cancel_.load(); }
 
   private:

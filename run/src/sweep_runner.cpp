@@ -197,6 +197,7 @@ class StopWhen final : public LearnObserver {
   public:
     StopWhen(const std::atomic<bool>& cancel, const std::atomic<bool>& failed)
         : cancel_(cancel), failed_(failed) {}
+    bool records_merge_models() override { return false; }
     bool cancel_requested() override { return cancel_.load() || failed_.load(); }
 
   private:

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <deque>
+#include <functional>
 #include <limits>
 #include <map>
 #include <mutex>
@@ -28,6 +29,16 @@ struct DimensionModel {
 struct SetView {
     const std::vector<PointIndex>* points = nullptr;
     const std::vector<DimensionModel>* models = nullptr;
+    // When set, called with an output of the group before the search reads that output's
+    // function or binding points (its complexity needs no call): a learner that fits a set's
+    // stored Chebyshev models only when they are read fits it there (merge.cpp).
+    const std::function<void(std::size_t)>* fit_when_read = nullptr;
+
+    // The model on output `t` of the group, as the set stores it.
+    const DimensionModel& model(std::size_t t) const {
+        if (fit_when_read) (*fit_when_read)(t);
+        return (*models)[t];
+    }
 };
 
 // The single point `p` on every output of the group: a constant, complexity 1.

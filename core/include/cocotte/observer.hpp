@@ -175,6 +175,11 @@ class LearnObserver {
     virtual void plus_changed(const PlusChange&) {}
     virtual void plus_refused(const PlusChange&) {}
     virtual void steal_tried(const StealTry&) {}
+    // True (the default) when merge_accepted's models must be the sets' stored models, each its
+    // family's Chebyshev fit (the trace, the studio). When every observer answers false, a set's
+    // stored fit is made only once something reads it (the search, artifacts, the model file),
+    // and merge_accepted may carry the part's function the search kept instead.
+    virtual bool records_merge_models() { return true; }
     virtual void batch_added(const BatchAdded&) {}
     virtual void rollback_step(const RollbackStep&) {}
     // True to get batch_model after every batch but the last (the last one is learn()'s
@@ -206,6 +211,7 @@ class ObserverFanout final : public LearnObserver {
     void steal_tried(const StealTry& tried) override;
     void batch_added(const BatchAdded& added) override;
     void rollback_step(const RollbackStep& step) override;
+    bool records_merge_models() override;
     bool wants_batch_models() override;
     void batch_model(std::size_t batch, const Model& model) override;
     void outliers_found(const OutlierReport& report) override;

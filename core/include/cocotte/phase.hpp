@@ -31,6 +31,9 @@ class MergeHistory {
         PointSet set;
     };
     void record(SetId a, SetId b, float delta, const PointSet& merged);
+    // `set`'s stored model on output `t` was fitted after the merge that made it: a node of
+    // that id keeps the fit too, so a replayed or kept node does not fit it again.
+    void record_fit(const PointSet& set, std::size_t t);
     // Null for a set that no merge made (a point alone).
     const Node* find(SetId id) const;
     // Refused pairs, by id: an id is always the same set (new sets get new ids, a replayed node
@@ -80,6 +83,15 @@ void run_merge_phase(PhaseContext& context, Partition& partition);
 // success both leave `partition` and their union joins it under the returned new id.
 std::optional<SetId> attempt_merge(PhaseContext& context, Partition& partition, SetId a, SetId b,
                                    double distance);
+
+// Makes `set`'s stored model on output `t` of `group` its family's Chebyshev fit when it is
+// still the part's function a merge kept (PointSet::unfitted); `history`, when given, keeps
+// the fit with the set's node.
+void fit_stored_model(const Dataset& data, const OutputGroup& group, const FitContext& fit,
+                      MergeHistory* history, PointSet& set, std::size_t t);
+// The same for every output of every set: the sets a learner hands on (artifacts, a model).
+void fit_stored_models(const Dataset& data, const OutputGroup& group, const FitContext& fit,
+                       MergeHistory* history, Partition& partition);
 
 // COCOTTE's next batch (VARIANTS.md B.2): the points [old_count, new_count) join `partition`,
 // the old sets those points come within B(m) of are opened, their old merges replayed while
