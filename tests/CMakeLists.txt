@@ -38,7 +38,10 @@ string(CONCAT release_only_core_tests
     ":TraceV2.ArmTraceBytesAreTheSameRunToRunInEveryMode"
     # The reference fit's LPs on all points (2.6x the default's time) on the arm: the sanitizers
     # check the reference fit on the step and piecewise data of ReferenceFitGivesTheSamePartition.
-    ":Learner.ReferenceFitGivesTheSamePartitionOnTheArm")
+    ":Learner.ReferenceFitGivesTheSamePartitionOnTheArm"
+    # Every stored model of ten batches checked against an LP on all points (about 2 500 of
+    # them): the sanitizers check the same lazy fits in batches on the three pieces.
+    ":StoredFits.EveryModelOfTheArmDataInBatchesIsItsFamilysChebyshevFit")
 set(release_only_headless_tests
     "CliOutputs.TraceFilesAreByteIdenticalAcrossRuns:CliOutputs.LearnIsDeterministicOnTheArmData")
 if(COCOTTE_SANITIZE)

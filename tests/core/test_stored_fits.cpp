@@ -77,26 +77,49 @@ void expect_chebyshev(const Dataset& data, const OutputGroup& group,
 }
 
 // Replays the trace file's steps, keeping every set's points, and checks every model a step
-// stores against the optimum of its family on the set's points at that step.
+// stores against the optimum of its family on the set's points at that step. In batches an
+// opened old merge gives its two sets back and a validated one takes them again.
 Checked check_trace(const Dataset& data, const Trace& trace) {
     Checked checked;
     std::size_t current_group = trace.groups.size();
     std::map<SetId, std::vector<PointIndex>> sets;
+    std::map<SetId, std::pair<SetId, SetId>> merged_from;  // every merge, by the set it made
+    std::map<SetId, std::vector<PointIndex>> made;         // and that set's points
+    const auto points_of = [&](SetId id) {
+        const auto found = made.find(id);
+        return found == made.end() ? std::vector<PointIndex>{id} : found->second;
+    };
     for (std::size_t s = 0; s < trace.steps.size(); ++s) {
         const TraceStep& step = trace.steps[s];
         if (step.group() != current_group) {
             current_group = step.group();
             sets.clear();
+            merged_from.clear();
+            made.clear();
             for (PointIndex p = 0; p < data.size(); ++p) sets[p] = {p};
         }
         const OutputGroup& group = data.groups.at(current_group);
         const std::string where = "step " + std::to_string(s);
-        if (step.kind == TraceStep::Kind::merge && step.merge.accepted) {
+        if (step.kind == TraceStep::Kind::rollback) {
+            const RollbackStep& r = step.rollback;
+            if (r.kind == RollbackStep::Kind::opened) {
+                sets.erase(r.node);
+                for (SetId child : {merged_from.at(r.node).first, merged_from.at(r.node).second}) {
+                    sets[child] = points_of(child);
+                }
+            } else if (r.kind == RollbackStep::Kind::validated) {
+                sets.erase(merged_from.at(r.node).first);
+                sets.erase(merged_from.at(r.node).second);
+                sets[r.node] = points_of(r.node);
+            }
+        } else if (step.kind == TraceStep::Kind::merge && step.merge.accepted) {
             const MergeAttempt& m = step.merge;
             auto points = sorted_union(sets.at(m.candidate.a), sets.at(m.candidate.b));
             sets.erase(m.candidate.a);
             sets.erase(m.candidate.b);
             expect_chebyshev(data, group, points, m.models, where + " (merge)", checked);
+            merged_from[m.merged] = {m.candidate.a, m.candidate.b};
+            made[m.merged] = points;
             sets[m.merged] = std::move(points);
         } else if (step.kind == TraceStep::Kind::artifact && step.artifact.dissolved) {
             const ArtifactAttempt& a = step.artifact;
@@ -114,17 +137,7 @@ Checked check_trace(const Dataset& data, const Trace& trace) {
     return checked;
 }
 
-// Learns `data`, then checks the trace and the model as their files hold them.
-void expect_every_stored_model_is_chebyshev(const Dataset& data, const std::string& name) {
-    SCOPED_TRACE(name);
-    LearnOptions options;
-    options.trees = 5;
-    TraceRecorder recorder(data);
-    const Model learned = learn(data, options, &recorder);
-    const Trace trace = trace_from_json(trace_to_json(recorder.trace()), "memory");
-    const Checked in_trace = check_trace(data, trace);
-    EXPECT_GT(in_trace.sets_of_several_points, 0u);
-
+void expect_skills_chebyshev(const Dataset& data, const Model& learned) {
     const Model model = model_from_json(model_to_json(learned), "memory");
     Checked in_model;
     for (std::size_t g = 0; g < model.groups.size(); ++g) {
@@ -134,6 +147,30 @@ void expect_every_stored_model_is_chebyshev(const Dataset& data, const std::stri
         }
     }
     EXPECT_GT(in_model.sets_of_several_points, 0u);
+}
+
+// Learns `data` (in `batches` batches) with a trace, then checks the trace and the model as
+// their files hold them. Learned again without an observer, a set's stored fit is made only
+// once something reads it: the same model all the same, from fewer LPs.
+void expect_every_stored_model_is_chebyshev(const Dataset& data, const std::string& name,
+                                            std::size_t batches = 1) {
+    SCOPED_TRACE(name + ", " + std::to_string(batches) + " batches");
+    LearnOptions options;
+    options.trees = 5;
+    options.batches.count = batches;
+    TraceRecorder recorder(data);
+    LearnStats traced_stats;
+    const Model learned = learn(data, options, &recorder, &traced_stats);
+    const Trace trace = trace_from_json(trace_to_json(recorder.trace()), "memory");
+    const Checked in_trace = check_trace(data, trace);
+    EXPECT_GT(in_trace.sets_of_several_points, 0u);
+    expect_skills_chebyshev(data, learned);
+
+    LearnStats unobserved_stats;
+    const Model unobserved = learn(data, options, nullptr, &unobserved_stats);
+    EXPECT_EQ(model_to_json(unobserved), model_to_json(learned));
+    expect_skills_chebyshev(data, unobserved);
+    EXPECT_LT(unobserved_stats.lp_solves, traced_stats.lp_solves);
 }
 
 // Two inputs, three pieces (a constant, a plane, a quadratic), noise of half the precision: the
@@ -164,6 +201,55 @@ TEST(StoredFits, EveryModelOfThreePiecesInTwoInputsIsItsFamilysChebyshevFit) {
 TEST(StoredFits, EveryModelOfTheArmDataIsItsFamilysChebyshevFit) {
     COCOTTE_SKIP_WITHOUT_ARM_DATA();
     expect_every_stored_model_is_chebyshev(test_support::arm_dataset(), "arm-2016");
+}
+
+// In batches the merge history keeps a set's fit once made; a kept or replayed set reads it.
+TEST(StoredFits, EveryModelOfThreePiecesInBatchesIsItsFamilysChebyshevFit) {
+    expect_every_stored_model_is_chebyshev(three_pieces(200, 3), "three pieces, seed 3", 4);
+}
+
+TEST(StoredFits, EveryModelOfTheArmDataInBatchesIsItsFamilysChebyshevFit) {
+    COCOTTE_SKIP_WITHOUT_ARM_DATA();
+    expect_every_stored_model_is_chebyshev(test_support::arm_dataset(), "arm-2016", 10);
+}
+
+// An observer that does not record merge models (the CLI's progress, --batch-models) gets the
+// lazy path too: each batch's model is made of fits, and equals the traced run's.
+class BatchModelsOnly final : public LearnObserver {
+  public:
+    bool records_merge_models() override { return false; }
+    bool wants_batch_models() override { return true; }
+    void batch_model(std::size_t, const Model& model) override {
+        models.push_back(model_to_json(model));
+    }
+    std::vector<std::string> models;
+};
+
+// Records merge models (the default): every fit is made at its merge.
+class EveryFitAtOnce final : public LearnObserver {
+  public:
+    bool wants_batch_models() override { return true; }
+    void batch_model(std::size_t, const Model& model) override {
+        models.push_back(model_to_json(model));
+    }
+    std::vector<std::string> models;
+};
+
+TEST(StoredFits, BatchModelsWithoutATraceAreTheTracedRunsAndChebyshevFits) {
+    const Dataset data = three_pieces(200, 3);
+    LearnOptions options;
+    options.trees = 5;
+    options.batches.count = 4;
+    BatchModelsOnly lazy;
+    const Model lazy_model = learn(data, options, &lazy);
+    EveryFitAtOnce eager;
+    const Model eager_model = learn(data, options, &eager);
+    ASSERT_EQ(lazy.models.size(), 3u);
+    EXPECT_EQ(lazy.models, eager.models);
+    EXPECT_EQ(model_to_json(lazy_model), model_to_json(eager_model));
+    for (const std::string& text : lazy.models) {
+        expect_skills_chebyshev(data, model_from_json(text, "memory"));
+    }
 }
 
 TEST(StoredFits, ASetThatTakesAnArtifactsPointStoresTheChebyshevFitOfItsNewPoints) {
