@@ -3,8 +3,10 @@
 // stable ids, never addresses (D.2), and pair keys (distance, smaller id, larger id) (D.4).
 #include <algorithm>
 #include <limits>
+#include <optional>
 #include <set>
 #include <unordered_map>
+#include <vector>
 
 #include <cocotte/phase.hpp>
 
@@ -47,7 +49,10 @@ namespace {
 
 // The candidate pairs of one batch, closest first, as LinkageQueue orders them: single linkage
 // over the point distances rounded to float, ties by the smaller id, then the larger. A refused
-// pair is not offered again (a side that changes gets a new id).
+// pair is not offered again (a side that changes gets a new id). Held as a dense matrix over
+// slots, one per candidate at the batch's start (a merge's set takes its first side's slot),
+// with each slot's closest open partner: a step scans the slots, a merge one row. A tree of all
+// pairs cost a tree operation per live set at every merge (issue 15).
 class CandidatePairs {
   public:
     struct Key {
@@ -57,46 +62,98 @@ class CandidatePairs {
         auto operator<=>(const Key&) const = default;
     };
 
-    // Adds `id` with its distances to every live set (`distances`: id -> distance); a pair an
-    // earlier batch refused is not offered (the same two sets would be refused again).
-    void add(SetId id, const std::vector<std::pair<SetId, float>>& distances,
-             const MergeHistory& history) {
-        for (const auto& [other, distance] : distances) {
-            const Key key{distance, std::min(id, other), std::max(id, other)};
-            distance_[code(key.low, key.high)] = distance;
-            if (history.refused(id, other)) continue;
-            open_.insert(key);
+    // `candidates` in id order; `distance(i, j)` the single linkage of candidates i and j. A
+    // pair an earlier batch refused is not offered (the same two sets would be refused again).
+    template <typename Distance>
+    CandidatePairs(const std::vector<SetId>& candidates, const MergeHistory& history,
+                   Distance&& distance)
+        : history_(history),
+          size_(candidates.size()),
+          id_(candidates),
+          alive_(size_, 1),
+          distance_(size_ * size_, 0.0f),
+          open_(size_ * size_, 0),
+          best_(size_) {
+        for (std::size_t i = 0; i < size_; ++i) {
+            slot_of_[id_[i]] = i;
+            for (std::size_t j = 0; j < i; ++j) {
+                const float d = distance(i, j);
+                distance_[i * size_ + j] = distance_[j * size_ + i] = d;
+                const char open = history.refused(id_[i], id_[j]) ? 0 : 1;
+                open_[i * size_ + j] = open_[j * size_ + i] = open;
+            }
         }
+        for (std::size_t i = 0; i < size_; ++i) rescan(i);
     }
 
-    // Takes `id`'s pairs out.
-    void remove(SetId id, const std::vector<SetId>& live) {
-        for (SetId other : live) {
-            if (other == id) continue;
-            const SetId low = std::min(id, other);
-            const SetId high = std::max(id, other);
-            const auto found = distance_.find(code(low, high));
-            if (found == distance_.end()) continue;
-            open_.erase(Key{found->second, low, high});
-            distance_.erase(found);
-        }
-    }
-
-    float distance(SetId a, SetId b) const {
-        return distance_.at(code(std::min(a, b), std::max(a, b)));
-    }
-    void refuse(const Key& key) { open_.erase(key); }
     std::optional<Key> first() const {
-        if (open_.empty()) return std::nullopt;
-        return *open_.begin();
+        std::optional<Key> least;
+        for (std::size_t i = 0; i < size_; ++i) {
+            if (alive_[i] && best_[i] && (!least || *best_[i] < *least)) least = best_[i];
+        }
+        return least;
+    }
+
+    void refuse(const Key& key) {
+        const std::size_t a = slot_of_.at(key.low);
+        const std::size_t b = slot_of_.at(key.high);
+        open_[a * size_ + b] = open_[b * size_ + a] = 0;
+        rescan(a);
+        rescan(b);
+    }
+
+    // `merged` replaces `a` and `b`: its distance to a set is the smaller of theirs.
+    void merged(SetId a, SetId b, SetId merged) {
+        const std::size_t into = slot_of_.at(a);
+        const std::size_t gone = slot_of_.at(b);
+        slot_of_.erase(a);
+        slot_of_.erase(b);
+        slot_of_[merged] = into;
+        id_[into] = merged;
+        alive_[gone] = 0;
+        for (std::size_t e = 0; e < size_; ++e) {
+            if (!alive_[e] || e == into) continue;
+            const float d = std::min(distance_[into * size_ + e], distance_[gone * size_ + e]);
+            distance_[into * size_ + e] = distance_[e * size_ + into] = d;
+            const char open = history_.refused(merged, id_[e]) ? 0 : 1;
+            open_[into * size_ + e] = open_[e * size_ + into] = open;
+        }
+        rescan(into);
+        for (std::size_t e = 0; e < size_; ++e) {
+            if (!alive_[e] || e == into) continue;
+            // Its closest partner was a side that is gone, or the merged set may be closer.
+            if (best_[e] && (best_[e]->low == a || best_[e]->high == a || best_[e]->low == b ||
+                             best_[e]->high == b)) {
+                rescan(e);
+            } else if (open_[e * size_ + into]) {
+                const Key key = key_of(e, into);
+                if (!best_[e] || key < *best_[e]) best_[e] = key;
+            }
+        }
     }
 
   private:
-    static std::uint64_t code(SetId low, SetId high) {
-        return (static_cast<std::uint64_t>(low) << 32) | high;
+    Key key_of(std::size_t i, std::size_t j) const {
+        return Key{distance_[i * size_ + j], std::min(id_[i], id_[j]), std::max(id_[i], id_[j])};
     }
-    std::set<Key> open_;
-    std::unordered_map<std::uint64_t, float> distance_;
+
+    void rescan(std::size_t i) {
+        best_[i].reset();
+        for (std::size_t j = 0; j < size_; ++j) {
+            if (j == i || !alive_[j] || !open_[i * size_ + j]) continue;
+            const Key key = key_of(i, j);
+            if (!best_[i] || key < *best_[i]) best_[i] = key;
+        }
+    }
+
+    const MergeHistory& history_;
+    std::size_t size_;
+    std::vector<SetId> id_;                           // per slot, its set now
+    std::vector<char> alive_;                         // per slot
+    std::vector<float> distance_;                     // size_ x size_, by slot
+    std::vector<char> open_;                          // size_ x size_: not refused
+    std::vector<std::optional<Key>> best_;            // per slot, its least open pair
+    std::unordered_map<SetId, std::size_t> slot_of_;  // live set id -> slot
 };
 
 struct Entry {
@@ -186,14 +243,15 @@ class RollbackBatch {
     }
 
     void queue_all_pairs() {
-        std::vector<SetId> done;
+        std::vector<SetId> ids;
+        std::vector<const PointSet*> sets;
         for (const auto& [id, set] : partition_) {
-            std::vector<std::pair<SetId, float>> distances;
-            for (SetId other : done)
-                distances.emplace_back(other, set_distance(set, partition_.at(other)));
-            pairs_.add(id, distances, history_);
-            done.push_back(id);
+            ids.push_back(id);
+            sets.push_back(&set);
         }
+        pairs_.emplace(ids, history_, [&](std::size_t i, std::size_t j) {
+            return set_distance(*sets[i], *sets[j]);
+        });
     }
 
     // The pending entry of least (delta, id) whose children are both candidates.
@@ -211,7 +269,7 @@ class RollbackBatch {
     void process() {
         while (!context_.out_of_steps()) {
             const std::optional<Entry> entry = ready_entry();
-            const std::optional<CandidatePairs::Key> pair = pairs_.first();
+            const std::optional<CandidatePairs::Key> pair = pairs_->first();
             if (entry && (!pair || entry->delta <= pair->distance)) {
                 validate(*entry);
             } else if (pair) {
@@ -243,7 +301,7 @@ class RollbackBatch {
     void try_pair(const CandidatePairs::Key& key) {
         const auto merged = attempt_merge(context_, partition_, key.low, key.high, key.distance);
         if (!merged) {
-            pairs_.refuse(key);
+            pairs_->refuse(key);
             return;
         }
         requeue(key.low, key.high, *merged);
@@ -252,21 +310,7 @@ class RollbackBatch {
 
     // `merged` replaced `a` and `b` among the candidates: their pairs leave the queue, its own
     // join it, at the single-linkage distance (the smaller of theirs).
-    void requeue(SetId a, SetId b, SetId merged) {
-        std::vector<SetId> others;
-        std::vector<std::pair<SetId, float>> distances;
-        for (const auto& entry : partition_) {
-            if (entry.first == merged) continue;
-            others.push_back(entry.first);
-            distances.emplace_back(entry.first, std::min(pairs_.distance(a, entry.first),
-                                                         pairs_.distance(b, entry.first)));
-        }
-        others.push_back(b);
-        pairs_.remove(a, others);
-        others.pop_back();
-        pairs_.remove(b, others);
-        pairs_.add(merged, distances, history_);
-    }
+    void requeue(SetId a, SetId b, SetId merged) { pairs_->merged(a, b, merged); }
 
     // `child` was consumed by `consumer` before its old merge could be replayed: that entry is
     // dropped, and every entry above it (its node can never be a candidate now).
@@ -298,7 +342,7 @@ class RollbackBatch {
     std::vector<float> closest_new_;       // per old point, its closest new point
     std::set<Entry> pending_;              // replay entries not validated or dropped yet
     std::map<SetId, SetId> parent_entry_;  // an opened node's child -> that node
-    CandidatePairs pairs_;
+    std::optional<CandidatePairs> pairs_;  // made once the candidates are known
 };
 
 }  // namespace
