@@ -45,7 +45,7 @@ void compare_panel(Session& session, StudioSettings& settings) {
     if (!compare.learning()) {
         ImGui::TextWrapped("A: the options of \"Parameters and learning\"; B:");
         ImGui::PushItemWidth(-ImGui::GetFontSize() * 7.0f);
-        learner_options(compare.second_options());
+        learner_options(compare.second_options(), session.points_to_learn());
         ImGui::PopItemWidth();
         if (ImGui::Button("Learn A and B side by side", ImVec2(-1.0f, 0.0f))) {
             session.learn_compare(

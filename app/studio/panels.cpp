@@ -6,10 +6,13 @@
 
 #include <algorithm>
 #include <array>
+#include <cocotte/neighbour_rule.hpp>
 #include <cocotte/run/options.hpp>
 #include <cocotte/views/views.hpp>
+#include <cstdint>
 #include <cstdio>
 #include <filesystem>
+#include <limits>
 
 #include "analysis_panel.hpp"
 #include "compare_panel.hpp"
@@ -87,13 +90,83 @@ void parameter_widget(Session& session, const scenes::Parameter& p) {
     if (ImGui::IsItemHovered() && !p.help.empty()) ImGui::SetTooltip("%s", p.help.c_str());
 }
 
+// Also over a greyed-out control: it says why the control does not apply.
 void tooltip(const char* text) {
-    if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", text);
+    if (ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled)) ImGui::SetTooltip("%s", text);
+}
+
+// How the rows come: in one go, in K batches or in batches of N rows (in file order), K and N at
+// most the `points` the next Learn takes (0: not known, the command line's limit).
+void batch_options(BatchOptions& batches, std::size_t points) {
+    enum class Way { one_go, count, every };
+    const Way way = batches.every > 0 ? Way::every : batches.count > 1 ? Way::count : Way::one_go;
+    const std::int64_t most =
+        points > 0 ? std::min<std::int64_t>(static_cast<std::int64_t>(points), run::kMaxRows)
+                   : run::kMaxRows;
+    const std::array<const char*, 3> names = {"one go", "K batches", "batches of N rows"};
+    if (ImGui::BeginCombo("learn in", names[static_cast<std::size_t>(way)])) {
+        for (const Way choice : {Way::one_go, Way::count, Way::every}) {
+            if (!ImGui::Selectable(names[static_cast<std::size_t>(choice)], choice == way) ||
+                choice == way) {
+                continue;
+            }
+            batches = BatchOptions{};
+            // The fewest batches that are not one go; half the rows a batch.
+            if (choice == Way::count)
+                batches.count = static_cast<std::size_t>(std::min<std::int64_t>(2, most));
+            if (choice == Way::every)
+                batches.every = static_cast<std::size_t>(std::max<std::int64_t>(1, most / 2));
+        }
+        ImGui::EndCombo();
+    }
+    tooltip(
+        "learn the rows in batches, the next rows in file order each time: K batches "
+        "(--batches K) or batches of N rows (--batches-every N); COCOTTE rolls old merges "
+        "back where new points come close, COCOTTE+ reruns its pairs");
+    if (way == Way::one_go) return;
+    std::size_t& value = way == Way::count ? batches.count : batches.every;
+    int shown = static_cast<int>(
+        std::min<std::size_t>(value, static_cast<std::size_t>(std::numeric_limits<int>::max())));
+    if (ImGui::InputInt(way == Way::count ? "batches (K)" : "rows a batch (N)", &shown)) {
+        value = static_cast<std::size_t>(std::clamp<std::int64_t>(shown, 1, most));
+    }
+    tooltip(way == Way::count
+                ? "K batches of floor(n/K) rows, the rest in the last (--batches)"
+                : "N rows a batch, a shorter rest joining the last (--batches-every)");
+    if (points > 0) ImGui::TextDisabled("of the %zu rows the next Learn takes", points);
 }
 
 }  // namespace
 
-void learner_options(LearnOptions& options) {
+void learner_options(LearnOptions& options, std::size_t points) {
+    const bool plus = options.mode == LearnMode::cocotte_plus;
+    const std::string mode = to_string(options.mode);
+    if (ImGui::BeginCombo("mode", mode.c_str())) {
+        for (const LearnMode choice : {LearnMode::cocotte, LearnMode::cocotte_plus}) {
+            if (ImGui::Selectable(to_string(choice).c_str(), choice == options.mode)) {
+                options.mode = choice;
+            }
+        }
+        ImGui::EndCombo();
+    }
+    tooltip(
+        "the learner (--mode): cocotte, the paper's merging then artifact elimination; "
+        "cocotte-plus, the authors' later point stealing over trees of submodels");
+    ImGui::BeginDisabled(!plus);
+    const std::string passes = to_string(options.plus_passes);
+    if (ImGui::BeginCombo("plus passes", passes.c_str())) {
+        for (const PlusPasses choice : {PlusPasses::once, PlusPasses::until_stable}) {
+            if (ImGui::Selectable(to_string(choice).c_str(), choice == options.plus_passes)) {
+                options.plus_passes = choice;
+            }
+        }
+        ImGui::EndCombo();
+    }
+    ImGui::EndDisabled();
+    tooltip(plus ? "COCOTTE+'s passes over its pairs (--plus-passes): once, the authors'; "
+                   "until-stable repeats whole passes until one changes nothing (a deviation "
+                   "from the authors)"
+                 : "COCOTTE+ only (--plus-passes): COCOTTE merges each pair once");
     const std::string metric = to_string(options.distance.metric);
     if (ImGui::BeginCombo("metric", metric.c_str())) {
         for (const Metric choice : {Metric::manhattan, Metric::euclidean}) {
@@ -105,15 +178,76 @@ void learner_options(LearnOptions& options) {
     }
     tooltip("set distance (--metric)");
     ImGui::Checkbox("distance outputs", &options.distance.use_outputs);
-    tooltip("count the group's outputs in the set distance, or only the inputs");
+    tooltip(
+        "count the group's outputs in the set distance, or only the inputs "
+        "(--distance-outputs, --inputs-only-distance)");
+    ImGui::BeginDisabled(plus);
+    ImGui::Checkbox("artifact filter", &options.artifact_filter);
+    ImGui::EndDisabled();
+    tooltip(plus ? "COCOTTE only (--no-artifact-filter): COCOTTE+ has no artifact elimination"
+                 : "dissolve only sets already explained elsewhere (off: --no-artifact-filter)");
+    ImGui::Checkbox("reference fit", &options.reference_fit);
+    tooltip("solve every LP on all points (slow baseline, --reference-fit)");
+    double scale = options.precision_scale;
+    if (ImGui::SliderScalar("precision scale", ImGuiDataType_Double, &scale, &kMinPrecisionScale,
+                            &kMaxPrecisionScale, "%.3g",
+                            ImGuiSliderFlags_Logarithmic | ImGuiSliderFlags_AlwaysClamp)) {
+        options.precision_scale = std::clamp(scale, kMinPrecisionScale, kMaxPrecisionScale);
+    }
+    tooltip(
+        "learn as if every precision were S times the data's (--precision-scale); 1 is "
+        "the paper's rule");
+    batch_options(options.batches, points);
+    ImGui::Checkbox("drop outliers", &options.drop_outliers);
+    tooltip("leave the outliers out of the classifier and the skills (--drop-outliers)");
+    ImGui::BeginDisabled(!options.drop_outliers);
+    int largest = static_cast<int>(options.outlier_max_points);
+    if (ImGui::InputInt("max outlier set", &largest)) {
+        options.outlier_max_points = static_cast<std::size_t>(
+            std::clamp<std::int64_t>(largest, 1, run::kMaxOutlierSetPoints));
+    }
+    ImGui::EndDisabled();
+    tooltip(options.drop_outliers
+                ? "the largest set whose points can be outliers: points no larger set takes in "
+                  "(--outlier-max-points)"
+                : "only when outliers are dropped (--outlier-max-points)");
+
+    ImGui::Separator();
+    ImGui::TextDisabled("the classifier");
+    int neighbours = static_cast<int>(options.neighbours);
+    if (ImGui::InputInt("neighbours", &neighbours)) {
+        options.neighbours =
+            static_cast<std::size_t>(std::clamp(neighbours, 0, static_cast<int>(kMaxNeighbours)));
+    }
+    tooltip(
+        "the neighbour rule (--neighbours K): where the forest's vote margin is at most the "
+        "margin below, the skill explaining most of the K nearest training points; 0 is the "
+        "forest alone, the paper");
+    ImGui::BeginDisabled(options.neighbours == 0);
+    double margin = options.neighbour_margin;
+    if (ImGui::SliderScalar("vote margin", ImGuiDataType_Double, &margin,
+                            &run::kMinNeighbourMargin, &run::kMaxNeighbourMargin, "%.2f",
+                            ImGuiSliderFlags_AlwaysClamp)) {
+        options.neighbour_margin =
+            std::clamp(margin, run::kMinNeighbourMargin, run::kMaxNeighbourMargin);
+    }
+    ImGui::EndDisabled();
+    tooltip(options.neighbours == 0
+                ? "only with the neighbour rule, neighbours 1 or more (--neighbour-margin)"
+                : "the forest's vote margin at or below which the neighbour rule decides "
+                  "(--neighbour-margin)");
     if (ImGui::InputInt("trees", &options.trees)) {
         options.trees = std::clamp(options.trees, 1, run::kMaxTrees);
     }
     tooltip("trees in the random forest (--trees)");
-    ImGui::Checkbox("artifact filter", &options.artifact_filter);
-    tooltip("dissolve only sets already explained elsewhere (off: --no-artifact-filter)");
-    ImGui::Checkbox("reference fit", &options.reference_fit);
-    tooltip("solve every LP on all points (slow baseline, --reference-fit)");
+    // 0 is LearnOptions' own "the authors' depth", which --forest-depth says by its absence.
+    if (ImGui::InputInt("forest depth", &options.forest_depth)) {
+        options.forest_depth = std::clamp(options.forest_depth, 0, kMaxForestDepth);
+    }
+    tooltip(
+        "the largest depth of the forest's trees (--forest-depth D); 0: twice the number of "
+        "inputs, the authors' setting");
+    if (options.forest_depth == 0) ImGui::TextDisabled("depth 0: twice the inputs (the authors')");
     const std::uint64_t step = 1;
     ImGui::InputScalar("forest seed", ImGuiDataType_U64, &options.forest_seed, &step);
     tooltip("seed of the classifier's random forest (--forest-seed)");
@@ -148,7 +282,7 @@ void learning(Session& session, StudioSettings& settings) {
             parameter_widget(session, parameter);
         }
     }
-    learner_options(settings.learner);
+    learner_options(settings.learner, session.points_to_learn());
     ImGui::PopItemWidth();
 
     const LearningJob* job = session.job();

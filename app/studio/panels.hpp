@@ -15,7 +15,9 @@ float draw_panels(Session& session, StudioSettings& settings, float height, Anal
                   ExploreMode& explore);
 
 // The options schema's learner options (cocotte/run/options.hpp) as widgets: the next Learn's,
-// or compare mode's second option set.
-void learner_options(LearnOptions& options);
+// or compare mode's second option set. Each is clamped to its command-line range; `points`, the
+// rows the learning takes (0: not known), bounds the batches. A control that does not apply to
+// the chosen mode is greyed out, its tooltip saying why.
+void learner_options(LearnOptions& options, std::size_t points);
 
 }  // namespace cocotte::studio

@@ -121,6 +121,17 @@ LearnRequest Session::request() const {
     return request;
 }
 
+std::size_t Session::points_to_learn() const {
+    std::size_t points = settings_.imported ? imported_files_.rows : 0;
+    for (const auto& parameter : scene_->parameters()) {
+        // An import's "points" is 0 for all of its rows.
+        if (parameter.name == "points" && parameter.value >= 1.0) {
+            points = static_cast<std::size_t>(parameter.value);
+        }
+    }
+    return points;
+}
+
 void Session::learn() {
     learn(request());
 }

@@ -54,6 +54,10 @@ class Session {
     // current scene or import. Throws std::invalid_argument naming the option.
     void apply_scene_options(const run::SharedOptions& options);
 
+    // The rows the next Learn takes: the scene's points, or the import's rows (its "points"
+    // when set): the most batches it can be learned in.
+    std::size_t points_to_learn() const;
+
     void learn();  // replaces a running job
     // Learns `request` instead of the current source and options (e.g. a run of the Analysis
     // panel); replaces a running job.

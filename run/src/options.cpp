@@ -12,9 +12,6 @@ namespace {
 
 // A seed is a whole number a 64-bit signed parser takes; scenes narrow it to their own range.
 constexpr std::int64_t kMaxForestSeed = std::numeric_limits<std::int64_t>::max();
-constexpr std::int64_t kMaxRows = 1'000'000'000;
-// A set of more points than this is a skill, not "a few" points.
-constexpr std::int64_t kMaxOutlierSetPoints = 1000;
 
 }  // namespace
 
@@ -241,8 +238,8 @@ LearnOptions learn_options(const SharedOptions& values, LearnOptions base) {
             "--neighbours", values.neighbours, 0, static_cast<std::int64_t>(kMaxNeighbours)));
     }
     if (!values.neighbour_margin.empty()) {
-        base.neighbour_margin =
-            parse_number("--neighbour-margin", values.neighbour_margin, 0.0, 1.0);
+        base.neighbour_margin = parse_number("--neighbour-margin", values.neighbour_margin,
+                                             kMinNeighbourMargin, kMaxNeighbourMargin);
     }
     if (!values.batches.empty() && !values.batches_every.empty()) {
         throw std::invalid_argument(

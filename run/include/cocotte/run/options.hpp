@@ -19,6 +19,14 @@ namespace cocotte::run {
 inline constexpr int kMaxTrees = 100000;
 // The most threads --threads accepts.
 inline constexpr int kMaxThreads = 1024;
+// The most rows --points, --batches and --batches-every accept.
+inline constexpr std::int64_t kMaxRows = 1'000'000'000;
+// The largest --outlier-max-points: a set of more points than this is a skill, not "a few"
+// points.
+inline constexpr std::int64_t kMaxOutlierSetPoints = 1000;
+// --neighbour-margin is a difference of two shares of the trees' votes.
+inline constexpr double kMinNeighbourMargin = 0.0;
+inline constexpr double kMaxNeighbourMargin = 1.0;
 
 // Which parts of the schema a command takes. The seeds follow: the learner's part brings
 // --forest-seed, the scene's part --scene-seed, and --seed S sets every seed the command has
