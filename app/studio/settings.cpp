@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cocotte/io.hpp>
+#include <cocotte/neighbour_rule.hpp>
 #include <cocotte/run/options.hpp>
 #include <cstdlib>
 #include <limits>
@@ -23,25 +24,63 @@ void read(const nlohmann::json& object, const char* key, T& value) {
 }
 
 nlohmann::json learner_to_json(const LearnOptions& o) {
-    return {{"metric", to_string(o.distance.metric)},
+    return {{"mode", to_string(o.mode)},
+            {"plus_passes", to_string(o.plus_passes)},
+            {"metric", to_string(o.distance.metric)},
             {"distance_outputs", o.distance.use_outputs},
             {"trees", o.trees},
+            {"forest_depth", o.forest_depth},
             {"artifact_filter", o.artifact_filter},
             {"reference_fit", o.reference_fit},
+            {"precision_scale", o.precision_scale},
+            {"batches", {{"count", o.batches.count}, {"every", o.batches.every}}},
+            {"neighbours", o.neighbours},
+            {"neighbour_margin", o.neighbour_margin},
+            {"drop_outliers", o.drop_outliers},
+            {"outlier_max_points", o.outlier_max_points},
             {"forest_seed", o.forest_seed}};
 }
 
-// Missing fields keep their defaults; a wrong type or an unknown metric counts as damage.
+// A name the command line spells (`parse` gives none for another): a wrong one is damage.
+template <class T, class Parse>
+void read_name(const nlohmann::json& object, const char* key, T& value, Parse parse) {
+    std::string name = to_string(value);
+    read(object, key, name);
+    const auto parsed = parse(name);
+    if (!parsed) throw std::runtime_error(std::string("unknown ") + key + " '" + name + "'");
+    value = *parsed;
+}
+
+// A count, read as signed so that a negative one is clamped to `low` rather than wrapping
+// around to a huge unsigned value.
+void read_count(const nlohmann::json& object, const char* key, std::size_t& value, std::int64_t low,
+                std::int64_t high) {
+    auto count = static_cast<std::int64_t>(value);
+    read(object, key, count);
+    value = static_cast<std::size_t>(std::clamp(count, low, high));
+}
+
+// Missing fields keep LearnOptions' defaults; a wrong type or an unknown name counts as damage;
+// a number out of the command line's range is clamped into it.
 void read_learner(const nlohmann::json& object, LearnOptions& o) {
-    std::string metric = to_string(o.distance.metric);
-    read(object, "metric", metric);
-    const auto parsed = parse_metric(metric);
-    if (!parsed) throw std::runtime_error("unknown metric '" + metric + "'");
-    o.distance.metric = *parsed;
+    read_name(object, "mode", o.mode, parse_learn_mode);
+    read_name(object, "plus_passes", o.plus_passes, parse_plus_passes);
+    read_name(object, "metric", o.distance.metric, parse_metric);
     read(object, "distance_outputs", o.distance.use_outputs);
     read(object, "trees", o.trees);
+    read(object, "forest_depth", o.forest_depth);
     read(object, "artifact_filter", o.artifact_filter);
     read(object, "reference_fit", o.reference_fit);
+    read(object, "precision_scale", o.precision_scale);
+    if (const auto batches = object.find("batches"); batches != object.end()) {
+        if (!batches->is_object()) throw std::runtime_error("learner.batches is not an object");
+        read_count(*batches, "count", o.batches.count, 1, run::kMaxRows);
+        read_count(*batches, "every", o.batches.every, 0, run::kMaxRows);
+    }
+    read_count(object, "neighbours", o.neighbours, 0, static_cast<std::int64_t>(kMaxNeighbours));
+    read(object, "neighbour_margin", o.neighbour_margin);
+    read(object, "drop_outliers", o.drop_outliers);
+    read_count(object, "outlier_max_points", o.outlier_max_points, 1, run::kMaxOutlierSetPoints);
     read(object, "forest_seed", o.forest_seed);
 }
 
@@ -105,7 +144,13 @@ void clamp_ranges(StudioSettings& s) {
     if (!views::is_replay_speed(s.replay_speed)) s.replay_speed = views::kDefaultReplaySpeed;
     s.input_x = std::clamp(s.input_x, 0, 1000);
     s.input_y = std::clamp(s.input_y, 0, 1000);
-    s.learner.trees = std::clamp(s.learner.trees, 1, run::kMaxTrees);
+    LearnOptions& learner = s.learner;
+    learner.trees = std::clamp(learner.trees, 1, run::kMaxTrees);
+    learner.forest_depth = std::clamp(learner.forest_depth, 0, kMaxForestDepth);
+    learner.precision_scale =
+        std::clamp(learner.precision_scale, kMinPrecisionScale, kMaxPrecisionScale);
+    learner.neighbour_margin =
+        std::clamp(learner.neighbour_margin, run::kMinNeighbourMargin, run::kMaxNeighbourMargin);
 }
 
 }  // namespace

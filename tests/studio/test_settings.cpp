@@ -7,6 +7,8 @@
 #include "../support/scratch.hpp"
 #include "settings.hpp"
 
+#include <cocotte/run/options.hpp>
+
 namespace cocotte::studio {
 namespace {
 
@@ -70,6 +72,93 @@ TEST_F(SettingsFile, AnOldFileKeepsItsSeedAsTheForestSeed) {
     EXPECT_EQ(loaded.settings.learner.forest_seed, 9u);
     EXPECT_EQ(loaded.settings.learner.trees, LearnOptions{}.trees);
     EXPECT_EQ(loaded.settings.learner.distance.metric, LearnOptions{}.distance.metric);
+}
+
+// The learner's modes of the panel (issue 15): every one a user can set is saved and read back.
+TEST_F(SettingsFile, TheLearnersModesRoundTrip) {
+    StudioSettings s;
+    LearnOptions& o = s.learner;
+    o.mode = LearnMode::cocotte_plus;
+    o.plus_passes = PlusPasses::until_stable;
+    o.forest_depth = 7;
+    o.precision_scale = 0.5;
+    o.batches.every = 25;
+    o.neighbours = 9;
+    o.neighbour_margin = 0.25;
+    o.drop_outliers = true;
+    o.outlier_max_points = 3;
+    save_settings(file(), s);
+    LoadedSettings loaded = load_settings(file());
+    EXPECT_TRUE(loaded.notice.empty()) << loaded.notice;
+    const LearnOptions& back = loaded.settings.learner;
+    EXPECT_EQ(back.mode, LearnMode::cocotte_plus);
+    EXPECT_EQ(back.plus_passes, PlusPasses::until_stable);
+    EXPECT_EQ(back.forest_depth, 7);
+    EXPECT_DOUBLE_EQ(back.precision_scale, 0.5);
+    EXPECT_EQ(back.batches.count, 1u);
+    EXPECT_EQ(back.batches.every, 25u);
+    EXPECT_EQ(back.neighbours, 9u);
+    EXPECT_DOUBLE_EQ(back.neighbour_margin, 0.25);
+    EXPECT_TRUE(back.drop_outliers);
+    EXPECT_EQ(back.outlier_max_points, 3u);
+    // K batches, the other way to say batches.
+    o.batches = BatchOptions{};
+    o.batches.count = 4;
+    save_settings(file(), s);
+    loaded = load_settings(file());
+    EXPECT_EQ(loaded.settings.learner.batches.count, 4u);
+    EXPECT_EQ(loaded.settings.learner.batches.every, 0u);
+    EXPECT_EQ(settings_to_json(loaded.settings), settings_to_json(s));
+}
+
+// A file from before the modes (the learner section as it was) loads with LearnOptions' own
+// defaults for them: whatever those are, they flow through.
+TEST_F(SettingsFile, AFileFromBeforeTheModesLoadsWithTheirDefaults) {
+    write(R"({"format": "cocotte-studio-settings", "version": 1,
+              "learner": {"metric": "euclidean", "distance_outputs": true, "trees": 20,
+                          "artifact_filter": false, "reference_fit": false, "forest_seed": 4}})");
+    const LoadedSettings loaded = load_settings(file());
+    EXPECT_TRUE(loaded.notice.empty()) << loaded.notice;
+    const LearnOptions& o = loaded.settings.learner;
+    const LearnOptions defaults;
+    EXPECT_EQ(o.distance.metric, Metric::euclidean);
+    EXPECT_EQ(o.trees, 20);
+    EXPECT_FALSE(o.artifact_filter);
+    EXPECT_EQ(o.forest_seed, 4u);
+    EXPECT_EQ(o.mode, defaults.mode);
+    EXPECT_EQ(o.plus_passes, defaults.plus_passes);
+    EXPECT_EQ(o.forest_depth, defaults.forest_depth);
+    EXPECT_DOUBLE_EQ(o.precision_scale, defaults.precision_scale);
+    EXPECT_EQ(o.batches.count, defaults.batches.count);
+    EXPECT_EQ(o.batches.every, defaults.batches.every);
+    EXPECT_EQ(o.neighbours, defaults.neighbours);
+    EXPECT_DOUBLE_EQ(o.neighbour_margin, defaults.neighbour_margin);
+    EXPECT_EQ(o.drop_outliers, defaults.drop_outliers);
+    EXPECT_EQ(o.outlier_max_points, defaults.outlier_max_points);
+}
+
+// Hand-edited values: an unknown mode is damage (as an unknown metric), numbers beyond the
+// command line's ranges are clamped into them, a negative count does not wrap around.
+TEST_F(SettingsFile, TheModesAreCheckedAndClampedToTheCommandLinesRanges) {
+    write(R"({"format": "cocotte-studio-settings", "learner": {"mode": "cocotte-pro"}})");
+    EXPECT_NE(load_settings(file()).notice.find("cocotte-pro"), std::string::npos);
+    write(R"({"format": "cocotte-studio-settings", "learner": {"plus_passes": "twice"}})");
+    EXPECT_NE(load_settings(file()).notice.find("twice"), std::string::npos);
+    write(R"({"format": "cocotte-studio-settings", "learner": {"forest_depth": 500,
+              "precision_scale": 0, "neighbours": -3, "neighbour_margin": 2,
+              "outlier_max_points": 0, "batches": {"count": 0, "every": -1}}})");
+    const LoadedSettings loaded = load_settings(file());
+    EXPECT_TRUE(loaded.notice.empty()) << loaded.notice;
+    const LearnOptions& o = loaded.settings.learner;
+    EXPECT_EQ(o.forest_depth, kMaxForestDepth);
+    EXPECT_DOUBLE_EQ(o.precision_scale, kMinPrecisionScale);
+    EXPECT_EQ(o.neighbours, 0u);
+    EXPECT_DOUBLE_EQ(o.neighbour_margin, run::kMaxNeighbourMargin);
+    EXPECT_EQ(o.outlier_max_points, 1u);
+    EXPECT_EQ(o.batches.count, 1u);
+    EXPECT_EQ(o.batches.every, 0u);
+    write(R"({"format": "cocotte-studio-settings", "learner": {"batches": 3}})");
+    EXPECT_NE(load_settings(file()).notice.find("batches"), std::string::npos);
 }
 
 TEST_F(SettingsFile, AnUnknownMetricIsDamage) {
