@@ -80,6 +80,18 @@ class ScriptPlayer {
         return actions;
     }
 
+    // Frame `frame`'s `learner` and `learn` lines, in file order: what the user sets in the
+    // "Parameters and learning" panel and its Learn button.
+    void learner_actions(int frame, studio::Session& session, studio::StudioSettings& settings) {
+        for (const studio::ScriptEvent* event : frame > 0 ? script_.at(frame) : NoEvents{}) {
+            if (event->kind == studio::ScriptEvent::Kind::learner) {
+                settings.learner = studio::learner_flags(event->flags, settings.learner);
+            } else if (event->kind == studio::ScriptEvent::Kind::learn) {
+                session.learn();
+            }
+        }
+    }
+
     // After frame `frame` is rendered: screenshots, state and box lines; true when it asks to
     // quit. `panel` is the side panel's box (empty when hidden).
     bool after_render(int frame, const studio::Window& window, studio::Session& session,
@@ -190,6 +202,12 @@ class ScriptPlayer {
                           ? std::string("none")
                           : std::to_string(inspected.set))
                   << " ui_scale=" << settings.ui_scale << " imported=" << session.imported();
+        // The panel's learner options, for the next Learn.
+        const cocotte::LearnOptions& learner = settings.learner;
+        std::cout << " mode=" << cocotte::to_string(learner.mode)
+                  << " plus_passes=" << cocotte::to_string(learner.plus_passes)
+                  << " batches=" << learner.batches.count
+                  << " batches_every=" << learner.batches.every;
         if (session.imported()) std::cout << " rows=" << session.imported_files().rows;
         if (!session.error.empty()) std::cout << " error=1";
         std::cout << " replay=" << (session.replay() != nullptr)
@@ -321,6 +339,7 @@ int run(const studio::StudioOptions& options) {
                     job->set_paused(action == "pause");
                 }
             }
+            script->learner_actions(frame, session, settings);
         }
 
         const double dt = scripted ? cocotte::views::kFrameSeconds : ImGui::GetIO().DeltaTime;

@@ -7,6 +7,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include <cocotte/run/option_set.hpp>
+
 namespace cocotte::studio {
 namespace {
 
@@ -108,6 +110,18 @@ Script parse_script(std::string_view text, const std::string& name) {
             }
             event.kind = ScriptEvent::Kind::explore;
             event.text = words[2];
+        } else if (command == "learner") {
+            if (words.size() < 3) fail("expected 'FRAME learner FLAGS...'");
+            event.kind = ScriptEvent::Kind::learner;
+            event.flags.assign(words.begin() + 2, words.end());
+            try {
+                learner_flags(event.flags, LearnOptions{});
+            } catch (const std::exception& error) {
+                fail(error.what());
+            }
+        } else if (command == "learn") {
+            expect_words(2, "FRAME learn");
+            event.kind = ScriptEvent::Kind::learn;
         } else if (command == "wait") {
             expect_words(2, "FRAME wait");
             event.kind = ScriptEvent::Kind::wait;
@@ -116,13 +130,19 @@ Script parse_script(std::string_view text, const std::string& name) {
             event.kind = command == "state" ? ScriptEvent::Kind::state : ScriptEvent::Kind::quit;
         } else {
             fail("unknown command '" + command +
-                 "' (key, move, click, screenshot, state, boxes, drop, explore, wait, quit)");
+                 "' (key, move, click, screenshot, state, boxes, drop, explore, learner, learn, "
+                 "wait, quit)");
         }
         script.events.push_back(std::move(event));
     }
     std::stable_sort(script.events.begin(), script.events.end(),
                      [](const ScriptEvent& a, const ScriptEvent& b) { return a.frame < b.frame; });
     return script;
+}
+
+LearnOptions learner_flags(const std::vector<std::string>& flags, const LearnOptions& panel) {
+    return run::parse_option_words("learner", flags, panel,
+                                   "the scene's or the import's, not the learner's");
 }
 
 Script load_script(const std::filesystem::path& path) {

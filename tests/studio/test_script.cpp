@@ -53,6 +53,32 @@ TEST(Script, EveryBoundKeyHasAName) {
     EXPECT_EQ(parse_script(text, "s.txt").events.size(), 10u) << "Escape unpins";
 }
 
+// `learner` sets the panel's options with `cocotte learn`'s flags, over what the panel holds;
+// a flag or value the command line refuses is refused at load, naming the line.
+TEST(Script, LearnerLinesSetThePanelsOptionsAsTheCommandLine) {
+    const Script script = parse_script(
+        "1 learner --mode cocotte-plus --plus-passes until-stable\n"
+        "1 learner --batches-every 2\n"
+        "2 learn\n",
+        "s.txt");
+    ASSERT_EQ(script.events.size(), 3u);
+    EXPECT_EQ(script.events[0].kind, ScriptEvent::Kind::learner);
+    EXPECT_EQ(script.at(2).front()->kind, ScriptEvent::Kind::learn);
+    LearnOptions panel;
+    panel.trees = 7;
+    for (const ScriptEvent* event : script.at(1)) panel = learner_flags(event->flags, panel);
+    EXPECT_EQ(panel.mode, LearnMode::cocotte_plus);
+    EXPECT_EQ(panel.plus_passes, PlusPasses::until_stable);
+    EXPECT_EQ(panel.batches.every, 2u);
+    EXPECT_EQ(panel.trees, 7);  // what the panel held stays
+    EXPECT_EQ(error_of("1 state\n3 learner --mode cocotte-pro\n"),
+              "s.txt line 2: learner: --mode must be cocotte or cocotte-plus, got 'cocotte-pro'");
+    EXPECT_NE(error_of("1 learner --batchs 2\n").find("did you mean --batches"), std::string::npos)
+        << error_of("1 learner --batchs 2\n");
+    EXPECT_NE(error_of("1 learner\n").find("FRAME learner FLAGS"), std::string::npos);
+    EXPECT_NE(error_of("1 learn now\n").find("FRAME learn"), std::string::npos);
+}
+
 TEST(Script, BoxesAndDropAreCommands) {
     const Script script = parse_script(
         "2 boxes\n"

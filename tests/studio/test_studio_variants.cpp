@@ -211,6 +211,105 @@ TEST_F(StudioVariants, AStealTriedAndALaterBatchsRowsAreShownAsRender) {
     }
 }
 
+// The state line's word `key=VALUE` of the first line holding `frame=FRAME`, or "".
+std::string state_word(const std::string& out, int frame, const std::string& key) {
+    std::istringstream lines(out);
+    const std::string tag = "state frame=" + std::to_string(frame) + " ";
+    for (std::string line; std::getline(lines, line);) {
+        if (line.rfind(tag, 0) != 0) continue;
+        const std::size_t at = line.find(" " + key + "=");
+        if (at == std::string::npos) return "";
+        const std::size_t start = at + key.size() + 2;
+        return line.substr(start, line.find(' ', start) - start);
+    }
+    return "";
+}
+
+// Issue 15: COCOTTE+ chosen in the panel (the script's `learner` line sets what its mode combo
+// sets), learned with its Learn button: the six points of VARIANTS.md A.8 end in two constants
+// where COCOTTE made one set of complexity 6, and the steal is drawn as `render --mode
+// cocotte-plus` draws it. The studio's own flags fill the same panel.
+TEST_F(StudioVariants, CocottePlusChosenInThePanelLearnsAndShowsTheSteal) {
+    ASSERT_TRUE(fs::exists(cocotte_cli())) << cocotte_cli() << ": build the cocotte target too";
+    const std::string data =
+        write_data({{1.0, 0.0}, {2.0, 0.0}, {2.9, 0.0}, {3.0, 0.5}, {4.1, 0.5}, {5.3, 0.5}});
+    const std::string options = data + " --trees 10 --explain detail";
+    ASSERT_EQ(render(options + " --mode cocotte-plus", 1).exit_code, 0);
+    const std::optional<std::size_t> steal = step_of_event(dir_ / "frames/frames.csv", "stolen");
+    ASSERT_TRUE(steal.has_value()) << read_text(dir_ / "frames/frames.csv");
+    std::ostringstream script;
+    script << "1 state\n1 screenshot cocotte.png\n"
+           << "2 learner --mode cocotte-plus\n3 learn\n4 wait\n5 state\n6 key Home\n";
+    // The steal tried just before the steal: its caption whole, "shortened" boxes none there.
+    ASSERT_GE(*steal, 2u);
+    const int tried_frame = 8 + 2 * static_cast<int>(*steal - 2) + 1;
+    script << tried_frame << " state\n" << tried_frame << " boxes\n";
+    int frame = 8;
+    for (std::size_t k = 0; k < *steal; ++k, frame += 2) script << frame << " key Right\n";
+    script << frame + 1 << " state\n"
+           << frame + 1 << " boxes\n"
+           << frame + 1 << " screenshot steal.png\n"
+           << frame + 1 << " quit\n";
+    std::ofstream(dir_ / "panel.txt") << script.str();
+    const std::string studio = "cd " + quote(dir_.string()) +
+                               " && XDG_CONFIG_HOME=" + quote((dir_ / "config").string()) + " " +
+                               cocotte::test_support::kXvfbRun + " " + quote(COCOTTE_STUDIO) +
+                               " --width 1280 --height 720 --layout studio ";
+    const Outcome run =
+        shell(studio + options + " --script " + quote((dir_ / "panel.txt").string()));
+    ASSERT_EQ(run.exit_code, 0) << run.out << run.err;
+    EXPECT_EQ(state_word(run.out, 1, "mode"), "cocotte") << run.out;
+    EXPECT_EQ(state_word(run.out, 1, "models"), "1") << run.out;
+    EXPECT_EQ(state_word(run.out, 1, "complexity"), "6") << run.out;
+    EXPECT_EQ(state_word(run.out, 5, "mode"), "cocotte-plus") << run.out;
+    EXPECT_EQ(state_word(run.out, 5, "learning"), "0") << run.out;
+    EXPECT_EQ(state_word(run.out, 5, "models"), "2") << run.out;
+    EXPECT_EQ(state_word(run.out, 5, "complexity"), "2") << run.out;
+    EXPECT_EQ(state_word(run.out, frame + 1, "step"), std::to_string(*steal)) << run.out;
+    EXPECT_EQ(state_word(run.out, tried_frame, "step"), std::to_string(*steal - 1)) << run.out;
+    // Its box's corners, " x0=... y1=...": a shortened text records the same box again.
+    const auto caption_shortened = [&](int at) {
+        const std::string boxes = "box frame=" + std::to_string(at) + " name=";
+        const std::size_t words = run.out.find(boxes + "explanation.words ");
+        if (words == std::string::npos) return std::optional<bool>();
+        const std::size_t corners = run.out.find(" x0=", words);
+        const std::string rect = run.out.substr(corners, run.out.find('\n', corners) - corners);
+        return std::optional<bool>(run.out.find(boxes + "shortened parent=" + rect + "\n") !=
+                                   std::string::npos);
+    };
+    EXPECT_EQ(caption_shortened(tried_frame), std::optional<bool>(false)) << run.out;
+    // The steal's own sentence is longer than its line: shortened before its verdict.
+    EXPECT_EQ(caption_shortened(frame + 1), std::optional<bool>(true)) << run.out;
+    char name[32];
+    std::snprintf(name, sizeof name, "step_%06zu.png", *steal);
+    expect_same_as_render(decode(dir_ / "steal.png"), decode(dir_ / "frames" / name));
+    // The panel greys out what COCOTTE+ does not have: its pixels differ between the two modes.
+    const Image before = decode(dir_ / "cocotte.png");
+    const Image after = decode(dir_ / "steal.png");
+    ASSERT_EQ(before.width, after.width);
+    std::size_t panel_changes = 0;
+    for (int y = 0; y < 720; ++y)
+        for (int x = 0; x < 300; ++x) panel_changes += before.at(x, y, 0) != after.at(x, y, 0);
+    EXPECT_GT(panel_changes, 100u);
+    if (const char* keep = std::getenv("COCOTTE_KEEP_SHOTS")) {
+        fs::copy_file(dir_ / "cocotte.png", fs::path(keep) / "studio-panel-cocotte.png",
+                      fs::copy_options::overwrite_existing);
+        fs::copy_file(dir_ / "steal.png", fs::path(keep) / "studio-panel-plus-steal.png",
+                      fs::copy_options::overwrite_existing);
+    }
+    // The same options as the studio's flags: the panel shows them, the run learns them.
+    std::ofstream(dir_ / "flags.txt") << "1 state\n1 quit\n";
+    const Outcome flags = shell(studio + options +
+                                " --mode cocotte-plus --plus-passes until-stable --batches-every 3 "
+                                "--script " +
+                                quote((dir_ / "flags.txt").string()));
+    ASSERT_EQ(flags.exit_code, 0) << flags.out << flags.err;
+    EXPECT_EQ(state_word(flags.out, 1, "mode"), "cocotte-plus") << flags.out;
+    EXPECT_EQ(state_word(flags.out, 1, "plus_passes"), "until-stable") << flags.out;
+    EXPECT_EQ(state_word(flags.out, 1, "batches_every"), "3") << flags.out;
+    EXPECT_EQ(state_word(flags.out, 1, "models"), "2") << flags.out;
+}
+
 // Eleven old points on one constant; batch 2's point at 0.55 takes a side of an old merge first:
 // the merges above it roll back.
 TEST_F(StudioVariants, ARolledBackMergeIsShownAsSuch) {
