@@ -4,9 +4,11 @@
 
 #include <cocotte/learner.hpp>
 #include <cocotte/timeline.hpp>
+#include <cocotte/views/theme.hpp>
 #include <cocotte/views/views.hpp>
 
 #include "../core/rule_helpers.hpp"
+#include "../support/imgui_frame.hpp"
 
 namespace cocotte::views {
 namespace {
@@ -74,8 +76,8 @@ TEST(ExplainVariants, AStealTriedSaysWhatWasTriedAndWhy) {
     ASSERT_GT(cheaper, 0u);
     EXPECT_EQ(step_event(trace, cheaper), "steal tried");
     EXPECT_EQ(explain_step(trace, cheaper, Explanation::detail, nullptr),
-              "steal tried: submodel 2 of model 6 by model 1, thief fit cost 1, the rest 1 "
-              "(orphan) vs best 3 \u2014 cheaper");
+              "steal tried: submodel 2 of 6 by 1, thief 1 + rest 1 (orphan) vs best 3 \u2014 "
+              "cheaper");
     EXPECT_EQ(explain_step(trace, cheaper, Explanation::plain, nullptr),
               "Set 1 tries taking submodel 2 from set 6: together they cost 1, the rest 1 "
               "(orphan): less than 3, the best so far");
@@ -89,11 +91,41 @@ TEST(ExplainVariants, AStealTriedSaysWhatWasTriedAndWhy) {
     tried.remainder_cost = -1;
     tried.remainder = PlusChange::Remainder::none;
     EXPECT_EQ(explain_step(refused, cheaper, Explanation::detail, nullptr),
-              "steal tried: submodel 2 of model 6 by model 1, thief fit refused vs best 3 "
-              "\u2014 thief-refused");
+              "steal tried: submodel 2 of 6 by 1, thief refused vs best 3 \u2014 thief-refused");
     EXPECT_EQ(explain_step(refused, cheaper, Explanation::plain, nullptr),
               "Set 1 tries taking submodel 2 from set 6: no model simple enough explains them "
               "together");
+}
+
+using ExplanationLine = test_support::ImGuiFixture;
+
+// Issue 15: a detail caption too long for its line (a COCOTTE+ steal's, beside the studio's panel
+// at 1280 px) loses words before its verdict, not the verdict; one that fits is drawn whole, and
+// a sentence without a verdict is shortened at its end.
+TEST_F(ExplanationLine, ATooLongDetailCaptionKeepsItsVerdict) {
+    const Dataset data =
+        rules::columns({{1.0, 2.0, 2.9, 3.0, 4.1, 5.3}}, {{0.0, 0.0, 0.0, 0.5, 0.5, 0.5}}, 0.1);
+    LearnOptions options;
+    options.mode = LearnMode::cocotte_plus;
+    options.trees = 5;
+    const Trace trace = record(data, options);
+    const std::size_t steal = first_step(trace, [](const TraceStep& s) {
+        return s.kind == TraceStep::Kind::pair && s.pair.outcome == PlusPairStep::Outcome::steal;
+    });
+    ASSERT_GT(steal, 0u);
+    const std::string words = explain_step(trace, steal, Explanation::detail, nullptr);
+    const float scale = theme().caption_scale;
+    EXPECT_EQ(fit_explanation(words, scale, 10000.0f), words);
+    const std::string fitted = fit_explanation(words, scale, 500.0f);
+    EXPECT_LT(fitted.size(), words.size());
+    const std::string verdict = " \u2014 stolen";
+    ASSERT_GE(fitted.size(), verdict.size());
+    EXPECT_EQ(fitted.substr(fitted.size() - verdict.size()), verdict) << fitted;
+    EXPECT_NE(fitted.find("... \u2014 stolen"), std::string::npos) << fitted;
+    EXPECT_EQ(fitted.substr(0, 20), words.substr(0, 20));
+    const std::string plain = explain_step(trace, steal, Explanation::plain, nullptr);
+    const std::string shortened = fit_explanation(plain, scale, 300.0f);
+    EXPECT_EQ(shortened.substr(shortened.size() - 3), "...") << shortened;
 }
 
 TEST(ExplainVariants, BatchesSayTheRowsAndWhatTheRollbackDid) {

@@ -403,13 +403,19 @@ std::string explain_steal_try(const StealTry& s, bool plain, const run::SkillNam
         }
         return head;
     }
-    std::string text = "steal tried: submodel " + std::to_string(s.stolen) + " of model " + victim +
-                       " by model " + thief + ", thief fit ";
+    // Short enough for one line of the views beside the studio's panel at 1280 px, with
+    // three-digit ids: the verdict at its end is the point of the step.
+    std::string text = "steal tried: submodel " + std::to_string(s.stolen) + " of " + victim +
+                       " by " + thief + ", thief ";
     text +=
         s.thief_cost < 0
-            ? std::string(s.verdict == StealTry::Verdict::thief_refused ? "refused" : "not needed")
-            : "cost " + std::to_string(s.thief_cost);
-    if (!rest.empty()) text += ", " + rest;
+            ? std::string(s.verdict == StealTry::Verdict::thief_refused ? "refused" : "not fitted")
+            : std::to_string(s.thief_cost);
+    if (s.remainder_cost >= 0) {
+        text += " + rest " + std::to_string(s.remainder_cost);
+        if (s.remainder != PlusChange::Remainder::none)
+            text += std::string(" (") + remainder_name(s.remainder) + ")";
+    }
     text += " vs best " + best + " \u2014 " + verdict_name(s.verdict);
     return text;
 }
@@ -604,6 +610,19 @@ std::string_view step_event(const Trace& trace, std::size_t step) {
     return "start";
 }
 
+std::string fit_explanation(const std::string& words, float scale, float width) {
+    const std::size_t verdict_at = words.rfind(" \u2014 ");
+    if (verdict_at == std::string::npos || detail::text_size(words, scale).x <= width)
+        return detail::fit_text(words, scale, width);
+    const std::string verdict = words.substr(verdict_at);
+    const float verdict_width = detail::text_size(verdict, scale).x;
+    // A line too narrow for half a sentence besides its verdict is shortened as any other.
+    if (verdict_width > width * 0.5f) return detail::fit_text(words, scale, width);
+    return detail::fit_text(std::string_view(words).substr(0, verdict_at), scale,
+                            width - verdict_width) +
+           verdict;
+}
+
 void draw_explanation(ImDrawList* draw, const Frame& frame, const ViewSettings& settings,
                       Rect rect) {
     if (frame.timeline == nullptr) return;
@@ -621,8 +640,13 @@ void draw_explanation(ImDrawList* draw, const Frame& frame, const ViewSettings& 
                              text_x - x - t.padding, "explanation.step", "explanation");
     const std::string words =
         explain_step(frame.timeline->trace(), step, settings.explanation, frame.skill_names);
-    detail::draw_fitted_text(draw, frame, ImVec2(text_x, y), t.text, scale, words,
-                             rect.max.x - text_x - t.padding, "explanation.words", "explanation");
+    const std::string fitted = fit_explanation(words, scale, rect.max.x - text_x - t.padding);
+    detail::draw_text(draw, ImVec2(text_x, y), t.text, scale, fitted);
+    const ImVec2 size = detail::text_size(fitted, scale);
+    const Rect box{ImVec2(text_x, y), ImVec2(text_x + size.x, y + size.y)};
+    detail::record_box(frame, "explanation.words", "explanation", box);
+    if (frame.record != nullptr && fitted != words)
+        frame.record->shortened.push_back(ShortenedText{box, words});
 }
 
 }  // namespace cocotte::views

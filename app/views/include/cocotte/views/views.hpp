@@ -254,6 +254,10 @@ void draw_skills_table(ImDrawList* draw, const Frame& frame, Rect rect);
 // merge". A set with a name in `names` is called by it as well.
 std::string explain_step(const Trace& trace, std::size_t step, Explanation explanation,
                          const run::SkillNames* names = nullptr);
+// explain_step's words fitted to `width` pixels at text `scale`, as the explanation line draws
+// them: a detail sentence too long loses words from before its verdict (" - stolen", the point
+// of the step) and keeps the verdict; any other is shortened at its end. Needs ImGui's font.
+std::string fit_explanation(const std::string& words, float scale, float width);
 // What the step shown after `step` applied steps did, in one word: "start" (step 0, or a trace
 // without steps), "merged" or "refused" (a merge), "dissolved" or "kept" (an artifact),
 // "classified" (the classifier trained); the words explain_step's sentence ends with.
