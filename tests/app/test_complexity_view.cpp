@@ -93,3 +93,54 @@ TEST_F(ComplexityViewTest, OneLabelPerOutputBesideThePlotAtEveryStepAndSize) {
 
 }  // namespace
 }  // namespace cocotte::views
+
+namespace cocotte::views {
+namespace {
+
+// Issue 15: learning in batches, the rows of later batches wait alone but are not data yet; the
+// total complexity counts only the rows added: none before the first batch, and at every step
+// the sum of the complexities of the sets of added rows.
+TEST(ComplexityHistory, ABatchedRunCountsOnlyTheRowsAdded) {
+    auto scene = scenes::find_scene("pusher-table")->create();
+    scene->set_parameter("points", 24);
+    const Dataset data = scene->generate();
+    LearnOptions options;
+    options.batches.count = 3;
+    options.trees = 5;
+    TraceRecorder recorder(data);
+    learn(data, options, &recorder);
+    Timeline timeline(data, recorder.take());
+    const ComplexityHistory history = compute_complexity_history(timeline, 0);
+    ASSERT_EQ(history.totals.size(), timeline.steps() + 1);
+    const std::size_t outputs = data.groups[0].outputs.size();
+    EXPECT_EQ(history.totals[0], std::vector<int>(outputs, 0));
+    bool waiting_rows_seen = false;
+    for (std::size_t step = 0; step <= timeline.steps(); ++step) {
+        const TimelineGroupState& state = timeline.seek(step).groups[0];
+        waiting_rows_seen |= state.rows_to_come(data.size()) > 0 && state.rows > 0;
+        std::vector<int> added(outputs, 0);
+        for (const auto& [id, set] : state.sets) {
+            if (!state.added(set.points.front())) continue;
+            for (std::size_t d = 0; d < outputs; ++d) added[d] += (*set.models)[d].complexity;
+        }
+        ASSERT_EQ(history.totals[step], added) << "step " << step;
+    }
+    EXPECT_TRUE(waiting_rows_seen);
+    // Drawn at the start, where no row is in yet: a label per output, no curve below the axis.
+    test_support::ImGuiFrame imgui;
+    DrawRecord record;
+    Frame frame;
+    frame.timeline = &timeline;
+    frame.complexity = &history;
+    frame.data = &data;
+    frame.record = &record;
+    timeline.seek(0);
+    draw_complexity_view(ImGui::GetBackgroundDrawList(), frame,
+                         Rect{ImVec2(10, 10), ImVec2(650, 250)});
+    std::size_t labels = 0;
+    for (const DrawnBox& box : record.boxes) labels += box.name == "complexity.value";
+    EXPECT_EQ(labels, outputs);
+}
+
+}  // namespace
+}  // namespace cocotte::views

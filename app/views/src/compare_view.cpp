@@ -344,9 +344,10 @@ std::vector<std::string> compare_summary_lines(const CompareFrame& frame, std::s
     }
     line += "  \u00b7  total complexity";
     const auto& outputs = f.data->groups[f.group].outputs;
-    for (std::size_t d = 0; d < outputs.size() && d < state->total_complexity.size(); ++d) {
+    const std::vector<int> totals = learned_total_complexity(*state, f.data->size());
+    for (std::size_t d = 0; d < outputs.size() && d < totals.size(); ++d) {
         line += (d == 0 ? " " : ", ") + f.data->output_names[outputs[d]] + " " +
-                std::to_string(state->total_complexity[d]);
+                std::to_string(totals[d]);
     }
     lines.push_back(line);
     return lines;

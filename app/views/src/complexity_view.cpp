@@ -92,23 +92,39 @@ void draw_complexity_view(ImDrawList* draw, const Frame& frame, Rect rect) {
     const double steps = m.x_max;
     draw->PushClipRect(m.plot.min, ImVec2(m.plot.max.x + 1, m.plot.max.y + 1), true);
     std::vector<ImVec2> line;
-    for (std::size_t d = 0; d < dims; ++d) {
+    // A total of 0 (in batches, before the first batch: no row yet) has no place on the log
+    // axis: the curve starts at the first step with rows.
+    const auto flush = [&](std::size_t d) {
+        if (line.size() > 1)
+            draw->AddPolyline(line.data(), static_cast<int>(line.size()), output_colour(d), 0,
+                              2.0f);
         line.clear();
+    };
+    for (std::size_t d = 0; d < dims; ++d) {
         // One vertex per pixel column at most: thousands of steps stay cheap to draw.
         const std::size_t stride =
             std::max<std::size_t>(1, totals.size() / std::max(1, static_cast<int>(m.plot.width())));
+        const auto vertex = [&](double step, int total) {
+            if (total < 1) return flush(d);
+            line.push_back(m.to_screen(step, total));
+        };
         for (std::size_t s = 0; s < totals.size(); s += stride)
-            line.push_back(m.to_screen(static_cast<double>(s), totals[s][d]));
-        line.push_back(m.to_screen(steps, totals.back()[d]));
-        draw->AddPolyline(line.data(), static_cast<int>(line.size()), output_colour(d), 0, 2.0f);
+            vertex(static_cast<double>(s), totals[s][d]);
+        vertex(steps, totals.back()[d]);
+        flush(d);
     }
     const std::size_t current = std::min(frame.timeline->state().step, totals.size() - 1);
     const float cx = m.to_screen(static_cast<double>(current), 1).x;
     draw->AddLine(ImVec2(cx, m.plot.min.y), ImVec2(cx, m.plot.max.y), with_alpha(t.refused, 0.8f),
                   1.5f);
-    for (std::size_t d = 0; d < dims; ++d)
-        draw->AddCircleFilled(m.to_screen(static_cast<double>(current), totals[current][d]), 3.5f,
-                              output_colour(d), 10);
+    // Where a total of 0 sits: the bottom of the axis, with its label saying 0.
+    const auto current_y = [&](std::size_t d) {
+        return m.to_screen(static_cast<double>(current), std::max(1, totals[current][d])).y;
+    };
+    for (std::size_t d = 0; d < dims; ++d) {
+        if (totals[current][d] >= 1)
+            draw->AddCircleFilled(ImVec2(cx, current_y(d)), 3.5f, output_colour(d), 10);
+    }
     draw->PopClipRect();
     // One label per output right of the plot, at the height of its current total, pushed apart
     // where totals are close: the labels never cross a curve and never cover each other.
@@ -118,9 +134,7 @@ void draw_complexity_view(ImDrawList* draw, const Frame& frame, Rect rect) {
         float top;
     };
     std::vector<Label> labels;
-    for (std::size_t d = 0; d < dims; ++d)
-        labels.push_back(
-            {d, m.to_screen(static_cast<double>(current), totals[current][d]).y - label_h * 0.5f});
+    for (std::size_t d = 0; d < dims; ++d) labels.push_back({d, current_y(d) - label_h * 0.5f});
     std::stable_sort(labels.begin(), labels.end(),
                      [](const Label& a, const Label& b) { return a.top < b.top; });
     const float gap = label_h * 1.1f;

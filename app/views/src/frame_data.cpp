@@ -194,14 +194,25 @@ SetColours compute_set_colours(const Trace& trace, std::size_t group) {
     return colours;
 }
 
+std::vector<int> learned_total_complexity(const TimelineGroupState& state, std::size_t points) {
+    std::vector<int> totals = state.total_complexity;
+    const auto waiting = static_cast<int>(state.rows_to_come(points));
+    for (int& total : totals) total -= waiting;
+    return totals;
+}
+
 ComplexityHistory compute_complexity_history(Timeline& timeline, std::size_t group) {
     const std::size_t back_to = timeline.state().step;
     ComplexityHistory history;
     history.totals.reserve(timeline.steps() + 1);
+    // Every row is a set of its own at step 0.
+    const TimelineState& start = timeline.seek(0);
+    const std::size_t points = group < start.groups.size() ? start.groups[group].sets.size() : 0;
     for (std::size_t s = 0; s <= timeline.steps(); ++s) {
         const TimelineState& state = timeline.seek(s);
-        history.totals.push_back(group < state.groups.size() ? state.groups[group].total_complexity
-                                                             : std::vector<int>{});
+        history.totals.push_back(group < state.groups.size()
+                                     ? learned_total_complexity(state.groups[group], points)
+                                     : std::vector<int>{});
     }
     timeline.seek(back_to);
     return history;

@@ -141,7 +141,13 @@ struct SetColours {
 };
 SetColours compute_set_colours(const Trace& trace, std::size_t group);
 
-// Total complexity per output dimension of the group at every step 0..steps.
+// The group's total complexity per output over the rows learned so far: in batches, a later
+// batch's row waits alone with its constant (complexity 1 an output, Timeline's start) but is
+// not data yet, so it counts nothing. `points` is the data's row count.
+std::vector<int> learned_total_complexity(const TimelineGroupState& state, std::size_t points);
+
+// Total complexity per output dimension of the group at every step 0..steps, over the rows
+// learned so far (0 before a first batch).
 struct ComplexityHistory {
     std::vector<std::vector<int>> totals;  // [step][dimension]
 };
