@@ -166,7 +166,7 @@ void learner_options(LearnOptions& options, std::size_t points) {
     tooltip(plus ? "COCOTTE+'s passes over its pairs (--plus-passes): once, the authors'; "
                    "until-stable repeats whole passes until one changes nothing (a deviation "
                    "from the authors)"
-                 : "COCOTTE+ only (--plus-passes): COCOTTE merges each pair once");
+                 : "COCOTTE+ only (--plus-passes): COCOTTE has no passes of point stealing");
     const std::string metric = to_string(options.distance.metric);
     if (ImGui::BeginCombo("metric", metric.c_str())) {
         for (const Metric choice : {Metric::manhattan, Metric::euclidean}) {
@@ -225,9 +225,8 @@ void learner_options(LearnOptions& options, std::size_t points) {
         "forest alone, the paper");
     ImGui::BeginDisabled(options.neighbours == 0);
     double margin = options.neighbour_margin;
-    if (ImGui::SliderScalar("vote margin", ImGuiDataType_Double, &margin,
-                            &run::kMinNeighbourMargin, &run::kMaxNeighbourMargin, "%.2f",
-                            ImGuiSliderFlags_AlwaysClamp)) {
+    if (ImGui::SliderScalar("vote margin", ImGuiDataType_Double, &margin, &run::kMinNeighbourMargin,
+                            &run::kMaxNeighbourMargin, "%.2f", ImGuiSliderFlags_AlwaysClamp)) {
         options.neighbour_margin =
             std::clamp(margin, run::kMinNeighbourMargin, run::kMaxNeighbourMargin);
     }
