@@ -72,7 +72,8 @@ ParsedOptions parse_options(int argc, char** argv) {
     app.add_option(
         "--script", o.script,
         "play FILE's lines 'FRAME key NAME|move X Y|click X Y|screenshot FILE|state|boxes|"
-        "drop FILE...|quit', frames counted from the end of the first learning run");
+        "drop FILE...|explore ACTION|learner FLAGS...|learn|wait|quit', frames counted from the "
+        "end of the first learning run");
     app.add_flag("--frame-stats", o.frame_stats,
                  "print frame times (while learning and after) on exit");
     app.add_option("--layout", o.layout, "view layout: studio, data or presentation");
