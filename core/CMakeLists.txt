@@ -26,6 +26,7 @@ add_library(cocotte_core
   src/learner.cpp
   src/observer.cpp
   src/model.cpp
+  src/nearest_points.cpp
   src/neighbour_rule.cpp
   src/neighbour_rule_file.cpp
   src/json_io.cpp

@@ -19,7 +19,8 @@ NeighbourRule::NeighbourRule(std::size_t neighbours, double margin, Eigen::Matri
     : neighbours_(neighbours),
       margin_(margin),
       inputs_(std::move(inputs)),
-      explained_by_(std::move(explained_by)) {}
+      explained_by_(std::move(explained_by)),
+      tree_(inputs_) {}
 
 NeighbourRule NeighbourRule::build(const Dataset& data, const OutputGroup& group,
                                    const std::vector<Skill>& skills, std::size_t neighbours,
@@ -97,19 +98,19 @@ NeighbourRule NeighbourRule::restore(std::size_t neighbours, double margin, Eige
 }
 
 SetId NeighbourRule::choose(const double* inputs, SetId forest_choice, double vote_margin) const {
-    const Eigen::Index columns = inputs_.cols();
-    const Eigen::Map<const Eigen::RowVectorXd> query(inputs, columns);
-    std::vector<std::pair<double, std::size_t>> nearest(static_cast<std::size_t>(inputs_.rows()));
-    for (Eigen::Index r = 0; r < inputs_.rows(); ++r) {
-        const double distance = (inputs_.row(r) - query).squaredNorm();
-        nearest[static_cast<std::size_t>(r)] = {distance, static_cast<std::size_t>(r)};
-    }
-    // (distance, training order) is a total order: the same neighbours on every run.
-    const auto kth = nearest.begin() + static_cast<std::ptrdiff_t>(neighbours_);
-    std::nth_element(nearest.begin(), kth - 1, nearest.end());
+    return vote(tree_.nearest(inputs, neighbours_), forest_choice, vote_margin);
+}
+
+SetId NeighbourRule::choose_by_scan(const double* inputs, SetId forest_choice,
+                                    double vote_margin) const {
+    return vote(nearest_by_scan(inputs_, inputs, neighbours_), forest_choice, vote_margin);
+}
+
+SetId NeighbourRule::vote(const std::vector<std::size_t>& nearest, SetId forest_choice,
+                          double vote_margin) const {
     std::vector<std::pair<SetId, std::size_t>> counts;  // skill, neighbours it explains
-    for (auto it = nearest.begin(); it != kth; ++it) {
-        for (SetId id : explained_by_[it->second]) {
+    for (std::size_t point : nearest) {
+        for (SetId id : explained_by_[point]) {
             const auto found = std::find_if(counts.begin(), counts.end(),
                                             [id](const auto& count) { return count.first == id; });
             if (found == counts.end()) {

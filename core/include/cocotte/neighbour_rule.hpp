@@ -8,6 +8,7 @@
 #include <Eigen/Core>
 #include <cocotte/classifier.hpp>
 #include <cocotte/ids.hpp>
+#include <cocotte/nearest_points.hpp>
 
 namespace cocotte {
 
@@ -42,8 +43,12 @@ class NeighbourRule {
     // it explains as many as any other (of other skills with as many, the smallest id).
     // Distances are Euclidean over the raw inputs, as the learner's own distance takes them
     // (scaled by their ranges, the arm's and pusher-table's held-out errors were higher:
-    // QUALITY.md); of points at the same distance the first in training order is nearer.
+    // QUALITY.md); of points at the same distance the first in training order is nearer. The
+    // neighbours come from a k-d tree over the training points (NearestPoints).
     SetId choose(const double* inputs, SetId forest_choice, double vote_margin) const;
+    // The same choice with the neighbours found by measuring every training point: the
+    // reference the tree's answers are tested against.
+    SetId choose_by_scan(const double* inputs, SetId forest_choice, double vote_margin) const;
     // Every row of `inputs`: the classifier's choice, overridden by the rule where it applies.
     std::vector<SetId> predict(const Classifier& classifier, const Eigen::MatrixXd& inputs) const;
 
@@ -55,11 +60,15 @@ class NeighbourRule {
   private:
     NeighbourRule(std::size_t neighbours, double margin, Eigen::MatrixXd inputs,
                   std::vector<std::vector<SetId>> explained_by);
+    // The rule's answer once the query's nearest training points are known.
+    SetId vote(const std::vector<std::size_t>& nearest, SetId forest_choice,
+               double vote_margin) const;
 
     std::size_t neighbours_ = 1;
     double margin_ = 1.0;
     Eigen::MatrixXd inputs_;
     std::vector<std::vector<SetId>> explained_by_;  // per point of inputs_, increasing ids
+    NearestPoints tree_;                            // over inputs_
 };
 
 }  // namespace cocotte
