@@ -25,6 +25,33 @@ std::optional<PlusPasses> parse_plus_passes(const std::string& text) {
     return std::nullopt;
 }
 
+LearnOptions paper_options(LearnOptions options) {
+    options.mode = LearnMode::cocotte;
+    options.plus_passes = PlusPasses::once;
+    options.distance = DistanceOptions{Metric::manhattan, true};
+    options.forest_depth = 0;
+    options.artifact_filter = true;
+    options.precision_scale = 1.0;
+    options.neighbours = 0;
+    options.batches = BatchOptions{};
+    options.drop_outliers = false;
+    return options;
+}
+
+bool follows_paper(const LearnOptions& options) {
+    const LearnOptions paper = paper_options(options);
+    // The margin is the rule's; without a rule it decides nothing.
+    return options.mode == paper.mode && options.plus_passes == paper.plus_passes &&
+           options.distance.metric == paper.distance.metric &&
+           options.distance.use_outputs == paper.distance.use_outputs &&
+           options.forest_depth == paper.forest_depth &&
+           options.artifact_filter == paper.artifact_filter &&
+           options.precision_scale == paper.precision_scale &&
+           options.neighbours == paper.neighbours && options.batches.count == paper.batches.count &&
+           options.batches.every == paper.batches.every &&
+           options.drop_outliers == paper.drop_outliers;
+}
+
 std::vector<std::size_t> batch_ends(std::size_t points, const BatchOptions& batches) {
     std::vector<std::size_t> ends;
     if (batches.every > 0) {

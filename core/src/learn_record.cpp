@@ -34,7 +34,8 @@ json learn_record_to_json(const LearnRecord& record) {
     if (o.forest_depth != 0) out["options"]["forest_depth"] = o.forest_depth;
     // Written only when set: files learned at the data's own precision stay as they were.
     if (o.precision_scale != 1.0) out["options"]["precision_scale"] = o.precision_scale;
-    // Written only when set: files predicting with the forest alone stay as they were.
+    // Written only when the rule predicts: files predicting with the forest alone (the paper's,
+    // `--paper`) stay as they were, and read back without the rule.
     if (o.neighbours != 0) {
         out["options"]["neighbours"] = o.neighbours;
         out["options"]["neighbour_margin"] = o.neighbour_margin;
@@ -69,6 +70,10 @@ std::optional<LearnRecord> read_learn_record(const Reader& reader, const json& d
     const auto parsed = parse_metric(metric);
     if (!parsed) reader.fail(options_path + ".metric", "unknown metric '" + metric + "'");
     LearnOptions& o = record.options;
+    // The optional keys are written only where a run left the paper's settings (and the
+    // neighbour rule's only when it predicts), so a key that is missing is the paper's value,
+    // whatever LearnOptions' defaults are now.
+    o = paper_options(o);
     // Files written before COCOTTE+ existed have no mode: they were learned with COCOTTE.
     const auto mode = options.find("mode");
     if (mode != options.end()) {
@@ -125,7 +130,7 @@ std::optional<LearnRecord> read_learn_record(const Reader& reader, const json& d
             reader.fail(scale_path, "expected a number from 0.001 to 10");
         }
     }
-    // Files without it predict with the forest alone.
+    // Files without it predict with the forest alone (files from before the rule, and --paper).
     if (has("neighbours")) {
         o.neighbours = static_cast<std::size_t>(
             reader.integer(options.at("neighbours"), options_path + ".neighbours", 1,

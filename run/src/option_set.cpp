@@ -83,9 +83,13 @@ std::array<OptionSet, 2> parse_compare_sets(std::string_view flag,
 }
 
 std::string describe_learn_options(const LearnOptions& options) {
-    const LearnOptions defaults;
+    // Options that are the paper's where the defaults are not start from --paper, so that a
+    // paper run reads as one; the rest is said against what --paper sets.
+    const bool paper = follows_paper(options) && !follows_paper(LearnOptions{});
+    const LearnOptions defaults = paper ? paper_options() : LearnOptions{};
     std::string text;
     const auto add = [&](const std::string& words) { text += (text.empty() ? "" : " ") + words; };
+    if (paper) add("--paper");
     if (options.mode != defaults.mode) add("--mode " + to_string(options.mode));
     if (options.plus_passes != defaults.plus_passes)
         add("--plus-passes " + to_string(options.plus_passes));
@@ -103,7 +107,8 @@ std::string describe_learn_options(const LearnOptions& options) {
         add("--precision-scale " + format_number(options.precision_scale));
     if (options.neighbours != defaults.neighbours)
         add("--neighbours " + std::to_string(options.neighbours));
-    if (options.neighbour_margin != defaults.neighbour_margin)
+    // Without the rule its margin decides nothing.
+    if (options.neighbours != 0 && options.neighbour_margin != defaults.neighbour_margin)
         add("--neighbour-margin " + format_number(options.neighbour_margin));
     if (options.forest_seed != defaults.forest_seed)
         add("--forest-seed " + std::to_string(options.forest_seed));

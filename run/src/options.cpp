@@ -118,6 +118,11 @@ void add_shared_options(CLI::App& app, SharedOptions& values) {
     }
     if (!groups.learner) return;
     const LearnOptions defaults;
+    app.add_flag("--paper", values.paper,
+                 "the paper's COCOTTE: every setting that changes what is learned or predicted "
+                 "put back to the paper's (the forest alone to predict, --neighbours 0; the "
+                 "authors' choices where the paper leaves one open); options given beside it "
+                 "change it from there");
     app.add_option("--forest-seed", values.forest_seed,
                    "seed of the classifier's random forest (default " +
                        std::to_string(defaults.forest_seed) + ")");
@@ -162,11 +167,11 @@ void add_shared_options(CLI::App& app, SharedOptions& values) {
                        "; below 1 the models keep a margin for unseen points (default 1, the "
                        "paper's rule)");
     app.add_option("--neighbours", values.neighbours,
-                   "predict with the neighbour rule: where the forest's vote margin is at most "
-                   "--neighbour-margin, the skill explaining most of the K nearest training "
-                   "points, 1 to " +
+                   "the neighbour rule: where the forest's vote margin is at most "
+                   "--neighbour-margin, or its skill explains none of the K nearest training "
+                   "points, the skill explaining most of them predicts, K 0 to " +
                        std::to_string(kMaxNeighbours) + " (default " +
-                       std::to_string(defaults.neighbours) + ": the forest alone, the paper)");
+                       std::to_string(defaults.neighbours) + "; 0: the forest alone, the paper's)");
     app.add_option("--neighbour-margin", values.neighbour_margin,
                    "the forest's vote margin (share of trees for its choice minus the "
                    "runner-up's), 0 to 1, at or below which the neighbour rule decides "
@@ -189,6 +194,7 @@ void add_shared_options(CLI::App& app, SharedOptions& values) {
 }
 
 LearnOptions learn_options(const SharedOptions& values, LearnOptions base) {
+    if (values.paper) base = paper_options(base);
     const SeedText seed = seed_text("--forest-seed", values.forest_seed, values.seed);
     if (!seed.text.empty()) {
         base.forest_seed =

@@ -147,6 +147,24 @@ TEST_F(ViewsTest, SkillsTableDrawsAtEveryStageAndInPlaceOfTheScene) {
     draw_skills_table(ImGui::GetBackgroundDrawList(), frame_, Rect{ImVec2(0, 0), ImVec2(80, 30)});
 }
 
+TEST_F(ViewsTest, TheSkillsNoteSaysWhoDecidesBetweenTheDomains) {
+    // The default model predicts with the neighbour rule (K 5, M 0.5), --paper's with the forest.
+    ASSERT_TRUE(model_.groups[0].neighbour_rule);
+    EXPECT_EQ(skills_domain_note(model_.groups[0]),
+              "where: each domain from its points; between them the forest decides, unless its "
+              "vote margin is at most 0.5 or its skill explains none of the 5 nearest training "
+              "points: then the skill explaining most of them");
+    const Model paper = learn(data_, paper_options());
+    EXPECT_EQ(skills_domain_note(paper.groups[0]),
+              "where: each domain from its points; between them the forest decides");
+    // The longer note takes more lines of the table, and still draws at a table's width.
+    ImDrawList* draw = ImGui::GetBackgroundDrawList();
+    timeline_->seek(timeline_->steps());
+    const int before = draw->VtxBuffer.Size;
+    draw_skills_table(draw, frame_, Rect{ImVec2(0, 0), ImVec2(420, 300)});
+    EXPECT_GT(draw->VtxBuffer.Size, before);
+}
+
 TEST_F(ViewsTest, EveryViewDrawsForBothProjections) {
     for (Projection projection : {Projection::result_vs_input, Projection::two_inputs}) {
         ViewSettings settings;

@@ -53,7 +53,8 @@ TEST(ForestDepth, TheDefaultGrowsTreesDeepEnoughForThreeSkills) {
 }
 
 TEST(ForestDepth, ADepthOfOneStopsEveryTreeAtOneSplit) {
-    LearnOptions options;
+    // The forest alone predicts: the neighbour rule would put the misplaced points right.
+    LearnOptions options = paper_options();
     options.trees = 5;
     options.forest_depth = 1;
     const Model model = learn(three_plateaus(), options);

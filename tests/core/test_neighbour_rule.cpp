@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <functional>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 #include <string>
@@ -42,8 +43,9 @@ Dataset two_steps() {
     return data;
 }
 
+// The paper's options: the forest alone, unless a test adds the rule.
 LearnOptions few_trees() {
-    LearnOptions options;
+    LearnOptions options = paper_options();
     options.trees = 10;
     return options;
 }
@@ -164,9 +166,15 @@ TEST(NeighbourRule, RestoreRefusesWhatNoLearnerWrites) {
 }
 
 TEST(NeighbourRule, TheModelFileKeepsTheRuleAndOnlyWhenLearnedWithIt) {
-    const std::string plain = model_to_json(two_steps_model());
+    Model paper = two_steps_model();
+    paper.learned_with = LearnRecord{few_trees(), std::nullopt};
+    const std::string plain = model_to_json(paper);
     EXPECT_EQ(plain.find("neighbour"), std::string::npos);
-    EXPECT_FALSE(model_from_json(plain, "plain.json").groups[0].neighbour_rule);
+    const Model plain_read = model_from_json(plain, "plain.json");
+    EXPECT_FALSE(plain_read.groups[0].neighbour_rule);
+    // No neighbours in the record is the forest alone, whatever the default has become.
+    EXPECT_EQ(plain_read.learned_with->options.neighbours, 0u);
+    EXPECT_TRUE(follows_paper(plain_read.learned_with->options));
 
     LearnOptions options = few_trees();
     options.neighbours = 3;
@@ -256,6 +264,136 @@ TEST(NeighbourRule, OnTheArmItMissesFewerHeldOutValuesThanTheForestAlone) {
     EXPECT_LT(with_rule[0] + with_rule[1] + with_rule[2], without[0] + without[1] + without[2]);
     EXPECT_LT(with_rule[1], without[1]);  // y
     EXPECT_LT(with_rule[2], without[2]);  // z
+}
+
+TEST(NeighbourRule, TheDefaultPredictsWithTheRuleAndIsOtherwiseThePapers) {
+    const LearnOptions defaults;
+    EXPECT_EQ(defaults.neighbours, 5u);
+    EXPECT_EQ(defaults.neighbour_margin, 0.5);
+    EXPECT_FALSE(follows_paper(defaults));
+    // --paper takes the rule away and nothing else: every other default is the paper's.
+    LearnOptions paper = paper_options(defaults);
+    EXPECT_TRUE(follows_paper(paper));
+    EXPECT_EQ(paper.neighbours, 0u);
+    LearnOptions without_rule = defaults;
+    without_rule.neighbours = 0;
+    EXPECT_TRUE(follows_paper(without_rule));
+    const Model model = learn(two_steps(), LearnOptions{});
+    ASSERT_TRUE(model.groups[0].neighbour_rule);
+    // Ten points: the rule asks for five of them.
+    EXPECT_EQ(model.groups[0].neighbour_rule->neighbours(), 5u);
+    EXPECT_EQ(model.groups[0].neighbour_rule->margin(), 0.5);
+}
+
+TEST(NeighbourRule, PaperOptionsPutBackEverySettingThatChangesTheResult) {
+    LearnOptions changed;
+    changed.mode = LearnMode::cocotte_plus;
+    changed.plus_passes = PlusPasses::until_stable;
+    changed.distance = DistanceOptions{Metric::euclidean, false};
+    changed.forest_depth = 4;
+    changed.artifact_filter = false;
+    changed.precision_scale = 0.97;
+    changed.neighbours = 7;
+    changed.batches.every = 30;
+    changed.drop_outliers = true;
+    changed.find_outliers = true;
+    changed.trees = 12;
+    changed.forest_seed = 9;
+    changed.threads = 1;
+    changed.reference_fit = true;
+    const LearnOptions paper = paper_options(changed);
+    EXPECT_TRUE(follows_paper(paper));
+    EXPECT_EQ(paper.mode, LearnMode::cocotte);
+    EXPECT_EQ(paper.plus_passes, PlusPasses::once);
+    EXPECT_EQ(paper.distance.metric, Metric::manhattan);  // the authors': ALGORITHM.md 5
+    EXPECT_TRUE(paper.distance.use_outputs);
+    EXPECT_EQ(paper.forest_depth, 0);
+    EXPECT_TRUE(paper.artifact_filter);
+    EXPECT_EQ(paper.precision_scale, 1.0);
+    EXPECT_EQ(paper.neighbours, 0u);
+    EXPECT_TRUE(paper.batches.one_go());
+    EXPECT_FALSE(paper.drop_outliers);
+    // What the paper leaves free, or what changes no result, stays.
+    EXPECT_TRUE(paper.find_outliers);
+    EXPECT_EQ(paper.trees, 12);
+    EXPECT_EQ(paper.forest_seed, 9u);
+    EXPECT_EQ(paper.threads, 1u);
+    EXPECT_TRUE(paper.reference_fit);
+    // Each setting alone takes a run off the paper.
+    const auto off = [&](const std::function<void(LearnOptions&)>& change) {
+        LearnOptions options = paper;
+        change(options);
+        return !follows_paper(options);
+    };
+    EXPECT_TRUE(off([](LearnOptions& o) { o.mode = LearnMode::cocotte_plus; }));
+    EXPECT_TRUE(off([](LearnOptions& o) { o.plus_passes = PlusPasses::until_stable; }));
+    EXPECT_TRUE(off([](LearnOptions& o) { o.distance.metric = Metric::euclidean; }));
+    EXPECT_TRUE(off([](LearnOptions& o) { o.distance.use_outputs = false; }));
+    EXPECT_TRUE(off([](LearnOptions& o) { o.forest_depth = 3; }));
+    EXPECT_TRUE(off([](LearnOptions& o) { o.artifact_filter = false; }));
+    EXPECT_TRUE(off([](LearnOptions& o) { o.precision_scale = 0.5; }));
+    EXPECT_TRUE(off([](LearnOptions& o) { o.neighbours = 1; }));
+    EXPECT_TRUE(off([](LearnOptions& o) { o.batches.count = 2; }));
+    EXPECT_TRUE(off([](LearnOptions& o) { o.batches.every = 5; }));
+    EXPECT_TRUE(off([](LearnOptions& o) { o.drop_outliers = true; }));
+    EXPECT_FALSE(off([](LearnOptions& o) { o.neighbour_margin = 0.1; }));  // no rule to use it
+}
+
+// On arm-2016 the rule only predicts: the default and --paper learn the very same skills and
+// forest, and differ only in which skill some held-out rows are given; the default's tree
+// finds the same neighbours as a scan of every training point.
+TEST(NeighbourRule, OnTheArmTheDefaultLearnsThePapersSkillsAndOnlyPredictsOtherwise) {
+    COCOTTE_SKIP_WITHOUT_ARM_DATA();
+    const Dataset training = test_support::arm_dataset();
+    const Dataset dev = read_dataset(test_support::arm_file("dev.csv"),
+                                     test_support::arm_file("dev-structure.txt"));
+    const Model by_default = learn(training, LearnOptions{});
+    const Model paper = learn(training, paper_options());
+    ASSERT_EQ(by_default.groups.size(), 1u);
+    const GroupModel& rule_group = by_default.groups[0];
+    const GroupModel& paper_group = paper.groups[0];
+    EXPECT_FALSE(paper_group.neighbour_rule);
+    ASSERT_TRUE(rule_group.neighbour_rule);
+    ASSERT_EQ(rule_group.skills.size(), paper_group.skills.size());
+    for (std::size_t s = 0; s < paper_group.skills.size(); ++s) {
+        const Skill& a = rule_group.skills[s];
+        const Skill& b = paper_group.skills[s];
+        EXPECT_EQ(a.id, b.id);
+        EXPECT_EQ(a.points, b.points);
+        ASSERT_EQ(a.models.size(), b.models.size());
+        for (std::size_t t = 0; t < a.models.size(); ++t) {
+            EXPECT_EQ(a.models[t].complexity, b.models[t].complexity);
+            EXPECT_EQ(a.models[t].form.family, b.models[t].form.family);
+            EXPECT_EQ(a.models[t].form.exponents, b.models[t].form.exponents);
+            EXPECT_EQ(a.models[t].form.coefficients, b.models[t].form.coefficients);
+        }
+    }
+    const std::vector<SetId> forest = rule_group.classifier.predict(dev.inputs);
+    EXPECT_EQ(paper_group.classifier.predict(dev.inputs), forest);
+    const Prediction with_rule = by_default.predict(dev.inputs);
+    const Prediction without = paper.predict(dev.inputs);
+    EXPECT_EQ(without.skills[0], forest);
+    std::size_t moved = 0;
+    const std::vector<double> margins = rule_group.classifier.vote_margins(dev.inputs);
+    std::vector<double> row;
+    for (Eigen::Index i = 0; i < dev.inputs.rows(); ++i) {
+        const auto r = static_cast<std::size_t>(i);
+        copy_row(dev.inputs, i, row);
+        ASSERT_EQ(with_rule.skills[0][r],
+                  rule_group.neighbour_rule->choose_by_scan(row.data(), forest[r], margins[r]))
+            << "dev row " << i;
+        if (with_rule.skills[0][r] == forest[r]) {
+            EXPECT_EQ(with_rule.outputs.row(i), without.outputs.row(i)) << "dev row " << i;
+        } else {
+            ++moved;
+        }
+    }
+    // QUALITY.md: the rule gives 90 of 5000 dev rows another skill (z misses 114 -> 88).
+    EXPECT_GT(moved, 0u);
+    EXPECT_LT(moved, 500u);
+    const std::vector<int> rule_misses = misses(with_rule, dev);
+    const std::vector<int> paper_misses = misses(without, dev);
+    EXPECT_LT(rule_misses[2], paper_misses[2]);  // z, the fallen regime's frontier
 }
 
 }  // namespace

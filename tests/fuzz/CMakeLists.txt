@@ -58,7 +58,8 @@ cocotte_fuzz_target(fuzz_model
   "${CORE}/src/random_forest.cpp" "${CORE}/src/opencv_forest.cpp"
   "${CORE}/src/model.cpp" "${CORE}/src/learn_record.cpp" "${CORE}/src/learn_options.cpp"
   "${CORE}/src/distance_options.cpp"
-  "${CORE}/src/neighbour_rule.cpp" "${CORE}/src/neighbour_rule_file.cpp")
+  "${CORE}/src/neighbour_rule.cpp" "${CORE}/src/neighbour_rule_file.cpp"
+  "${CORE}/src/nearest_points.cpp")
 target_link_libraries(fuzz_model PRIVATE nlohmann_json::nlohmann_json)
 
 # The trace loader: the same JSON field readers and forms, no classifier.

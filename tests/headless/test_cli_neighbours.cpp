@@ -1,11 +1,13 @@
 // `--neighbours` and `--neighbour-margin` on the command line: listed, range-checked, recorded in
-// the model file, and used by evaluate and predict.
+// the model file, and used by evaluate and predict; the rule is the default, `--paper` takes it
+// away.
 #include <gtest/gtest.h>
 
 #include <nlohmann/json.hpp>
 #include <string>
 
 #include <cocotte/io.hpp>
+#include <cocotte/run/option_set.hpp>
 
 #include "cli_runner.hpp"
 
@@ -19,8 +21,11 @@ TEST(CliNeighbours, HelpListsBothOptionsWithTheirDefaults) {
     ScratchDir scratch("neighbours-help");
     const std::string help = run_cli("learn --help", scratch).out;
     EXPECT_NE(help.find("--neighbours"), std::string::npos) << help;
-    EXPECT_NE(help.find("(default 0: the forest alone, the paper)"), std::string::npos) << help;
+    EXPECT_NE(help.find("(default 5; 0: the forest alone, the paper's)"), std::string::npos)
+        << help;
     EXPECT_NE(help.find("--neighbour-margin"), std::string::npos) << help;
+    EXPECT_NE(help.find("(default 0.5)"), std::string::npos) << help;
+    EXPECT_NE(help.find("--paper"), std::string::npos) << help;
 }
 
 TEST(CliNeighbours, BadValuesAreNamed) {
@@ -66,8 +71,57 @@ TEST(CliNeighbours, TheRuleIsRecordedAndPredicts) {
     EXPECT_EQ(predicted.exit_code, 0) << predicted.err;
 
     const auto plain = scratch / "plain.json";
-    ASSERT_EQ(run_cli("learn " + kStep + " --trees 5 -o " + quote(plain), scratch).exit_code, 0);
+    ASSERT_EQ(run_cli("learn " + kStep + " --trees 5 --neighbours 0 -o " + quote(plain), scratch)
+                  .exit_code,
+              0);
     EXPECT_EQ(read_text_file(plain).find("neighbour"), std::string::npos);
+}
+
+TEST(CliNeighbours, TheDefaultHasTheRuleAndPaperTakesItAway) {
+    ScratchDir scratch("neighbours-paper");
+    const auto learned = [&](const std::string& options) {
+        const auto model = scratch / "model.json";
+        const CliResult result =
+            run_cli("learn " + kStep + " --trees 5 " + options + " -o " + quote(model), scratch);
+        EXPECT_EQ(result.exit_code, 0) << options << ": " << result.err;
+        return nlohmann::json::parse(read_text_file(model));
+    };
+    const nlohmann::json by_default = learned("");
+    EXPECT_EQ(by_default["groups"][0]["neighbour_rule"]["neighbours"], 5);
+    EXPECT_EQ(by_default["groups"][0]["neighbour_rule"]["margin"], 0.5);
+    EXPECT_EQ(by_default["learned_with"]["options"]["neighbours"], 5);
+    EXPECT_EQ(by_default["learned_with"]["options"]["neighbour_margin"], 0.5);
+
+    const nlohmann::json paper = learned("--paper");
+    EXPECT_FALSE(paper["groups"][0].contains("neighbour_rule"));
+    EXPECT_FALSE(paper["learned_with"]["options"].contains("neighbours"));
+    // The rule only predicts: the skills are the default's.
+    EXPECT_EQ(paper["groups"][0]["skills"], by_default["groups"][0]["skills"]);
+    // What is given beside --paper changes it from there, wherever it stands.
+    const nlohmann::json paper_plus = learned("--precision-scale 0.9 --no-artifact-filter --paper");
+    EXPECT_EQ(paper_plus["learned_with"]["options"]["precision_scale"], 0.9);
+    EXPECT_EQ(paper_plus["learned_with"]["options"]["artifact_filter"], false);
+    EXPECT_FALSE(paper_plus["learned_with"]["options"].contains("neighbours"));
+    const nlohmann::json paper_rule = learned("--paper --neighbours 3");
+    EXPECT_EQ(paper_rule["groups"][0]["neighbour_rule"]["neighbours"], 3);
+    EXPECT_EQ(paper_rule["learned_with"]["options"]["neighbour_margin"], 0.5);
+}
+
+// A compare set or a sweep variant of --paper reads as one, and its words give its options back.
+TEST(CliNeighbours, APaperOptionSetIsNamedSo) {
+    const run::OptionSet paper = run::parse_option_set("--compare", "P=--paper");
+    EXPECT_EQ(paper.options_text, "--paper");
+    EXPECT_TRUE(follows_paper(paper.options));
+    EXPECT_EQ(paper.options.neighbours, 0u);
+    const run::OptionSet fewer = run::parse_option_set("--compare", "F=--trees 50 --paper");
+    EXPECT_EQ(fewer.options_text, "--paper --trees 50");
+    const run::OptionSet again = run::parse_option_set("--compare", "G=" + fewer.options_text);
+    EXPECT_EQ(again.options_text, fewer.options_text);
+    EXPECT_EQ(again.options.trees, 50);
+    EXPECT_EQ(run::parse_option_set("--compare", "D=").options_text, "");
+    EXPECT_EQ(run::parse_option_set("--compare", "N=--neighbours 0").options_text, "--paper");
+    EXPECT_EQ(run::parse_option_set("--compare", "M=--neighbour-margin 0.3").options_text,
+              "--neighbour-margin 0.3");
 }
 
 }  // namespace

@@ -101,6 +101,29 @@ TEST_F(StudioOneRun, SavesTheModelCocotteLearnFinds) {
     EXPECT_EQ(from_studio.at("learned_with").at("scene").at("name"), "pusher-table");
 }
 
+// The default predicts with the neighbour rule and --paper without it, in the studio as in
+// `cocotte learn`: the same skills either way.
+TEST_F(StudioOneRun, PaperTakesTheNeighbourRuleAway) {
+    const auto studio_model = [&](const std::string& options, const std::string& name) {
+        const fs::path saved = dir_ / name;
+        EXPECT_EQ(shell("cd " + quote(dir_.string()) +
+                        " && XDG_CONFIG_HOME=" + quote((dir_ / "config").string()) +
+                        " xvfb-run -a -s '-screen 0 1400x900x24' " + quote(COCOTTE_STUDIO) +
+                        " --scene step --points 40 " + options +
+                        " --quit-after-frames 1 --save-model " + quote(saved.string())),
+                  0)
+            << errors();
+        return load_json(saved);
+    };
+    const nlohmann::json by_default = studio_model("", "default.json");
+    const nlohmann::json paper = studio_model("--paper", "paper.json");
+    EXPECT_EQ(by_default.at("groups").at(0).at("neighbour_rule").at("neighbours"), 5);
+    EXPECT_EQ(by_default.at("learned_with").at("options").at("neighbour_margin"), 0.5);
+    EXPECT_FALSE(paper.at("groups").at(0).contains("neighbour_rule"));
+    EXPECT_FALSE(paper.at("learned_with").at("options").contains("neighbours"));
+    EXPECT_EQ(paper.at("groups").at(0).at("skills"), by_default.at("groups").at(0).at("skills"));
+}
+
 // The schema's checks run before the window opens: a bad value is named, as `cocotte` names it.
 TEST(StudioOptions, ABadLearnerOptionIsNamedBeforeTheWindowOpens) {
     const fs::path err = fs::temp_directory_path() /

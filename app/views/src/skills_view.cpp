@@ -1,6 +1,9 @@
 // The skills table: per skill its name, points, formula per output and its domain in words,
 // the final model's once the classifier is trained, the step's grown sets before.
 #include <algorithm>
+#include <charconv>
+#include <string>
+#include <vector>
 
 #include <cocotte/views/theme.hpp>
 #include <cocotte/views/views.hpp>
@@ -24,7 +27,48 @@ std::string skill_heading(const run::SkillDescription& skill, bool final) {
     return (skill.name.empty() ? what : skill.name + "  \u00b7  " + what) + "  \u00b7  " + points;
 }
 
+// Who decides between the domains: the forest alone (the paper's), or the forest overruled by
+// the neighbour rule (README, "Neighbour rule").
+std::string between_domains(const GroupModel& group) {
+    if (!group.neighbour_rule) return "between them the forest decides";
+    const NeighbourRule& rule = *group.neighbour_rule;
+    char margin[32];
+    const auto written = std::to_chars(margin, margin + sizeof margin, rule.margin());
+    return "between them the forest decides, unless its vote margin is at most " +
+           std::string(margin, written.ptr) + " or its skill explains none of the " +
+           std::to_string(rule.neighbours()) +
+           " nearest training points: then the skill explaining most of them";
+}
+
+// `text` in lines no wider than `width`, broken between words; at most `most` lines, the last
+// shortened with "..." when the words do not fit.
+std::vector<std::string> wrap_words(const std::string& text, float scale, float width,
+                                    std::size_t most) {
+    std::vector<std::string> lines;
+    std::string current;
+    std::size_t at = 0;
+    while (at < text.size()) {
+        const std::size_t space = text.find(' ', at);
+        const std::string word = text.substr(at, space == std::string::npos ? space : space - at);
+        at = space == std::string::npos ? text.size() : space + 1;
+        const std::string longer = current.empty() ? word : current + " " + word;
+        if (current.empty() || detail::text_size(longer, scale).x <= width ||
+            lines.size() + 1 == most) {
+            current = longer;
+        } else {
+            lines.push_back(current);
+            current = word;
+        }
+    }
+    if (!current.empty() || lines.empty()) lines.push_back(current);
+    return lines;
+}
+
 }  // namespace
+
+std::string skills_domain_note(const GroupModel& group) {
+    return std::string("where: each domain ") + run::kDomainSource + "; " + between_domains(group);
+}
 
 void draw_skills_table(ImDrawList* draw, const Frame& frame, Rect rect) {
     const TimelineGroupState* state = detail::group_state(frame);
@@ -39,8 +83,16 @@ void draw_skills_table(ImDrawList* draw, const Frame& frame, Rect rect) {
     const float line = detail::font_size(t.label_scale) * 1.35f;
     const float gap = line * 0.35f;
     const std::size_t outputs = frame.data->groups[frame.group].outputs.size();
-    // One line says where the domains come from, or that the sets are not skills yet.
-    const float available = area.height() - line * 1.2f;
+    // A note says where the domains come from and who decides between them (up to three
+    // lines), or that the sets are not skills yet.
+    std::vector<std::string> note;
+    if (final) {
+        note = wrap_words(skills_domain_note(frame.model->groups[frame.group]), t.tick_scale,
+                          area.width(), 3);
+    } else {
+        note = {"not skills yet: the classifier is trained at the end"};
+    }
+    const float available = area.height() - line * (static_cast<float>(note.size()) + 0.2f);
     const auto rows = static_cast<std::size_t>(
         std::max(0.0f, (available - line) / (line * fewest_lines_per_skill(outputs) + gap)));
     // Only the rows that may fit are described: a step of a large dataset has many sets.
@@ -54,16 +106,10 @@ void draw_skills_table(ImDrawList* draw, const Frame& frame, Rect rect) {
                           detail::fit_text(text, scale, area.width() - indent));
         at.y += line;
     };
-    std::string note;
-    if (final) {
-        note = std::string("where: each domain ") + run::kDomainSource +
-               "; between them the forest decides";
-    } else if (table.skills.empty()) {
-        note = "no set has grown yet: every point is alone, with a constant model";
-    } else {
-        note = "not skills yet: the classifier is trained at the end";
+    if (!final && table.skills.empty()) {
+        note = {"no set has grown yet: every point is alone, with a constant model"};
     }
-    write(t.text_dim, t.tick_scale, note, 0.0f);
+    for (const std::string& text : note) write(t.text_dim, t.tick_scale, text, 0.0f);
     at.y += line * 0.2f;
     const float indent = 18.0f;
     const float width = area.width() - indent;

@@ -79,11 +79,13 @@ struct LearnOptions {
     // margin inside the band that the held-out points, which the training points do not
     // cover, need. Evaluating a model always uses the data's own precision.
     double precision_scale = 1.0;
-    // The neighbour rule (README, "Neighbour rule"): 0 predicts with the forest alone (the
-    // paper); k >= 1 lets the skill explaining most of a query's k nearest training points
-    // override the forest where its vote margin is at most `neighbour_margin`.
-    std::size_t neighbours = 0;
-    double neighbour_margin = 1.0;
+    // The neighbour rule (README, "Neighbour rule"): k >= 1 lets the skill explaining most of a
+    // query's k nearest training points override the forest where its vote margin is at most
+    // `neighbour_margin`, or where the forest's skill explains none of them; 0 predicts with the
+    // forest alone (the paper). The default, 5 at 0.5, missed fewer held-out arm-2016 values
+    // and pusher-table ones than the forest alone in every measurement (QUALITY.md).
+    std::size_t neighbours = 5;
+    double neighbour_margin = 0.5;
     BatchOptions batches;
     // Outliers (README, "Outliers"): found after merging when asked (the observer gets them), and
     // left out of the classifier and the skills when dropped (dropping implies finding).
@@ -92,6 +94,17 @@ struct LearnOptions {
     std::size_t outlier_max_points = 5;  // "a few": the largest set whose points can be outliers
     std::shared_ptr<LpBackend> backend;  // GLPK when empty
 };
+
+// The paper's COCOTTE (`--paper`): `options` with every setting that changes what is learned
+// or predicted put back to the paper's (where the paper leaves a choice open, the authors'
+// code's: ALGORITHM.md, README "The algorithm's open choices"): COCOTTE's merging and artifact
+// elimination in one go, L1 over inputs and outputs, the authors' forest depth and artifact
+// filter, the data's own precision, no outliers dropped, the forest alone to predict. The
+// seeds, the trees, the threads, the fit's path (reference or active set: the same answer) and
+// outlier reporting are kept.
+LearnOptions paper_options(LearnOptions options = {});
+// True when `options` are the paper's on every setting paper_options() puts back.
+bool follows_paper(const LearnOptions& options);
 
 // A registered scene and the parameter values it generated the points with.
 struct SceneRecord {

@@ -46,7 +46,9 @@ std::array<OptionSet, 2> parse_compare_sets(std::string_view flag,
                                             const LearnOptions& base = {});
 
 // The learner options that differ from the defaults, as command-line words
-// ("--metric euclidean --trees 10"); empty for the defaults.
+// ("--metric euclidean --trees 10"); empty for the defaults. Options that follow the paper
+// (follows_paper) start with "--paper" and go on with what differs from paper_options()
+// ("--paper --trees 10").
 std::string describe_learn_options(const LearnOptions& options);
 
 }  // namespace cocotte::run

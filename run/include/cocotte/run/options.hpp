@@ -37,6 +37,7 @@ struct SharedOptions {
     // The number of points to learn from: the first N rows of a file, or N experiments of a
     // scene.
     std::string points;
+    bool paper = false;  // --paper: paper_options() under the options given beside it
     std::string mode;
     std::string plus_passes;
     std::string metric;
@@ -64,8 +65,9 @@ struct SharedOptions {
 // `values`, which must outlive the parse.
 void add_shared_options(CLI::App& app, SharedOptions& values);
 
-// `values`' learner options over `base`. Throws std::invalid_argument naming the option and its
-// range, e.g. "--trees must be a whole number from 1 to 100000, got '0'".
+// `values`' learner options over `base` (with --paper, over paper_options(base)). Throws
+// std::invalid_argument naming the option and its range, e.g. "--trees must be a whole number from
+// 1 to 100000, got '0'".
 LearnOptions learn_options(const SharedOptions& values, LearnOptions base = {});
 
 // The shortest text that reads back as `value` ("0.97", "10"), as options are written.

@@ -247,6 +247,9 @@ void draw_explanation(ImDrawList* draw, const Frame& frame, const ViewSettings& 
 // that the sets of the step that have grown (they have models, and are not skills yet); per
 // skill its name, points, formula per output and its domain from its points.
 void draw_skills_table(ImDrawList* draw, const Frame& frame, Rect rect);
+// The skills table's note on the final skills: where each domain comes from, and who decides
+// between them (the forest alone, or the forest and the group's neighbour rule).
+std::string skills_domain_note(const GroupModel& group);
 
 // The current step in words. `step` counts applied steps: 0 is the start. Detail: "sets 12 and
 // 15 (distance 0.031): y needs degree 2 in q1_0, complexity 3 <= 2 + 2 - merged into set 21".
