@@ -143,7 +143,7 @@ add_subdirectory(bench)
 
 # Reference outputs (tests/golden/*.sha256): models, traces and frames must not change unless a
 # commit says why. Exit 77 (the arm data absent) counts as skipped.
-foreach(golden_case arm-default arm-euclidean pusher-table step render-pusher-table)
+foreach(golden_case arm-default arm-paper arm-euclidean pusher-table step render-pusher-table)
   add_test(NAME golden.${golden_case}
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/golden/check_golden.sh $<TARGET_FILE:cocotte>
             ${COCOTTE_SHARED_DIR} ${CMAKE_SOURCE_DIR}/assets ${golden_case})

@@ -111,6 +111,8 @@ def model_seeds(cocotte):
         arm_text = learn("arm-100-points.json", *arm, "--points", "100", "--trees", "1")
         rule_text = learn("step-neighbour-rule.json", *step, "--trees", "3", "--neighbours", "3",
                           "--neighbour-margin", "0.3")
+        # The default predicts with the neighbour rule; --paper's file has the forest alone.
+        learn("step-paper.json", *step, "--trees", "3", "--paper")
 
     write("model", "truncated.json", step_text[: len(step_text) // 2])
     broken = json.loads(rule_text)

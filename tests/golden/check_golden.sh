@@ -27,6 +27,9 @@ learn() {  # learn DATA STRUCTURE [options...]: writes model.json and trace.json
 
 case "$case" in
   arm-default) need_arm; learn "$arm/training.csv" "$arm/structure.txt" ;;
+  # The paper's COCOTTE: the forest alone predicts. Its files are arm-default's before the
+  # neighbour rule became the default, byte for byte.
+  arm-paper) need_arm; learn "$arm/training.csv" "$arm/structure.txt" --paper ;;
   arm-euclidean) need_arm; learn "$arm/training.csv" "$arm/structure.txt" --metric euclidean ;;
   # The variants, with every batch's model: their speed-ups must leave every byte as it was.
   arm-plus) need_arm; learn "$arm/training.csv" "$arm/structure.txt" --mode cocotte-plus ;;
