@@ -136,8 +136,9 @@ TEST(RenderCompare, EachHalfDrawsItsOwnRun) {
     ASSERT_EQ(layout.data[0].width(), layout.data[1].width());
     for (const auto& [name, box] : {std::pair{"data", layout.data}, {"skills", layout.skills}}) {
         // The halves' float coordinates round apart at a few anti-aliased edges (the same
-        // circle 636 px to the right covers its pixels by other fractions): 0.1 % at most.
-        EXPECT_LT(differing_share(crop(same_last, box[0]), crop(same_last, box[1])), 0.001)
+        // circle 636 px to the right covers its pixels by other fractions): 0.2 % at most
+        // (0.18 % in the skills since their note names the neighbour rule over two lines).
+        EXPECT_LT(differing_share(crop(same_last, box[0]), crop(same_last, box[1])), 0.002)
             << "the same options draw the same " << name << " in both halves";
         EXPECT_EQ(differing_share(crop(same_last, box[0]), crop(other_last, box[0])), 0.0)
             << "the defaults' " << name << " stay the same";

@@ -83,12 +83,12 @@ void draw_skills_table(ImDrawList* draw, const Frame& frame, Rect rect) {
     const float line = detail::font_size(t.label_scale) * 1.35f;
     const float gap = line * 0.35f;
     const std::size_t outputs = frame.data->groups[frame.group].outputs.size();
-    // A note says where the domains come from and who decides between them (up to three
+    // A note says where the domains come from and who decides between them (up to four
     // lines), or that the sets are not skills yet.
     std::vector<std::string> note;
     if (final) {
         note = wrap_words(skills_domain_note(frame.model->groups[frame.group]), t.tick_scale,
-                          area.width(), 3);
+                          area.width(), 4);
     } else {
         note = {"not skills yet: the classifier is trained at the end"};
     }
@@ -149,8 +149,12 @@ void draw_skills_table(ImDrawList* draw, const Frame& frame, Rect rect) {
     const std::size_t left_out = table.left_out + (table.skills.size() - drawn);
     std::string rest;
     if (left_out > 0) {
-        rest = "+" + std::to_string(left_out) + " smaller " + (final ? "skill" : "set") +
-               (left_out == 1 ? "" : "s");
+        // Appended piece by piece: GCC 12's -Wrestrict misreads "+" + std::string here (its
+        // bug 105329) once the note's wrapping is inlined beside it.
+        rest = "+";
+        rest += std::to_string(left_out);
+        rest += final ? " smaller skill" : " smaller set";
+        if (left_out != 1) rest += "s";
     }
     if (table.singletons > 0 && !table.skills.empty()) {
         rest += (rest.empty() ? "" : ", ") + std::to_string(table.singletons) +
