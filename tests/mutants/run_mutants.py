@@ -8,6 +8,8 @@ scratch copy (build-mutants/ by default) is configured and built once; later mut
 runs rebuild incrementally (with ccache when it is installed). Not part of CI: it takes a while.
 
     python3 tests/mutants/run_mutants.py [--only ID,ID] [--scratch DIR] [--list]
+    python3 tests/mutants/run_mutants.py --check-texts   # CTest's check, no build: each
+        mutant's text is found exactly once in its file, so no mutant silently stops applying
 """
 
 import argparse
@@ -187,12 +189,35 @@ def test_mutant(mutant, tree, build, jobs, timeouts):
             f.write(original)
 
 
+def check_texts(mutants):
+    """Exit status 1, naming each mutant, when its text is not found exactly once in the source
+    (an edit moved it) or its replacement is its text: such a mutant would plant nothing."""
+    broken = []
+    for m in mutants:
+        path = os.path.join(ROOT, m["file"])
+        if not os.path.isfile(path):
+            broken.append("%s: %s: file not found" % (m["id"], m["file"]))
+            continue
+        with open(path, encoding="utf-8") as f:
+            count = f.read().count(m["original"])
+        if count != 1:
+            broken.append("%s: %s: its text is found %d times, not once" % (m["id"], m["file"], count))
+        elif m["replacement"] == m["original"]:
+            broken.append("%s: %s: its replacement is its text" % (m["id"], m["file"]))
+    for line in broken:
+        log(line)
+    log("%d of %d mutants apply" % (len(mutants) - len(broken), len(mutants)))
+    return 1 if broken else 0
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--scratch", default=os.path.join(ROOT, "build-mutants"))
     parser.add_argument("--only", default="", help="comma-separated mutant ids")
     parser.add_argument("--jobs", type=int, default=2)
     parser.add_argument("--list", action="store_true", help="list the mutants and stop")
+    parser.add_argument("--check-texts", action="store_true",
+                        help="only check that each mutant's text is found once in its file")
     parser.add_argument("--results", default="", help="also write the results as JSON here")
     arguments = parser.parse_args()
 
@@ -207,6 +232,8 @@ def main():
         if unknown:
             sys.exit("unknown mutant ids: " + ", ".join(sorted(unknown)))
         mutants = [m for m in mutants if m["id"] in wanted]
+    if arguments.check_texts:
+        return check_texts(mutants)
     if arguments.list:
         for m in mutants:
             log("%-28s %-36s %s" % (m["id"], m["file"], m["rule"]))
