@@ -163,6 +163,15 @@ if(NOT COCOTTE_SANITIZE)
   endforeach()
 endif()
 
+# The mutation run (tests/mutants, not in CI: it takes hours) plants each mutant by its text; a
+# source edit that moves a text makes that mutant silently stop applying. This checks the texts
+# only, without building anything.
+find_package(Python3 COMPONENTS Interpreter)
+if(Python3_FOUND)
+  add_test(NAME mutants.every_planted_text_is_found_once
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/mutants/run_mutants.py --check-texts)
+endif()
+
 # An installed `cocotte render`, run away from the build and source trees, finds the theme font
 # installed beside it (needs cocotte and cocotte-studio built: it runs `cmake --install`).
 add_test(NAME install.render_finds_installed_fonts
