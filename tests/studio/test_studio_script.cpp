@@ -623,7 +623,11 @@ TEST_F(StudioScript, DroppedArmDataIsImportedAndLearned) {
     EXPECT_EQ(s[1].at("scene"), "training.csv");
     EXPECT_EQ(s[1].at("imported"), "1");
     EXPECT_EQ(s[1].at("rows"), "300");
-    EXPECT_EQ(s[1].at("learning"), "1") << "a drop learns at once";
+    // The 300 points learn in tens of milliseconds: by frame 3 the drop's learning is running
+    // or has already ended with the dropped rows shown.
+    const bool learning = s[1].at("learning") == "1";
+    const bool learned = s[1].count("points") != 0 && s[1].at("points") == "300";
+    EXPECT_TRUE(learning || learned) << "a drop learns at once: " << run.out;
     EXPECT_EQ(s.back().count("error"), 0u) << run.out;
 }
 
