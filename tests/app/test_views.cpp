@@ -154,9 +154,14 @@ TEST_F(ViewsTest, TheSkillsNoteSaysWhoDecidesBetweenTheDomains) {
               "where: each domain from its points; between them the forest decides, unless its "
               "vote margin is at most 0.5 or its skill explains none of the 5 nearest training "
               "points: then the skill explaining most of them");
+    // Where the whole sentence would take a third line, the panel names the rule only.
+    EXPECT_EQ(skills_domain_note(model_.groups[0], true),
+              "where: each domain from its points; between them the forest decides, or else the "
+              "5 nearest training points");
     const Model paper = learn(data_, paper_options());
     EXPECT_EQ(skills_domain_note(paper.groups[0]),
               "where: each domain from its points; between them the forest decides");
+    EXPECT_EQ(skills_domain_note(paper.groups[0], true), skills_domain_note(paper.groups[0]));
     // The longer note takes more lines of the table, and still draws at a table's width.
     ImDrawList* draw = ImGui::GetBackgroundDrawList();
     timeline_->seek(timeline_->steps());

@@ -28,15 +28,20 @@ std::string skill_heading(const run::SkillDescription& skill, bool final) {
 }
 
 // Who decides between the domains: the forest alone (the paper's), or the forest overruled by
-// the neighbour rule (README, "Neighbour rule").
-std::string between_domains(const GroupModel& group) {
+// the neighbour rule (README, "Neighbour rule"). `brief`: the rule named without its conditions,
+// for a panel where the whole sentence would leave no line for a skill.
+std::string between_domains(const GroupModel& group, bool brief) {
     if (!group.neighbour_rule) return "between them the forest decides";
     const NeighbourRule& rule = *group.neighbour_rule;
+    const std::string neighbours = std::to_string(rule.neighbours());
+    if (brief) {
+        return "between them the forest decides, or else the " + neighbours +
+               " nearest training points";
+    }
     char margin[32];
     const auto written = std::to_chars(margin, margin + sizeof margin, rule.margin());
     return "between them the forest decides, unless its vote margin is at most " +
-           std::string(margin, written.ptr) + " or its skill explains none of the " +
-           std::to_string(rule.neighbours()) +
+           std::string(margin, written.ptr) + " or its skill explains none of the " + neighbours +
            " nearest training points: then the skill explaining most of them";
 }
 
@@ -66,8 +71,9 @@ std::vector<std::string> wrap_words(const std::string& text, float scale, float 
 
 }  // namespace
 
-std::string skills_domain_note(const GroupModel& group) {
-    return std::string("where: each domain ") + run::kDomainSource + "; " + between_domains(group);
+std::string skills_domain_note(const GroupModel& group, bool brief) {
+    return std::string("where: each domain ") + run::kDomainSource + "; " +
+           between_domains(group, brief);
 }
 
 void draw_skills_table(ImDrawList* draw, const Frame& frame, Rect rect) {
@@ -83,12 +89,16 @@ void draw_skills_table(ImDrawList* draw, const Frame& frame, Rect rect) {
     const float line = detail::font_size(t.label_scale) * 1.35f;
     const float gap = line * 0.35f;
     const std::size_t outputs = frame.data->groups[frame.group].outputs.size();
-    // A note says where the domains come from and who decides between them (up to four
-    // lines), or that the sets are not skills yet.
+    // A note says where the domains come from and who decides between them, or that the sets
+    // are not skills yet. Two lines at most, so that a skill's rows still fit below it: the
+    // neighbour rule's conditions are left out where they would take more.
     std::vector<std::string> note;
     if (final) {
-        note = wrap_words(skills_domain_note(frame.model->groups[frame.group]), t.tick_scale,
-                          area.width(), 4);
+        const GroupModel& group = frame.model->groups[frame.group];
+        note = wrap_words(skills_domain_note(group), t.tick_scale, area.width(), 3);
+        if (note.size() > 2) {
+            note = wrap_words(skills_domain_note(group, true), t.tick_scale, area.width(), 2);
+        }
     } else {
         note = {"not skills yet: the classifier is trained at the end"};
     }
@@ -151,10 +161,13 @@ void draw_skills_table(ImDrawList* draw, const Frame& frame, Rect rect) {
     if (left_out > 0) {
         // Appended piece by piece: GCC 12's -Wrestrict misreads "+" + std::string here (its
         // bug 105329) once the note's wrapping is inlined beside it.
-        rest = "+";
+        // None drawn: they are not "smaller" than anything shown, the panel is too short.
+        rest = drawn == 0 ? "" : "+";
         rest += std::to_string(left_out);
-        rest += final ? " smaller skill" : " smaller set";
+        rest += drawn == 0 ? "" : " smaller";
+        rest += final ? " skill" : " set";
         if (left_out != 1) rest += "s";
+        if (drawn == 0) rest += ", too many lines to list in this panel";
     }
     if (table.singletons > 0 && !table.skills.empty()) {
         rest += (rest.empty() ? "" : ", ") + std::to_string(table.singletons) +

@@ -254,8 +254,9 @@ void draw_explanation(ImDrawList* draw, const Frame& frame, const ViewSettings& 
 // skill its name, points, formula per output and its domain from its points.
 void draw_skills_table(ImDrawList* draw, const Frame& frame, Rect rect);
 // The skills table's note on the final skills: where each domain comes from, and who decides
-// between them (the forest alone, or the forest and the group's neighbour rule).
-std::string skills_domain_note(const GroupModel& group);
+// between them (the forest alone, or the forest and the group's neighbour rule); `brief` names
+// the rule without its conditions.
+std::string skills_domain_note(const GroupModel& group, bool brief = false);
 
 // The current step in words. `step` counts applied steps: 0 is the start. Detail: "sets 12 and
 // 15 (distance 0.031): y needs degree 2 in q1_0, complexity 3 <= 2 + 2 - merged into set 21".
