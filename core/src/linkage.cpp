@@ -63,6 +63,16 @@ namespace {
 
 constexpr std::uint32_t kLeafSize = 8;
 
+// Both queues refuse a run this large, with the same words, whichever the wrapper picks.
+void refuse_too_many_points(std::size_t n) {
+    if (n > kMaxLinkagePoints) {
+        throw std::invalid_argument("learning takes at most " + std::to_string(kMaxLinkagePoints) +
+                                    " points per run (" + std::to_string(n) +
+                                    " given): beyond that a run takes hours (its LP solves grow "
+                                    "about as n^1.5); take fewer with --points");
+    }
+}
+
 }  // namespace
 
 // The best partner of one point: the smallest (float distance, set id) over the points of
@@ -97,12 +107,7 @@ TreeLinkageQueue::TreeLinkageQueue(const PointDistance& distance)
       dims_(static_cast<std::size_t>(distance.coordinates().rows())),
       live_count_(distance.size()) {
     const std::size_t n = distance.size();
-    if (n > kMaxLinkagePoints) {
-        throw std::invalid_argument("learning takes at most " + std::to_string(kMaxLinkagePoints) +
-                                    " points per run (" + std::to_string(n) +
-                                    " given): beyond that a run takes hours (its LP solves grow "
-                                    "about as n^1.5); take fewer with --points");
-    }
+    refuse_too_many_points(n);
     order_.resize(n);
     parent_.resize(n);
     size_.assign(n, 1);
@@ -516,12 +521,7 @@ namespace {
 
 std::variant<DenseLinkageQueue, TreeLinkageQueue> queue_for(const PointDistance& distance) {
     const std::size_t n = distance.size();
-    if (n > kMaxLinkagePoints) {
-        throw std::invalid_argument("learning takes at most " + std::to_string(kMaxLinkagePoints) +
-                                    " points per run (" + std::to_string(n) +
-                                    " given): beyond that a run takes hours (its LP solves grow "
-                                    "about as n^1.5); take fewer with --points");
-    }
+    refuse_too_many_points(n);
     if (n <= kDenseLinkagePoints) {
         return std::variant<DenseLinkageQueue, TreeLinkageQueue>(
             std::in_place_type<DenseLinkageQueue>, distance);
