@@ -43,6 +43,10 @@ void ObserverFanout::steal_tried(const StealTry& tried) {
     for (auto* o : observers_) o->steal_tried(tried);
 }
 
+void ObserverFanout::plus_pass(const PlusPass& pass) {
+    for (auto* o : observers_) o->plus_pass(pass);
+}
+
 void ObserverFanout::batch_added(const BatchAdded& added) {
     for (auto* o : observers_) o->batch_added(added);
 }

@@ -179,23 +179,35 @@ class PlusRun {
     PlusRun(PhaseContext& context, PlusForest& forest) : context_(context), forest_(forest) {}
 
     // Passes until one changes nothing, when asked; a pass the step limit cut short is the last.
+    // The observer hears each pass start (with what the previous one changed, the reason for
+    // this one) and the last one end, unless the step limit cut it short.
     void run(PlusPasses passes) {
-        for (;;) {
-            const std::uint64_t changes_before = changes();
+        PlusPass event;
+        event.group = context_.group_index;
+        for (std::size_t pass = 1;; ++pass) {
+            if (context_.out_of_steps()) return;
+            event.kind = PlusPass::Kind::started;
+            event.pass = pass;
+            if (context_.observer) context_.observer->plus_pass(event);
+            const std::uint64_t merges_before = context_.stats.merges_accepted;
+            const std::uint64_t steals_before = context_.stats.steals_accepted;
             ++context_.stats.plus_passes;
             run_pass();
-            if (passes == PlusPasses::once || changes() == changes_before ||
-                context_.out_of_steps()) {
+            if (context_.out_of_steps()) return;
+            event.merges = static_cast<std::size_t>(context_.stats.merges_accepted - merges_before);
+            event.steals = static_cast<std::size_t>(context_.stats.steals_accepted - steals_before);
+            const bool stable = event.merges == 0 && event.steals == 0;
+            if (passes == PlusPasses::once || stable) {
+                event.kind = PlusPass::Kind::ended;
+                event.end =
+                    passes == PlusPasses::once ? PlusPass::End::once : PlusPass::End::stable;
+                if (context_.observer) context_.observer->plus_pass(event);
                 return;
             }
         }
     }
 
   private:
-    std::uint64_t changes() const {
-        return context_.stats.merges_accepted + context_.stats.steals_accepted;
-    }
-
     void run_pass() {
         PairQueue queue(context_.distance, forest_.point_count());
         const std::size_t n = forest_.point_count();

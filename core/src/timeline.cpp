@@ -319,6 +319,37 @@ void Timeline::check_steal(TimelineGroupState& group, const StealTry& tried,
     }
 }
 
+void Timeline::apply_pass(TimelineGroupState& group, const PlusPass& pass,
+                          std::size_t index) const {
+    // A pass follows the one before it in its batch, and says what that one changed: the pairs
+    // between them.
+    const std::string number = std::to_string(pass.pass);
+    const bool first = pass.kind == PlusPass::Kind::started && pass.pass == 1;
+    if (first ? group.pass != 0 && !group.passes_ended
+              : group.passes_ended ||
+                    group.pass + (pass.kind == PlusPass::Kind::started) != pass.pass) {
+        inconsistent(index, "pass " + number + " " + pass_step_name(pass.kind) +
+                                " out of order (the latest pass begun is " +
+                                std::to_string(group.pass) +
+                                (group.passes_ended ? ", and it ended)" : ")"));
+    }
+    if (!first && (pass.merges != group.pass_merges || pass.steals != group.pass_steals)) {
+        inconsistent(index, "pass " + number + " " + pass_step_name(pass.kind) + " counts " +
+                                std::to_string(pass.merges) + " merges and " +
+                                std::to_string(pass.steals) + " steals, the pass's pairs " +
+                                std::to_string(group.pass_merges) + " and " +
+                                std::to_string(group.pass_steals));
+    }
+    if (pass.kind == PlusPass::Kind::ended) {
+        group.passes_ended = true;
+        return;
+    }
+    group.pass = pass.pass;
+    group.passes_ended = false;
+    group.pass_merges = 0;
+    group.pass_steals = 0;
+}
+
 void Timeline::apply(TimelineState& state) const {
     const std::size_t index = state.step;
     const TraceStep& step = trace_.steps[index];
@@ -388,6 +419,8 @@ void Timeline::apply(TimelineState& state) const {
             break;
         case TraceStep::Kind::pair:
             apply_pair(group, step.pair, index);
+            group.pass_merges += step.pair.outcome == PlusPairStep::Outcome::merge;
+            group.pass_steals += step.pair.outcome == PlusPairStep::Outcome::steal;
             break;
         case TraceStep::Kind::batch:
             group.batch = step.batch.batch;
@@ -402,6 +435,9 @@ void Timeline::apply(TimelineState& state) const {
             break;
         case TraceStep::Kind::steal:
             check_steal(group, step.steal, index);
+            break;
+        case TraceStep::Kind::pass:
+            apply_pass(group, step.pass, index);
             break;
     }
     ++state.step;

@@ -225,6 +225,14 @@ json step_to_json(const TraceStep& step, const Trace& trace) {
             return outliers_to_json(step.outliers, trace);
         case TraceStep::Kind::steal:
             return row_of(step);
+        case TraceStep::Kind::pass: {
+            const PlusPass& pass = step.pass;
+            json out{
+                {"kind", "pass"},    {"group", pass.group},   {"step", pass_step_name(pass.kind)},
+                {"pass", pass.pass}, {"merges", pass.merges}, {"steals", pass.steals}};
+            if (pass.kind == PlusPass::Kind::ended) out["reason"] = pass_end_name(pass.end);
+            return out;
+        }
     }
     return {};
 }
@@ -489,6 +497,41 @@ BatchAdded read_batch(const Reader& reader, const json& object, const std::strin
     return batch;
 }
 
+// A `pass` step (version 4): what each field says is checked here, the order of the passes by
+// the timeline.
+PlusPass read_pass(const Reader& reader, const json& object, const std::string& path,
+                   std::size_t group) {
+    static constexpr std::pair<const char*, PlusPass::Kind> kSteps[] = {
+        {"started", PlusPass::Kind::started}, {"ended", PlusPass::Kind::ended}};
+    static constexpr std::pair<const char*, PlusPass::End> kEnds[] = {
+        {"once", PlusPass::End::once}, {"stable", PlusPass::End::stable}};
+    PlusPass pass;
+    pass.group = group;
+    pass.kind = read_name(reader, object, "step", path, kSteps);
+    pass.pass = static_cast<std::size_t>(
+        reader.integer(reader.get(object, "pass", path), path + ".pass", 1, 1LL << 40));
+    pass.merges = read_count(reader, object, "merges", path);
+    pass.steals = read_count(reader, object, "steals", path);
+    const bool changed = pass.merges > 0 || pass.steals > 0;
+    if (pass.kind == PlusPass::Kind::started) {
+        if (pass.pass == 1 && changed)
+            reader.fail(path + ".merges", "the first pass has no previous pass to count");
+        if (pass.pass > 1 && !changed)
+            reader.fail(path + ".merges",
+                        "a pass after one that changed nothing: expected merges or steals");
+        return pass;
+    }
+    pass.end = read_name(reader, object, "reason", path, kEnds);
+    if (pass.end == PlusPass::End::stable && changed)
+        reader.fail(path + ".reason",
+                    "'stable' ends with a pass that changed nothing, this one "
+                    "counts merges or steals");
+    if (pass.end == PlusPass::End::once && pass.pass != 1)
+        reader.fail(path + ".reason",
+                    "'once' ends after pass 1, this is pass " + std::to_string(pass.pass));
+    return pass;
+}
+
 int read_known_cost(const Reader& reader, const json& value, const std::string& path) {
     if (value.is_null()) return -1;
     return static_cast<int>(reader.integer(value, path, 0, 1LL << 30));
@@ -671,6 +714,13 @@ TraceStep read_step(const Reader& reader, const json& object, const std::string&
                (kind == "pair" || kind == "batch" || kind == "rollback" || kind == "outliers")) {
         reader.fail(path + ".kind", "'" + kind + "' steps need trace version 2, the file says " +
                                         std::to_string(version));
+    } else if (kind == "pass") {
+        if (version < kPassTraceVersion)
+            reader.fail(path + ".kind", "'pass' steps need trace version " +
+                                            std::to_string(kPassTraceVersion) + ", the file says " +
+                                            std::to_string(version));
+        step.kind = TraceStep::Kind::pass;
+        step.pass = read_pass(reader, object, path, group);
     } else if (kind == "pair") {
         step.kind = TraceStep::Kind::pair;
         step.pair = read_pair(reader, object, path, trace, group);
@@ -685,8 +735,8 @@ TraceStep read_step(const Reader& reader, const json& object, const std::string&
         step.outliers = read_outliers(reader, object, path, trace, group);
     } else {
         reader.fail(path + ".kind",
-                    "expected merge, artifact, classifier, pair, batch, rollback or outliers, "
-                    "found '" +
+                    "expected merge, artifact, classifier, pair, batch, rollback, outliers, pass "
+                    "or rows, found '" +
                         kind + "'");
     }
     return step;
@@ -712,6 +762,8 @@ std::size_t TraceStep::group() const {
             return outliers.group;
         case Kind::steal:
             return steal.group;
+        case Kind::pass:
+            return pass.group;
     }
     return 0;
 }
@@ -728,6 +780,7 @@ bool TraceStep::counts_as_learner_step() const {
         case Kind::batch:
         case Kind::outliers:
         case Kind::steal:
+        case Kind::pass:
             return false;
     }
     return false;
@@ -805,6 +858,12 @@ void TraceRecorder::steal_tried(const StealTry& tried) {
     trace_.steps.push_back(std::move(step));
 }
 
+void TraceRecorder::plus_pass(const PlusPass& pass) {
+    TraceStep step = step_of(TraceStep::Kind::pass);
+    step.pass = pass;
+    trace_.steps.push_back(std::move(step));
+}
+
 void TraceRecorder::batch_added(const BatchAdded& added) {
     TraceStep step = step_of(TraceStep::Kind::batch);
     step.batch = added;
@@ -853,12 +912,19 @@ void TraceRecorder::classifier_trained(const ClassifierTrained& trained) {
     trace_.steps.push_back(std::move(step));
 }
 
+int trace_version(const Trace& trace) {
+    const bool passes = std::any_of(trace.steps.begin(), trace.steps.end(), [](const TraceStep& s) {
+        return s.kind == TraceStep::Kind::pass;
+    });
+    return passes ? kPassTraceVersion : 3;
+}
+
 std::string trace_to_json(const Trace& trace) {
     json groups = json::array();
     for (std::size_t g = 0; g < trace.groups.size(); ++g) {
         groups.push_back(json{{"outputs", group_output_names(trace, g)}});
     }
-    json document{{"format", kTraceFormat},        {"version", kTraceVersion},
+    json document{{"format", kTraceFormat},        {"version", trace_version(trace)},
                   {"points", trace.points},        {"inputs", trace.input_names},
                   {"outputs", trace.output_names}, {"groups", groups},
                   {"steps", json::array()}};

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <random>
 #include <set>
 #include <sstream>
@@ -97,6 +98,13 @@ Trace record(const Dataset& data, const LearnOptions& options,
     TraceRecorder recorder(data, steals);
     learn(data, options, &recorder);
     return recorder.take();
+}
+
+// The trace as a writer before version 4 recorded it: without COCOTTE+'s pass steps.
+Trace without_passes(Trace trace) {
+    std::erase_if(trace.steps,
+                  [](const TraceStep& step) { return step.kind == TraceStep::Kind::pass; });
+    return trace;
 }
 
 std::size_t count_steps(const Trace& trace, TraceStep::Kind kind) {
@@ -263,7 +271,10 @@ TEST(TraceV2, FilesRoundTripAndAreTheSameRunToRun) {
     for (const Case& c : cases) {
         const std::string text = trace_to_json(record(c.data, c.options));
         EXPECT_EQ(trace_to_json(record(c.data, c.options)), text) << c.name;
-        EXPECT_NE(text.find("\"version\": 3"), std::string::npos) << c.name;
+        // COCOTTE+'s passes are version 4's; a trace without them is written as version 3.
+        const bool plus = c.options.mode == LearnMode::cocotte_plus;
+        EXPECT_NE(text.find(plus ? "\"version\": 4" : "\"version\": 3"), std::string::npos)
+            << c.name;
         const Trace loaded = trace_from_json(text, c.name + ".json");
         EXPECT_EQ(trace_to_json(loaded), text) << c.name;
         Timeline replayed(c.data, loaded);
@@ -343,9 +354,13 @@ TEST(TraceV2, MalformedVersionTwoStepsNameTheFileAndField) {
     error = edit("\"stolen_points\": [", "\"stolen_points\": [99, ");
     EXPECT_NE(error.find("stolen_points"), std::string::npos) << error;
     // A version 1 file has no COCOTTE+ steps.
-    error = edit("\"version\": 3", "\"version\": 1");
+    const std::string pairs_only =
+        trace_to_json(without_passes(record(six_points(), plus_options())));
+    std::string old = pairs_only;
+    old.replace(old.find("\"version\": 3"), 12, "\"version\": 1");
+    error = error_of(old);
     EXPECT_NE(error.find("need trace version 2"), std::string::npos) << error;
-    error = edit("\"version\": 3", "\"version\": 4");
+    error = edit("\"version\": 4", "\"version\": 5");
     EXPECT_NE(error.find("version"), std::string::npos) << error;
 
     const std::string batches = trace_to_json(record(rolled_back_data(), batch_options(11)));
@@ -497,7 +512,8 @@ TEST(TraceV3, VersionTwoFilesStillRead) {
         Timeline timeline(data, old);
         expect_state_matches(timeline.seek(timeline.steps()),
                              partitions_after(data, c.options, timeline.steps()), c.file);
-        Trace today = record(data, c.options);
+        // Today's trace is version 2's steps and the passes' (version 4).
+        Trace today = without_passes(record(data, c.options));
         today.learned_with = old.learned_with;
         EXPECT_EQ(trace_to_json(old), trace_to_json(today)) << c.file;
     }
@@ -505,7 +521,7 @@ TEST(TraceV3, VersionTwoFilesStillRead) {
 
 TEST(TraceV3, MalformedRowsNameTheFileAndField) {
     const std::string text =
-        trace_to_json(record(six_points(), plus_options(), StealDetail::recorded));
+        trace_to_json(without_passes(record(six_points(), plus_options(), StealDetail::recorded)));
     const auto edit = [&](const std::string& from, const std::string& to) {
         std::string changed = text;
         const auto at = changed.find(from);
@@ -538,6 +554,222 @@ TEST(TraceV3, AStealTriedOfNoSubmodelIsRefusedByTheTimeline) {
         }
     }
     EXPECT_THROW(Timeline(data, trace), std::invalid_argument);
+}
+
+// Version 4: COCOTTE+'s passes over the pairs start and end as steps of their own.
+
+LearnOptions until_stable_options() {
+    LearnOptions options = plus_options();
+    options.plus_passes = PlusPasses::until_stable;
+    return options;
+}
+
+// Seven points a second pass changes (test_plus.cpp's second_pass_merges): pass 2 merges
+// {3.0; 0.5} and {1.9; 1}, pass 3 changes nothing.
+Dataset second_pass() {
+    return rules::columns({{3.0, 4.2, 0.1, 1.8, 1.9, 0.2, 2.0}},
+                          {{0.5, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0}}, 0.1);
+}
+
+std::vector<std::size_t> pass_positions(const Trace& trace) {
+    std::vector<std::size_t> positions;
+    for (std::size_t k = 0; k < trace.steps.size(); ++k) {
+        if (trace.steps[k].kind == TraceStep::Kind::pass) positions.push_back(k);
+    }
+    return positions;
+}
+
+TEST(TraceV4, RepeatedPassesStartAndEndInOrderWithWhatThePreviousPassChanged) {
+    const Trace trace = record(second_pass(), until_stable_options());
+    const std::vector<std::size_t> at = pass_positions(trace);
+    ASSERT_EQ(at.size(), 4u);
+    const auto pass = [&](std::size_t i) { return trace.steps[at[i]].pass; };
+    EXPECT_EQ(at[0], 0u);  // before the first pair
+    for (std::size_t i = 0; i < 3; ++i) {
+        EXPECT_EQ(pass(i).kind, PlusPass::Kind::started) << i;
+        EXPECT_EQ(pass(i).pass, i + 1) << i;
+    }
+    EXPECT_EQ(pass(0).merges + pass(0).steals, 0u);
+    // Pass 1 made the level's set and the two small ones: merges and, here, no steal.
+    std::size_t merges = 0, steals = 0;
+    for (std::size_t k = at[0]; k < at[1]; ++k) {
+        const TraceStep& step = trace.steps[k];
+        merges +=
+            step.kind == TraceStep::Kind::pair && step.pair.outcome == PlusPairStep::Outcome::merge;
+        steals +=
+            step.kind == TraceStep::Kind::pair && step.pair.outcome == PlusPairStep::Outcome::steal;
+    }
+    EXPECT_GT(merges, 0u);
+    EXPECT_EQ(pass(1).merges, merges);
+    EXPECT_EQ(pass(1).steals, steals);
+    // Pass 2 is the one merge of points 0 and 4; pass 3 changes nothing and ends the passes.
+    EXPECT_EQ(pass(2).merges, 1u);
+    EXPECT_EQ(pass(2).steals, 0u);
+    const auto merge_04 =
+        std::find_if(trace.steps.begin(), trace.steps.end(), [](const TraceStep& s) {
+            return s.kind == TraceStep::Kind::pair &&
+                   s.pair.outcome == PlusPairStep::Outcome::merge && s.pair.p == 0 && s.pair.q == 4;
+        });
+    ASSERT_NE(merge_04, trace.steps.end());
+    const auto merged_at = static_cast<std::size_t>(merge_04 - trace.steps.begin());
+    EXPECT_GT(merged_at, at[1]);
+    EXPECT_LT(merged_at, at[2]);
+    EXPECT_EQ(pass(3).kind, PlusPass::Kind::ended);
+    EXPECT_EQ(pass(3).pass, 3u);
+    EXPECT_EQ(pass(3).end, PlusPass::End::stable);
+    EXPECT_EQ(pass(3).merges + pass(3).steals, 0u);
+    // After the passes only the classifier.
+    ASSERT_EQ(at[3] + 2, trace.steps.size());
+    EXPECT_EQ(trace.steps.back().kind, TraceStep::Kind::classifier);
+    // Written as version 4, read back the same, byte for byte run to run.
+    const std::string text = trace_to_json(trace);
+    EXPECT_NE(text.find("\"version\": 4"), std::string::npos);
+    EXPECT_NE(text.find("\"reason\": \"stable\""), std::string::npos);
+    EXPECT_EQ(text, trace_to_json(record(second_pass(), until_stable_options())));
+    EXPECT_EQ(trace_to_json(trace_from_json(text, "passes.json")), text);
+}
+
+TEST(TraceV4, TheTimelineSeeksToEveryPassAndAPassChangesNoSet) {
+    const Dataset data = second_pass();
+    const Trace trace = record(data, until_stable_options(), StealDetail::recorded);
+    const std::vector<std::size_t> at = pass_positions(trace);
+    ASSERT_EQ(at.size(), 4u);
+    Timeline timeline(data, trace_from_json(trace_to_json(trace), "passes.json"), 3);
+    // Backwards first: each seek from a keyframe.
+    for (std::size_t i = at.size(); i-- > 0;) {
+        const std::size_t position = at[i] + 1;  // just after the pass step
+        const TimelineState& state = timeline.seek(position);
+        ASSERT_EQ(state.step, position);
+        const TimelineGroupState& group = state.groups[0];
+        const PlusPass& pass = trace.steps[at[i]].pass;
+        EXPECT_EQ(timeline.last_step()->kind, TraceStep::Kind::pass);
+        EXPECT_EQ(group.pass, pass.kind == PlusPass::Kind::started ? pass.pass : 3u) << i;
+        EXPECT_EQ(group.passes_ended, pass.kind == PlusPass::Kind::ended) << i;
+        EXPECT_EQ(group.pass_merges + group.pass_steals, 0u) << i;
+        // Not a learner step: the sets are the step before's.
+        EXPECT_EQ(timeline.learner_steps(position), timeline.learner_steps(position - 1));
+        const auto sets = group.sets;
+        const TimelineState& before = timeline.seek(position - 1);
+        ASSERT_EQ(before.groups[0].sets.size(), sets.size()) << i;
+        for (const auto& [id, set] : sets) {
+            ASSERT_TRUE(before.groups[0].sets.count(id)) << i;
+            EXPECT_EQ(before.groups[0].sets.at(id).points, set.points);
+        }
+    }
+    // Just before pass 3 starts, pass 2's one merge is counted.
+    const TimelineGroupState& end_of_two = timeline.seek(at[2]).groups[0];
+    EXPECT_EQ(end_of_two.pass, 2u);
+    EXPECT_EQ(end_of_two.pass_merges, 1u);
+    // And a learner stopped after any number of steps is the replay there.
+    for (std::size_t position = 0; position <= timeline.steps(); ++position) {
+        expect_state_matches(
+            timeline.seek(position),
+            partitions_after(data, until_stable_options(), timeline.learner_steps(position)),
+            "position " + std::to_string(position));
+    }
+}
+
+TEST(TraceV4, OnePassEndsAsAskedAndEachBatchHasItsPasses) {
+    const Trace once = record(six_points(), plus_options());
+    const std::vector<std::size_t> at = pass_positions(once);
+    ASSERT_EQ(at.size(), 2u);
+    const PlusPass& end = once.steps[at[1]].pass;
+    EXPECT_EQ(end.kind, PlusPass::Kind::ended);
+    EXPECT_EQ(end.end, PlusPass::End::once);
+    EXPECT_EQ(end.pass, 1u);
+    // VARIANTS.md A.8: p3 p4 merged, p2 steals p3, then the rest merge.
+    EXPECT_EQ(end.steals, 1u);
+    EXPECT_EQ(end.merges, static_cast<std::size_t>(std::count_if(
+                              once.steps.begin(), once.steps.end(), [](const TraceStep& s) {
+                                  return s.kind == TraceStep::Kind::pair &&
+                                         s.pair.outcome == PlusPairStep::Outcome::merge;
+                              })));
+    // In batches, every batch begins its own passes after its rows join.
+    LearnOptions batched = until_stable_options();
+    batched.batches.every = 3;  // rows [0, 3), then [3, 7)
+    const Trace batches = record(second_pass(), batched);
+    std::vector<std::string> events;
+    for (const TraceStep& step : batches.steps) {
+        if (step.kind == TraceStep::Kind::batch) {
+            events.push_back("batch " + std::to_string(step.batch.batch));
+        } else if (step.kind == TraceStep::Kind::pass) {
+            events.push_back(std::string(pass_step_name(step.pass.kind)) + " " +
+                             std::to_string(step.pass.pass));
+        }
+    }
+    ASSERT_GE(events.size(), 6u);
+    EXPECT_EQ(events[0], "batch 1");
+    EXPECT_EQ(events[1], "started 1");
+    const auto second = std::find(events.begin(), events.end(), "batch 2");
+    ASSERT_NE(second, events.end());
+    EXPECT_EQ(*(second - 1), "ended " + (second - 2)->substr(std::string("started ").size()));
+    EXPECT_EQ(*(second + 1), "started 1");
+    EXPECT_EQ(events.back().substr(0, 5), "ended");
+    Timeline timeline(second_pass(), trace_from_json(trace_to_json(batches), "batches.json"));
+    EXPECT_TRUE(timeline.seek(timeline.steps()).groups[0].passes_ended);
+    // COCOTTE has no passes: its trace stays version 3, byte for byte.
+    LearnOptions cocotte;
+    cocotte.trees = 10;
+    const Trace plain = record(six_points(), cocotte);
+    EXPECT_EQ(count_steps(plain, TraceStep::Kind::pass), 0u);
+    EXPECT_NE(trace_to_json(plain).find("\"version\": 3"), std::string::npos);
+}
+
+TEST(TraceV4, MalformedPassStepsNameTheFileAndField) {
+    const std::string text = trace_to_json(record(second_pass(), until_stable_options()));
+    const auto edit = [&](const std::string& from, const std::string& to) {
+        std::string changed = text;
+        const auto at = changed.find(from);
+        EXPECT_NE(at, std::string::npos) << from;
+        if (at != std::string::npos) changed.replace(at, from.size(), to);
+        return error_of(changed);
+    };
+    std::string error = edit("\"step\": \"started\"", "\"step\": \"paused\"");
+    EXPECT_NE(error.find("bad.json"), std::string::npos) << error;
+    EXPECT_NE(error.find("steps[0].step"), std::string::npos) << error;
+    EXPECT_NE(error.find("paused"), std::string::npos) << error;
+    error = edit("\"reason\": \"stable\"", "\"reason\": \"tired\"");
+    EXPECT_NE(error.find(".reason"), std::string::npos) << error;
+    EXPECT_NE(error.find("once, stable"), std::string::npos) << error;
+    error = edit("\"pass\": 1,", "\"pass\": 0,");
+    EXPECT_NE(error.find("steps[0].pass"), std::string::npos) << error;
+    error = edit("\"merges\": 0,\n   \"pass\": 1,", "\"merges\": 2,\n   \"pass\": 1,");
+    EXPECT_NE(error.find("the first pass has no previous pass"), std::string::npos) << error;
+    error = edit("\"reason\": \"stable\"", "\"reason\": \"once\"");
+    EXPECT_NE(error.find("'once' ends after pass 1, this is pass 3"), std::string::npos) << error;
+    error = edit("\"version\": 4", "\"version\": 3");
+    EXPECT_NE(error.find("'steps[0].kind': 'pass' steps need trace version 4, the file says 3"),
+              std::string::npos)
+        << error;
+}
+
+TEST(TraceV4, PassesOutOfOrderOrMiscountedAreRefusedByTheTimeline) {
+    const Dataset data = second_pass();
+    const Trace trace = record(data, until_stable_options());
+    const std::vector<std::size_t> at = pass_positions(trace);
+    ASSERT_EQ(at.size(), 4u);
+    const auto refused = [&](const std::function<void(Trace&)>& change) {
+        Trace changed = trace;
+        change(changed);
+        try {
+            Timeline timeline(data, changed);
+        } catch (const std::invalid_argument& error) {
+            return std::string(error.what());
+        }
+        return std::string();
+    };
+    // Pass 3 announced as pass 4, pass 2's merge not counted, the passes ended twice.
+    EXPECT_NE(refused([&](Trace& t) { t.steps[at[2]].pass.pass = 4; }).find("out of order"),
+              std::string::npos);
+    EXPECT_NE(refused([&](Trace& t) {
+                  t.steps[at[2]].pass.merges = 0;
+              }).find("counts 0 merges and 0 steals, the pass's pairs 1 and 0"),
+              std::string::npos);
+    EXPECT_NE(refused([&](Trace& t) {
+                  t.steps.insert(t.steps.end() - 1, t.steps[at[3]]);
+              }).find("out of order"),
+              std::string::npos);
+    EXPECT_EQ(refused([](Trace&) {}), "");
 }
 
 }  // namespace

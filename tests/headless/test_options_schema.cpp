@@ -121,8 +121,9 @@ TEST(OptionsSchema, ModeSelectsTheLearnerAndCocottePlusIsTracedAndRendered) {
                 scratch);
     ASSERT_EQ(traced.exit_code, 0) << traced.err;
     const std::string trace = read_text(scratch / "trace.json");
-    EXPECT_NE(trace.find("\"version\": 3"), std::string::npos);
+    EXPECT_NE(trace.find("\"version\": 4"), std::string::npos);  // COCOTTE+'s passes
     EXPECT_NE(trace.find("\"kind\": \"pair\""), std::string::npos);
+    EXPECT_NE(trace.find("\"kind\": \"pass\""), std::string::npos);
     EXPECT_EQ(read_text(scratch / "traced.json"), read_text(scratch / "model.json"));
 
     // Two frames (the start and the end) of a COCOTTE+ run.

@@ -141,6 +141,33 @@ struct BatchAdded {
     std::size_t end_row = 0;
 };
 
+// COCOTTE+'s passes over every pair (`--plus-passes`, VARIANTS.md D.5): each pass of a batch
+// (or of the one go) is announced as it starts, and the batch's last pass is followed by its
+// end, so a viewer can tell where a pass begins, why another one runs and why none follows. A
+// pass the step limit or a cancel cut short has no end.
+struct PlusPass {
+    enum class Kind { started, ended };
+    // Why no further pass runs: one pass is all the option asks for (the authors'), or the last
+    // pass changed nothing (until-stable).
+    enum class End { once, stable };
+    std::size_t group = 0;
+    Kind kind = Kind::started;
+    std::size_t pass = 1;  // 1-based within the batch; ended: the last pass
+    // started: what the previous pass changed (the reason for this one; 0 before the first);
+    // ended: what the last pass changed.
+    std::size_t merges = 0;
+    std::size_t steals = 0;
+    End end = End::once;  // ended only
+};
+
+// A pass step and an end as the trace file and the explanation line spell them.
+inline const char* pass_step_name(PlusPass::Kind kind) {
+    return kind == PlusPass::Kind::started ? "started" : "ended";
+}
+inline const char* pass_end_name(PlusPass::End end) {
+    return end == PlusPass::End::stable ? "stable" : "once";
+}
+
 // One step of COCOTTE's rollback (VARIANTS.md B.2) on an old node of the merge history.
 struct RollbackStep {
     enum class Kind {
@@ -175,6 +202,7 @@ class LearnObserver {
     virtual void plus_changed(const PlusChange&) {}
     virtual void plus_refused(const PlusChange&) {}
     virtual void steal_tried(const StealTry&) {}
+    virtual void plus_pass(const PlusPass&) {}
     // True (the default) when merge_accepted's models must be the sets' stored models, each its
     // family's Chebyshev fit (the trace, the studio). When every observer answers false, a set's
     // stored fit is made only once something reads it (the search, artifacts, the model file),
@@ -209,6 +237,7 @@ class ObserverFanout final : public LearnObserver {
     void plus_changed(const PlusChange& change) override;
     void plus_refused(const PlusChange& change) override;
     void steal_tried(const StealTry& tried) override;
+    void plus_pass(const PlusPass& pass) override;
     void batch_added(const BatchAdded& added) override;
     void rollback_step(const RollbackStep& step) override;
     bool records_merge_models() override;

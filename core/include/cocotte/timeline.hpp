@@ -40,6 +40,13 @@ struct TimelineGroupState {
     std::size_t rows_to_come(std::size_t points) const {
         return batches == 0 ? 0 : points - std::min(rows, points);
     }
+    // COCOTTE+'s passes (traces of version 4): the latest pass begun, 1-based within its batch
+    // (0 before the first), whether its end was passed (no further pass in this batch), and the
+    // merges and steals of its pairs so far.
+    std::size_t pass = 0;
+    bool passes_ended = false;
+    std::size_t pass_merges = 0;
+    std::size_t pass_steals = 0;
     // The outliers found (sorted), once the outlier step is passed; dropped ones are in no set.
     std::vector<PointIndex> outliers;
     bool outliers_dropped = false;
@@ -85,6 +92,7 @@ class Timeline {
     void apply_rollback(TimelineGroupState& group, const RollbackStep& rollback,
                         std::size_t index) const;
     void check_steal(TimelineGroupState& group, const StealTry& tried, std::size_t index) const;
+    void apply_pass(TimelineGroupState& group, const PlusPass& pass, std::size_t index) const;
     void apply_outliers(TimelineGroupState& group, const OutlierReport& report,
                         std::size_t index) const;
     // The sets made by merges and COCOTTE+ nodes, from the steps alone (before any is applied).

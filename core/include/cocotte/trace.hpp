@@ -15,9 +15,12 @@ namespace cocotte {
 inline constexpr const char* kTraceFormat = "cocotte-trace";
 // Version 2 adds COCOTTE+'s pairs, batches, rollback steps and outliers; version 3 the steals
 // tried, and writes refused pairs and steals tried as compact rows (a `rows` step holds a run of
-// them). Version 1 files (merges, artifacts and the classifier only) and version 2 files are
-// still read.
-inline constexpr int kTraceVersion = 3;
+// them); version 4 COCOTTE+'s passes (`pass` steps). A trace is written as the oldest of 3 and 4
+// that holds its steps: one without passes (COCOTTE's) is byte for byte what version 3 wrote, so
+// readers of version 3 still read it. Version 1 files (merges, artifacts and the classifier
+// only), 2 and 3 files are still read.
+inline constexpr int kTraceVersion = 4;
+inline constexpr int kPassTraceVersion = 4;  // the first with `pass` steps
 inline constexpr int kOldestTraceVersion = 1;
 
 // A node COCOTTE+ built at a step (VARIANTS.md A.1): its children and functions; its points are
@@ -57,8 +60,8 @@ struct TraceStep {
     // merge, artifact, classifier and (COCOTTE+) pair steps are learner steps, as is a rollback
     // step that validates an old merge; batch, the other rollback steps, outliers and the steals
     // tried (before the pair they were tried for) are events between them (see
-    // counts_as_learner_step).
-    enum class Kind { merge, artifact, classifier, pair, batch, rollback, outliers, steal };
+    // counts_as_learner_step); so is the start and end of COCOTTE+'s passes.
+    enum class Kind { merge, artifact, classifier, pair, batch, rollback, outliers, steal, pass };
     Kind kind = Kind::merge;
     MergeAttempt merge;            // kind == merge
     ArtifactAttempt artifact;      // kind == artifact
@@ -68,6 +71,7 @@ struct TraceStep {
     RollbackStep rollback;         // kind == rollback
     OutlierReport outliers;        // kind == outliers
     StealTry steal;                // kind == steal
+    PlusPass pass;                 // kind == pass
 
     std::size_t group() const;
     // True for the steps a learner stopped after `step_limit` steps counts (PhaseContext).
@@ -100,6 +104,7 @@ class TraceRecorder final : public LearnObserver {
     void plus_changed(const PlusChange& change) override;
     void plus_refused(const PlusChange& change) override;
     void steal_tried(const StealTry& tried) override;
+    void plus_pass(const PlusPass& pass) override;
     void batch_added(const BatchAdded& added) override;
     void rollback_step(const RollbackStep& step) override;
     void outliers_found(const OutlierReport& report) override;
@@ -112,8 +117,11 @@ class TraceRecorder final : public LearnObserver {
     std::vector<SetId> next_node_;  // per group: the first COCOTTE+ node id not yet recorded
 };
 
+// The version a trace is written as: kPassTraceVersion when it holds a pass step, else 3.
+int trace_version(const Trace& trace);
 std::string trace_to_json(const Trace& trace);
-// Writes version 3. Throws InputError naming `file_name` and the field for anything malformed.
+// Reads versions 1 to 4. Throws InputError naming `file_name` and the field for anything
+// malformed.
 Trace trace_from_json(const std::string& text, const std::string& file_name);
 void save_trace(const Trace& trace, const std::filesystem::path& path);
 Trace load_trace(const std::filesystem::path& path);
