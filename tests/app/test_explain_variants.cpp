@@ -39,9 +39,10 @@ TEST(ExplainVariants, AStealNamesThiefVictimStolenPointsAndCosts) {
     const std::size_t steal = first_step(trace, [](const TraceStep& s) {
         return s.kind == TraceStep::Kind::pair && s.pair.outcome == PlusPairStep::Outcome::steal;
     });
-    ASSERT_EQ(steal, 2u);
+    ASSERT_EQ(steal, 3u);  // after the pass's start and the merge of p3 and p4
     EXPECT_EQ(step_event(trace, steal), "stolen");
-    EXPECT_EQ(step_event(trace, 1), "merged");
+    EXPECT_EQ(step_event(trace, 1), "pass started");
+    EXPECT_EQ(step_event(trace, 2), "merged");
     EXPECT_EQ(explain_step(trace, steal, Explanation::plain, nullptr),
               "Set 1 takes 1 point from set 6: together they cost less (total 6 -> 5), and what "
               "is left is one submodel, kept as it was");

@@ -191,6 +191,7 @@ TEST(RenderFramesCsv, EventsNameWhatEachKindOfStepDid) {
             case TraceStep::Kind::rollback:
             case TraceStep::Kind::outliers:
             case TraceStep::Kind::steal:
+            case TraceStep::Kind::pass:
                 ADD_FAILURE() << "a COCOTTE run in one go has no step of kind "
                               << static_cast<int>(s.kind);
                 break;

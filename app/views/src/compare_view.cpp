@@ -73,6 +73,8 @@ ImU32 marker_colour(const TraceStep& step) {
             return t.outlier;
         case TraceStep::Kind::steal:
             return with_alpha(t.steal, 0.45f);
+        case TraceStep::Kind::pass:
+            return t.pass;
     }
     return t.accepted;
 }
@@ -214,6 +216,7 @@ LearningPhase step_phase(const TraceStep& step) {
         case TraceStep::Kind::batch:
         case TraceStep::Kind::rollback:
         case TraceStep::Kind::steal:
+        case TraceStep::Kind::pass:
             return LearningPhase::merging;
         case TraceStep::Kind::outliers:
             return LearningPhase::artifacts;

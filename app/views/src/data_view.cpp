@@ -269,6 +269,11 @@ Badge step_badge(const Frame& frame) {
             return {step->steal.verdict == StealTry::Verdict::cheaper ? "steal tried: cheaper"
                                                                       : "steal tried",
                     with_alpha(t.steal, 0.7f)};
+        case TraceStep::Kind::pass:
+            return {step->pass.kind == PlusPass::Kind::started
+                        ? "pass " + std::to_string(step->pass.pass)
+                        : "passes ended after " + std::to_string(step->pass.pass),
+                    t.pass};
     }
     return {};
 }

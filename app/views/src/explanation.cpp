@@ -432,6 +432,42 @@ std::string explain_batch(const BatchAdded& batch, bool plain) {
            ") added";
 }
 
+// "3 merges and 1 steal": what a COCOTTE+ pass changed.
+std::string changes_words(std::size_t merges, std::size_t steals) {
+    return std::to_string(merges) + (merges == 1 ? " merge and " : " merges and ") +
+           std::to_string(steals) + (steals == 1 ? " steal" : " steals");
+}
+
+std::string explain_pass(const PlusPass& pass, bool plain) {
+    const std::string number = std::to_string(pass.pass);
+    const std::string changes = changes_words(pass.merges, pass.steals);
+    if (pass.kind == PlusPass::Kind::started) {
+        if (pass.pass == 1) {
+            return plain ? "Pass 1 begins: every pair of points is tried once, the closest first"
+                         : "pass 1 started: every pair of points, closest first \u2014 pass 1";
+        }
+        const std::string previous = std::to_string(pass.pass - 1);
+        return plain ? "Pass " + number + " begins: pass " + previous + " changed the sets (" +
+                           changes +
+                           "), so every pair is tried again from the closest: a pair refused "
+                           "before may merge now"
+                     : "pass " + number + " started: pass " + previous + " made " + changes +
+                           ", so every pair again, closest first (until-stable) \u2014 pass " +
+                           number;
+    }
+    if (pass.end == PlusPass::End::stable) {
+        return plain ? "Pass " + number + " changed nothing, so no pass follows: the sets are " +
+                           "stable after " + number + (pass.pass == 1 ? " pass" : " passes")
+                     : "passes ended: pass " + number +
+                           " made no merge and no steal (until-stable) \u2014 stable after " +
+                           number + (pass.pass == 1 ? " pass" : " passes");
+    }
+    return plain ? "The pass over the pairs is over (" + changes +
+                       "): one pass, as the authors' COCOTTE+"
+                 : "passes ended: pass 1 made " + changes +
+                       ", one pass asked (--plus-passes once) \u2014 one pass";
+}
+
 std::string distance_text(double value) {
     return std::isfinite(value) ? detail::format_3_digits(value) : std::string("none");
 }
@@ -564,6 +600,8 @@ std::string explain_step(const Trace& trace, std::size_t step, Explanation expla
             return prefix + explain_outliers(s.outliers, plain);
         case TraceStep::Kind::steal:
             return prefix + explain_steal_try(s.steal, plain, names);
+        case TraceStep::Kind::pass:
+            return prefix + explain_pass(s.pass, plain);
     }
     return prefix;
 }
@@ -606,6 +644,8 @@ std::string_view step_event(const Trace& trace, std::size_t step) {
             return s.outliers.dropped ? "dropped" : "reported";
         case TraceStep::Kind::steal:
             return "steal tried";
+        case TraceStep::Kind::pass:
+            return s.pass.kind == PlusPass::Kind::started ? "pass started" : "passes ended";
     }
     return "start";
 }

@@ -46,6 +46,7 @@ const Theme& theme() {
         .batch = rgb(70, 70, 80),
         .rollback = rgb(190, 30, 120),
         .outlier = rgb(120, 80, 20),
+        .pass = rgb(0, 135, 150),
         .title_scale = 1.25f,
         .caption_scale = 1.25f,
         .label_scale = 1.0f,

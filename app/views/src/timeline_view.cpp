@@ -20,9 +20,10 @@ Rect track(Rect rect) {
 }
 
 // The kinds of marker: accepted merge, refusal, artifact, classifier, steal, batch, an old merge
-// opened or kept, replayed, rolled back, outliers, a steal tried.
-constexpr std::size_t kMarkerKinds = 11;
+// opened or kept, replayed, rolled back, outliers, a steal tried, a COCOTTE+ pass begun or ended.
+constexpr std::size_t kMarkerKinds = 12;
 constexpr std::size_t kStealTried = 10;
+constexpr std::size_t kPass = 11;
 
 std::size_t marker_kind(const TraceStep& s) {
     switch (s.kind) {
@@ -53,6 +54,8 @@ std::size_t marker_kind(const TraceStep& s) {
             return 9;
         case TraceStep::Kind::steal:
             return kStealTried;
+        case TraceStep::Kind::pass:
+            return kPass;
     }
     return 0;
 }
@@ -133,6 +136,13 @@ void draw_timeline(ImDrawList* draw, const Frame& frame, Rect rect) {
                 colour = t.steal;
                 top = bar.min.y;
                 bottom = mid;
+            } else if (kind == kPass) {
+                // A pass begun: a boundary across the track and beyond, as a batch; its end
+                // (no further pass) only above the track.
+                const bool started = s.pass.kind == PlusPass::Kind::started;
+                colour = started ? t.pass : with_alpha(t.pass, 0.6f);
+                top = bar.min.y - 4;
+                bottom = started ? bar.max.y + 4 : mid;
             } else if (kind == 5) {  // a batch: the whole track and beyond, a boundary
                 colour = t.batch;
                 top = bar.min.y - 4;
@@ -154,7 +164,8 @@ void draw_timeline(ImDrawList* draw, const Frame& frame, Rect rect) {
                 top = bar.min.y - 2;
                 bottom = bar.max.y + 2;
             }
-            const bool wide = s.kind == TraceStep::Kind::classifier || kind == 5 || kind == 9;
+            const bool wide =
+                s.kind == TraceStep::Kind::classifier || kind == 5 || kind == 9 || kind == kPass;
             draw->AddLine(ImVec2(x, top), ImVec2(x, bottom), colour, wide ? 3.0f : 1.0f);
         }
     }
@@ -194,6 +205,7 @@ void draw_timeline(ImDrawList* draw, const Frame& frame, Rect rect) {
     });
     if (present[2] || !plus) key(t.artifact, "artifact");
     if (present[5]) key(t.batch, "batch");
+    if (present[kPass]) key(t.pass, "pass");
     if (present[6] || present[7] || present[8]) key(t.rollback, "rollback");
     if (present[9]) key(t.outlier, "outliers");
     key(t.classifier, "classifier");

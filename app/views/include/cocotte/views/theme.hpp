@@ -30,6 +30,7 @@ struct Theme {
     ImU32 batch;     // a batch of rows joined
     ImU32 rollback;  // an old merge opened, replayed or rolled back
     ImU32 outlier;
+    ImU32 pass;           // COCOTTE+: a pass over every pair begun or ended
     float title_scale;    // panel titles, relative to the font's size
     float caption_scale;  // the explanation line (why this value: views::caption_font_size)
     float label_scale;    // axis labels and legend
