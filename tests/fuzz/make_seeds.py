@@ -183,14 +183,20 @@ def trace_seeds(cocotte):
                            "--batches", "2")
         learn("plus-batches-step-10-points.json", *step, "--points", "10", "--trees", "1",
               "--mode", "cocotte-plus", "--batches", "2")
+        # Version 4's steps: COCOTTE+'s passes, repeated until one changes nothing.
+        passes_text = learn("plus-until-stable-step-12-points.json", *step, "--points", "12",
+                            "--trees", "1", "--mode", "cocotte-plus", "--plus-passes",
+                            "until-stable")
         learn("outliers-step-12-points.json", *step, "--points", "12", "--trees", "1",
               "--drop-outliers", "--outlier-max-points", "2")
 
     write("trace", "truncated.json", step_text[: len(step_text) // 2])
     trace = json.loads(step_text)
     write("trace", "version-3.json", json.dumps(dict(trace, version=3)))
-    # A version 1 file cannot hold version 2's steps.
-    write("trace", "pair-in-version-1.json", json.dumps(dict(json.loads(plus_text), version=1)))
+    # A version 1 file cannot hold version 2's steps (nor version 4's passes, left out here).
+    pairs_only = json.loads(plus_text)
+    pairs_only["steps"] = [s for s in pairs_only["steps"] if s["kind"] != "pass"]
+    write("trace", "pair-in-version-1.json", json.dumps(dict(pairs_only, version=1)))
     broken = json.loads(plus_text)
     pairs = [s for s in broken["steps"] if s["kind"] == "pair"]
     pairs[0]["outcome"] = "swap"
@@ -199,6 +205,20 @@ def trace_seeds(cocotte):
     pairs = [s for s in broken["steps"] if s["kind"] == "pair"]
     pairs[0]["p"], pairs[0]["q"] = pairs[0]["q"], pairs[0]["p"]
     write("trace", "pair-p-after-q.json", json.dumps(broken))
+    # A version 3 file cannot hold version 4's passes; each field of a pass step checked.
+    write("trace", "pass-in-version-3.json", json.dumps(dict(json.loads(passes_text), version=3)))
+
+    def broken_pass(name, index, **fields):
+        broken = json.loads(passes_text)
+        passes = [s for s in broken["steps"] if s["kind"] == "pass"]
+        passes[index].update(fields)
+        write("trace", name, json.dumps(broken))
+
+    broken_pass("unknown-pass-step.json", 0, step="paused")
+    broken_pass("unknown-pass-reason.json", -1, reason="tired")
+    broken_pass("first-pass-counts-changes.json", 0, merges=2)
+    broken_pass("pass-zero.json", 0, step="started", **{"pass": 0})
+    broken_pass("stable-pass-that-changed.json", -1, steals=1)
     broken = json.loads(batch_text)
     rollbacks = [s for s in broken["steps"] if s["kind"] == "rollback"]
     if rollbacks:
