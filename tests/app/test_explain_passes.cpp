@@ -63,14 +63,15 @@ TEST(ExplainPasses, EachPassSaysWhichItIsAndWhyItRunsOrWhyNoneFollows) {
     const std::string first_changes =
         std::to_string(second.merges) + (second.merges == 1 ? " merge" : " merges") + " and " +
         std::to_string(second.steals) + (second.steals == 1 ? " steal" : " steals");
-    EXPECT_EQ(plain(1), "Pass 2 begins: pass 1 changed the sets (" + first_changes +
-                            "), so every pair is tried again from the closest: a pair refused "
-                            "before may merge now");
-    EXPECT_EQ(detail(1), "pass 2 started: pass 1 made " + first_changes +
-                             ", so every pair again, closest first (until-stable) \u2014 pass 2");
+    EXPECT_EQ(plain(1),
+              "Pass 2 tries every pair again: pass 1 changed the sets (" + first_changes + ")");
+    EXPECT_EQ(detail(1),
+              "pass 2 started after pass 1's " + first_changes + " (until-stable) \u2014 pass 2");
+    EXPECT_EQ(plain(2),
+              "Pass 3 tries every pair again: pass 2 changed the sets (1 merge and 0 "
+              "steals)");
     EXPECT_EQ(detail(2),
-              "pass 3 started: pass 2 made 1 merge and 0 steals, so every pair again, closest "
-              "first (until-stable) \u2014 pass 3");
+              "pass 3 started after pass 2's 1 merge and 0 steals (until-stable) \u2014 pass 3");
     EXPECT_EQ(plain(3),
               "Pass 3 changed nothing, so no pass follows: the sets are stable after 3 passes");
     EXPECT_EQ(detail(3),
@@ -87,12 +88,10 @@ TEST(ExplainPasses, OnePassEndsAsTheAuthors) {
     ASSERT_EQ(at.size(), 2u);
     const PlusPass& end = trace.steps[at[1] - 1].pass;
     const std::string changes = std::to_string(end.merges) + " merges and 1 steal";
-    EXPECT_EQ(
-        explain_step(trace, at[1], Explanation::plain, nullptr),
-        "The pass over the pairs is over (" + changes + "): one pass, as the authors' COCOTTE+");
+    EXPECT_EQ(explain_step(trace, at[1], Explanation::plain, nullptr),
+              "One pass over the pairs, as the authors: it made " + changes);
     EXPECT_EQ(explain_step(trace, at[1], Explanation::detail, nullptr),
-              "passes ended: pass 1 made " + changes +
-                  ", one pass asked (--plus-passes once) \u2014 one pass");
+              "passes ended: pass 1 made " + changes + " (--plus-passes once) \u2014 one pass");
 }
 
 using PassMarkers = test_support::ImGuiFixture;

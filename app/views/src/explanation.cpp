@@ -438,6 +438,8 @@ std::string changes_words(std::size_t merges, std::size_t steals) {
            std::to_string(steals) + (steals == 1 ? " steal" : " steals");
 }
 
+// Short enough for one line beside the studio's panel at 1280 px with two-digit counts: the
+// reason a pass runs (what the previous one changed) or why none follows is the point.
 std::string explain_pass(const PlusPass& pass, bool plain) {
     const std::string number = std::to_string(pass.pass);
     const std::string changes = changes_words(pass.merges, pass.steals);
@@ -447,13 +449,10 @@ std::string explain_pass(const PlusPass& pass, bool plain) {
                          : "pass 1 started: every pair of points, closest first \u2014 pass 1";
         }
         const std::string previous = std::to_string(pass.pass - 1);
-        return plain ? "Pass " + number + " begins: pass " + previous + " changed the sets (" +
-                           changes +
-                           "), so every pair is tried again from the closest: a pair refused "
-                           "before may merge now"
-                     : "pass " + number + " started: pass " + previous + " made " + changes +
-                           ", so every pair again, closest first (until-stable) \u2014 pass " +
-                           number;
+        return plain ? "Pass " + number + " tries every pair again: pass " + previous +
+                           " changed the sets (" + changes + ")"
+                     : "pass " + number + " started after pass " + previous + "'s " + changes +
+                           " (until-stable) \u2014 pass " + number;
     }
     if (pass.end == PlusPass::End::stable) {
         return plain ? "Pass " + number + " changed nothing, so no pass follows: the sets are " +
@@ -462,10 +461,8 @@ std::string explain_pass(const PlusPass& pass, bool plain) {
                            " made no merge and no steal (until-stable) \u2014 stable after " +
                            number + (pass.pass == 1 ? " pass" : " passes");
     }
-    return plain ? "The pass over the pairs is over (" + changes +
-                       "): one pass, as the authors' COCOTTE+"
-                 : "passes ended: pass 1 made " + changes +
-                       ", one pass asked (--plus-passes once) \u2014 one pass";
+    return plain ? "One pass over the pairs, as the authors: it made " + changes
+                 : "passes ended: pass 1 made " + changes + " (--plus-passes once) \u2014 one pass";
 }
 
 std::string distance_text(double value) {
