@@ -735,6 +735,10 @@ TEST(TraceV4, MalformedPassStepsNameTheFileAndField) {
     EXPECT_NE(error.find("steps[0].pass"), std::string::npos) << error;
     error = edit("\"merges\": 0,\n   \"pass\": 1,", "\"merges\": 2,\n   \"pass\": 1,");
     EXPECT_NE(error.find("the first pass has no previous pass"), std::string::npos) << error;
+    error = edit("\"reason\": \"stable\",\n   \"steals\": 0",
+                 "\"reason\": \"stable\",\n   \"steals\": 1");
+    EXPECT_NE(error.find("'stable' ends with a pass that changed nothing"), std::string::npos)
+        << error;
     error = edit("\"reason\": \"stable\"", "\"reason\": \"once\"");
     EXPECT_NE(error.find("'once' ends after pass 1, this is pass 3"), std::string::npos) << error;
     error = edit("\"version\": 4", "\"version\": 3");
