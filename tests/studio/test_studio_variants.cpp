@@ -211,6 +211,46 @@ TEST_F(StudioVariants, AStealTriedAndALaterBatchsRowsAreShownAsRender) {
     }
 }
 
+// Issue 15: COCOTTE+'s second pass over the pairs (--plus-passes until-stable) begins at a step
+// of its own: the studio shows it as `render` draws it, the pass marker in the timeline's teal.
+// Seven points (test_plus.cpp's second_pass_merges): pass 1 leaves two points apart that pass 2
+// merges.
+TEST_F(StudioVariants, ASecondPassStartIsShownAsRender) {
+    ASSERT_TRUE(fs::exists(cocotte_cli())) << cocotte_cli() << ": build the cocotte target too";
+    const std::string data = write_data(
+        {{3.0, 0.5}, {4.2, 0.0}, {0.1, 0.0}, {1.8, 0.0}, {1.9, 1.0}, {0.2, 0.0}, {2.0, 0.0}});
+    const std::string options =
+        data + " --mode cocotte-plus --plus-passes until-stable --trees 10 --explain detail";
+    ASSERT_EQ(render(options, 1).exit_code, 0);
+    // The second "pass started" row of frames.csv (every step is a frame: row k is step k).
+    std::istringstream lines(read_text(dir_ / "frames/frames.csv"));
+    std::vector<std::size_t> starts;
+    std::string line;
+    std::getline(lines, line);
+    while (std::getline(lines, line)) {
+        std::vector<std::string> fields;
+        std::istringstream row(line);
+        for (std::string field; fields.size() < 3 && std::getline(row, field, ',');)
+            fields.push_back(field);
+        if (fields.size() == 3 && fields[2] == "pass started")
+            starts.push_back(std::stoul(fields[1]));
+    }
+    ASSERT_EQ(starts.size(), 3u) << read_text(dir_ / "frames/frames.csv");
+    EXPECT_EQ(starts[0], 1u);
+    const Outcome shot = studio_at(options, starts[1], "pass.png");
+    ASSERT_EQ(shot.exit_code, 0) << shot.out << shot.err;
+    char name[32];
+    std::snprintf(name, sizeof name, "step_%06zu.png", starts[1]);
+    const Image headless = decode(dir_ / "frames" / name);
+    expect_same_as_render(decode(dir_ / "pass.png"), headless);
+    // The theme's pass teal (0, 135, 150): the markers, the key's swatch and the badge.
+    EXPECT_GT(pixels_near(headless, 0, 135, 150), 40u);
+    if (const char* keep = std::getenv("COCOTTE_KEEP_SHOTS")) {
+        fs::copy_file(dir_ / "pass.png", fs::path(keep) / "studio-pass-2.png",
+                      fs::copy_options::overwrite_existing);
+    }
+}
+
 // The state line's word `key=VALUE` of the first line holding `frame=FRAME`, or "".
 std::string state_word(const std::string& out, int frame, const std::string& key) {
     std::istringstream lines(out);
