@@ -61,13 +61,21 @@ Frame frame_at(run::LearnedRun& run, const ViewCaches& caches, std::size_t step)
     return make_frame(run, caches, "truth", moment);
 }
 
-// Every vertex is the model's prediction at one of its set's points, within the set's
-// precision of that point's value, and the vertices run in x order through every point.
-void expect_curves_follow_points(run::LearnedRun& run, const DataViewSettings& settings,
-                                 std::size_t group, const std::string& label) {
+// A model of the x input alone (or a constant) is a curve sampled along x over its set's x range,
+// in x order, each vertex the model's value there; any other model is a tick at each of its
+// set's points, the model's value from all the point's inputs, within the set's precision of the
+// point's value. `kinds` counts the curves and tick sets of the last step.
+struct DrawnKinds {
+    std::size_t curves = 0;
+    std::size_t dense = 0;  // curves of degree 2 or more
+    std::size_t ticks = 0;
+};
+void expect_models_drawn_true(run::LearnedRun& run, const DataViewSettings& settings,
+                              std::size_t group, const std::string& label, DrawnKinds& kinds) {
     const ViewCaches caches = compute_view_caches(run, group, settings);
     const Dataset& data = run.data;
     const auto column = static_cast<Eigen::Index>(data.groups[group].outputs[settings.output]);
+    const auto x = static_cast<Eigen::Index>(settings.input_x);
     for (std::size_t step : {run.timeline->steps() / 2, run.timeline->steps()}) {
         const Frame frame = frame_at(run, caches, step);
         const TimelineGroupState& state = run.timeline->state().groups[group];
@@ -76,47 +84,129 @@ void expect_curves_follow_points(run::LearnedRun& run, const DataViewSettings& s
         for (const auto& [id, set] : state.sets) expected += set.points.size() > 1 ? 1 : 0;
         ASSERT_EQ(curves.size(), expected) << label << " step " << step;
         double worst = 0.0;
-        std::size_t vertices = 0;
+        kinds = {};
         for (const ModelCurve& curve : curves) {
             const TimelineSet& set = state.sets.at(curve.set);
-            ASSERT_EQ(curve.vertices.size(), set.points.size());
             const Form& form = (*set.models)[settings.output].form;
-            for (std::size_t i = 0; i < curve.vertices.size(); ++i) {
-                const ModelCurveVertex& v = curve.vertices[i];
-                ASSERT_TRUE(std::binary_search(set.points.begin(), set.points.end(), v.point));
-                const auto row = static_cast<Eigen::Index>(v.point);
+            std::vector<int> off_axis;
+            if (!form.family.is_constant())
+                for (int k : form.family.inputs)
+                    if (k != static_cast<int>(settings.input_x)) off_axis.push_back(k);
+            EXPECT_EQ(curve.off_axis, off_axis) << label << " set " << curve.set;
+            double low = data.inputs(static_cast<Eigen::Index>(set.points[0]), x), high = low;
+            for (PointIndex p : set.points) {
+                low = std::min(low, data.inputs(static_cast<Eigen::Index>(p), x));
+                high = std::max(high, data.inputs(static_cast<Eigen::Index>(p), x));
+                // Every point of a set is explained by its model, whichever way it is drawn.
+                const auto row = static_cast<Eigen::Index>(p);
                 const Eigen::MatrixXd inputs = data.inputs.row(row);
-                EXPECT_EQ(v.x, data.inputs(row, static_cast<Eigen::Index>(settings.input_x)));
-                EXPECT_DOUBLE_EQ(v.y, form.evaluate(inputs)(0));
                 const double error =
-                    std::abs(v.y - data.outputs(row, column)) / data.precisions(row, column);
+                    std::abs(form.evaluate(inputs)(0) - data.outputs(row, column)) /
+                    data.precisions(row, column);
                 EXPECT_LE(error, 1.0 + kTolerance)
-                    << label << " step " << step << " set " << curve.set << " point " << v.point;
+                    << label << " set " << curve.set << " point " << p;
                 worst = std::max(worst, error);
-                if (i > 0) {
-                    EXPECT_LE(curve.vertices[i - 1].x, v.x);
+            }
+            if (off_axis.empty() && high > low) {
+                ++kinds.curves;
+                EXPECT_TRUE(curve.ticks.empty()) << label << " set " << curve.set;
+                ASSERT_GE(curve.vertices.size(), 2u);
+                if (form.family.degree > 1) {
+                    // Dense: its share of the axis's samples, whatever its point count.
+                    // (The axis is the data's x range padded by 4 % on each side.)
+                    const double share =
+                        (high - low) /
+                        (1.08 * (data.inputs.col(x).maxCoeff() - data.inputs.col(x).minCoeff()));
+                    EXPECT_GE(static_cast<double>(curve.vertices.size()),
+                              std::max(3.0, 0.99 * share * kModelSamplesAcrossAxis));
+                    ++kinds.dense;
                 }
-                ++vertices;
+                EXPECT_EQ(curve.vertices.front().x, low);
+                EXPECT_EQ(curve.vertices.back().x, high);
+                // The other inputs do not count: zeros give the same values.
+                Eigen::MatrixXd at = Eigen::MatrixXd::Zero(1, data.inputs.cols());
+                for (std::size_t i = 0; i < curve.vertices.size(); ++i) {
+                    const ModelCurveVertex& v = curve.vertices[i];
+                    if (i > 0) {
+                        EXPECT_LT(curve.vertices[i - 1].x, v.x) << label << " set " << curve.set;
+                    }
+                    at(0, x) = v.x;
+                    EXPECT_NEAR(v.y, form.evaluate(at)(0), 1e-12 * (1 + std::abs(v.y)));
+                }
+                continue;
+            }
+            ++kinds.ticks;
+            EXPECT_TRUE(curve.vertices.empty()) << label << " set " << curve.set << ": no line";
+            ASSERT_EQ(curve.ticks.size(), set.points.size());
+            for (std::size_t i = 0; i < curve.ticks.size(); ++i) {
+                const ModelTick& tick = curve.ticks[i];
+                EXPECT_EQ(tick.point, set.points[i]) << "by point";
+                const auto row = static_cast<Eigen::Index>(tick.point);
+                const Eigen::MatrixXd inputs = data.inputs.row(row);
+                EXPECT_EQ(tick.x, data.inputs(row, x));
+                EXPECT_DOUBLE_EQ(tick.model, form.evaluate(inputs)(0));
+                EXPECT_EQ(tick.value, data.outputs(row, column));
             }
         }
-        std::cout << label << " step " << step << ": " << curves.size() << " curves, " << vertices
-                  << " vertices, worst |prediction - value| / precision " << worst << "\n";
+        std::cout << label << " step " << step << ": " << kinds.curves << " curves (" << kinds.dense
+                  << " of degree 2 or more), " << kinds.ticks
+                  << " sets of ticks, worst |prediction - value| / precision " << worst << "\n";
     }
 }
 
-TEST(ModelCurves, FollowTheirSetsPointsOnTheArmsYAgainstQ1_0) {
+TEST(ModelCurves, OnTheArmsYAgainstQ1_0AreCurvesInQ1_0AndTicksElsewhere) {
     COCOTTE_SKIP_WITHOUT_ARM_DATA();
     run::LearnedRun run = arm_run();
     DataViewSettings settings;
     const auto [group, output] = output_place(run.data, "y");
     settings.output = output;
     settings.input_x = input_index(run.data, "q1_0");
-    expect_curves_follow_points(run, settings, group, "arm y/q1_0");
+    DrawnKinds kinds;
+    expect_models_drawn_true(run, settings, group, "arm y/q1_0", kinds);
+    // The final y models: a cubic in q1_0 and constants (curves), one of degree 2 in q1_4.
+    EXPECT_GE(kinds.dense, 1u);
+    EXPECT_GE(kinds.curves, 2u);
+    EXPECT_GE(kinds.ticks, 1u);
 }
 
-TEST(ModelCurves, FollowTheirSetsPointsOnPusherTablesDefaultProjection) {
+TEST(ModelCurves, OnPusherTablesDefaultProjectionAreALineAndTicks) {
     run::LearnedRun run = pusher_table_run();
-    expect_curves_follow_points(run, DataViewSettings{}, 0, "pusher-table");
+    DrawnKinds kinds;
+    expect_models_drawn_true(run, DataViewSettings{}, 0, "pusher-table", kinds);
+    // The pushed cube's line in x_actuator; the untouched (x_initial) and fallen (x_edge) ticks.
+    EXPECT_EQ(kinds.curves, 1u);
+    EXPECT_EQ(kinds.ticks, 2u);
+}
+
+TEST(ModelCurves, TheLegendNamesWhatATickedModelDependsOn) {
+    EXPECT_EQ(model_ticks_note({"a", "b", "c"}, {2}), "depends on c");
+    EXPECT_EQ(model_ticks_note({"a", "b", "c"}, {0, 2}), "depends on a and c");
+    EXPECT_EQ(model_ticks_note({"a", "b", "c", "d"}, {0, 1, 3}), "depends on a, b and d");
+    EXPECT_TRUE(inputs_off_axis(Family{2, {1}}, 1).empty()) << "a curve in x";
+    EXPECT_TRUE(inputs_off_axis(Family{0, {0, 2}}, 1).empty()) << "a constant";
+    EXPECT_EQ(inputs_off_axis(Family{1, {0, 1, 2}}, 1), (std::vector<int>{0, 2}));
+    // In the data view: each ticked set of pusher-table (2) gets its note, and the legend says
+    // once what ticks are; without models drawn, neither.
+    test_support::ImGuiFrame imgui;
+    run::LearnedRun run = pusher_table_run();
+    DataViewSettings settings;
+    const ViewCaches caches = compute_view_caches(run, 0, settings);
+    const auto legend_lines = [&](const DataViewSettings& s) {
+        DrawRecord record;
+        Frame frame = frame_at(run, caches, run.timeline->steps());
+        frame.record = &record;
+        draw_data_view(ImGui::GetBackgroundDrawList(), frame, s,
+                       Rect{ImVec2(308, 51), ImVec2(902, 596)});
+        return std::count_if(record.boxes.begin(), record.boxes.end(),
+                             [](const DrawnBox& box) { return box.name == "data.legend_entry"; });
+    };
+    DataViewSettings no_models = settings;
+    no_models.show_models = false;
+    EXPECT_EQ(legend_lines(no_models), 4) << "3 sets, then a line per set";
+    // Each note and the explanation take one or two lines of the narrow column.
+    const auto added = legend_lines(settings) - legend_lines(no_models);
+    EXPECT_GE(added, 2 + 1);
+    EXPECT_LE(added, 2 * 2 + 2);
 }
 
 // What each final model of `dimension` depends on, for the log.

@@ -2,6 +2,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <string>
 
 #include <cocotte/views/theme.hpp>
 #include <cocotte/views/views.hpp>
@@ -68,6 +69,25 @@ ImVec2 point_position(const Frame& frame, const DataViewSettings& settings, Rect
     return detail::point_at(*frame.data, m, frame.group, settings, p);
 }
 
+std::vector<int> inputs_off_axis(const Family& family, std::size_t input_x) {
+    std::vector<int> off_axis;
+    if (family.is_constant()) return off_axis;
+    for (int k : family.inputs)
+        if (k != static_cast<int>(input_x)) off_axis.push_back(k);
+    return off_axis;
+}
+
+std::string model_ticks_note(const std::vector<std::string>& input_names,
+                             const std::vector<int>& off_axis) {
+    std::string names;
+    for (std::size_t i = 0; i < off_axis.size(); ++i) {
+        if (i > 0) names += i + 1 == off_axis.size() ? " and " : ", ";
+        const auto k = static_cast<std::size_t>(off_axis[i]);
+        names += k < input_names.size() ? input_names[k] : "input " + std::to_string(k);
+    }
+    return "depends on " + names;
+}
+
 std::vector<ModelCurve> model_curves(const Frame& frame, const DataViewSettings& settings) {
     std::vector<ModelCurve> curves;
     const TimelineGroupState* state = detail::group_state(frame);
@@ -77,24 +97,53 @@ std::vector<ModelCurve> model_curves(const Frame& frame, const DataViewSettings&
     const Dataset& data = *frame.data;
     const std::size_t dimension =
         std::min(settings.output, data.groups[frame.group].outputs.size() - 1);
-    const auto x = static_cast<Eigen::Index>(std::min(settings.input_x, data.input_count() - 1));
+    const std::size_t x_input = std::min(settings.input_x, data.input_count() - 1);
+    const auto x = static_cast<Eigen::Index>(x_input);
+    const auto value_column =
+        static_cast<Eigen::Index>(detail::output_column(data, frame.group, settings));
+    const detail::Ranges axis = detail::data_ranges(data, frame.group, settings);
     std::vector<double> inputs(data.input_count());
+    const auto load = [&](PointIndex p) {
+        const auto row = static_cast<Eigen::Index>(p);
+        for (std::size_t k = 0; k < inputs.size(); ++k)
+            inputs[k] = data.inputs(row, static_cast<Eigen::Index>(k));
+    };
     for (SetId id : state->grouped) {
         const TimelineSet& set = state->sets.at(id);
-        if (!set.models || dimension >= set.models->size()) continue;
+        if (!set.models || dimension >= set.models->size() || set.points.empty()) continue;
         const Form& form = (*set.models)[dimension].form;
-        ModelCurve curve{id, {}};
+        ModelCurve curve{id, {}, {}, inputs_off_axis(form.family, x_input)};
+        double low = std::numeric_limits<double>::infinity();
+        double high = -low;
         for (PointIndex p : set.points) {
-            const auto row = static_cast<Eigen::Index>(p);
-            for (std::size_t k = 0; k < inputs.size(); ++k)
-                inputs[k] = data.inputs(row, static_cast<Eigen::Index>(k));
-            curve.vertices.push_back({p, data.inputs(row, x), form.evaluate(inputs.data())});
+            low = std::min(low, data.inputs(static_cast<Eigen::Index>(p), x));
+            high = std::max(high, data.inputs(static_cast<Eigen::Index>(p), x));
         }
-        // Ties in x by point, so the order never depends on the sort.
-        std::sort(curve.vertices.begin(), curve.vertices.end(),
-                  [](const ModelCurveVertex& a, const ModelCurveVertex& b) {
-                      return a.x != b.x ? a.x < b.x : a.point < b.point;
-                  });
+        if (curve.off_axis.empty() && high > low) {
+            // A function of x alone: the other inputs are the first point's, and do not count.
+            load(set.points.front());
+            std::size_t samples = 2;  // a line is its two ends
+            if (!form.family.is_constant() && form.family.degree > 1) {
+                const double share = (high - low) / std::max(axis.x_max - axis.x_min, high - low);
+                samples = std::max<std::size_t>(
+                    3, 1 + static_cast<std::size_t>(std::ceil(share * kModelSamplesAcrossAxis)));
+            }
+            for (std::size_t i = 0; i < samples; ++i) {
+                const double at = i + 1 == samples ? high
+                                                   : low + (high - low) * static_cast<double>(i) /
+                                                               static_cast<double>(samples - 1);
+                inputs[x_input] = at;
+                curve.vertices.push_back({at, form.evaluate(inputs.data())});
+            }
+        } else {
+            for (PointIndex p : set.points) {
+                load(p);
+                const auto row = static_cast<Eigen::Index>(p);
+                curve.ticks.push_back(
+                    {p, data.inputs(row, x), form.evaluate(inputs.data()),
+                     data.outputs.cols() > value_column ? data.outputs(row, value_column) : 0.0});
+            }
+        }
         curves.push_back(std::move(curve));
     }
     return curves;

@@ -49,6 +49,10 @@ void draw_domains(ImDrawList* draw, const Frame& frame, const TimelineGroupState
     }
 }
 
+bool crowded(const Frame& frame) {
+    return frame.data->size() > kCrowdedPoints;
+}
+
 // A polyline ordered in x, reduced to at most four vertices per pixel column (the first, the
 // lowest, the highest and the last): the same pixels for a curve of thousands of points.
 std::vector<ImVec2> envelope_per_column(const std::vector<ImVec2>& line) {
@@ -71,17 +75,45 @@ std::vector<ImVec2> envelope_per_column(const std::vector<ImVec2>& line) {
     return reduced;
 }
 
+// A model of x alone as its curve; any other as a tick at each point (the model at the point's
+// own inputs) with a thin stem to the point, its residual: no line runs between points that
+// differ in inputs the axis does not show.
 void draw_models(ImDrawList* draw, const Frame& frame, const TimelineGroupState& state,
                  const DataViewSettings& s, const PlotMapping& m) {
+    // Wider than the domain ring, so a tick shows on a ringed point.
+    const float half = theme().point_radius + 6.0f;
     std::vector<ImVec2> line;
+    std::vector<ImVec2> tick_at;
+    std::vector<ImVec2> point_at;
     for (const ModelCurve& curve : model_curves(frame, s)) {
+        const ImU32 colour = with_alpha(detail::set_colour(frame, state.sets.at(curve.set)), 0.9f);
         line.clear();
         for (const ModelCurveVertex& v : curve.vertices) line.push_back(m.to_screen(v.x, v.y));
         if (line.size() > 4 * static_cast<std::size_t>(std::max(1.0f, m.plot.width())))
             line = envelope_per_column(line);
-        const ImU32 colour = detail::set_colour(frame, state.sets.at(curve.set));
-        draw->AddPolyline(line.data(), static_cast<int>(line.size()), with_alpha(colour, 0.9f), 0,
-                          2.5f);
+        if (!line.empty())
+            draw->AddPolyline(line.data(), static_cast<int>(line.size()), colour, 0, 2.5f);
+        tick_at.clear();
+        point_at.clear();
+        for (const ModelTick& tick : curve.ticks) {
+            tick_at.push_back(m.to_screen(tick.x, tick.model));
+            point_at.push_back(m.to_screen(tick.x, tick.value));
+        }
+        // Thousands of ticks: one per cell of the points' size, the last drawn, as the points.
+        std::vector<std::size_t> shown;
+        if (crowded(frame)) {
+            shown = topmost_in_cells(tick_at, m.plot, std::max(2.0f, theme().point_radius));
+        } else {
+            shown.resize(tick_at.size());
+            for (std::size_t i = 0; i < shown.size(); ++i) shown[i] = i;
+        }
+        for (std::size_t i : shown) {
+            const ImVec2 at(std::round(tick_at[i].x), std::round(tick_at[i].y));
+            if (std::abs(point_at[i].y - at.y) > 1.0f)
+                draw->AddLine(at, ImVec2(at.x, std::round(point_at[i].y)),
+                              with_alpha(colour, 0.55f), 1.0f);
+            draw->AddLine(ImVec2(at.x - half, at.y), ImVec2(at.x + half, at.y), colour, 2.5f);
+        }
     }
 }
 
@@ -98,10 +130,6 @@ void draw_domain_marks(ImDrawList* draw, const Frame& frame, const TimelineGroup
     const float r = theme().point_radius + 2.5f;
     for (const DomainMark& mark : domain_marks(frame, s, rect))
         draw->AddCircle(mark.at, r, domain_colour(frame, state, mark.set), 16, 2.0f);
-}
-
-bool crowded(const Frame& frame) {
-    return frame.data->size() > kCrowdedPoints;
 }
 
 // In the two-inputs projection the result is shown as lightness: light for low values, the
@@ -380,19 +408,15 @@ void draw_point_marks(ImDrawList* draw, const Frame& frame, const DataViewSettin
     ring_points(draw, frame, s, m, {*frame.hovered}, t.cursor, 1.5f);
 }
 
-// What a set's model depends on, when the x axis is not among its inputs ("degree 2 in q1_4"):
-// its curve then follows inputs the plot does not show. Empty otherwise.
-std::string hidden_inputs_note(const Frame& frame, const TimelineSet& set,
-                               const DataViewSettings& s) {
+// What a set's model depends on besides the x axis, when it does: its ticks say so ("model at
+// each point's inputs: depends on q1_4"). Empty for a model of x alone or a constant.
+std::string off_axis_note(const Frame& frame, const TimelineSet& set, const DataViewSettings& s) {
     const Dataset& data = *frame.data;
     const std::size_t dimension = group_dimension(data, frame.group, s);
     if (!set.models || dimension >= set.models->size()) return {};
-    const Family& family = (*set.models)[dimension].form.family;
-    const int x = static_cast<int>(std::min(s.input_x, data.input_count() - 1));
-    if (family.is_constant() ||
-        std::find(family.inputs.begin(), family.inputs.end(), x) != family.inputs.end())
-        return {};
-    return family.describe(data.input_names);
+    const std::vector<int> off_axis = inputs_off_axis((*set.models)[dimension].form.family,
+                                                      std::min(s.input_x, data.input_count() - 1));
+    return off_axis.empty() ? std::string() : model_ticks_note(data.input_names, off_axis);
 }
 
 void draw_legend(ImDrawList* draw, const Frame& frame, const TimelineGroupState& state,
@@ -424,21 +448,42 @@ void draw_legend(ImDrawList* draw, const Frame& frame, const TimelineGroupState&
     };
     // Room is kept below for the "+N smaller sets" and singleton lines.
     const auto fits = [&](float lines) { return y + line * (lines + 2) < m.plot.max.y; };
+    const float note_line = detail::font_size(t.tick_scale) * 1.25f;
+    const bool models = settings.show_models && settings.projection == Projection::result_vs_input;
+    const std::vector<std::string> ticks_legend =
+        detail::wrap_words(std::string(kModelTicksLegend), t.tick_scale, width + 16, 2);
     std::size_t shown = 0;
+    bool ticks = false;
     for (const TimelineSet* set : sets) {
-        const std::string note = hidden_inputs_note(frame, *set, settings);
-        if (!fits(note.empty() ? 1.0f : 2.0f)) break;
+        const std::string note = models ? off_axis_note(frame, *set, settings) : std::string();
+        const std::vector<std::string> note_lines =
+            note.empty() ? std::vector<std::string>{}
+                         : detail::wrap_words(note, t.tick_scale, width, 2);
+        // The first set drawn as ticks keeps room for the line that says what ticks are.
+        const std::size_t explained = ticks || note.empty() ? 0 : ticks_legend.size();
+        if (!fits(1.0f + static_cast<float>(note_lines.size() + explained) * note_line / line))
+            break;
+        ticks = ticks || !note.empty();
         const std::string name = run::skill_name(frame.skill_names, set->id);
         // A name says more than an id in the legend's narrow column; the table has both.
         entry(detail::set_colour(frame, *set),
               (name.empty() ? "set " + std::to_string(set->id) : name) + ": " +
                   std::to_string(set->points.size()));
-        if (!note.empty()) {
-            detail::draw_fitted_text(draw, frame, ImVec2(x + 16, y), t.text_dim, t.tick_scale, note,
+        for (const std::string& text : note_lines) {
+            detail::draw_fitted_text(draw, frame, ImVec2(x + 16, y), t.text_dim, t.tick_scale, text,
                                      width, "data.legend_entry", "data.legend");
-            y += line;
+            y += note_line;
         }
         ++shown;
+    }
+    if (ticks) {
+        y += note_line * 0.25f;
+        for (const std::string& text : ticks_legend) {
+            detail::draw_fitted_text(draw, frame, ImVec2(x, y), t.text_dim, t.tick_scale, text,
+                                     width + 16, "data.legend_entry", "data.legend");
+            y += note_line;
+        }
+        y += note_line * 0.25f;
     }
     if (shown < sets.size()) {
         const std::size_t rest = sets.size() - shown;

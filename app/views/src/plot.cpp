@@ -43,6 +43,28 @@ std::string fit_text(std::string_view text, float scale, float width) {
     return shortened + "...";
 }
 
+std::vector<std::string> wrap_words(const std::string& text, float scale, float width,
+                                    std::size_t most) {
+    std::vector<std::string> lines;
+    std::string current;
+    std::size_t at = 0;
+    while (at < text.size()) {
+        const std::size_t space = text.find(' ', at);
+        const std::string word = text.substr(at, space == std::string::npos ? space : space - at);
+        at = space == std::string::npos ? text.size() : space + 1;
+        const std::string longer = current.empty() ? word : current + " " + word;
+        if (current.empty() || detail::text_size(longer, scale).x <= width ||
+            lines.size() + 1 == most) {
+            current = longer;
+        } else {
+            lines.push_back(current);
+            current = word;
+        }
+    }
+    if (!current.empty() || lines.empty()) lines.push_back(current);
+    return lines;
+}
+
 void record_box(const Frame& frame, std::string name, std::string parent, Rect rect) {
     if (frame.record == nullptr) return;
     frame.record->boxes.push_back(DrawnBox{std::move(name), std::move(parent), rect});

@@ -18,6 +18,10 @@ void draw_text(ImDrawList* draw, ImVec2 pos, ImU32 colour, float scale, std::str
                Align align = Align::left);
 // Shortens `text` with "..." until it fits in `width` pixels.
 std::string fit_text(std::string_view text, float scale, float width);
+// `text` in lines no wider than `width`, broken between words; at most `most` lines, the last
+// holding the words left (shorten it with fit_text where it must fit).
+std::vector<std::string> wrap_words(const std::string& text, float scale, float width,
+                                    std::size_t most);
 
 // Adds a box to the frame's record, when it keeps one.
 void record_box(const Frame& frame, std::string name, std::string parent, Rect rect);

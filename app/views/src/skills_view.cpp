@@ -14,12 +14,6 @@
 namespace cocotte::views {
 namespace {
 
-// The fewest lines a skill takes: its heading and a formula per output, the domain beside the
-// last formula when there is room for it (else on a line of its own).
-std::size_t fewest_lines_per_skill(std::size_t outputs) {
-    return outputs + 1;
-}
-
 std::string skill_heading(const run::SkillDescription& skill, bool final) {
     const std::string what = (final ? "skill " : "set ") + std::to_string(skill.id);
     const std::string points =
@@ -45,30 +39,6 @@ std::string between_domains(const GroupModel& group, bool brief) {
            " nearest training points: then the skill explaining most of them";
 }
 
-// `text` in lines no wider than `width`, broken between words; at most `most` lines, the last
-// shortened with "..." when the words do not fit.
-std::vector<std::string> wrap_words(const std::string& text, float scale, float width,
-                                    std::size_t most) {
-    std::vector<std::string> lines;
-    std::string current;
-    std::size_t at = 0;
-    while (at < text.size()) {
-        const std::size_t space = text.find(' ', at);
-        const std::string word = text.substr(at, space == std::string::npos ? space : space - at);
-        at = space == std::string::npos ? text.size() : space + 1;
-        const std::string longer = current.empty() ? word : current + " " + word;
-        if (current.empty() || detail::text_size(longer, scale).x <= width ||
-            lines.size() + 1 == most) {
-            current = longer;
-        } else {
-            lines.push_back(current);
-            current = word;
-        }
-    }
-    if (!current.empty() || lines.empty()) lines.push_back(current);
-    return lines;
-}
-
 }  // namespace
 
 std::string skills_domain_note(const GroupModel& group, bool brief) {
@@ -76,104 +46,252 @@ std::string skills_domain_note(const GroupModel& group, bool brief) {
            between_domains(group, brief);
 }
 
-void draw_skills_table(ImDrawList* draw, const Frame& frame, Rect rect) {
+namespace {
+
+bool shows_final_skills(const Frame& frame, const TimelineGroupState* state) {
+    return state != nullptr && state->classified && frame.model != nullptr &&
+           frame.group < frame.model->groups.size();
+}
+
+std::string formula_line(const run::OutputFormula& formula) {
+    return formula.output + " = " + formula.formula;
+}
+
+std::string domain_line(const run::SkillDescription& skill) {
+    std::string text = "where ";
+    text += skill.domain_words;
+    return text;
+}
+
+// The formulas of every output on one line: "x = ..., y = ..., z = ...".
+std::string formulas_line(const run::SkillDescription& skill) {
+    std::string text;
+    for (const run::OutputFormula& formula : skill.formulas) {
+        if (!text.empty()) text += ",  ";
+        text += formula_line(formula);
+    }
+    return text;
+}
+
+// The skill whole, one line each, as the full form shows it: the tooltip of a shortened one.
+std::string whole_skill(const run::SkillDescription& skill, bool final) {
+    std::string text = skill_heading(skill, final);
+    // Appended piece by piece: GCC 12's -Wrestrict misreads "..." + std::string (its bug
+    // 105329).
+    for (const run::OutputFormula& formula : skill.formulas) {
+        text += '\n';
+        text += formula_line(formula);
+    }
+    text += '\n';
+    text += domain_line(skill);
+    return text;
+}
+
+}  // namespace
+
+SkillsTableLayout skills_table_layout(const Frame& frame, Rect rect) {
+    SkillsTableLayout layout;
+    layout.area = detail::panel_content(rect, true);
     const TimelineGroupState* state = detail::group_state(frame);
-    const bool final = state != nullptr && state->classified && frame.model != nullptr &&
-                       frame.group < frame.model->groups.size();
-    const std::size_t step = frame.timeline != nullptr ? frame.timeline->state().step : 0;
-    const Rect area = detail::draw_panel(
-        draw, rect, final ? "Skills" : "Sets with models at step " + std::to_string(step));
     if (state == nullptr || frame.data == nullptr || frame.group >= frame.data->groups.size())
-        return;
+        return layout;
+    const bool final = shows_final_skills(frame, state);
+    const Rect area = layout.area;
     const Theme& t = theme();
     const float line = detail::font_size(t.label_scale) * 1.35f;
     const float gap = line * 0.35f;
-    const std::size_t outputs = frame.data->groups[frame.group].outputs.size();
     // A note says where the domains come from and who decides between them, or that the sets
     // are not skills yet. Two lines at most, so that a skill's rows still fit below it: the
     // neighbour rule's conditions are left out where they would take more.
     std::vector<std::string> note;
     if (final) {
         const GroupModel& group = frame.model->groups[frame.group];
-        note = wrap_words(skills_domain_note(group), t.tick_scale, area.width(), 3);
+        note = detail::wrap_words(skills_domain_note(group), t.tick_scale, area.width(), 3);
         if (note.size() > 2) {
-            note = wrap_words(skills_domain_note(group, true), t.tick_scale, area.width(), 2);
+            note =
+                detail::wrap_words(skills_domain_note(group, true), t.tick_scale, area.width(), 2);
         }
     } else {
         note = {"not skills yet: the classifier is trained at the end"};
     }
     const float available = area.height() - line * (static_cast<float>(note.size()) + 0.2f);
-    const auto rows = static_cast<std::size_t>(
-        std::max(0.0f, (available - line) / (line * fewest_lines_per_skill(outputs) + gap)));
-    // Only the rows that may fit are described: a step of a large dataset has many sets.
+    // Every line that fits below the note; only the skills that may fit are described (a step
+    // of a large dataset has many sets).
+    const auto fitting = static_cast<std::size_t>(std::max(0.0f, std::floor(available / line)));
     const run::SkillsTable table =
-        final
-            ? run::describe_skills(*frame.model, *frame.data, frame.group, frame.skill_names, rows)
-            : run::describe_sets(*state, *frame.data, frame.group, frame.skill_names, rows);
-    ImVec2 at = area.min;
-    const auto write = [&](ImU32 colour, float scale, const std::string& text, float indent) {
-        detail::draw_text(draw, ImVec2(at.x + indent, at.y), colour, scale,
-                          detail::fit_text(text, scale, area.width() - indent));
-        at.y += line;
-    };
+        final ? run::describe_skills(*frame.model, *frame.data, frame.group, frame.skill_names,
+                                     fitting)
+              : run::describe_sets(*state, *frame.data, frame.group, frame.skill_names, fitting);
     if (!final && table.skills.empty()) {
         note = {"no set has grown yet: every point is alone, with a constant model"};
     }
-    for (const std::string& text : note) write(t.text_dim, t.tick_scale, text, 0.0f);
-    at.y += line * 0.2f;
+    float y = area.min.y;
+    for (const std::string& text : note) {
+        layout.lines.push_back({SkillsTableLine::Style::note, text, {}, 0.0f, {}, 0, {}, y});
+        y += line;
+    }
+    y += line * 0.2f;
     const float indent = 18.0f;
     const float width = area.width() - indent;
     const std::string domain_gap = "   ";
-    std::size_t drawn = 0;
-    for (const run::SkillDescription& skill : table.skills) {
-        const std::string domain = "where " + skill.domain_words;
-        const std::string last = skill.formulas.empty() ? std::string()
-                                                        : skill.formulas.back().output + " = " +
-                                                              skill.formulas.back().formula;
-        const bool beside = !last.empty() &&
-                            detail::text_size(last + domain_gap + domain, t.label_scale).x <= width;
-        const std::size_t lines = 1 + skill.formulas.size() + (beside ? 0 : 1);
-        // A row that does not fit whole is left for the "+N" line, kept room for below.
-        const bool more = drawn + 1 < table.skills.size() || table.left_out > 0;
-        if (at.y + line * static_cast<float>(lines + (more ? 1 : 0)) > area.max.y) break;
-        draw->AddCircleFilled(ImVec2(at.x + 6, at.y + line * 0.4f), 5.5f,
-                              detail::set_colour(frame, skill.id, skill.points), 12);
-        write(t.text, t.label_scale, skill_heading(skill, final), indent);
-        for (std::size_t i = 0; i + 1 < skill.formulas.size(); ++i) {
-            const run::OutputFormula& formula = skill.formulas[i];
-            write(t.text, t.label_scale, formula.output + " = " + formula.formula, indent);
-        }
-        if (beside) {
-            detail::draw_text(
-                draw,
-                ImVec2(at.x + indent + detail::text_size(last + domain_gap, t.label_scale).x, at.y),
-                t.text_dim, t.label_scale, domain);
-            write(t.text, t.label_scale, last, indent);
-        } else {
-            if (!last.empty()) write(t.text, t.label_scale, last, indent);
-            write(t.text_dim, t.label_scale, domain, indent);
-        }
-        at.y += gap;
-        ++drawn;
+    const auto beside = [&](const run::SkillDescription& skill) {
+        return !skill.formulas.empty() && detail::text_size(formula_line(skill.formulas.back()) +
+                                                                domain_gap + domain_line(skill),
+                                                            t.label_scale)
+                                                  .x <= width;
+    };
+    const std::size_t listed = table.skills.size() + table.left_out;
+    // The line under the skills: the ones left out, the points still alone.
+    const bool tail = table.singletons > 0;
+    const auto height_of = [&](float lines, std::size_t skills) {
+        return line * lines + gap * static_cast<float>(skills);
+    };
+    float full_height = tail ? line : 0.0f;
+    for (const run::SkillDescription& skill : table.skills)
+        full_height +=
+            height_of(static_cast<float>(1 + skill.formulas.size() + (beside(skill) ? 0 : 1)), 1);
+    const float end = area.max.y;
+    if (table.left_out == 0 && y + full_height <= end) {
+        layout.form = SkillsTableLayout::Form::full;
+    } else if (table.left_out == 0 &&
+               y + height_of(2.0f * static_cast<float>(table.skills.size()) + (tail ? 1.0f : 0.0f),
+                             0) <=
+                   end) {
+        layout.form = SkillsTableLayout::Form::two_lines;
+    } else {
+        layout.form = SkillsTableLayout::Form::one_line;
     }
-    const std::size_t left_out = table.left_out + (table.skills.size() - drawn);
+    for (const run::SkillDescription& skill : table.skills) {
+        const bool more = layout.shown + 1 < listed;
+        const std::string heading = skill_heading(skill, final);
+        if (layout.form == SkillsTableLayout::Form::one_line) {
+            // A row that does not fit leaves its line for the "and N more" one.
+            if (y + line * ((more || tail) ? 2.0f : 1.0f) > end) break;
+            layout.lines.push_back({SkillsTableLine::Style::heading,
+                                    heading + ":   " + formulas_line(skill),
+                                    {},
+                                    indent,
+                                    skill.id,
+                                    skill.points,
+                                    whole_skill(skill, final),
+                                    y});
+            y += line;
+        } else if (layout.form == SkillsTableLayout::Form::two_lines) {
+            layout.lines.push_back({SkillsTableLine::Style::heading,
+                                    heading + ":   " + formulas_line(skill),
+                                    {},
+                                    indent,
+                                    skill.id,
+                                    skill.points,
+                                    whole_skill(skill, final),
+                                    y});
+            y += line;
+            layout.lines.push_back(
+                {SkillsTableLine::Style::dim, domain_line(skill), {}, indent, {}, 0, {}, y});
+            y += line;
+        } else {
+            layout.lines.push_back({SkillsTableLine::Style::heading,
+                                    heading,
+                                    {},
+                                    indent,
+                                    skill.id,
+                                    skill.points,
+                                    {},
+                                    y});
+            y += line;
+            for (std::size_t i = 0; i + 1 < skill.formulas.size(); ++i) {
+                layout.lines.push_back({SkillsTableLine::Style::body,
+                                        formula_line(skill.formulas[i]),
+                                        {},
+                                        indent,
+                                        {},
+                                        0,
+                                        {},
+                                        y});
+                y += line;
+            }
+            const std::string last =
+                skill.formulas.empty() ? std::string() : formula_line(skill.formulas.back());
+            if (beside(skill)) {
+                layout.lines.push_back(
+                    {SkillsTableLine::Style::body, last, domain_line(skill), indent, {}, 0, {}, y});
+                y += line;
+            } else {
+                if (!last.empty()) {
+                    layout.lines.push_back(
+                        {SkillsTableLine::Style::body, last, {}, indent, {}, 0, {}, y});
+                    y += line;
+                }
+                layout.lines.push_back(
+                    {SkillsTableLine::Style::dim, domain_line(skill), {}, indent, {}, 0, {}, y});
+                y += line;
+            }
+            y += gap;
+        }
+        ++layout.shown;
+    }
+    layout.more = listed - layout.shown;
     std::string rest;
-    if (left_out > 0) {
+    const std::string kind = final ? " skill" : " set";
+    if (layout.more > 0) {
         // Appended piece by piece: GCC 12's -Wrestrict misreads "+" + std::string here (its
         // bug 105329) once the note's wrapping is inlined beside it.
-        // None drawn: they are not "smaller" than anything shown, the panel is too short.
-        rest = drawn == 0 ? "" : "+";
-        rest += std::to_string(left_out);
-        rest += drawn == 0 ? "" : " smaller";
-        rest += final ? " skill" : " set";
-        if (left_out != 1) rest += "s";
-        if (drawn == 0) rest += ", too many lines to list in this panel";
+        if (layout.shown == 0) {
+            // None listed: the panel is too short for even one line per skill.
+            rest = std::to_string(layout.more);
+            rest += kind;
+            if (layout.more != 1) rest += "s";
+            rest += ", too many to list in this panel";
+        } else {
+            rest = "and ";
+            rest += std::to_string(layout.more);
+            rest += " more";
+            rest += kind;
+            if (layout.more != 1) rest += "s";
+        }
     }
     if (table.singletons > 0 && !table.skills.empty()) {
         rest += (rest.empty() ? "" : ", ") + std::to_string(table.singletons) +
                 (table.singletons == 1 ? " point still alone" : " points still alone");
     }
-    if (!rest.empty() && at.y + line <= area.max.y) write(t.text_dim, t.label_scale, rest, indent);
+    if (!rest.empty() && y + line <= end)
+        layout.lines.push_back({SkillsTableLine::Style::dim, rest, {}, indent, {}, 0, {}, y});
+    return layout;
+}
+
+void draw_skills_table(ImDrawList* draw, const Frame& frame, Rect rect) {
+    const TimelineGroupState* state = detail::group_state(frame);
+    const std::size_t step = frame.timeline != nullptr ? frame.timeline->state().step : 0;
+    detail::draw_panel(draw, rect,
+                       shows_final_skills(frame, state)
+                           ? "Skills"
+                           : "Sets with models at step " + std::to_string(step));
+    const SkillsTableLayout layout = skills_table_layout(frame, rect);
+    const Theme& t = theme();
+    const Rect& area = layout.area;
+    const float line = detail::font_size(t.label_scale) * 1.35f;
+    for (const SkillsTableLine& l : layout.lines) {
+        const bool note = l.style == SkillsTableLine::Style::note;
+        const float scale = note ? t.tick_scale : t.label_scale;
+        const ImU32 colour = note || l.style == SkillsTableLine::Style::dim ? t.text_dim : t.text;
+        const ImVec2 at(area.min.x + l.indent, l.y);
+        if (l.skill) {
+            draw->AddCircleFilled(ImVec2(area.min.x + 6, l.y + line * 0.4f), 5.5f,
+                                  detail::set_colour(frame, *l.skill, l.points), 12);
+        }
+        const float width = area.width() - l.indent;
+        const std::string shown = detail::fit_text(l.text, scale, width);
+        detail::draw_text(draw, at, colour, scale, shown);
+        if (!l.beside.empty()) {
+            detail::draw_text(draw, ImVec2(at.x + detail::text_size(l.text + "   ", scale).x, at.y),
+                              t.text_dim, scale, l.beside);
+        }
+        const ImVec2 size = detail::text_size(shown, scale);
+        const Rect box{at, ImVec2(at.x + size.x, at.y + size.y)};
+        if (l.skill) detail::record_box(frame, "skills.row", "skills", box);
+        if (frame.record != nullptr && (!l.hover.empty() || shown.size() != l.text.size()))
+            frame.record->shortened.push_back({box, l.hover.empty() ? l.text : l.hover});
+    }
 }
 
 }  // namespace cocotte::views

@@ -253,6 +253,32 @@ void draw_explanation(ImDrawList* draw, const Frame& frame, const ViewSettings& 
 // that the sets of the step that have grown (they have models, and are not skills yet); per
 // skill its name, points, formula per output and its domain from its points.
 void draw_skills_table(ImDrawList* draw, const Frame& frame, Rect rect);
+// What the skills table puts in a panel of `rect`, line by line, as draw_skills_table draws it.
+// The form is the fullest that lists every skill: `full` (a heading, a formula per output, the
+// domain beside the last formula or under it), else `two_lines` (the heading and the formulas on
+// one line, the domain under it), else `one_line` (the heading and the formulas, as many skills
+// as fit, the domain on hover) and an "and N more" line for the rest: never no skill when a
+// line fits.
+struct SkillsTableLine {
+    enum class Style { note, heading, body, dim };
+    Style style = Style::body;
+    std::string text;
+    std::string beside;  // dim words after `text` on the same line (a full skill's domain)
+    float indent = 0;
+    std::optional<SetId> skill;  // the skill whose colour dot starts the line
+    std::size_t points = 0;      // that skill's points (a singleton's dot is grey)
+    std::string hover;           // the whole skill, for a line that shortens it
+    float y = 0;                 // the line's top
+};
+struct SkillsTableLayout {
+    enum class Form { full, two_lines, one_line };
+    Form form = Form::full;
+    Rect area;  // the panel's content
+    std::vector<SkillsTableLine> lines;
+    std::size_t shown = 0;  // skills listed
+    std::size_t more = 0;   // skills (or sets) not listed, named by the last line
+};
+SkillsTableLayout skills_table_layout(const Frame& frame, Rect rect);
 // The skills table's note on the final skills: where each domain comes from, and who decides
 // between them (the forest alone, or the forest and the group's neighbour rule); `brief` names
 // the rule without its conditions.
@@ -307,17 +333,41 @@ ImVec2 point_position(const Frame& frame, const DataViewSettings& settings, Rect
 // The point nearest `mouse` within `radius` pixels, if any.
 std::optional<PointIndex> hit_test_point(const Frame& frame, const DataViewSettings& settings,
                                          Rect rect, ImVec2 mouse, float radius = 8.0f);
-// A set's model on the shown output, as what it predicts at each of the set's own points (from
-// all their inputs, never a slice), in order of the x-axis input: a curve reads as a curve.
+// A set's model on the shown output, drawn against the x-axis input only where that is true.
+// A model whose family's inputs are the x input alone, or none (a constant), is a function of x:
+// `vertices` sample it along x over the set's x range, in x order (two for a line, denser for a
+// curve; as many whatever the set's point count). A model that depends on any other input is no
+// function of x (consecutive points differ in the inputs the axis leaves out, so a line through
+// them would zigzag): `ticks` hold its value at each of the set's points, from all the point's
+// inputs, by point; `off_axis` names those other inputs. A set whose points share one x gets
+// ticks too, a curve of no length being invisible.
 struct ModelCurveVertex {
+    double x = 0;
+    double y = 0;  // the model's value at x
+};
+struct ModelTick {
     PointIndex point = 0;
-    double x = 0;  // the point's x-axis input
-    double y = 0;  // the model's prediction at the point
+    double x = 0;      // the point's x-axis input
+    double model = 0;  // the model's value at the point's inputs
+    double value = 0;  // the point's own value: the tick's stem is the residual
 };
 struct ModelCurve {
     SetId set = 0;
     std::vector<ModelCurveVertex> vertices;
+    std::vector<ModelTick> ticks;
+    std::vector<int> off_axis;  // inputs of the model's family other than x, in input order
 };
+// How many vertices a curve of degree 2 or more gets over the whole x axis; a set spanning part
+// of it gets its share (and never fewer than 3). At 980 px a vertex every two pixels or so.
+constexpr std::size_t kModelSamplesAcrossAxis = 400;
+// The inputs of `family` other than the x axis's, in input order: empty for a constant or a
+// model of x alone, the ones drawn as a curve.
+std::vector<int> inputs_off_axis(const Family& family, std::size_t input_x);
+// The legend's words under a set whose model is drawn as ticks: "depends on q1_4", and once
+// below the sets what the ticks are.
+inline constexpr std::string_view kModelTicksLegend = "ticks: the model at each point's inputs";
+std::string model_ticks_note(const std::vector<std::string>& input_names,
+                             const std::vector<int>& off_axis);
 // Above this many points the data view draws its level of detail: each visible point a square
 // (4 vertices, where an anti-aliased disc and its ring take about 90), the points hidden under
 // others left out. Software GL (llvmpipe under Xvfb or OSMesa) spends its time per vertex.
@@ -326,7 +376,7 @@ constexpr std::size_t kCrowdedPoints = 1000;
 // of a grid of `cell`-pixel squares over `plot`, only the last drawn there, in drawing order. A
 // point left out shares its cell with one drawn over it, so it loses at most a sliver of its disc.
 std::vector<std::size_t> topmost_in_cells(const std::vector<ImVec2>& at, Rect plot, float cell);
-// The curves the result-vs-input projection draws at the frame's step, sets by id.
+// The models the result-vs-input projection draws at the frame's step, sets by id.
 std::vector<ModelCurve> model_curves(const Frame& frame, const DataViewSettings& settings);
 // The skill the classifier picks for a training point, drawn as a ring around the point.
 struct DomainMark {
