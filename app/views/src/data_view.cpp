@@ -408,8 +408,8 @@ void draw_point_marks(ImDrawList* draw, const Frame& frame, const DataViewSettin
     ring_points(draw, frame, s, m, {*frame.hovered}, t.cursor, 1.5f);
 }
 
-// What a set's model depends on besides the x axis, when it does: its ticks say so ("model at
-// each point's inputs: depends on q1_4"). Empty for a model of x alone or a constant.
+// What a set's model depends on besides the x axis, when it does ("depends on q1_4"): it is
+// drawn as ticks. Empty for a model of x alone or a constant, drawn as a curve.
 std::string off_axis_note(const Frame& frame, const TimelineSet& set, const DataViewSettings& s) {
     const Dataset& data = *frame.data;
     const std::size_t dimension = group_dimension(data, frame.group, s);
@@ -446,24 +446,27 @@ void draw_legend(ImDrawList* draw, const Frame& frame, const TimelineGroupState&
                                  "data.legend_entry", "data.legend");
         y += line;
     };
-    // Room is kept below for the "+N smaller sets" and singleton lines.
-    const auto fits = [&](float lines) { return y + line * (lines + 2) < m.plot.max.y; };
     const float note_line = detail::font_size(t.tick_scale) * 1.25f;
     const bool models = settings.show_models && settings.projection == Projection::result_vs_input;
+    // Where any set's model is drawn as ticks, listed or not, the legend says once what they are.
+    const bool ticks = models && std::any_of(sets.begin(), sets.end(), [&](const TimelineSet* set) {
+                           return !off_axis_note(frame, *set, settings).empty();
+                       });
     const std::vector<std::string> ticks_legend =
-        detail::wrap_words(std::string(kModelTicksLegend), t.tick_scale, width + 16, 2);
+        ticks ? detail::wrap_words(std::string(kModelTicksLegend), t.tick_scale, width + 16, 2)
+              : std::vector<std::string>{};
+    const float kept = static_cast<float>(ticks_legend.size()) * note_line / line + 0.5f;
+    // Room is kept below for that line, and the "+N smaller sets" and singleton lines.
+    const auto fits = [&](float lines) {
+        return y + line * (lines + 2 + (ticks ? kept : 0.0f)) < m.plot.max.y;
+    };
     std::size_t shown = 0;
-    bool ticks = false;
     for (const TimelineSet* set : sets) {
         const std::string note = models ? off_axis_note(frame, *set, settings) : std::string();
         const std::vector<std::string> note_lines =
             note.empty() ? std::vector<std::string>{}
                          : detail::wrap_words(note, t.tick_scale, width, 2);
-        // The first set drawn as ticks keeps room for the line that says what ticks are.
-        const std::size_t explained = ticks || note.empty() ? 0 : ticks_legend.size();
-        if (!fits(1.0f + static_cast<float>(note_lines.size() + explained) * note_line / line))
-            break;
-        ticks = ticks || !note.empty();
+        if (!fits(1.0f + static_cast<float>(note_lines.size()) * note_line / line)) break;
         const std::string name = run::skill_name(frame.skill_names, set->id);
         // A name says more than an id in the legend's narrow column; the table has both.
         entry(detail::set_colour(frame, *set),
