@@ -13,10 +13,6 @@ namespace {
 // beyond it, only subsets missing at most one of them (the cost would double per dimension).
 constexpr std::size_t kFullSubsetLimit = 6;
 
-// Refusals kept per output and input set: the merge phase retries the pairs refused around one
-// growing set, each with its own refusing subset.
-constexpr std::size_t kRefusalsPerInputSet = 32;
-
 std::vector<int> sorted_union(const std::vector<int>& a, const std::vector<int>& b) {
     std::vector<int> out;
     std::set_union(a.begin(), a.end(), b.begin(), b.end(), std::back_inserter(out));
@@ -237,17 +233,42 @@ struct PendingDimension {
 
 }  // namespace
 
+namespace {
+
+std::uint64_t input_bits_of(const Family& family) {
+    std::uint64_t bits = 0;
+    for (int input : family.inputs) bits |= std::uint64_t{1} << (static_cast<unsigned>(input) % 64);
+    return bits;
+}
+
+// `subset` within `points`, both sorted; a point missing ends the search, which on a union that
+// does not hold the subset is most often within its first few points.
+bool contains_all(const std::vector<PointIndex>& points, const std::vector<PointIndex>& subset) {
+    if (subset.empty()) return true;
+    if (points.empty() || subset.front() < points.front() || subset.back() > points.back())
+        return false;
+    auto from = points.begin();
+    for (PointIndex p : subset) {
+        from = std::lower_bound(from, points.end(), p);
+        if (from == points.end() || *from != p) return false;
+    }
+    return true;
+}
+
+}  // namespace
+
 bool RefusalMemory::refuses(std::size_t output, const Family& family,
                             const std::vector<PointIndex>& points) const {
     const std::lock_guard lock(mutex_);
-    const auto found = refusals_.find({output, family.inputs});
+    const auto found = refusals_.find(output);
     if (found == refusals_.end()) return false;
-    for (const Refusal& refusal : found->second) {
-        if (family.degree <= refusal.degree &&
-            std::includes(points.begin(), points.end(), refusal.subset.begin(),
-                          refusal.subset.end())) {
-            return true;
-        }
+    const std::uint64_t bits = family.is_constant() ? 0 : input_bits_of(family);
+    // The most recent first: a retried pair's refusal is among the last ones found.
+    const auto& kept = found->second;
+    for (auto it = kept.rbegin(); it != kept.rend(); ++it) {
+        const Refusal& refusal = *it;
+        if ((bits & ~refusal.input_bits) != 0 || !family.contained_in(refusal.family)) continue;
+        if (contains_all(points, refusal.subset)) return true;
     }
     return false;
 }
@@ -255,9 +276,7 @@ bool RefusalMemory::refuses(std::size_t output, const Family& family,
 void RefusalMemory::remember(std::size_t output, const Family& family,
                              std::vector<PointIndex> subset) {
     const std::lock_guard lock(mutex_);
-    auto& kept = refusals_[{output, family.inputs}];
-    kept.push_front(Refusal{family.degree, std::move(subset)});
-    if (kept.size() > kRefusalsPerInputSet) kept.pop_back();
+    refusals_[output].push_back(Refusal{family, input_bits_of(family), std::move(subset)});
 }
 
 std::vector<DimensionModel> singleton_models(const Dataset& data, const OutputGroup& group,

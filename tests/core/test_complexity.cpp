@@ -442,16 +442,81 @@ TEST(SearchUnionTest, NoFitNeededWhenAPartExplainsTheUnion) {
     EXPECT_EQ(counters.fits.load(), 0u);
 }
 
-TEST(RefusalMemoryTest, ARefusalCoversSupersetsAndLowerDegreesOfItsInputsOnly) {
+TEST(RefusalMemoryTest, ARefusalCoversSupersetsAndTheFamiliesItContains) {
     RefusalMemory memory;
     memory.remember(0, Family{3, {1, 2}}, {2, 5, 9});
     EXPECT_TRUE(memory.refuses(0, Family{3, {1, 2}}, {2, 5, 9}));
     EXPECT_TRUE(memory.refuses(0, Family{3, {1, 2}}, {0, 2, 5, 7, 9}));
     EXPECT_TRUE(memory.refuses(0, Family{1, {1, 2}}, {0, 2, 5, 7, 9}));
+    EXPECT_TRUE(memory.refuses(0, Family{3, {2}}, {2, 5, 9})) << "a subset of its inputs";
+    EXPECT_TRUE(memory.refuses(0, Family{2, {1}}, {0, 2, 5, 9}));
+    EXPECT_TRUE(memory.refuses(0, Family{}, {2, 5, 9})) << "the constants are in every family";
     EXPECT_FALSE(memory.refuses(0, Family{4, {1, 2}}, {2, 5, 9})) << "a higher degree may do";
+    EXPECT_FALSE(memory.refuses(0, Family{4, {1}}, {2, 5, 9})) << "so may one on fewer inputs";
     EXPECT_FALSE(memory.refuses(0, Family{3, {1, 2}}, {2, 5, 8})) << "point 9 is missing";
+    EXPECT_FALSE(memory.refuses(0, Family{2, {1}}, {5, 9})) << "point 2 is missing";
     EXPECT_FALSE(memory.refuses(0, Family{3, {1, 3}}, {2, 5, 9})) << "other inputs";
+    EXPECT_FALSE(memory.refuses(0, Family{1, {1, 2, 3}}, {2, 5, 9})) << "more inputs";
     EXPECT_FALSE(memory.refuses(1, Family{3, {1, 2}}, {2, 5, 9})) << "another output";
+    // Inputs 1 and 65 share a bit of the quick filter; the lists still tell them apart.
+    EXPECT_FALSE(memory.refuses(0, Family{3, {65}}, {2, 5, 9}));
+}
+
+TEST(RefusalMemoryTest, EveryRefusalIsKept) {
+    // The merge phase tries a large set with one neighbour after another: the refusal found
+    // with the first must still answer after many others on the same inputs.
+    RefusalMemory memory;
+    memory.remember(0, Family{2, {0}}, {1, 2, 3});
+    for (PointIndex k = 0; k < 100; ++k) memory.remember(0, Family{2, {0}}, {10 + k, 200 + k});
+    EXPECT_TRUE(memory.refuses(0, Family{2, {0}}, {0, 1, 2, 3, 4}));
+    EXPECT_TRUE(memory.refuses(0, Family{1, {0}}, {10, 150, 200}));
+    EXPECT_FALSE(memory.refuses(0, Family{2, {0}}, {10, 201}));
+}
+
+// What the memory refuses, the LP refuses: a refusal found by a fit of degree 3 in two inputs
+// on a subset S, and every family it is taken to cover (a lower degree, fewer inputs) on S and
+// on a superset of S, solved to the optimum, is above the refusal bound.
+TEST(RefusalMemoryTest, AContainedFamilyTheMemoryRefusesCannotExplain) {
+    std::vector<double> x0, x1, y;
+    for (int i = 0; i < 12; ++i) {
+        for (int j = 0; j < 12; ++j) {
+            x0.push_back(-1.0 + 2.0 * i / 11.0);
+            x1.push_back(-1.0 + 2.0 * j / 11.0);
+            y.push_back(std::sin(3.0 * x0.back()) * std::cos(2.5 * x1.back()));
+        }
+    }
+    const Dataset data = make_data({"x0", "x1"}, {x0, x1}, {"y"}, {y}, 0.01);
+    std::vector<PointIndex> all(data.size());
+    for (std::size_t i = 0; i < all.size(); ++i) all[i] = static_cast<PointIndex>(i);
+    const FitContext context = glpk();
+    const Family refused{3, {0, 1}};
+    const FitResult decided = fit_family(data, 0, all, refused, {}, FitGoal::decide, context);
+    ASSERT_EQ(decided.status, FitResult::Status::cannot_explain);
+    ASSERT_GT(decided.max_error, 1.0 + kRejectMargin);
+    ASSERT_LT(decided.active.size(), all.size()) << "the refusal is on a subset";
+    RefusalMemory memory;
+    memory.remember(0, refused, decided.active);
+
+    const FitContext reference{make_glpk_backend(), true, nullptr};
+    int covered = 0;
+    for (const Family& family : {Family{}, Family{1, {0}}, Family{2, {0}}, Family{3, {0}},
+                                 Family{3, {1}}, Family{1, {0, 1}}, Family{2, {0, 1}}, refused}) {
+        const std::string name = family.describe(data.input_names);
+        ASSERT_TRUE(memory.refuses(0, family, all)) << name;
+        ASSERT_TRUE(memory.refuses(0, family, decided.active)) << name;
+        const std::vector<PointIndex>* point_sets[] = {&decided.active, &all};
+        for (const std::vector<PointIndex>* points : point_sets) {
+            const FitResult fit =
+                fit_family(data, 0, *points, family, {}, FitGoal::best, reference);
+            ASSERT_NE(fit.status, FitResult::Status::failed) << fit.failure;
+            EXPECT_GT(fit.max_error, 1.0 + kRejectMargin) << name << " on " << points->size();
+        }
+        ++covered;
+    }
+    EXPECT_EQ(covered, 8);
+    // A family not contained in the refused one is left to its LP.
+    EXPECT_FALSE(memory.refuses(0, Family{4, {0}}, all));
+    EXPECT_FALSE(memory.refuses(0, Family{1, {0, 1, 2}}, all));
 }
 
 TEST(SearchUnionTest, ARetriedRefusalIsAnsweredFromMemoryAlike) {

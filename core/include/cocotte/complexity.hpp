@@ -1,7 +1,7 @@
 // The least complexity of a set on one output dimension, and the search for a union's.
 #pragma once
 
-#include <deque>
+#include <cstdint>
 #include <functional>
 #include <limits>
 #include <map>
@@ -94,11 +94,12 @@ struct UnionOutcome {
 };
 
 // Refusals the complexity search has proved, kept for the rest of a learning run. When the LP on
-// a subset S of a union already has its optimum above 1 + kRejectMargin for a family, no set
-// that contains S can be explained by that family (the optimum over a superset is at least the
-// one over S), nor by a lower degree on the same inputs (its polynomials are among the
-// family's). The merge phase retries a refused pair every time one side has grown: such a
-// retry then refuses without an LP instead of solving the same growing LPs again (issue 13).
+// a subset S of a union already has its optimum above 1 + kRejectMargin for a family F, no set
+// that contains S can be explained by F (the optimum over a superset is at least the one over
+// S), nor by any family contained in F: a lower degree on F's inputs or on a subset of them
+// (Family::contained_in: its polynomials are among F's). The merge phase retries a refused pair
+// every time one side has grown, and tries a large set with one neighbour after another: such a
+// union then refuses without an LP instead of solving the same growing LPs again (issue 13).
 class RefusalMemory {
   public:
     // True when a remembered refusal on `output` covers `family` on `points` (sorted).
@@ -109,11 +110,16 @@ class RefusalMemory {
 
   private:
     struct Refusal {
-        int degree;
+        Family family;
+        // Bit (input % 64) set for each of the family's inputs: a family whose bits are not
+        // all here cannot be contained in this one, told without comparing input lists.
+        std::uint64_t input_bits;
         std::vector<PointIndex> subset;
     };
-    // Per output and input set, the most recent refusals first.
-    std::map<std::pair<std::size_t, std::vector<int>>, std::deque<Refusal>> refusals_;
+    // Per output, in the order they were found. Every refusal is kept: at 5 000 arm rows there
+    // are a few thousand, each a few hundred points, and a lookup rejects most of them on the
+    // degree and the input bits alone.
+    std::map<std::size_t, std::vector<Refusal>> refusals_;
     mutable std::mutex mutex_;  // fits may run on several threads
 };
 
