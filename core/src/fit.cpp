@@ -139,24 +139,37 @@ class GlpkChebyshevProblem final : public ChebyshevProblem {
 
     void add_rows(const Eigen::MatrixXd& basis, const Eigen::VectorXd& targets,
                   const Eigen::VectorXd& weights) override {
+        add_rows(basis, targets, weights,
+                 std::vector<Side>(static_cast<std::size_t>(basis.rows()), Side::both));
+    }
+
+    void add_rows(const Eigen::MatrixXd& basis, const Eigen::VectorXd& targets,
+                  const Eigen::VectorXd& weights, const std::vector<Side>& sides) override {
         const int count = static_cast<int>(basis.rows());
-        if (count == 0) return;
-        const int first = glp_add_rows(problem_.get(), 2 * count);
+        int row_count = 0;
+        for (int i = 0; i < count; ++i) row_count += sides[i] == Side::both ? 2 : 1;
+        if (row_count == 0) return;
+        int row = glp_add_rows(problem_.get(), row_count);
         std::vector<int> index(static_cast<std::size_t>(coefficients_) + 2);
         std::vector<double> value(static_cast<std::size_t>(coefficients_) + 2);
         for (int j = 1; j <= coefficients_ + 1; ++j) index[j] = j;
+        const auto has = [](Side side, Side part) {
+            return (static_cast<unsigned>(side) & static_cast<unsigned>(part)) != 0;
+        };
         for (int i = 0; i < count; ++i) {
             for (int j = 0; j < coefficients_; ++j) value[j + 1] = basis(i, j);
-            // B a - w s <= r
-            value[coefficients_ + 1] = -weights[i];
-            glp_set_mat_row(problem_.get(), first + 2 * i, coefficients_ + 1, index.data(),
-                            value.data());
-            glp_set_row_bnds(problem_.get(), first + 2 * i, GLP_UP, 0.0, targets[i]);
-            // B a + w s >= r
-            value[coefficients_ + 1] = weights[i];
-            glp_set_mat_row(problem_.get(), first + 2 * i + 1, coefficients_ + 1, index.data(),
-                            value.data());
-            glp_set_row_bnds(problem_.get(), first + 2 * i + 1, GLP_LO, targets[i], 0.0);
+            if (has(sides[i], Side::above)) {
+                // B a - w s <= r
+                value[coefficients_ + 1] = -weights[i];
+                glp_set_mat_row(problem_.get(), row, coefficients_ + 1, index.data(), value.data());
+                glp_set_row_bnds(problem_.get(), row++, GLP_UP, 0.0, targets[i]);
+            }
+            if (has(sides[i], Side::below)) {
+                // B a + w s >= r
+                value[coefficients_ + 1] = weights[i];
+                glp_set_mat_row(problem_.get(), row, coefficients_ + 1, index.data(), value.data());
+                glp_set_row_bnds(problem_.get(), row++, GLP_LO, targets[i], 0.0);
+            }
         }
     }
 
@@ -625,6 +638,18 @@ FitResult fit_family(const Dataset& data, std::size_t output, const std::vector<
     }
 
     const Eigen::MatrixXd full_basis = basis_matrix(form, data.inputs, points);
+    // A decide fit adds to its LP only the violated constraint of a point its last answer
+    // misses (the fit above the target, or below it): the LP of part of a set's constraints is
+    // a relaxation, so a refusal on it is a refusal, and a point whose other side is violated
+    // later gets that row then. The LP then has one row per point instead of two, and the dual
+    // simplex's basis, the size of the rows, half the size (issue 13: the big refusals' rounds).
+    // The fits whose optimum a set stores keep both rows of every point, as they always had.
+    using Side = ChebyshevProblem::Side;
+    const bool one_sided = goal == FitGoal::decide && !context.reference;
+    const auto violated_side = [](double fitted, double target) {
+        return fitted > target ? Side::above : Side::below;
+    };
+    std::vector<Side> side_to_add(n, Side::both);
     std::vector<std::size_t> probe_missed;  // positions, the most missed first
     if (probe && probe->solution.optimal) {
         const Eigen::VectorXd fitted =
@@ -636,8 +661,10 @@ FitResult fit_family(const Dataset& data, std::size_t output, const std::vector<
         for (std::size_t i = 0; i < n; ++i) {
             const auto row = static_cast<Eigen::Index>(i);
             probe_errors[row] = normalised_error(fitted[row], targets[row], weights[row]);
-            if (!in_probe[i] && probe_errors[row] > 1.0 + kExplainTolerance)
+            if (!in_probe[i] && probe_errors[row] > 1.0 + kExplainTolerance) {
                 missed.emplace_back(-probe_errors[row], i);
+                if (one_sided) side_to_add[i] = violated_side(fitted[row], targets[row]);
+            }
         }
         if (missed.empty()) {
             // Every other point is within the precision: the probe's answer is the whole
@@ -676,6 +703,8 @@ FitResult fit_family(const Dataset& data, std::size_t output, const std::vector<
 
     auto problem = context.backend->create(lp_columns);
     std::vector<char> in_active(n, 0);
+    std::vector<unsigned char> sides_in(n, 0);  // Side bits of the point's rows in the LP
+    std::size_t lp_rows = 0;
     std::vector<std::size_t> pending;
     const std::size_t batch = std::max<std::size_t>(lp_columns + 1, 8);
     if (context.reference) {
@@ -696,19 +725,29 @@ FitResult fit_family(const Dataset& data, std::size_t output, const std::vector<
         Eigen::MatrixXd rows(static_cast<Eigen::Index>(pending.size()),
                              static_cast<Eigen::Index>(lp_columns));
         Eigen::VectorXd row_targets(pending.size()), row_weights(pending.size());
+        std::vector<Side> row_sides(pending.size());
         for (std::size_t k = 0; k < pending.size(); ++k) {
             rows.row(k) = basis.row(pending[k]);
             row_targets[k] = targets[pending[k]];
             row_weights[k] = weights[pending[k]];
-            in_active[pending[k]] = 1;
-            active.push_back(pending[k]);
+            row_sides[k] = side_to_add[pending[k]];
+            sides_in[pending[k]] |= static_cast<unsigned char>(row_sides[k]);
+            lp_rows += row_sides[k] == Side::both ? 2 : 1;
+            if (!in_active[pending[k]]) {
+                in_active[pending[k]] = 1;
+                active.push_back(pending[k]);
+            }
         }
-        problem->add_rows(rows, row_targets, row_weights);
+        if (one_sided) {
+            problem->add_rows(rows, row_targets, row_weights, row_sides);
+        } else {
+            problem->add_rows(rows, row_targets, row_weights);
+        }
         LpSolveRecord record;
         const auto solution = timed_solve(*problem, record);
         const bool stop_at_refusal = goal != FitGoal::best;
         const auto report_round = [&](LpOutcome outcome) {
-            report(record, solution, 2 * active.size(), lp_columns + 1, outcome);
+            report(record, solution, lp_rows, lp_columns + 1, outcome);
         };
         if (!solution.optimal && !solution.exceeds_bound) {
             report_round(LpOutcome::failed);
@@ -749,7 +788,11 @@ FitResult fit_family(const Dataset& data, std::size_t output, const std::vector<
         pending.clear();
         if (!(goal == FitGoal::decide && explained)) {
             for (std::size_t i = 0; i < n; ++i) {
-                if (!in_active[i] && errors[i] > threshold) pending.push_back(i);
+                if (errors[i] <= threshold) continue;
+                const Side side = one_sided ? violated_side(fitted[i], targets[i]) : Side::both;
+                if ((sides_in[i] & static_cast<unsigned char>(side)) != 0) continue;
+                side_to_add[i] = side;
+                pending.push_back(i);
             }
         }
         if (pending.empty()) {

@@ -389,6 +389,85 @@ TEST(FitFamilyTest, RefusingCoreRefusesOnItsOwn) {
 }
 
 // Keeps every LP solve a fit reports.
+// Counts the rows the fits give GLPK, by how many sides of their point they bound.
+class SideCountingBackend final : public LpBackend {
+  public:
+    std::unique_ptr<ChebyshevProblem> create(std::size_t coefficient_count) override {
+        return std::make_unique<Problem>(*this, glpk_->create(coefficient_count));
+    }
+    std::size_t two_sided = 0;
+    std::size_t one_sided = 0;
+
+  private:
+    class Problem final : public ChebyshevProblem {
+      public:
+        Problem(SideCountingBackend& owner, std::unique_ptr<ChebyshevProblem> inner)
+            : owner_(owner), inner_(std::move(inner)) {}
+        void add_rows(const Eigen::MatrixXd& basis, const Eigen::VectorXd& targets,
+                      const Eigen::VectorXd& weights) override {
+            owner_.two_sided += static_cast<std::size_t>(basis.rows());
+            inner_->add_rows(basis, targets, weights);
+        }
+        void add_rows(const Eigen::MatrixXd& basis, const Eigen::VectorXd& targets,
+                      const Eigen::VectorXd& weights, const std::vector<Side>& sides) override {
+            for (Side side : sides) ++(side == Side::both ? owner_.two_sided : owner_.one_sided);
+            inner_->add_rows(basis, targets, weights, sides);
+        }
+        Solution solve() override { return inner_->solve(); }
+        Solution solve_or_refuse(double bound) override { return inner_->solve_or_refuse(bound); }
+
+      private:
+        SideCountingBackend& owner_;
+        std::unique_ptr<ChebyshevProblem> inner_;
+    };
+    std::shared_ptr<LpBackend> glpk_ = make_glpk_backend();
+};
+
+// A decide fit's later rounds add a missed point's violated side alone; its answer is the
+// reference's (both sides of every point), and a refusal's subset refuses with both sides of
+// its points. Fits whose optimum a set stores add both sides of every point, as before.
+TEST(FitFamilyTest, DecideAddsOnlyTheViolatedSideOfAMissedPoint) {
+    std::mt19937 random(20261222);
+    const std::vector<Family> families = {Family{1, {0}}, Family{2, {0}}, Family{1, {0, 1}},
+                                          Family{2, {0, 1}}, Family{3, {0, 1}}};
+    std::size_t one_sided_rows = 0;
+    int refusals = 0, explained = 0;
+    for (int trial = 0; trial < 12; ++trial) {
+        const Dataset data = random_dataset(random);
+        const auto points = all_points(data);
+        for (const Family& family : families) {
+            const std::string name =
+                "trial " + std::to_string(trial) + ", " + family.describe(data.input_names);
+            auto counting = std::make_shared<SideCountingBackend>();
+            const FitContext context{counting, false, nullptr};
+            const FitResult decided =
+                fit_family(data, 0, points, family, {}, FitGoal::decide, context);
+            const FitResult reference = fit_family(data, 0, points, family, {}, FitGoal::decide,
+                                                   glpk_context(nullptr, true));
+            ASSERT_NE(decided.status, FitResult::Status::failed) << decided.failure;
+            EXPECT_EQ(decided.status, reference.status) << name;
+            one_sided_rows += counting->one_sided;
+            if (decided.status == FitResult::Status::explains) {
+                ++explained;
+                EXPECT_TRUE(explains(max_error_of(decided.form, data, 0, points))) << name;
+            } else if (decided.max_error > 1.0 + kRejectMargin) {
+                ++refusals;
+                const FitResult subset = fit_family(data, 0, decided.active, family, {},
+                                                    FitGoal::best, glpk_context(nullptr, true));
+                EXPECT_GT(subset.max_error, 1.0 + kRejectMargin) << name;
+                EXPECT_GE(subset.max_error, decided.max_error * (1.0 - 1e-6)) << name;
+            }
+            const std::size_t before = counting->one_sided;
+            fit_family(data, 0, points, family, {}, FitGoal::optimum, context);
+            fit_family(data, 0, points, family, {}, FitGoal::best, context);
+            EXPECT_EQ(counting->one_sided, before) << name << ": optimum and best fits";
+        }
+    }
+    EXPECT_GT(one_sided_rows, 0u);
+    EXPECT_GT(refusals, 5);
+    EXPECT_GT(explained, 5);
+}
+
 class RecordingSink final : public LpSolveSink {
   public:
     void lp_solved(const LpSolveRecord& record) override { records.push_back(record); }
@@ -623,6 +702,33 @@ TEST(GlpkBackendTest, SolvesAConstantLpAndAddsRows) {
     EXPECT_NEAR(solution.coefficients[0], 1.5, 1e-9);
 }
 
+TEST(GlpkBackendTest, OneSidedRowsBoundOnlyTheirSide) {
+    // A constant a and targets -1 and +1 (weights 1). Both sides of both: a = 0, s = 1. The
+    // fit kept from above -1 (a - s <= -1) and from below +1 (a + s >= 1): still s = 1. The
+    // other two sides alone (a + s >= -1, a - s <= 1) leave s = 0: a relaxation, never more.
+    using Side = ChebyshevProblem::Side;
+    Eigen::MatrixXd basis(2, 1);
+    basis << 1, 1;
+    Eigen::VectorXd targets(2), weights(2);
+    targets << -1, 1;
+    weights << 1, 1;
+    const auto solve = [&](const std::vector<Side>& sides) {
+        auto problem = make_glpk_backend()->create(1);
+        problem->add_rows(basis, targets, weights, sides);
+        return problem->solve();
+    };
+    const auto binding = solve({Side::above, Side::below});
+    ASSERT_TRUE(binding.optimal) << binding.failure;
+    EXPECT_NEAR(binding.objective, 1.0, 1e-9);
+    const auto slack = solve({Side::below, Side::above});
+    ASSERT_TRUE(slack.optimal) << slack.failure;
+    EXPECT_NEAR(slack.objective, 0.0, 1e-9);
+    const auto both = solve({Side::both, Side::both});
+    ASSERT_TRUE(both.optimal) << both.failure;
+    EXPECT_NEAR(both.objective, 1.0, 1e-9);
+    EXPECT_NEAR(both.coefficients[0], 0.0, 1e-9);
+}
+
 TEST(GlpkBackendTest, SolvesALineLp) {
     auto problem = make_glpk_backend()->create(2);
     Eigen::MatrixXd basis(3, 2);
@@ -833,6 +939,12 @@ class OptimumOnlyBackend final : public LpBackend {
         void add_rows(const Eigen::MatrixXd& basis, const Eigen::VectorXd& targets,
                       const Eigen::VectorXd& weights) override {
             inner_->add_rows(basis, targets, weights);
+        }
+        // The same rows as GLPK's own problem gets (a decide fit's one-sided ones too): only
+        // the stop at the bound differs.
+        void add_rows(const Eigen::MatrixXd& basis, const Eigen::VectorXd& targets,
+                      const Eigen::VectorXd& weights, const std::vector<Side>& sides) override {
+            inner_->add_rows(basis, targets, weights, sides);
         }
         Solution solve() override { return inner_->solve(); }
 

@@ -35,9 +35,20 @@ class ChebyshevProblem {
         // bound and `coefficients` the last iterate; `optimal` is false.
         bool exceeds_bound = false;
     };
+    // Which of a point's two constraints a row adds: B a - w s <= r bounds the fit from above
+    // the target, B a + w s >= r from below.
+    enum class Side : unsigned char { above = 1, below = 2, both = 3 };
     virtual ~ChebyshevProblem() = default;
     virtual void add_rows(const Eigen::MatrixXd& basis, const Eigen::VectorXd& targets,
                           const Eigen::VectorXd& weights) = 0;
+    // Only the constraint of `sides[i]` for point i: an LP of part of the constraints is a
+    // relaxation, so its optimum is still a lower bound of the whole one. A solver without
+    // one-sided rows adds both (a tighter LP, still a lower bound).
+    virtual void add_rows(const Eigen::MatrixXd& basis, const Eigen::VectorXd& targets,
+                          const Eigen::VectorXd& weights, const std::vector<Side>& sides) {
+        static_cast<void>(sides);
+        add_rows(basis, targets, weights);
+    }
     virtual Solution solve() = 0;
     // Like solve(), but the solver may stop as soon as it proves the optimum above `bound`
     // (exceeds_bound): a caller that only asks "is the optimum above the bound?" gets the same
@@ -97,7 +108,8 @@ struct LpSolveRecord {
     std::size_t points = 0;  // the set's size
     Family family;
     std::size_t monomials = 0;     // the family's terms
-    std::size_t lp_rows = 0;       // two per point in the active set
+    std::size_t lp_rows = 0;       // two per point in the active set, one per point a decide
+                                   // fit added for its violated side alone
     std::size_t lp_columns = 0;    // independent terms kept, plus the error column
     std::uint64_t iterations = 0;  // simplex iterations, every attempt included
     double microseconds = 0.0;     // wall time of the solve (the only non-deterministic field)
