@@ -530,7 +530,10 @@ void check_lp_profile(const std::string& data, const std::string& structure,
         EXPECT_EQ(row[6] == "0", row[7].empty()) << "a constant has no inputs, row " << r;
         EXPECT_GE(monomials, 1.0);
         EXPECT_GE(lp_rows, 2.0);
-        EXPECT_EQ(std::fmod(lp_rows, 2.0), 0.0) << "two rows per point, row " << r;
+        if (row[4] != "complexity search") {
+            // A decide fit adds a missed point's violated side alone; the others both sides.
+            EXPECT_EQ(std::fmod(lp_rows, 2.0), 0.0) << "two rows per point, row " << r;
+        }
         EXPECT_LE(lp_rows, 2.0 * points);
         EXPECT_GE(lp_columns, 2.0);
         EXPECT_LE(lp_columns, monomials + 1.0);
