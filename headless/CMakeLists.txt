@@ -1,7 +1,7 @@
 # The `cocotte` command line. `render` is a separate program (render/, `cocotte-render`) that
 # `cocotte render` hands its command line to: only it links OSMesa and LLVM, so learn, predict
 # and evaluate start like a small tool.
-add_library(cocotte_cli STATIC dispatch.cpp)
+add_library(cocotte_cli STATIC dispatch.cpp file_roles.cpp)
 target_include_directories(cocotte_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(cocotte_cli PUBLIC cocotte_run cocotte_core CLI11::CLI11)
 

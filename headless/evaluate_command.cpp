@@ -13,6 +13,7 @@
 #include <cocotte/run/evaluation.hpp>
 #include "arguments.hpp"
 #include "commands.hpp"
+#include "file_roles.hpp"
 
 namespace cocotte::cli {
 namespace {
@@ -110,6 +111,10 @@ void print_table(const std::vector<GroupScore>& groups) {
 }
 
 int run_evaluate(const EvaluateArguments& arguments) {
+    refuse_overwriting({{"--model", arguments.model},
+                        {"--data", arguments.data},
+                        {"--structure", arguments.structure}},
+                       {{"--list-errors", arguments.list_errors}});
     const Model model = load_model(arguments.model);
     const Structure structure = read_structure(arguments.structure);
     const std::optional<std::size_t> rows = parse_row_count(arguments.points);

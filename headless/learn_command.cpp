@@ -17,6 +17,7 @@
 #include <string>
 #include <vector>
 #include "commands.hpp"
+#include "file_roles.hpp"
 #include "progress.hpp"
 
 namespace cocotte::cli {
@@ -271,6 +272,11 @@ int run_learn(const LearnArguments& arguments) {
     if (arguments.trace_steals && arguments.trace.empty()) {
         throw std::invalid_argument("--trace-steals needs --trace FILE");
     }
+    refuse_overwriting({{"--data", arguments.data}, {"--structure", arguments.structure}},
+                       {{"-o", arguments.output},
+                        {"--trace", arguments.trace},
+                        {"--profile-lp", arguments.profile_lp},
+                        {"--outliers", arguments.outliers}});
     LearnOptions options = run::learn_options(arguments.shared);
     if (!arguments.outliers.empty()) options.find_outliers = true;
     const run::FileSource source{

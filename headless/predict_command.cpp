@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "commands.hpp"
+#include "file_roles.hpp"
 
 namespace cocotte::cli {
 namespace {
@@ -34,6 +35,10 @@ void check_structure_inputs(const Structure& structure, const Model& model) {
 }
 
 int run_predict(const PredictArguments& arguments) {
+    refuse_overwriting({{"--model", arguments.model},
+                        {"--data", arguments.data},
+                        {"--structure", arguments.structure}},
+                       {{"-o", arguments.output}});
     const Model model = load_model(arguments.model);
     if (!arguments.structure.empty()) {
         check_structure_inputs(read_structure(arguments.structure), model);

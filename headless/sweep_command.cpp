@@ -30,6 +30,7 @@
 #include <vector>
 
 #include "commands.hpp"
+#include "file_roles.hpp"
 #include "interrupt.hpp"
 #include "render/frame_size.hpp"
 #include "renderer_process.hpp"
@@ -370,6 +371,15 @@ int run_collect(const std::string& folder_text);
 int run_sweep(const SweepArguments& arguments) {
     check_sweep_usage(arguments);
     if (!arguments.collect.empty()) return run_collect(arguments.collect);
+    const std::vector<FileRole> inputs{{"--data", arguments.data},
+                                       {"--structure", arguments.structure},
+                                       {"--test", arguments.test},
+                                       {"--test-structure", arguments.test_structure}};
+    std::vector<FileRole> outputs{{"--emit-jobs", arguments.emit_jobs}};
+    for (const char* name : {kRunsFile, kSummaryFile, kOptionsFile, "curves.png"}) {
+        outputs.push_back({"-o", (fs::path(arguments.output) / name).string()});
+    }
+    refuse_overwriting(inputs, outputs);
     if (!arguments.emit_jobs.empty()) return run_emit_jobs(arguments);
     const SweepPlan plan = make_plan(arguments);
     const std::vector<Variant>& variants = plan.variants;

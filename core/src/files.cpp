@@ -62,7 +62,25 @@ std::string read_text_file(const std::filesystem::path& path) {
 }
 
 void write_file_atomically(const std::filesystem::path& path, const std::string& text) {
-    fs::path temporary = path;
+    std::error_code error;
+    const fs::file_status status = fs::status(path, error);  // of what a symlink points to
+    if (fs::is_directory(status)) {
+        throw std::runtime_error("cannot write " + path.string() + ": it is a directory");
+    }
+    if (fs::exists(status) && !fs::is_regular_file(status)) {
+        // A device or a pipe (/dev/null, /dev/stdout, a shell's >(...)): renaming a temporary
+        // file over it would replace the device itself, so it is written in place.
+        if (!write_whole_file(path, text)) {
+            throw std::runtime_error("cannot write " + path.string());
+        }
+        return;
+    }
+    // The temporary goes beside the file a symlink names, and the rename replaces that file:
+    // renaming over the symlink would turn it into a copy and leave its target stale.
+    const fs::path target = fs::is_symlink(fs::symlink_status(path, error)) && fs::exists(status)
+                                ? fs::canonical(path)
+                                : path;
+    fs::path temporary = target;
     temporary += ".tmp-" + std::to_string(process_id());
     std::error_code ignored;
     if (!write_whole_file(temporary, text)) {
@@ -70,8 +88,7 @@ void write_file_atomically(const std::filesystem::path& path, const std::string&
         throw std::runtime_error("cannot write " + path.string() + ": writing the temporary file " +
                                  temporary.string() + " failed");
     }
-    std::error_code error;
-    fs::rename(temporary, path, error);
+    fs::rename(temporary, target, error);
     if (error) {
         fs::remove(temporary, ignored);
         throw std::runtime_error("cannot write " + path.string() + ": " + error.message());

@@ -22,6 +22,7 @@
 
 #include "../arguments.hpp"
 #include "../commands.hpp"
+#include "../file_roles.hpp"
 #include "../progress.hpp"
 #include "frame_renderer.hpp"
 #include "render_frames.hpp"
@@ -262,6 +263,11 @@ int run_render(const RenderArguments& arguments) {
     }
     job.layout = arguments.layout;
     const run::DataSource source_spec = data_source(arguments);
+    refuse_overwriting({{"--data", arguments.data}, {"--structure", arguments.structure}},
+                       {{"--gif", arguments.gif},
+                        {"--video", arguments.video},
+                        {"--save-model", arguments.save_model},
+                        {"--out", (std::filesystem::path(arguments.out) / "frames.csv").string()}});
     if (!arguments.video.empty()) {
         // Before anything is learned or drawn: a video that cannot be made wastes no time.
         job.ffmpeg = render::find_ffmpeg();

@@ -1,7 +1,10 @@
 // Tests of io.hpp: structure and CSV parsing, their error messages, datasets, file writing.
 #include <cocotte/io.hpp>
 
+#include <fcntl.h>
 #include <gtest/gtest.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
 #include <cmath>
 #include <filesystem>
@@ -577,6 +580,47 @@ TEST(WriteFileTest, FailedRenameRemovesTheTemporaryFile) {
     EXPECT_THROW(write_file_atomically(target, "text"), std::runtime_error);
     EXPECT_EQ(std::distance(fs::directory_iterator(dir.path()), fs::directory_iterator()), 1);
     EXPECT_TRUE(fs::is_directory(target));
+}
+
+// A rename over a device or pipe would replace the device by a file (as root, `-o /dev/null`
+// once turned /dev/null into a regular file): such a target is written in place. A FIFO stands
+// for the device here; its reader is open first, so the write does not wait for one.
+TEST(WriteFileTest, APipeIsWrittenInPlaceAndStaysAPipe) {
+    const TempDir dir;
+    const fs::path pipe = dir.path() / "pipe";
+    ASSERT_EQ(mkfifo(pipe.c_str(), 0600), 0);
+    const int reader = open(pipe.c_str(), O_RDONLY | O_NONBLOCK);
+    ASSERT_GE(reader, 0);
+    write_file_atomically(pipe, "through the pipe\n");
+    char buffer[64] = {};
+    const ssize_t got = read(reader, buffer, sizeof buffer - 1);
+    close(reader);
+    EXPECT_TRUE(fs::is_fifo(fs::symlink_status(pipe))) << "the pipe was replaced by a file";
+    EXPECT_EQ(std::string(buffer, got > 0 ? static_cast<std::size_t>(got) : 0),
+              "through the pipe\n");
+    EXPECT_EQ(std::distance(fs::directory_iterator(dir.path()), fs::directory_iterator()), 1);
+}
+
+TEST(WriteFileTest, ASymlinkKeepsPointingAtTheFileItReplaces) {
+    const TempDir dir;
+    const fs::path target = dir.path() / "model.json";
+    const fs::path link = dir.path() / "latest.json";
+    write_file_atomically(target, "old\n");
+    fs::create_symlink(target.filename(), link);
+    write_file_atomically(link, "new\n");
+    EXPECT_TRUE(fs::is_symlink(fs::symlink_status(link))) << "the symlink became a copy";
+    EXPECT_EQ(read_text(target), "new\n");
+    EXPECT_EQ(std::distance(fs::directory_iterator(dir.path()), fs::directory_iterator()), 2);
+}
+
+TEST(WriteFileTest, ADirectoryIsRefusedByName) {
+    const TempDir dir;
+    try {
+        write_file_atomically(dir.path(), "text");
+        ADD_FAILURE() << "expected std::runtime_error";
+    } catch (const std::runtime_error& error) {
+        EXPECT_TRUE(contains(error.what(), "is a directory")) << error.what();
+    }
 }
 
 // ---- format_double ----

@@ -294,6 +294,68 @@ TEST(CliErrors, LearnUnknownMetric) {
     c.expect_no_output();
 }
 
+// ---- outputs that are inputs ----
+
+// Exit 2 (bad usage) naming both options, before anything is read or written.
+void expect_overwrite_refused(const CliResult& result, const std::string& output_option,
+                              const std::string& other_option) {
+    EXPECT_EQ(result.exit_code, 2) << "stderr: " << result.err;
+    EXPECT_NE(result.err.find(output_option + " "), std::string::npos) << result.err;
+    EXPECT_NE(result.err.find(other_option + " "), std::string::npos) << result.err;
+}
+
+TEST(CliErrors, LearnOutputThatIsTheDataFileLeavesTheDataIntact) {
+    Case c("err-output-is-data");
+    const std::string data = c.scratch / "data.csv";
+    const std::string text = read_text(kStepData);
+    write_text(data, text);
+    // Another spelling of the same file: the check is on the file, not the text of the path.
+    std::filesystem::create_directories(c.scratch / "sub");
+    const auto result =
+        run_cli("learn --data data.csv --structure s.txt -o ./sub/../data.csv", c.scratch);
+    expect_overwrite_refused(result, "-o", "--data");
+    EXPECT_EQ(read_text(data), text) << "learn overwrote its own data file";
+}
+
+TEST(CliErrors, LearnTraceOnTheModelFileIsRefused) {
+    Case c("err-trace-is-model");
+    expect_overwrite_refused(c.learn(kStepData, "--trace " + quote(c.output)), "--trace", "-o");
+    c.expect_no_output();
+}
+
+TEST(CliErrors, LearnOutliersOnTheStructureFileLeaveItIntact) {
+    Case c("err-outliers-is-structure");
+    const std::string before = read_text(c.structure);
+    expect_overwrite_refused(c.learn(kStepData, "--outliers " + quote(c.structure)), "--outliers",
+                             "--structure");
+    EXPECT_EQ(read_text(c.structure), before);
+    c.expect_no_output();
+}
+
+TEST(CliErrors, PredictOutputThatIsTheModelFileLeavesTheModelIntact) {
+    Case c("err-predict-output-is-model");
+    const std::string model = c.valid_model();
+    const std::string before = read_text(model);
+    const auto result = run_cli(
+        "predict --model " + quote(model) + " --data " + quote(kStepData) + " -o " + quote(model),
+        c.scratch);
+    expect_overwrite_refused(result, "-o", "--model");
+    EXPECT_EQ(read_text(model), before);
+}
+
+TEST(CliErrors, EvaluateErrorListThatIsTheDataFileLeavesTheDataIntact) {
+    Case c("err-evaluate-list-is-data");
+    const std::string model = c.valid_model();
+    const std::string data = c.scratch / "test.csv";
+    write_text(data, read_text(kStepData));
+    const auto result =
+        run_cli("evaluate --model " + quote(model) + " --data " + quote(data) + " --structure " +
+                    quote(c.structure) + " --list-errors " + quote(data),
+                c.scratch);
+    expect_overwrite_refused(result, "--list-errors", "--data");
+    EXPECT_EQ(read_text(data), read_text(kStepData));
+}
+
 // ---- predict ----
 
 TEST(CliErrors, PredictMissingModelFile) {

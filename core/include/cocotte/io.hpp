@@ -65,7 +65,8 @@ Dataset read_dataset(const std::filesystem::path& csv, const std::filesystem::pa
 std::string read_text_file(const std::filesystem::path& path);
 
 // Writes `text` to `path` through a temporary file and a rename, so a failed write never
-// leaves a partial file or destroys the previous one.
+// leaves a partial file or destroys the previous one. A symlink's target is the file replaced;
+// a device or pipe (/dev/null, /dev/stdout) is written in place; a directory is refused.
 void write_file_atomically(const std::filesystem::path& path, const std::string& text);
 
 // Formats a double so that reading it back gives the same value.
