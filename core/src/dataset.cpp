@@ -78,6 +78,11 @@ void check_finite(const Eigen::MatrixXd& values, const std::vector<std::string>&
                 fail(kind + " '" + names[static_cast<std::size_t>(column)] + "' of point " +
                      count_text(point) + " is not finite (" + to_text(value) + ")");
             }
+            if (std::abs(value) > kLargestDataMagnitude) {
+                fail(kind + " '" + names[static_cast<std::size_t>(column)] + "' of point " +
+                     count_text(point) + " is " + to_text(value) + ", beyond +-" +
+                     to_text(kLargestDataMagnitude));
+            }
         }
     }
 }

@@ -29,6 +29,23 @@ void require_rectangular(const CsvTable& table) {
     }
 }
 
+// Inputs and outputs within kLargestDataMagnitude, checked against the CSV line; the parser
+// accepts any finite number, and predict reads inputs beyond it.
+void require_magnitudes(const CsvTable& table, const std::vector<std::size_t>& columns) {
+    for (std::size_t row = 0; row < table.rows.size(); ++row) {
+        for (const std::size_t column : columns) {
+            const double value = table.rows[row][column];
+            if (std::abs(value) > kLargestDataMagnitude) {
+                throw InputError(
+                    table.file, row_line(table, row), column_field(table.header.at(column)),
+                    format_double(value) + " is beyond +-" + format_double(kLargestDataMagnitude) +
+                        ", the largest value learning takes (distances between "
+                        "points are single-precision floats); rescale the column");
+            }
+        }
+    }
+}
+
 Eigen::MatrixXd gather_columns(const CsvTable& table, const std::vector<std::size_t>& columns) {
     Eigen::MatrixXd values(static_cast<Eigen::Index>(table.rows.size()),
                            static_cast<Eigen::Index>(columns.size()));
@@ -122,9 +139,15 @@ Dataset make_dataset(const Structure& structure, const CsvTable& table) {
     dataset.input_names = structure.input_names();
     dataset.output_names = structure.output_names();
     dataset.groups = group_indices(structure.groups);
-    dataset.inputs = gather_columns(table, declared_columns(structure, table, dataset.input_names));
-    dataset.outputs =
-        gather_columns(table, declared_columns(structure, table, dataset.output_names));
+    const std::vector<std::size_t> input_columns =
+        declared_columns(structure, table, dataset.input_names);
+    const std::vector<std::size_t> output_columns =
+        declared_columns(structure, table, dataset.output_names);
+    std::vector<std::size_t> learned_columns = input_columns;
+    learned_columns.insert(learned_columns.end(), output_columns.begin(), output_columns.end());
+    require_magnitudes(table, learned_columns);
+    dataset.inputs = gather_columns(table, input_columns);
+    dataset.outputs = gather_columns(table, output_columns);
     dataset.precisions.resize(dataset.outputs.rows(), dataset.outputs.cols());
     for (std::size_t j = 0; j < dataset.output_names.size(); ++j) {
         dataset.precisions.col(static_cast<Eigen::Index>(j)) =

@@ -4,6 +4,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <limits>
 #include <stdexcept>
 
 namespace cocotte {
@@ -19,6 +21,20 @@ PointDistance::PointDistance(const Dataset& data, const OutputGroup& group, Dist
     for (Eigen::Index k = 0; k < extra; ++k) {
         coordinates_.row(data.inputs.cols() + k) =
             data.outputs.col(static_cast<Eigen::Index>(group.outputs[k])).transpose();
+    }
+    // No distance exceeds the sum of the coordinates' spans; the queues round distances to
+    // float, and one rounded to infinity has no place in their order.
+    if (n > 0) {
+        const double span =
+            (coordinates_.rowwise().maxCoeff() - coordinates_.rowwise().minCoeff()).sum();
+        if (!(span <= static_cast<double>(std::numeric_limits<float>::max()))) {
+            char text[32];
+            std::snprintf(text, sizeof text, "%.3g", span);
+            throw std::invalid_argument(
+                "the points' coordinates span " + std::string(text) +
+                " in all, beyond the largest single-precision distance (3.4e38): rescale the "
+                "data (every value within +-1e30)");
+        }
     }
 }
 

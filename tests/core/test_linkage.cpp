@@ -6,6 +6,7 @@
 #include <cmath>
 #include <optional>
 #include <random>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -94,6 +95,16 @@ TEST(PointDistanceTest, ManhattanWithTheGroupsOutputs) {
     EXPECT_DOUBLE_EQ(distance(0, 1), 3.0 + 4.0 + 4.0);
     const PointDistance both(data, data.groups[1], DistanceOptions{Metric::manhattan, true});
     EXPECT_DOUBLE_EQ(both(1, 0), 3.0 + 4.0 + 100.0 + 4.0);
+}
+
+// Points 4e38 apart: a distance rounded to float would be infinite, which no queue can order
+// (the dense one read outside its slots). Refused where the distances are made.
+TEST(PointDistanceTest, CoordinatesSpanningBeyondTheFloatRangeAreRefused) {
+    const Dataset data = on_a_line({-2e38, 0.0, 2e38});
+    EXPECT_THROW(PointDistance(data, data.groups[0], kInputsOnly), std::invalid_argument);
+    const Dataset within = on_a_line({-1e30, 0.0, 1e30});
+    const PointDistance distance(within, within.groups[0], kInputsOnly);
+    EXPECT_DOUBLE_EQ(distance(0, 2), 2e30);
 }
 
 TEST(PointDistanceTest, DistancesFromAreTheSameFloatsAsOneByOne) {

@@ -48,7 +48,8 @@ endfunction()
 
 cocotte_fuzz_target(fuzz_csv)
 cocotte_fuzz_target(fuzz_structure)
-cocotte_fuzz_target(fuzz_dataset)
+# The dataset target also queues small datasets for linkage, which reads their values.
+cocotte_fuzz_target(fuzz_dataset "${CORE}/src/linkage.cpp" "${CORE}/src/distance_options.cpp")
 
 # The model loader needs the JSON field readers (json_io.cpp), the forms (polynomial.cpp), the
 # classifier and its forests (ours, and the reader of OpenCV's old text) and nlohmann_json.

@@ -18,12 +18,18 @@ struct OutputGroup {
 // column-major points x columns matrices of core.
 void copy_row(const Eigen::MatrixXd& matrix, Eigen::Index row, std::vector<double>& values);
 
+// The largest |value| of an input or output. Point distances are summed over the columns and
+// kept as single-precision floats (at most 3.4e38): within this bound every distance is finite
+// up to 10^8 columns, and beyond it a distance could overflow to infinity, which the linkage
+// queues cannot order.
+inline constexpr double kLargestDataMagnitude = 1e30;
+
 struct Dataset {
     std::vector<std::string> input_names;
     std::vector<std::string> output_names;
     std::vector<OutputGroup> groups;
-    Eigen::MatrixXd inputs;      // points x inputs
-    Eigen::MatrixXd outputs;     // points x outputs
+    Eigen::MatrixXd inputs;      // points x inputs, every |value| <= kLargestDataMagnitude
+    Eigen::MatrixXd outputs;     // points x outputs, every |value| <= kLargestDataMagnitude
     Eigen::MatrixXd precisions;  // points x outputs, every value > 0 and finite
 
     std::size_t size() const { return static_cast<std::size_t>(inputs.rows()); }
