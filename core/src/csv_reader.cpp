@@ -10,7 +10,7 @@
 namespace cocotte {
 
 using text_scan::column_field;
-using text_scan::describe_found;
+using text_scan::describe_not_a_number;
 using text_scan::is_blank;
 using text_scan::Line;
 using text_scan::LineCursor;
@@ -21,6 +21,16 @@ using text_scan::without_byte_order_mark;
 
 namespace {
 
+// Fields are split at every comma: a quoted one ("x", "1,5") would be read with its quotes or
+// cut in two, and then be reported as a missing column or a wrong field count.
+void refuse_quotes(std::string_view field, std::string field_name, const Line& line,
+                   const std::string& file) {
+    if (field.empty() || field.front() != '"') return;
+    throw InputError(file, line.number, std::move(field_name),
+                     "quoted fields are not read, found " + text_scan::in_quotes(field) +
+                         ": write names and numbers without quotes (and numbers with a '.')");
+}
+
 std::vector<std::string> parse_header(const Line& line, const std::string& file) {
     std::vector<std::string> header;
     std::unordered_map<std::string_view, std::size_t> position;  // 1-based, for messages
@@ -30,6 +40,7 @@ std::vector<std::string> parse_header(const Line& line, const std::string& file)
             throw InputError(file, line.number, "column " + std::to_string(column),
                              "empty column name in the header");
         }
+        refuse_quotes(name, "column " + std::to_string(column), line, file);
         const auto [first, inserted] = position.emplace(name, column);
         if (!inserted) {
             throw InputError(file, line.number, column_field(name),
@@ -45,6 +56,12 @@ std::vector<std::string> parse_header(const Line& line, const std::string& file)
 std::vector<double> parse_row(const Line& line, const std::vector<std::string>& header,
                               const std::string& file) {
     const std::vector<std::string_view> fields = split_fields(line.text);
+    for (std::size_t column = 0; column < fields.size(); ++column) {
+        refuse_quotes(fields[column],
+                      column < header.size() ? column_field(header[column])
+                                             : "column " + std::to_string(column + 1),
+                      line, file);
+    }
     if (fields.size() != header.size()) {
         throw InputError(file, line.number, "",
                          "expected " + std::to_string(header.size()) +
@@ -55,8 +72,9 @@ std::vector<double> parse_row(const Line& line, const std::vector<std::string>& 
     for (std::size_t column = 0; column < fields.size(); ++column) {
         const std::optional<double> value = parse_finite_number(fields[column]);
         if (!value) {
-            throw InputError(file, line.number, column_field(header[column]),
-                             "expected a finite number, found " + describe_found(fields[column]));
+            throw InputError(
+                file, line.number, column_field(header[column]),
+                "expected a finite number, found " + describe_not_a_number(fields[column]));
         }
         row.push_back(*value);
     }

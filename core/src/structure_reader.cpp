@@ -81,6 +81,13 @@ Structure::Declaration parse_declaration(const Line& line, const std::string& fi
             "expected `name [precision]`, found " + std::to_string(words.size()) + " words");
     }
     if (words.size() == 2) declaration.precision = parse_precision(words[1], line, words[0], file);
+    const std::string* column = std::get_if<std::string>(&declaration.precision);
+    if (column && *column == declaration.name) {
+        // Every value would be its own precision: any model within 100 % explains it.
+        throw InputError(file, line.number, name_field(declaration.name),
+                         "is its own precision column: name the column of its precisions, or "
+                         "give a number");
+    }
     return declaration;
 }
 

@@ -112,4 +112,16 @@ std::optional<double> parse_finite_number(std::string_view text) {
     return value;
 }
 
+std::string describe_not_a_number(std::string_view text) {
+    std::string_view digits = text;
+    if (digits.size() > 1 && digits[0] == '+' && digits[1] != '-') digits.remove_prefix(1);
+    double value = 0.0;
+    const char* end = digits.data() + digits.size();
+    const auto [stop, error] = std::from_chars(digits.data(), end, value);
+    if (error == std::errc::result_out_of_range && stop == end) {
+        return in_quotes(text) + ", beyond the range of a double (about 1e-308 to 1e308)";
+    }
+    return describe_found(text);
+}
+
 }  // namespace cocotte::text_scan

@@ -57,5 +57,8 @@ void reject_binary(std::string_view text, const std::string& file);
 
 // The whole of `text` as a finite double; a leading '+' is allowed.
 std::optional<double> parse_finite_number(std::string_view text);
+// What parse_finite_number refused, for a message: the quoted text, and when it is a number
+// too large or too small for a double (1e400, 1e-400), that it is.
+std::string describe_not_a_number(std::string_view text);
 
 }  // namespace cocotte::text_scan

@@ -168,6 +168,12 @@ TEST(StructureTest, RejectsOutputWithoutPrecision) {
     EXPECT_TRUE(contains(error.what(), "no precision")) << error.what();
 }
 
+TEST(StructureTest, RejectsOutputThatIsItsOwnPrecision) {
+    const InputError error =
+        expect_input_error([] { parse("a\nx x\n\nx\n"); }, kStructureFile, 2, "name 'x'");
+    EXPECT_TRUE(contains(error.what(), "own precision")) << error.what();
+}
+
 TEST(StructureTest, RejectsTooManyWordsOnADeclaration) {
     expect_structure_error("a\nx 1 2\n\nx\n", 2, "name 'x'");
 }
@@ -335,6 +341,15 @@ TEST(CsvTest, QuotesOnlyTheStartOfALongBadField) {
     EXPECT_LT(std::string(error.what()).size(), 200u) << error.what();
 }
 
+// Split at every comma, a quoted name kept its quotes (then "column 'x' missing from the
+// header") and a quoted "1,5" made two fields (then a field count); now both say why.
+TEST(CsvTest, RejectsQuotedFieldsNamingTheColumn) {
+    const InputError name =
+        expect_input_error([] { parse_table("\"a\", b\n1, 2\n"); }, kCsvFile, 1, "column 1");
+    EXPECT_TRUE(contains(name.what(), "quoted fields are not read")) << name.what();
+    expect_input_error([] { parse_table("a, b, c\n1, \"1,5\", 2\n"); }, kCsvFile, 2, "column 'b'");
+}
+
 TEST(CsvTest, ColumnLookupNamesMissingColumn) {
     const CsvTable table = parse_table("a\n1\n");
     expect_input_error([&] { table.column("b"); }, kCsvFile, 1, "column 'b'");
@@ -480,6 +495,36 @@ TEST(DatasetFromFilesTest, RejectsNonFinitePrecisionInHandBuiltTable) {
     table.rows[0][2] = std::numeric_limits<double>::infinity();
     expect_input_error([&] { make_dataset(parse("a\nx x_prec\n\nx\n"), table); }, kCsvFile, 2,
                        "column 'x_prec'");
+}
+
+// Beyond kLargestDataMagnitude a distance between points could overflow its float (learn
+// crashed on 1e155). Refused on the value's line and column, inputs and outputs alike, while
+// a precision column and a column nobody declared may hold anything finite.
+TEST(DatasetFromFilesTest, RejectsInputsAndOutputsBeyondTheLargestMagnitude) {
+    const Structure structure = parse("a\nx x_prec\n\nx\n");
+    const InputError input = expect_input_error(
+        [&] { make_dataset(structure, parse_table("a, x, x_prec\n1, 2, 0.1\n-1e155, 4, 0.1\n")); },
+        kCsvFile, 3, "column 'a'");
+    EXPECT_TRUE(contains(input.what(), "-1e+155")) << input.what();
+    expect_input_error(
+        [&] { make_dataset(structure, parse_table("a, x, x_prec\n1, 1.5e30, 0.1\n")); }, kCsvFile,
+        2, "column 'x'");
+    const Dataset edge = make_dataset(
+        structure, parse_table("a, x, x_prec, z\n-1e30, 1e30, 1e300, 1e300\n0, 0, 0.1, 1\n"));
+    EXPECT_EQ(edge.inputs(0, 0), -1e30);
+    EXPECT_EQ(edge.precisions(0, 0), 1e300);
+}
+
+TEST(DatasetFromFilesTest, ValidateRefusesAHandBuiltValueBeyondTheLargestMagnitude) {
+    Dataset data = make_dataset(parse("a\nx 0.1\n\nx\n"), parse_table("a,x\n1,2\n"));
+    data.outputs(0, 0) = 2e30;
+    EXPECT_THROW(data.validate(), std::invalid_argument);
+}
+
+TEST(CsvTest, ANumberBeyondADoubleIsNamedSo) {
+    const InputError error =
+        expect_input_error([] { parse_table("a\n1e-400\n"); }, kCsvFile, 2, "column 'a'");
+    EXPECT_TRUE(contains(error.what(), "'1e-400', beyond the range of a double")) << error.what();
 }
 
 TEST(DatasetFromFilesTest, SelectColumnsInGivenOrder) {

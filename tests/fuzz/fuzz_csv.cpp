@@ -32,6 +32,7 @@ void check_table(const cocotte::CsvTable& table, const std::string& text) {
     }
     for (std::size_t i = 0; i < table.header.size(); ++i) {
         FUZZ_CHECK(!table.header[i].empty());
+        FUZZ_CHECK(table.header[i].front() != '"');  // quoted fields are refused, not kept
         FUZZ_CHECK(table.column(table.header[i]) == i);
     }
     // Exactly the rows read: the same table. One more: refused.

@@ -26,6 +26,7 @@ void check_structure(const cocotte::Structure& structure) {
         }
         if (const std::string* column = std::get_if<std::string>(&declaration.precision)) {
             FUZZ_CHECK(!column->empty());
+            FUZZ_CHECK(*column != declaration.name);  // no value is its own precision
         }
     }
     std::set<std::string> outputs;
