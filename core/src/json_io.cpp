@@ -3,6 +3,9 @@
 
 #include <algorithm>
 #include <cstddef>
+#include <unordered_map>
+#include <unordered_set>
+#include <vector>
 
 namespace cocotte::json_io {
 
@@ -107,14 +110,62 @@ DimensionModel read_form(const Reader& reader, const json& object, const std::st
     for (std::size_t i = 0; i < active.size(); ++i) {
         model.active.push_back(static_cast<PointIndex>(
             reader.integer(active[i], path + ".active[" + std::to_string(i) + "]", 0,
-                           static_cast<long long>(point_count) - 1)));
+                           std::min(static_cast<long long>(point_count) - 1, 0xffffffffLL))));
     }
     return model;
 }
 
+namespace {
+
+// A key given twice in one object: JSON leaves it undefined, nlohmann keeps the last, so a
+// damaged or hand-merged file would be read as something it does not say.
+struct DuplicateKey {
+    std::string key;
+    std::size_t occurrence;  // of this key text among all the keys of the file, from 1
+};
+
+// The line of the `occurrence`-th `"key"` followed by a colon; 0 when not found (escapes).
+std::size_t line_of_key(const std::string& text, const std::string& key, std::size_t occurrence) {
+    const std::string quoted = "\"" + key + "\"";
+    std::size_t seen = 0;
+    for (std::size_t at = text.find(quoted); at != std::string::npos;
+         at = text.find(quoted, at + 1)) {
+        std::size_t next = at + quoted.size();
+        while (next < text.size() && (text[next] == ' ' || text[next] == '\t' ||
+                                      text[next] == '\n' || text[next] == '\r')) {
+            ++next;
+        }
+        if (next < text.size() && text[next] == ':' && ++seen == occurrence) {
+            return line_at(text, at);
+        }
+    }
+    return 0;
+}
+
+}  // namespace
+
 json parse_document(const std::string& text, const std::string& file_name) {
+    std::vector<std::unordered_set<std::string>> open_objects;
+    std::unordered_map<std::string, std::size_t> key_count;
+    const json::parser_callback_t refuse_duplicate_keys = [&](int, json::parse_event_t event,
+                                                              json& parsed) {
+        if (event == json::parse_event_t::object_start) {
+            open_objects.emplace_back();
+        } else if (event == json::parse_event_t::object_end) {
+            open_objects.pop_back();
+        } else if (event == json::parse_event_t::key) {
+            const std::string& key = parsed.get_ref<const std::string&>();
+            const std::size_t occurrence = ++key_count[key];
+            if (!open_objects.back().insert(key).second) throw DuplicateKey{key, occurrence};
+        }
+        return true;
+    };
     try {
-        return json::parse(text);
+        return json::parse(text, refuse_duplicate_keys);
+    } catch (const DuplicateKey& duplicate) {
+        throw InputError(file_name, line_of_key(text, duplicate.key, duplicate.occurrence),
+                         "key '" + duplicate.key + "'",
+                         "appears twice in one object (truncated or hand-edited file?)");
     } catch (const json::parse_error& error) {
         throw InputError(file_name, line_at(text, error.byte), "",
                          "not valid JSON (truncated or damaged file?)");

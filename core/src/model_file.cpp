@@ -6,6 +6,7 @@
 #include <limits>
 #include <nlohmann/json.hpp>
 #include <sstream>
+#include <unordered_map>
 
 #include <cocotte/io.hpp>
 
@@ -82,6 +83,7 @@ GroupModel read_group(const Reader& reader, const json& object, const std::strin
     if (group.outputs.empty()) reader.fail(path + ".outputs", "a group needs an output");
     const json& skills = reader.array(object, "skills", path);
     if (skills.empty()) reader.fail(path + ".skills", "a group needs a skill");
+    std::unordered_map<PointIndex, SetId> skill_of_point;
     for (std::size_t s = 0; s < skills.size(); ++s) {
         const std::string skill_path = path + ".skills[" + std::to_string(s) + "]";
         Skill skill;
@@ -91,10 +93,21 @@ GroupModel read_group(const Reader& reader, const json& object, const std::strin
             reader.fail(skill_path + ".id", "skill ids must be increasing");
         }
         const json& points = reader.array(skills[s], "points", skill_path);
+        if (points.empty()) reader.fail(skill_path + ".points", "a skill needs a point");
+        // A point index is 32 bits whatever training_points claims: no larger one may wrap.
+        const long long last_point =
+            std::min(static_cast<long long>(model.training_points) - 1, 0xffffffffLL);
         for (std::size_t i = 0; i < points.size(); ++i) {
-            skill.points.push_back(static_cast<PointIndex>(
-                reader.integer(points[i], skill_path + ".points[" + std::to_string(i) + "]", 0,
-                               static_cast<long long>(model.training_points) - 1)));
+            const std::string point_path = skill_path + ".points[" + std::to_string(i) + "]";
+            const auto point =
+                static_cast<PointIndex>(reader.integer(points[i], point_path, 0, last_point));
+            const auto [first, inserted] = skill_of_point.emplace(point, skill.id);
+            if (!inserted) {
+                reader.fail(point_path, "point " + std::to_string(point) + " is already in skill " +
+                                            std::to_string(first->second) +
+                                            "; a point belongs to one skill of its group");
+            }
+            skill.points.push_back(point);
         }
         const json& models = reader.array(skills[s], "models", skill_path);
         if (models.size() != group.outputs.size()) {

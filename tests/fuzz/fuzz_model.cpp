@@ -1,8 +1,9 @@
 // libFuzzer target: cocotte::model_from_json on arbitrary bytes.
 // Bad input must end in InputError only; a model that loads must write back to a file that
-// loads to the same model, and must predict without failing.
+// loads to the same model, hold a partition of training points, and predict without failing.
 #include <cmath>
 #include <cstdint>
+#include <set>
 #include <string>
 
 #include <cocotte/io.hpp>
@@ -15,6 +16,18 @@ namespace {
 void check_model(const cocotte::Model& model) {
     FUZZ_CHECK(!model.input_names.empty());
     FUZZ_CHECK(!model.groups.empty());
+    // Every skill has points, and a point is in one skill of its group (the learner's
+    // partition), each index a training point.
+    for (const cocotte::GroupModel& group : model.groups) {
+        std::set<cocotte::PointIndex> seen;
+        for (const cocotte::Skill& skill : group.skills) {
+            FUZZ_CHECK(!skill.points.empty());
+            for (const cocotte::PointIndex point : skill.points) {
+                FUZZ_CHECK(point < model.training_points);
+                FUZZ_CHECK(seen.insert(point).second);
+            }
+        }
+    }
     const std::string written = cocotte::model_to_json(model);
     const cocotte::Model again = cocotte::model_from_json(written, "fuzz.rewritten.json");
     FUZZ_CHECK(cocotte::model_to_json(again) == written);

@@ -54,6 +54,7 @@ def csv_seeds(step_csv, arm_csv):
     write("csv", "not-a-number.csv", "a,b\n1,two\n1 2,3\n")
     write("csv", "long-number.csv", "a\n" + "9" * 400 + "." + "1" * 400 + "\n")
     write("csv", "empty.csv", "")
+    write("csv", "quoted-fields.csv", 'x, "y", y_prec\n0.5, "1,5", 0.05\n')
 
 
 def structure_seeds(step_structure, arm_structure):
@@ -124,6 +125,9 @@ def model_seeds(cocotte):
     write("model", "other-format.json", json.dumps(dict(model, format="cocotte-trace")))
     write("model", "not-an-object.json", "[1, 2, 3]\n")
     write("model", "empty.json", "")
+    # JSON leaves a repeated key undefined: the reader refuses it rather than keep the last.
+    write("model", "version-key-twice.json",
+          step_text.replace(' "version": 3\n', ' "version": 3,\n "version": 1\n', 1))
     broken = json.loads(step_text)
     broken["groups"][0]["skills"][0]["points"] = [0, 1, 40]  # beyond training_points
     write("model", "point-out-of-range.json", json.dumps(broken))
