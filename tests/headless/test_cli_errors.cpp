@@ -153,6 +153,42 @@ TEST(CliErrors, LearnInfField) {
     c.expect_no_output();
 }
 
+// A value this large made a point distance infinite in its float: learn crashed (SIGSEGV).
+TEST(CliErrors, LearnValueBeyondTheFloatRangeIsRefusedNotACrash) {
+    Case c("err-huge-value");
+    const std::string data = c.scratch / "bad.csv";
+    write_text(data, step_with_field(5, 0, "1e155"));
+    expect_error(c.learn(data), {at(data, 5), "column 'x'", "1e+155", "1e+30"});
+    write_text(data, step_with_field(9, 1, "-4e38"));
+    expect_error(c.learn(data), {at(data, 9), "column 'y'", "-4e+38"});
+    c.expect_no_output();
+}
+
+TEST(CliErrors, LearnNumberBeyondADouble) {
+    Case c("err-beyond-double");
+    const std::string data = c.scratch / "bad.csv";
+    write_text(data, step_with_field(3, 1, "1e-400"));
+    expect_error(c.learn(data), {at(data, 3), "column 'y'", "beyond the range of a double"});
+    c.expect_no_output();
+}
+
+TEST(CliErrors, LearnOutputThatIsItsOwnPrecision) {
+    Case c("err-own-precision");
+    write_text(c.structure, "x\ny y\n\ny\n");
+    expect_error(c.learn(kStepData), {at(c.structure, 2), "name 'y'", "own precision"});
+    c.expect_no_output();
+}
+
+TEST(CliErrors, LearnQuotedFields) {
+    Case c("err-quoted");
+    const std::string data = c.scratch / "bad.csv";
+    write_text(data, step_with_header("\"x\", \"y\", \"y_prec\""));
+    expect_error(c.learn(data), {at(data, 1), "column 1", "quoted fields are not read"});
+    write_text(data, step_with_field(6, 1, "\"0,17\""));
+    expect_error(c.learn(data), {at(data, 6), "column 'y'", "quoted fields are not read"});
+    c.expect_no_output();
+}
+
 TEST(CliErrors, LearnMissingDeclaredColumn) {
     Case c("err-missing-column");
     const std::string data = c.scratch / "bad.csv";
@@ -405,6 +441,44 @@ TEST(CliErrors, PredictModelOfAnotherFormat) {
     write_text(model, text);
     expect_error(c.predict(model, kStepData),
                  {model + ":", "field 'format'", "someone-elses-model"});
+    c.expect_no_output();
+}
+
+// The step model with `edit` applied to its text (which must change it).
+std::string edited_model(const Case& c, const std::string& from, const std::string& to) {
+    std::string text = read_text(c.valid_model());
+    const auto found = text.find(from);
+    EXPECT_NE(found, std::string::npos) << from;
+    if (found != std::string::npos) text.replace(found, from.size(), to);
+    const std::string model = c.scratch / "edited.json";
+    write_text(model, text);
+    return model;
+}
+
+// JSON leaves a repeated key undefined; read as the last, the file said "version 1" and the
+// message was about a missing v1 field.
+TEST(CliErrors, PredictModelWithAKeyTwice) {
+    Case c("err-predict-key-twice");
+    const std::string version = "\"version\": " + std::to_string(kModelVersion);
+    const std::string model = edited_model(c, version, version + ",\n \"version\": 1");
+    const std::string text = read_text(model);
+    const auto line = 1 + static_cast<std::size_t>(std::count(
+                              text.begin(), text.begin() + text.rfind("\"version\""), '\n'));
+    expect_error(c.predict(model, kStepData), {at(model, line), "key 'version'", "twice"});
+    c.expect_no_output();
+}
+
+TEST(CliErrors, PredictModelWithASkillWithoutPoints) {
+    Case c("err-predict-empty-skill");
+    std::string text = read_text(c.valid_model());
+    const std::string model = c.scratch / "empty-skill.json";
+    const auto points = text.find("\"points\": [");
+    ASSERT_NE(points, std::string::npos);
+    const auto close = text.find(']', points);
+    text.replace(points, close + 1 - points, "\"points\": []");
+    write_text(model, text);
+    expect_error(c.predict(model, kStepData),
+                 {model + ":", "field 'groups[0].skills[0].points'", "a skill needs a point"});
     c.expect_no_output();
 }
 
