@@ -647,4 +647,19 @@ TEST_F(StudioScript, ABadDropKeepsTheSession) {
     EXPECT_NE(run.err.find("Cannot import the dataset"), std::string::npos) << run.err;
 }
 
+// A value beyond +-1e30 made a point distance infinite and the learning job crashed the
+// studio (SIGSEGV, the session lost); the import now refuses it naming line and column.
+TEST_F(StudioScript, ADroppedValueBeyondTheFloatRangeIsAMessageNotACrash) {
+    std::ofstream(dir_ / "huge.csv") << "x, y, y_prec\n0.1, 0.2, 0.05\n1e155, 0.2, 0.05\n";
+    std::ofstream(dir_ / "structure.txt") << "x\ny y_prec\n\ny\n";
+    const Outcome run = studio("--scene step --points 20",
+                               "2 drop " + (dir_ / "huge.csv").string() + "\n3 state\n3 quit\n");
+    ASSERT_EQ(run.exit_code, 0) << run.out << run.err;
+    const auto s = states(run.out);
+    ASSERT_EQ(s.size(), 1u) << run.out;
+    EXPECT_EQ(s[0].at("scene"), "step");
+    EXPECT_EQ(s[0].at("error"), "1");
+    EXPECT_NE(run.err.find("huge.csv:3: column 'x'"), std::string::npos) << run.err;
+}
+
 }  // namespace
