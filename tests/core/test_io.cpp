@@ -1,7 +1,10 @@
 // Tests of io.hpp: structure and CSV parsing, their error messages, datasets, file writing.
 #include <cocotte/io.hpp>
 
+#include <fcntl.h>
 #include <gtest/gtest.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
 #include <cmath>
 #include <filesystem>
@@ -163,6 +166,12 @@ TEST(StructureTest, RejectsOutputWithoutPrecision) {
     const InputError error =
         expect_input_error([] { parse("a\nx\n\nx\n"); }, kStructureFile, 2, "name 'x'");
     EXPECT_TRUE(contains(error.what(), "no precision")) << error.what();
+}
+
+TEST(StructureTest, RejectsOutputThatIsItsOwnPrecision) {
+    const InputError error =
+        expect_input_error([] { parse("a\nx x\n\nx\n"); }, kStructureFile, 2, "name 'x'");
+    EXPECT_TRUE(contains(error.what(), "own precision")) << error.what();
 }
 
 TEST(StructureTest, RejectsTooManyWordsOnADeclaration) {
@@ -332,6 +341,15 @@ TEST(CsvTest, QuotesOnlyTheStartOfALongBadField) {
     EXPECT_LT(std::string(error.what()).size(), 200u) << error.what();
 }
 
+// Split at every comma, a quoted name kept its quotes (then "column 'x' missing from the
+// header") and a quoted "1,5" made two fields (then a field count); now both say why.
+TEST(CsvTest, RejectsQuotedFieldsNamingTheColumn) {
+    const InputError name =
+        expect_input_error([] { parse_table("\"a\", b\n1, 2\n"); }, kCsvFile, 1, "column 1");
+    EXPECT_TRUE(contains(name.what(), "quoted fields are not read")) << name.what();
+    expect_input_error([] { parse_table("a, b, c\n1, \"1,5\", 2\n"); }, kCsvFile, 2, "column 'b'");
+}
+
 TEST(CsvTest, ColumnLookupNamesMissingColumn) {
     const CsvTable table = parse_table("a\n1\n");
     expect_input_error([&] { table.column("b"); }, kCsvFile, 1, "column 'b'");
@@ -479,6 +497,36 @@ TEST(DatasetFromFilesTest, RejectsNonFinitePrecisionInHandBuiltTable) {
                        "column 'x_prec'");
 }
 
+// Beyond kLargestDataMagnitude a distance between points could overflow its float (learn
+// crashed on 1e155). Refused on the value's line and column, inputs and outputs alike, while
+// a precision column and a column nobody declared may hold anything finite.
+TEST(DatasetFromFilesTest, RejectsInputsAndOutputsBeyondTheLargestMagnitude) {
+    const Structure structure = parse("a\nx x_prec\n\nx\n");
+    const InputError input = expect_input_error(
+        [&] { make_dataset(structure, parse_table("a, x, x_prec\n1, 2, 0.1\n-1e155, 4, 0.1\n")); },
+        kCsvFile, 3, "column 'a'");
+    EXPECT_TRUE(contains(input.what(), "-1e+155")) << input.what();
+    expect_input_error(
+        [&] { make_dataset(structure, parse_table("a, x, x_prec\n1, 1.5e30, 0.1\n")); }, kCsvFile,
+        2, "column 'x'");
+    const Dataset edge = make_dataset(
+        structure, parse_table("a, x, x_prec, z\n-1e30, 1e30, 1e300, 1e300\n0, 0, 0.1, 1\n"));
+    EXPECT_EQ(edge.inputs(0, 0), -1e30);
+    EXPECT_EQ(edge.precisions(0, 0), 1e300);
+}
+
+TEST(DatasetFromFilesTest, ValidateRefusesAHandBuiltValueBeyondTheLargestMagnitude) {
+    Dataset data = make_dataset(parse("a\nx 0.1\n\nx\n"), parse_table("a,x\n1,2\n"));
+    data.outputs(0, 0) = 2e30;
+    EXPECT_THROW(data.validate(), std::invalid_argument);
+}
+
+TEST(CsvTest, ANumberBeyondADoubleIsNamedSo) {
+    const InputError error =
+        expect_input_error([] { parse_table("a\n1e-400\n"); }, kCsvFile, 2, "column 'a'");
+    EXPECT_TRUE(contains(error.what(), "'1e-400', beyond the range of a double")) << error.what();
+}
+
 TEST(DatasetFromFilesTest, SelectColumnsInGivenOrder) {
     const Eigen::MatrixXd selected = select_columns(parse_table(kSmallCsv), {"x", "b"});
     ASSERT_EQ(selected.rows(), 2);
@@ -577,6 +625,47 @@ TEST(WriteFileTest, FailedRenameRemovesTheTemporaryFile) {
     EXPECT_THROW(write_file_atomically(target, "text"), std::runtime_error);
     EXPECT_EQ(std::distance(fs::directory_iterator(dir.path()), fs::directory_iterator()), 1);
     EXPECT_TRUE(fs::is_directory(target));
+}
+
+// A rename over a device or pipe would replace the device by a file (as root, `-o /dev/null`
+// once turned /dev/null into a regular file): such a target is written in place. A FIFO stands
+// for the device here; its reader is open first, so the write does not wait for one.
+TEST(WriteFileTest, APipeIsWrittenInPlaceAndStaysAPipe) {
+    const TempDir dir;
+    const fs::path pipe = dir.path() / "pipe";
+    ASSERT_EQ(mkfifo(pipe.c_str(), 0600), 0);
+    const int reader = open(pipe.c_str(), O_RDONLY | O_NONBLOCK);
+    ASSERT_GE(reader, 0);
+    write_file_atomically(pipe, "through the pipe\n");
+    char buffer[64] = {};
+    const ssize_t got = read(reader, buffer, sizeof buffer - 1);
+    close(reader);
+    EXPECT_TRUE(fs::is_fifo(fs::symlink_status(pipe))) << "the pipe was replaced by a file";
+    EXPECT_EQ(std::string(buffer, got > 0 ? static_cast<std::size_t>(got) : 0),
+              "through the pipe\n");
+    EXPECT_EQ(std::distance(fs::directory_iterator(dir.path()), fs::directory_iterator()), 1);
+}
+
+TEST(WriteFileTest, ASymlinkKeepsPointingAtTheFileItReplaces) {
+    const TempDir dir;
+    const fs::path target = dir.path() / "model.json";
+    const fs::path link = dir.path() / "latest.json";
+    write_file_atomically(target, "old\n");
+    fs::create_symlink(target.filename(), link);
+    write_file_atomically(link, "new\n");
+    EXPECT_TRUE(fs::is_symlink(fs::symlink_status(link))) << "the symlink became a copy";
+    EXPECT_EQ(read_text(target), "new\n");
+    EXPECT_EQ(std::distance(fs::directory_iterator(dir.path()), fs::directory_iterator()), 2);
+}
+
+TEST(WriteFileTest, ADirectoryIsRefusedByName) {
+    const TempDir dir;
+    try {
+        write_file_atomically(dir.path(), "text");
+        ADD_FAILURE() << "expected std::runtime_error";
+    } catch (const std::runtime_error& error) {
+        EXPECT_TRUE(contains(error.what(), "is a directory")) << error.what();
+    }
 }
 
 // ---- format_double ----
