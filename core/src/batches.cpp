@@ -267,6 +267,7 @@ class RollbackBatch {
 
     // Step 3: replays and pairs in ascending key order, a replay first on equal keys.
     void process() {
+        const std::size_t candidates = partition_.size();
         while (!context_.out_of_steps()) {
             const std::optional<Entry> entry = ready_entry();
             const std::optional<CandidatePairs::Key> pair = pairs_->first();
@@ -277,7 +278,19 @@ class RollbackBatch {
             } else {
                 break;
             }
+            report_progress(candidates);
         }
+    }
+
+    // The rows learned so far, this batch's counted by the share of its candidates merged: a
+    // batch can take long (the tag's rule reopens whole trees), and one batch per row even more.
+    void report_progress(std::size_t candidates) const {
+        if (!context_.observer) return;
+        const double merged = static_cast<double>(candidates - partition_.size()) /
+                              static_cast<double>(std::max<std::size_t>(candidates, 2) - 1);
+        const double rows =
+            static_cast<double>(old_count_) + merged * static_cast<double>(new_count_ - old_count_);
+        context_.observer->progress("batches", rows / static_cast<double>(context_.data.size()));
     }
 
     // The old node replaces its children, with its old functions and no refit: a step, as a

@@ -5,9 +5,11 @@
 
 #include <cstdint>
 #include <map>
+#include <optional>
 #include <random>
 #include <set>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include <cocotte/explained.hpp>
@@ -387,6 +389,49 @@ TEST(Batches, EveryBatchModelIsAPartitionOfTheRowsSoFar) {
         ASSERT_TRUE(read.learned_with);
         EXPECT_EQ(read.learned_with->options.batches.count, 4u);
     }
+}
+
+// A later batch can take long (the rule reopens whole trees): it reports the rows learned so
+// far, and a cancel stops it.
+class BatchProgress final : public LearnObserver {
+  public:
+    void progress(std::string_view phase, double fraction) override {
+        if (phase != "batches") return;  // the first batch is the merge phase's
+        fractions.push_back(fraction);
+        if (cancel_below && fraction > *cancel_below) cancelled = true;
+    }
+    bool cancel_requested() override { return cancelled; }
+    std::vector<double> fractions;
+    std::optional<double> cancel_below;  // cancel once past this fraction
+    bool cancelled = false;
+};
+
+TEST(Batches, LaterBatchesReportTheRowsLearnedAndCanBeCancelled) {
+    COCOTTE_SKIP_WITHOUT_ARM_DATA();
+    const Dataset data = arm_dataset(160);
+    LearnOptions options;
+    options.trees = 5;
+    options.batches.count = 4;
+    BatchProgress observer;
+    learn(data, options, &observer);
+    ASSERT_FALSE(observer.fractions.empty());
+    // The first batch is the merge phase's; the later three start at 40, 80 and 120 rows.
+    EXPECT_GE(observer.fractions.front(), 40.0 / 160.0);
+    EXPECT_LE(observer.fractions.back(), 1.0);
+    EXPECT_GT(observer.fractions.back(), 120.0 / 160.0);
+    for (std::size_t k = 1; k < observer.fractions.size(); ++k) {
+        EXPECT_LE(observer.fractions[k - 1], observer.fractions[k]) << k;
+    }
+
+    BatchProgress cancelling;
+    cancelling.cancel_below = 0.5;
+    try {
+        learn(data, options, &cancelling);
+    } catch (const LearnCancelled&) {  // an LP may see the cancel first
+    }
+    ASSERT_TRUE(cancelling.cancelled);
+    ASSERT_FALSE(cancelling.fractions.empty());
+    EXPECT_LT(cancelling.fractions.back(), 0.75) << "the third batch ran after the cancel";
 }
 
 }  // namespace
