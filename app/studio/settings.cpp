@@ -2,6 +2,7 @@
 #include "settings.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cocotte/io.hpp>
 #include <cocotte/neighbour_rule.hpp>
 #include <cocotte/run/options.hpp>
@@ -9,6 +10,7 @@
 #include <limits>
 #include <nlohmann/json.hpp>
 #include <system_error>
+#include <type_traits>
 
 namespace cocotte::studio {
 namespace {
@@ -16,11 +18,57 @@ namespace {
 constexpr const char* kFormat = "cocotte-studio-settings";
 constexpr int kVersion = 1;
 
+// A section of the file and its name, so that a message names the field ("window.width").
+struct Section {
+    const nlohmann::json& object;
+    std::string name;
+    std::string field(const char* key) const { return name.empty() ? key : name + "." + key; }
+};
+
+[[noreturn]] void damaged(const std::string& field, const std::string& what) {
+    throw std::runtime_error(field + ": " + what);
+}
+
+// A number the field's type cannot hold: converting it would be undefined behaviour (a double
+// beyond an int) or a silent wrap (-1 as a seed), so it counts as damage.
+template <class T>
+void check_number_fits(const nlohmann::json& number, const std::string& field) {
+    bool fits = true;
+    if constexpr (std::is_integral_v<T> && !std::is_same_v<T, bool>) {
+        // 2^digits is exact as a double; a double below it truncates into T.
+        const double limit = std::ldexp(1.0, std::numeric_limits<T>::digits);
+        if (number.is_number_float()) {
+            const double value = number.get<double>();
+            fits = value < limit && (std::is_signed_v<T> ? value >= -limit : value > -1.0);
+        } else if (number.is_number_unsigned()) {
+            fits = number.get<std::uint64_t>() <=
+                   static_cast<std::uint64_t>(std::numeric_limits<T>::max());
+        } else {
+            const std::int64_t value = number.get<std::int64_t>();
+            fits =
+                std::is_signed_v<T>
+                    ? value >= static_cast<std::int64_t>(std::numeric_limits<T>::min()) &&
+                          value <= static_cast<std::int64_t>(std::numeric_limits<T>::max())
+                    : value >= 0 && static_cast<std::uint64_t>(value) <=
+                                        static_cast<std::uint64_t>(std::numeric_limits<T>::max());
+        }
+    } else if constexpr (std::is_floating_point_v<T>) {
+        fits = std::abs(number.get<double>()) <= static_cast<double>(std::numeric_limits<T>::max());
+    }
+    if (!fits) damaged(field, "the number " + number.dump() + " is out of range");
+}
+
 // Reads `key` into `value` when present; a wrong type throws (the file counts as damaged).
 template <class T>
-void read(const nlohmann::json& object, const char* key, T& value) {
-    const auto found = object.find(key);
-    if (found != object.end()) value = found->get<T>();
+void read(const Section& section, const char* key, T& value) {
+    const auto found = section.object.find(key);
+    if (found == section.object.end()) return;
+    try {
+        if (found->is_number()) check_number_fits<T>(*found, section.field(key));
+        value = found->template get<T>();
+    } catch (const nlohmann::json::exception& error) {
+        damaged(section.field(key), error.what());
+    }
 }
 
 nlohmann::json learner_to_json(const LearnOptions& o) {
@@ -43,26 +91,26 @@ nlohmann::json learner_to_json(const LearnOptions& o) {
 
 // A name the command line spells (`parse` gives none for another): a wrong one is damage.
 template <class T, class Parse>
-void read_name(const nlohmann::json& object, const char* key, T& value, Parse parse) {
+void read_name(const Section& section, const char* key, T& value, Parse parse) {
     std::string name = to_string(value);
-    read(object, key, name);
+    read(section, key, name);
     const auto parsed = parse(name);
-    if (!parsed) throw std::runtime_error(std::string("unknown ") + key + " '" + name + "'");
+    if (!parsed) damaged(section.field(key), std::string("unknown ") + key + " '" + name + "'");
     value = *parsed;
 }
 
 // A count, read as signed so that a negative one is clamped to `low` rather than wrapping
 // around to a huge unsigned value.
-void read_count(const nlohmann::json& object, const char* key, std::size_t& value, std::int64_t low,
+void read_count(const Section& section, const char* key, std::size_t& value, std::int64_t low,
                 std::int64_t high) {
     auto count = static_cast<std::int64_t>(value);
-    read(object, key, count);
+    read(section, key, count);
     value = static_cast<std::size_t>(std::clamp(count, low, high));
 }
 
 // Missing fields keep LearnOptions' defaults; a wrong type or an unknown name counts as damage;
 // a number out of the command line's range is clamped into it.
-void read_learner(const nlohmann::json& object, LearnOptions& o) {
+void read_learner(const Section& object, LearnOptions& o) {
     read_name(object, "mode", o.mode, parse_learn_mode);
     read_name(object, "plus_passes", o.plus_passes, parse_plus_passes);
     read_name(object, "metric", o.distance.metric, parse_metric);
@@ -72,10 +120,11 @@ void read_learner(const nlohmann::json& object, LearnOptions& o) {
     read(object, "artifact_filter", o.artifact_filter);
     read(object, "reference_fit", o.reference_fit);
     read(object, "precision_scale", o.precision_scale);
-    if (const auto batches = object.find("batches"); batches != object.end()) {
-        if (!batches->is_object()) throw std::runtime_error("learner.batches is not an object");
-        read_count(*batches, "count", o.batches.count, 1, run::kMaxRows);
-        read_count(*batches, "every", o.batches.every, 0, run::kMaxRows);
+    if (const auto found = object.object.find("batches"); found != object.object.end()) {
+        if (!found->is_object()) damaged(object.field("batches"), "not an object");
+        const Section batches{*found, object.field("batches")};
+        read_count(batches, "count", o.batches.count, 1, run::kMaxRows);
+        read_count(batches, "every", o.batches.every, 0, run::kMaxRows);
     }
     read_count(object, "neighbours", o.neighbours, 0, static_cast<std::int64_t>(kMaxNeighbours));
     read(object, "neighbour_margin", o.neighbour_margin);
@@ -100,7 +149,7 @@ std::vector<SkillNameEntry> read_skill_names(const nlohmann::json& json, std::st
     std::vector<SkillNameEntry> names;
     const auto found = json.find("skill_names");
     if (found == json.end()) return names;
-    if (!found->is_array()) throw std::runtime_error("skill_names is not a list");
+    if (!found->is_array()) damaged("skill_names", "skill_names is not a list");
     std::vector<std::string> problems;
     for (std::size_t i = 0; i < found->size(); ++i) {
         const nlohmann::json& item = (*found)[i];
@@ -195,24 +244,51 @@ std::string settings_to_json(const StudioSettings& s) {
     return json.dump(2) + "\n";
 }
 
+namespace {
+
+// The document, or a message naming the line: nlohmann's parse errors do; a number beyond a
+// double ("number overflow parsing '1e400'") comes without a position, so the quoted token is
+// looked up in the text.
+nlohmann::json parse_settings_text(const std::string& text) {
+    try {
+        return nlohmann::json::parse(text);
+    } catch (const nlohmann::json::parse_error& error) {
+        throw std::runtime_error(std::string("not valid JSON: ") + error.what());
+    } catch (const nlohmann::json::out_of_range& error) {
+        const std::string message = error.what();
+        const std::size_t open = message.find('\'');
+        const std::size_t close = open == std::string::npos ? open : message.find('\'', open + 1);
+        const std::string token =
+            close == std::string::npos ? "" : message.substr(open + 1, close - open - 1);
+        const std::size_t at = token.empty() ? std::string::npos : text.find(token);
+        if (at == std::string::npos) throw std::runtime_error("not valid JSON: " + message);
+        const auto line = 1 + std::count(text.begin(), text.begin() + static_cast<long>(at), '\n');
+        throw std::runtime_error("line " + std::to_string(line) +
+                                 ": a number beyond the range of a double (" + token + ")");
+    }
+}
+
+}  // namespace
+
 StudioSettings settings_from_json(const std::string& text, std::string* skipped) {
-    const nlohmann::json json = nlohmann::json::parse(text);
+    const nlohmann::json json = parse_settings_text(text);
     if (!json.is_object()) throw std::runtime_error("the settings are not a JSON object");
-    if (json.value("format", std::string()) != kFormat) {
-        throw std::runtime_error("not a cocotte-studio settings file");
+    const auto format = json.find("format");
+    if (format == json.end() || !format->is_string() || format->get<std::string>() != kFormat) {
+        damaged("format", "not a cocotte-studio settings file");
     }
     StudioSettings s;
     const nlohmann::json empty = nlohmann::json::object();
-    const auto section = [&](const char* key) -> const nlohmann::json& {
+    const auto section = [&](const char* key) -> Section {
         const auto found = json.find(key);
-        if (found == json.end()) return empty;
-        if (!found->is_object()) throw std::runtime_error(std::string(key) + " is not an object");
-        return *found;
+        if (found == json.end()) return {empty, key};
+        if (!found->is_object()) damaged(key, std::string(key) + " is not an object");
+        return {*found, key};
     };
-    const nlohmann::json& window = section("window");
+    const Section window = section("window");
     read(window, "width", s.window_width);
     read(window, "height", s.window_height);
-    const nlohmann::json& layout = section("layout");
+    const Section layout = section("layout");
     read(layout, "name", s.layout);
     read(layout, "panels_visible", s.panels_visible);
     read(layout, "ui_scale", s.ui_scale);
@@ -220,11 +296,12 @@ StudioSettings settings_from_json(const std::string& text, std::string* skipped)
     std::string explanation = views::explanation_name(s.explanation);
     read(layout, "explanation", explanation);
     const auto parsed = views::parse_explanation(explanation);
-    if (!parsed) throw std::runtime_error("unknown explanation '" + explanation + "'");
+    if (!parsed) damaged(layout.field("explanation"), "unknown explanation '" + explanation + "'");
     s.explanation = *parsed;
-    read(section("playback"), "speed", s.speed);
-    read(section("playback"), "replay_speed", s.replay_speed);
-    const nlohmann::json& session = section("session");
+    const Section playback = section("playback");
+    read(playback, "speed", s.speed);
+    read(playback, "replay_speed", s.replay_speed);
+    const Section session = section("session");
     read(session, "scene", s.scene);
     read(session, "parameters", s.parameters);
     // Before the learner section existed, session.seed was the forest's seed.
@@ -233,7 +310,7 @@ StudioSettings settings_from_json(const std::string& text, std::string* skipped)
     read(session, "import_csv", s.import_csv);
     read(session, "import_structure", s.import_structure);
     read_learner(section("learner"), s.learner);
-    const nlohmann::json& data_view = section("data_view");
+    const Section data_view = section("data_view");
     read(data_view, "two_inputs", s.two_inputs);
     read(data_view, "input_x", s.input_x);
     read(data_view, "input_y", s.input_y);

@@ -66,8 +66,10 @@ std::filesystem::path default_settings_path();
 
 // A missing file gives the defaults silently. A file that cannot be read or parsed, or holds
 // a value of the wrong type, gives the defaults and a notice, and is renamed to `<file>.bad`
-// (replacing an older .bad) so the user's file is never silently lost. Out-of-range numbers
-// are clamped: a window larger than the screen is not damage.
+// (replacing an older .bad) so the user's file is never silently lost. The notice names the
+// file and the field ("learner.trees: ...") or, for text that is not JSON, the line and column.
+// Out-of-range numbers are clamped: a window larger than the screen is not damage; a number the
+// field cannot hold at all (a width beyond an int, a negative seed) is.
 LoadedSettings load_settings(const std::filesystem::path& path);
 
 // Creates the folder if needed and writes through a temporary file (never a partial file).
@@ -75,7 +77,8 @@ LoadedSettings load_settings(const std::filesystem::path& path);
 void save_settings(const std::filesystem::path& path, const StudioSettings& settings);
 
 std::string settings_to_json(const StudioSettings& settings);
-// Throws on malformed text or a wrong type; missing fields keep their defaults.
+// Throws on malformed text or a wrong type, the message starting with the field's name
+// ("window.width: ..."); missing fields keep their defaults.
 // A skill name entry that is not an object with a string "source", "digest" and "name" and a
 // whole "skill" id is left out (it would be dropped at the next save) and described in
 // `skipped`, when given: one bad name does not cost the rest of the settings.

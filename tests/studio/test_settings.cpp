@@ -188,6 +188,45 @@ TEST_F(SettingsFile, DamagedFileFallsBackAndIsKeptAside) {
     EXPECT_EQ(test_support::read_text(aside), damaged);
 }
 
+// Found by fuzz_settings (tests/fuzz/regressions/settings/): a width of 1e300 was converted to
+// an int (undefined behaviour), a seed of -1 wrapped round to 2^64 - 1, and the notice of a wrong
+// type or a number beyond a double named neither the field nor the line.
+TEST_F(SettingsFile, DamageNamesTheFieldOrTheLine) {
+    const auto notice_of = [&](const std::string& text) {
+        write(text);
+        const LoadedSettings loaded = load_settings(file());
+        EXPECT_EQ(loaded.settings.window_width, StudioSettings{}.window_width);
+        EXPECT_EQ(loaded.settings.learner.forest_seed, StudioSettings{}.learner.forest_seed);
+        return loaded.notice;
+    };
+    const std::string format = R"({"format": "cocotte-studio-settings", )";
+    std::string notice = notice_of(format + R"("window": {"width": 1e300}})");
+    EXPECT_NE(notice.find(file().string()), std::string::npos) << notice;
+    EXPECT_NE(notice.find("window.width: the number 1e+300 is out of range"), std::string::npos)
+        << notice;
+    notice = notice_of(format + R"("learner": {"forest_seed": -1}})");
+    EXPECT_NE(notice.find("learner.forest_seed: the number -1 is out of range"), std::string::npos)
+        << notice;
+    notice = notice_of(format + R"("window": {"width": "wide"}})");
+    EXPECT_NE(notice.find("window.width: [json.exception.type_error"), std::string::npos) << notice;
+    notice = notice_of(format + R"("learner": {"batches": {"count": true}}})");
+    EXPECT_NE(notice.find("learner.batches.count: "), std::string::npos) << notice;
+    notice = notice_of(format + "\n\"playback\": {\"speed\": 1e400}}");
+    EXPECT_NE(notice.find("line 2: a number beyond the range of a double (1e400)"),
+              std::string::npos)
+        << notice;
+    notice = notice_of(R"({"format": 3})");
+    EXPECT_NE(notice.find("format: not a cocotte-studio settings file"), std::string::npos)
+        << notice;
+    // Within the type, beyond the studio's range: clamped, not damage.
+    write(format +
+          R"("window": {"width": 2147483647}, "learner": {"forest_seed": 18446744073709551615}})");
+    const LoadedSettings loaded = load_settings(file());
+    EXPECT_TRUE(loaded.notice.empty()) << loaded.notice;
+    EXPECT_EQ(loaded.settings.window_width, 16384);
+    EXPECT_EQ(loaded.settings.learner.forest_seed, 18446744073709551615ull);
+}
+
 TEST_F(SettingsFile, WrongTypeCountsAsDamage) {
     write(R"({"format": "cocotte-studio-settings", "window": {"width": "wide"}})");
     const LoadedSettings loaded = load_settings(file());
