@@ -76,3 +76,43 @@ target_include_directories(fuzz_runs PRIVATE "${COCOTTE_SOURCE_DIR}/run/include"
 # A sweep folder's options file (run/src/sweep_manifest.cpp): core's error type only.
 cocotte_fuzz_target(fuzz_manifest "${COCOTTE_SOURCE_DIR}/run/src/sweep_manifest.cpp")
 target_include_directories(fuzz_manifest PRIVATE "${COCOTTE_SOURCE_DIR}/run/include")
+
+# The studio's own files: its settings (app/studio/settings.cpp) and its --script files
+# (app/studio/script.cpp). Their sources, the run library's option schema and the few views
+# functions the settings use (replay speeds, explanation names) go into a static library, so
+# that each target links only the objects it reaches; the views' draw calls then need ImGui's
+# library, though no ImGui context is ever made.
+find_package(CLI11 REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
+# The frame data the views' objects reach fit forms (fit.cpp), with GLPK's linear programs.
+find_library(GLPK_LIBRARY glpk REQUIRED)
+set(STUDIO "${COCOTTE_SOURCE_DIR}/app/studio")
+set(VIEWS "${COCOTTE_SOURCE_DIR}/app/views")
+add_library(fuzz_studio STATIC
+  "${STUDIO}/settings.cpp" "${STUDIO}/script.cpp"
+  "${COCOTTE_SOURCE_DIR}/run/src/options.cpp" "${COCOTTE_SOURCE_DIR}/run/src/option_set.cpp"
+  "${COCOTTE_SOURCE_DIR}/run/src/usage.cpp" "${COCOTTE_SOURCE_DIR}/run/src/skills.cpp"
+  "${VIEWS}/src/scene_view.cpp" "${VIEWS}/src/explanation.cpp" "${VIEWS}/src/plot.cpp"
+  "${VIEWS}/src/theme.cpp" "${VIEWS}/src/data_geometry.cpp" "${VIEWS}/src/sets.cpp"
+  "${VIEWS}/src/frame_data.cpp" "${CORE}/src/timeline.cpp"
+  "${COCOTTE_SOURCE_DIR}/scenes/src/registry.cpp" "${CORE}/src/complexity.cpp" "${CORE}/src/fit.cpp"
+  "${CORE}/src/learn_options.cpp" "${CORE}/src/distance_options.cpp"
+  "${CORE}/src/neighbour_rule.cpp" "${CORE}/src/trace.cpp" "${CORE}/src/json_io.cpp"
+  "${CORE}/src/polynomial.cpp" "${CORE}/src/learn_record.cpp")
+target_include_directories(fuzz_studio PUBLIC "${STUDIO}" "${VIEWS}/include"
+  "${COCOTTE_SOURCE_DIR}/run/include" "${COCOTTE_SOURCE_DIR}/scenes/include")
+target_link_libraries(fuzz_studio PUBLIC fuzz_readers nlohmann_json::nlohmann_json CLI11::CLI11
+                      PkgConfig::IMGUI "${GLPK_LIBRARY}")
+target_compile_options(fuzz_studio PRIVATE -fsanitize=fuzzer-no-link,address,undefined
+                       -fno-sanitize-recover=all -fno-omit-frame-pointer)
+cocotte_fuzz_target(fuzz_settings)
+target_link_libraries(fuzz_settings PRIVATE fuzz_studio)
+cocotte_fuzz_target(fuzz_script)
+target_link_libraries(fuzz_script PRIVATE fuzz_studio)
+# Not a fuzz target: writes settings files with the studio's writer for make_seeds.py. The
+# objects it links carry the fuzzer's coverage hooks and sanitizers, hence the same sanitizers.
+add_executable(settings_seeds settings_seeds.cpp)
+target_link_libraries(settings_seeds PRIVATE fuzz_studio)
+target_compile_options(settings_seeds PRIVATE -fsanitize=address,undefined)
+target_link_options(settings_seeds PRIVATE -fsanitize=address,undefined)

@@ -2,7 +2,8 @@
 """Writes the seed corpora of the fuzz targets into tests/fuzz/corpus/<target>/.
 
 Not run by CI: the seeds are committed. Rerun after a change of the file formats:
-    python3 tests/fuzz/make_seeds.py build/headless/cocotte
+    python3 tests/fuzz/make_seeds.py build/headless/cocotte build/tests/fuzz/settings_seeds
+(settings_seeds, built with the fuzz targets, writes settings files with the studio's writer.)
 Real files (the step example, the head of arm-2016, models written by `cocotte learn`) and
 hostile variants of them (every bad-input class the readers must refuse).
 The model seeds named v1-*.json were written by a program of model format 1 (main at a31e9ff, one
@@ -261,9 +262,104 @@ def learned_with_seeds(target, text):
     write(target, "learned-with-negative-seed.json", json.dumps(broken))
 
 
+def settings_seeds(writer):
+    """Files the studio's writer made (defaults, a full session) and hostile edits of them."""
+    with tempfile.TemporaryDirectory() as scratch:
+        subprocess.run([writer, scratch], check=True)
+        defaults = (pathlib.Path(scratch) / "defaults.json").read_text()
+        session = (pathlib.Path(scratch) / "session.json").read_text()
+    write("settings", "defaults.json", defaults)
+    write("settings", "session.json", session)
+
+    def edited(name, path, value):
+        document = json.loads(session)
+        *sections, key = path.split(".")
+        node = document
+        for section in sections:
+            node = node[section]
+        node[key] = value
+        write("settings", name, json.dumps(document, indent=1))
+
+    # Out of the clamped ranges (not damage), beyond the field's type (damage), wrong types.
+    edited("huge-window.json", "window.width", 100000)
+    edited("width-beyond-int.json", "window.width", 1e300)
+    edited("width-beyond-int64.json", "window.height", 18446744073709551615)
+    edited("negative-seed.json", "learner.forest_seed", -1)
+    edited("negative-count.json", "learner.neighbours", -3)
+    edited("tiny-scale.json", "layout.ui_scale", 1e-300)
+    edited("scale-beyond-float.json", "layout.ui_scale", 1e300)
+    edited("odd-replay-speed.json", "playback.replay_speed", 0.3)
+    edited("width-is-text.json", "window.width", "wide")
+    edited("window-is-a-list.json", "window", [1, 2])
+    edited("batches-is-a-number.json", "learner.batches", 3)
+    edited("unknown-mode.json", "learner.mode", "cocotte-pro")
+    edited("unknown-passes.json", "learner.plus_passes", "twice")
+    edited("unknown-metric.json", "learner.metric", "chebyshev")
+    edited("unknown-explanation.json", "layout.explanation", "poem")
+    edited("parameter-is-text.json", "session.parameters", {"points": "many"})
+    edited("skill-names-not-a-list.json", "skill_names", {"a": 1})
+    edited("bad-skill-names.json", "skill_names",
+           [1, {"source": "s", "skill": -1, "digest": "d", "name": "n"},
+            {"source": "s", "skill": 2, "digest": 3, "name": "n"},
+            {"source": "s", "skill": 1.5, "digest": "d", "name": "n"},
+            {"source": "s", "skill": 4, "digest": "d", "name": "kept"}])
+    edited("other-format.json", "format", "cocotte-model")
+    edited("format-is-a-number.json", "format", 1)
+    # A file from before the learner section: session.seed was the forest's seed.
+    old = json.loads(defaults)
+    del old["learner"]
+    old["session"]["seed"] = 7
+    write("settings", "before-the-learner.json", json.dumps(old, indent=1))
+    write("settings", "truncated.json", session[: len(session) // 2])
+    write("settings", "number-overflow.json", session.replace('"speed": 2.5', '"speed": 1e400'))
+    write("settings", "crlf.json", session.replace("\n", "\r\n"))
+    write("settings", "duplicate-key.json",
+          defaults.replace('"width": 1600', '"width": 1600, "width": 900', 1))
+    write("settings", "not-an-object.json", "[1, 2, 3]\n")
+    write("settings", "empty.json", "")
+    write("settings", "nested.json", "[" * 500 + "]" * 500)
+
+
+def script_seeds():
+    """Every line kind of the README's --script section, and lines parse_script refuses."""
+    write("script", "every-command.txt",
+          "# every command once\n"
+          "1 key Space\n2 key Left\n3 key Right\n4 key Home\n5 key End\n6 key R\n"
+          "7 key [\n8 key ]\n9 key Tab\n10 key Escape\n"
+          "11 move 100 200\n12 click 640 360\n13 screenshot frame-13.png\n14 state\n"
+          "15 boxes\n16 drop data.csv structure.txt\n17 explore start\n18 explore pause\n"
+          "19 explore resume\n20 explore cancel\n"
+          "21 learner --mode cocotte-plus --batches 2\n22 learn\n23 wait\n24 quit\n")
+    write("script", "out-of-order.txt", "5 state\n1 key End  # trailing comment\n5 boxes\n\n3 quit\n")
+    write("script", "crlf-and-tabs.txt", "1\tkey\tSpace\r\n2 state\r\n")
+    write("script", "learner-flags.txt",
+          "1 learner --plus-passes until-stable --neighbours 3 --neighbour-margin 0.3\n"
+          "2 learner --metric euclidean --trees 5 --forest-depth 4 --drop-outliers\n"
+          "3 learner --batches-every 10 --forest-seed 9\n")
+    write("script", "frame-zero.txt", "0 state\n")
+    write("script", "frame-not-a-number.txt", "one state\n")
+    write("script", "frame-beyond-int.txt", "99999999999 state\n")
+    write("script", "no-command.txt", "3\n")
+    write("script", "unknown-command.txt", "1 jump\n")
+    write("script", "unknown-key.txt", "1 key Enter\n")
+    write("script", "negative-pixel.txt", "1 move -1 5\n")
+    write("script", "pixel-not-whole.txt", "1 click 1.5 2\n")
+    write("script", "screenshot-two-files.txt", "1 screenshot a.png b.png\n")
+    write("script", "drop-nothing.txt", "1 drop\n")
+    write("script", "explore-unknown.txt", "1 explore faster\n")
+    write("script", "learner-no-flags.txt", "1 learner\n")
+    write("script", "learner-unknown-flag.txt", "1 learner --bogus 3\n")
+    write("script", "learner-bad-value.txt", "1 learner --trees 0\n")
+    write("script", "learner-points.txt", "1 learner --points 10\n")
+    write("script", "learner-missing-value.txt", "1 learner --mode\n")
+    write("script", "wait-with-word.txt", "1 wait now\n")
+    write("script", "binary.txt", b"1 key \x00Space\n\xff\xfe 2 state\n")
+    write("script", "empty.txt", "")
+
+
 def main():
-    if len(sys.argv) != 2:
-        sys.exit("usage: make_seeds.py PATH/TO/cocotte")
+    if len(sys.argv) != 3:
+        sys.exit("usage: make_seeds.py PATH/TO/cocotte PATH/TO/settings_seeds")
     step_csv = (STEP / "data.csv").read_text()
     step_structure = (STEP / "structure.txt").read_text()
     arm_csv = head((ARM / "training.csv").read_text(), 6)
@@ -273,6 +369,8 @@ def main():
     dataset_seeds(step_structure, step_csv, arm_structure, arm_csv)
     model_seeds(sys.argv[1])
     trace_seeds(sys.argv[1])
+    settings_seeds(sys.argv[2])
+    script_seeds()
 
 
 if __name__ == "__main__":

@@ -35,7 +35,7 @@ if(fuzz_ready)
   include(ExternalProject)
   set(fuzz_dir "${CMAKE_CURRENT_LIST_DIR}")
   set(fuzz_build "${CMAKE_CURRENT_BINARY_DIR}/fuzz")
-  set(fuzz_targets csv structure dataset model trace runs manifest)
+  set(fuzz_targets csv structure dataset model trace runs manifest settings script)
   set(fuzz_binaries "")
   foreach(target IN LISTS fuzz_targets)
     list(APPEND fuzz_binaries "${fuzz_build}/fuzz_${target}")
@@ -57,6 +57,8 @@ if(fuzz_ready)
   set(max_len_trace 16384)
   set(max_len_runs 4096)
   set(max_len_manifest 4096)
+  set(max_len_settings 4096)
+  set(max_len_script 4096)
   foreach(target IN LISTS fuzz_targets)
     add_test(NAME fuzz.${target}
              COMMAND "${CMAKE_COMMAND}"
@@ -75,6 +77,6 @@ if(fuzz_ready)
     set_tests_properties(fuzz.${target} PROPERTIES LABELS fuzz COST 1000
                          TIMEOUT ${fuzz_timeout})
   endforeach()
-  message(STATUS "fuzz tests registered: fuzz.{csv,structure,dataset,model,trace,runs,manifest}, "
+  message(STATUS "fuzz tests registered: fuzz.{csv,structure,dataset,model,trace,runs,manifest,settings,script}, "
                  "${COCOTTE_FUZZ_SECONDS} s each (COCOTTE_FUZZ_SECONDS)")
 endif()
