@@ -3,7 +3,10 @@
 #include <cocotte/model_file.hpp>
 #include <iostream>
 #include <memory>
+#include <set>
 #include <sstream>
+#include <string>
+#include <vector>
 
 #include "commands.hpp"
 #include "file_roles.hpp"
@@ -18,10 +21,29 @@ struct PredictArguments {
     std::string output;
 };
 
-std::string skill_column(const Model& model, const GroupModel& group) {
-    std::string name = "model";
-    for (std::size_t index : group.outputs) name += "_" + model.output_names[index];
-    return name;
+// The skill column of each group: model_<its outputs>, e.g. model_y. A name already taken in the
+// file (an input called model_y, an output, an earlier group's column: outputs a_b and a, b) gets
+// the first free suffix _2, _3, ..., so the header never names a column twice (our own CSV
+// reader refuses such a file), and the renaming is said on stdout.
+std::vector<std::string> skill_columns(const Model& model) {
+    std::set<std::string> taken(model.input_names.begin(), model.input_names.end());
+    taken.insert(model.output_names.begin(), model.output_names.end());
+    std::vector<std::string> columns;
+    for (const auto& group : model.groups) {
+        std::string name = "model";
+        for (std::size_t index : group.outputs) name += "_" + model.output_names[index];
+        std::string column = name;
+        for (int suffix = 2; taken.count(column) > 0; ++suffix) {
+            column = name + "_" + std::to_string(suffix);
+        }
+        if (column != name) {
+            std::cout << "the skill column " << name << " is named " << column << ": " << name
+                      << " is already a column\n";
+        }
+        taken.insert(column);
+        columns.push_back(column);
+    }
+    return columns;
 }
 
 void check_structure_inputs(const Structure& structure, const Model& model) {
@@ -51,7 +73,7 @@ int run_predict(const PredictArguments& arguments) {
     std::string header;
     for (const auto& name : model.input_names) header += (header.empty() ? "" : ", ") + name;
     for (const auto& name : model.output_names) header += ", " + name;
-    for (const auto& group : model.groups) header += ", " + skill_column(model, group);
+    for (const auto& column : skill_columns(model)) header += ", " + column;
     csv << header << "\n";
     for (Eigen::Index i = 0; i < inputs.rows(); ++i) {
         for (Eigen::Index c = 0; c < inputs.cols(); ++c) {

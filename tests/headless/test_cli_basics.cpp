@@ -1,6 +1,7 @@
 // The command line: help, usage errors, learn -> predict -> evaluate on the step example.
 #include <gtest/gtest.h>
 
+#include <cocotte/io.hpp>
 #include <nlohmann/json.hpp>
 
 #include "cli_runner.hpp"
@@ -10,6 +11,33 @@ namespace {
 
 const std::string kStepData = test_support::step_data_file();
 const std::string kStepStructure = test_support::step_structure_file();
+
+// An input called model_y would make the skill column of output y a second model_y: the skill
+// column takes the first free suffix instead, says so, and the file reads back with our reader.
+TEST(CliBasics, PredictsSkillColumnNeverRepeatsAnInputsName) {
+    ScratchDir scratch("predict-clash");
+    std::string data = test_support::read_text(kStepData);
+    data.replace(0, data.find(','), "model_y");
+    const std::string data_file = scratch / "data.csv";
+    const std::string structure_file = scratch / "structure.txt";
+    test_support::write_text(data_file, data);
+    test_support::write_text(structure_file, "model_y\ny y_prec\n\ny\n");
+    const std::string model = scratch / "model.json";
+    const auto learned = run_cli("learn --data " + quote(data_file) + " --structure " +
+                                     quote(structure_file) + " --trees 1 -o " + quote(model),
+                                 scratch);
+    ASSERT_EQ(learned.exit_code, 0) << learned.err;
+    const std::string predicted = scratch / "predicted.csv";
+    const auto prediction = run_cli("predict --model " + quote(model) + " --data " +
+                                        quote(data_file) + " -o " + quote(predicted),
+                                    scratch);
+    ASSERT_EQ(prediction.exit_code, 0) << prediction.err;
+    EXPECT_NE(prediction.out.find("the skill column model_y is named model_y_2"), std::string::npos)
+        << prediction.out;
+    const CsvTable table = read_csv(predicted);
+    EXPECT_EQ(table.header, (std::vector<std::string>{"model_y", "y", "model_y_2"}));
+    EXPECT_EQ(table.rows.size(), 40u);
+}
 
 TEST(CliBasics, HelpOnEveryCommandExitsZero) {
     ScratchDir scratch("help");
