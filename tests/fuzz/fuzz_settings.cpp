@@ -12,6 +12,7 @@
 #include <limits>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <system_error>
 
 #include <cocotte/neighbour_rule.hpp>
 #include <cocotte/run/options.hpp>
@@ -61,14 +62,28 @@ bool names_the_place(const std::string& message, bool is_json) {
     return true;
 }
 
+// One folder per fuzzing process, removed when it exits (libFuzzer ends with exit()).
+class ScratchFolder {
+  public:
+    ScratchFolder()
+        : path_(fs::temp_directory_path() / ("fuzz-settings-" + std::to_string(::getpid()))) {
+        fs::create_directories(path_);
+    }
+    ~ScratchFolder() {
+        std::error_code ignored;
+        fs::remove_all(path_, ignored);
+    }
+    ScratchFolder(const ScratchFolder&) = delete;
+    ScratchFolder& operator=(const ScratchFolder&) = delete;
+    const fs::path& path() const { return path_; }
+
+  private:
+    fs::path path_;
+};
+
 fs::path scratch_file() {
-    static const fs::path folder = [] {
-        const fs::path path =
-            fs::temp_directory_path() / ("fuzz-settings-" + std::to_string(::getpid()));
-        fs::create_directories(path);
-        return path;
-    }();
-    return folder / "settings.json";
+    static const ScratchFolder folder;
+    return folder.path() / "settings.json";
 }
 
 std::string read_bytes(const fs::path& path) {
