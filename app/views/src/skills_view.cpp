@@ -164,28 +164,24 @@ SkillsTableLayout skills_table_layout(const Frame& frame, Rect rect) {
     for (const run::SkillDescription& skill : table.skills) {
         const bool more = layout.shown + 1 < listed;
         const std::string heading = skill_heading(skill, final);
+        // The compact forms' first line: the heading and every formula, the whole on hover.
+        const auto push_formulas_line = [&] {
+            layout.lines.push_back({SkillsTableLine::Style::heading,
+                                    heading + ":   " + formulas_line(skill),
+                                    {},
+                                    indent,
+                                    skill.id,
+                                    skill.points,
+                                    whole_skill(skill, final),
+                                    y});
+            y += line;
+        };
         if (layout.form == SkillsTableLayout::Form::one_line) {
             // A row that does not fit leaves its line for the "and N more" one.
             if (y + line * ((more || tail) ? 2.0f : 1.0f) > end) break;
-            layout.lines.push_back({SkillsTableLine::Style::heading,
-                                    heading + ":   " + formulas_line(skill),
-                                    {},
-                                    indent,
-                                    skill.id,
-                                    skill.points,
-                                    whole_skill(skill, final),
-                                    y});
-            y += line;
+            push_formulas_line();
         } else if (layout.form == SkillsTableLayout::Form::two_lines) {
-            layout.lines.push_back({SkillsTableLine::Style::heading,
-                                    heading + ":   " + formulas_line(skill),
-                                    {},
-                                    indent,
-                                    skill.id,
-                                    skill.points,
-                                    whole_skill(skill, final),
-                                    y});
-            y += line;
+            push_formulas_line();
             layout.lines.push_back(
                 {SkillsTableLine::Style::dim, domain_line(skill), {}, indent, {}, 0, {}, y});
             y += line;
