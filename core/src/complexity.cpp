@@ -13,6 +13,10 @@ namespace {
 // beyond it, only subsets missing at most one of them (the cost would double per dimension).
 constexpr std::size_t kFullSubsetLimit = 6;
 
+// Refusals kept per output and input set: the merge phase retries the pairs refused around one
+// growing set, each with its own refusing subset.
+constexpr std::size_t kRefusalsPerInputSet = 128;
+
 std::vector<int> sorted_union(const std::vector<int>& a, const std::vector<int>& b) {
     std::vector<int> out;
     std::set_union(a.begin(), a.end(), b.begin(), b.end(), std::back_inserter(out));
@@ -276,7 +280,18 @@ bool RefusalMemory::refuses(std::size_t output, const Family& family,
 void RefusalMemory::remember(std::size_t output, const Family& family,
                              std::vector<PointIndex> subset) {
     const std::lock_guard lock(mutex_);
-    refusals_[output].push_back(Refusal{family, input_bits_of(family), std::move(subset)});
+    auto& kept = refusals_[output];
+    // At most kRefusalsPerInputSet per input set, the oldest dropped: every lookup scans the
+    // output's list, and COCOTTE+ refuses some 100 000 fits at 2 400 arm rows (unbounded, its
+    // learning took twice as long).
+    std::size_t same_inputs = 0;
+    auto oldest = kept.end();
+    for (auto it = kept.begin(); it != kept.end(); ++it) {
+        if (it->family.inputs != family.inputs) continue;
+        if (same_inputs++ == 0) oldest = it;
+    }
+    if (same_inputs >= kRefusalsPerInputSet) kept.erase(oldest);
+    kept.push_back(Refusal{family, input_bits_of(family), std::move(subset)});
 }
 
 std::vector<DimensionModel> singleton_models(const Dataset& data, const OutputGroup& group,
