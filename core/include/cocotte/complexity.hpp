@@ -116,9 +116,9 @@ class RefusalMemory {
         std::uint64_t input_bits;
         std::vector<PointIndex> subset;
     };
-    // Per output, in the order they were found. Every refusal is kept: at 5 000 arm rows there
-    // are a few thousand, each a few hundred points, and a lookup rejects most of them on the
-    // degree and the input bits alone.
+    // Per output, in the order they were found, at most kRefusalsPerInputSet (complexity.cpp)
+    // per input set: a lookup scans the output's list, rejecting most refusals on the degree and
+    // the input bits alone.
     std::map<std::size_t, std::vector<Refusal>> refusals_;
     mutable std::mutex mutex_;  // fits may run on several threads
 };
